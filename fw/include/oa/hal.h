@@ -1,0 +1,74 @@
+/**
+ * @file
+ * @brief Hardware abstraction: the only way the firmware reaches hardware.
+ *
+ * Each interface is a table of function pointers plus an opaque context. A board (real
+ * hardware, the SIL harness, or a unit-test fake) provides one `const` ops table per
+ * interface. No operation blocks: an operation that cannot complete now says so with
+ * `-OA_EAGAIN` and the caller tries again on a later step.
+ */
+#ifndef OA_HAL_H
+#define OA_HAL_H
+
+#include <stdint.h>
+
+/** @brief Ports of the 8255 PIA (addresses A1:A0 of the chip). */
+enum oa_pia_port {
+	OA_PIA_PORT_A = 0,  /**< port A: data read back from the motor controllers */
+	OA_PIA_PORT_B = 1,  /**< port B: motor-controller address and data */
+	OA_PIA_PORT_C = 2,  /**< port C: bus control lines (ALE, CS, R/W, OE, HOST/8031) */
+	OA_PIA_CONTROL = 3, /**< control register: mode words and port C bit set/reset */
+};
+
+/** @brief Bus operations on an 8255 PIA. */
+struct oa_pia_ops {
+	/** Write @p value to @p port (a mode word or bit set/reset to OA_PIA_CONTROL). */
+	void (*write)(void *ctx, enum oa_pia_port port, uint8_t value);
+	/** Read @p port; an output port reads back its latch, as the 8255 does. */
+	uint8_t (*read)(void *ctx, enum oa_pia_port port);
+};
+
+/**
+ * @brief Frame store operations (the video digitiser's 256 x 256 x 8-bit memory).
+ *
+ * The firmware freezes the store, reads the lines it needs one by one, and releases it so the
+ * digitiser can capture again. Lines are streamed: no whole frame is ever held in RAM.
+ */
+struct oa_framestore_ops {
+	/**
+	 * Freeze the newest complete frame for reading.
+	 * @return 0 when a frame newer than the last one released is frozen, -OA_EAGAIN when no
+	 *         new frame has been captured yet, -OA_EIO on a digitiser fault.
+	 */
+	int (*freeze)(void *ctx);
+	/**
+	 * Copy row @p row (0 = top) of the frozen frame, @p len pixels from column 0, to @p line.
+	 * @return 0, or -OA_EINVAL when the row or length is outside the frame, -OA_EIO when no
+	 *         frame is frozen.
+	 */
+	int (*read_line)(void *ctx, uint16_t row, uint8_t *line, uint16_t len);
+	/** Release the frozen frame; the digitiser captures again. */
+	void (*release)(void *ctx);
+};
+
+/** @brief Byte-wide serial port (the terminal line), non-blocking in both directions. */
+struct oa_serial_ops {
+	/** @return the next received byte (0..255), or -OA_EAGAIN when none is waiting. */
+	int (*getc)(void *ctx);
+	/** @return 0 when @p c was queued for sending, -OA_EAGAIN when the transmitter is full. */
+	int (*putc)(void *ctx, uint8_t c);
+};
+
+/** @brief A frame store instance: its ops and the board's context for them. */
+struct oa_framestore {
+	const struct oa_framestore_ops *ops; /**< operations, owned by the board */
+	void *ctx;			     /**< board or emulator state passed to each op */
+};
+
+/** @brief A serial port instance: its ops and the board's context for them. */
+struct oa_serial {
+	const struct oa_serial_ops *ops; /**< operations, owned by the board */
+	void *ctx;			 /**< board or emulator state passed to each op */
+};
+
+#endif /* OA_HAL_H */

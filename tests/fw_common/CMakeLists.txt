@@ -1,0 +1,1 @@
+oa_add_fw_test(test_err SOURCES test_err.c)

@@ -1,0 +1,30 @@
+# oa_add_fw_test(<name> SOURCES <src>... [LABELS <label>...])
+#   A firmware unit test in C on the tests/unit runner, linked against oa_fw. On the host it
+#   runs directly (with the sanitizers of the preset); in the cortex-m4 build the same test is
+#   linked with the board's startup and run under QEMU through CMAKE_CROSSCOMPILING_EMULATOR.
+function(oa_add_fw_test name)
+	cmake_parse_arguments(T "" "" "SOURCES;LABELS" ${ARGN})
+	add_executable(${name} ${T_SOURCES})
+	target_link_libraries(${name} PRIVATE oa_fw oa_test ${OA_TARGET_TEST_LIBS})
+	target_compile_options(${name} PRIVATE -Wall -Wextra -Wpedantic)
+	if(OA_WERROR)
+		target_compile_options(${name} PRIVATE -Werror)
+	endif()
+	if(OA_TARGET_TEST_LINK_OPTIONS)
+		target_link_options(${name} PRIVATE ${OA_TARGET_TEST_LINK_OPTIONS})
+	endif()
+	add_test(NAME ${name} COMMAND ${name})
+	set_tests_properties(${name} PROPERTIES LABELS "unit;${T_LABELS}" TIMEOUT 120)
+endfunction()
+
+# oa_add_gtest(<name> SOURCES <src>... LIBS <lib>... [LABELS <label>...])
+#   A host-only C++ test on GoogleTest (harness, emulators, tools).
+function(oa_add_gtest name)
+	cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+	find_package(GTest REQUIRED)
+	add_executable(${name} ${T_SOURCES})
+	target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
+	oa_host_warnings(${name})
+	add_test(NAME ${name} COMMAND ${name})
+	set_tests_properties(${name} PROPERTIES LABELS "${T_LABELS}" TIMEOUT 600)
+endfunction()
