@@ -1,0 +1,164 @@
+// The scenario file of DESIGN.md section 5, as the harness holds it after loading.
+//
+// A scenario file is JSON checked against sil/scenario/schema.json, the single source of truth
+// for key names, types and ranges: unknown keys, wrong types, out-of-range values and missing
+// required keys are errors naming the key's JSON path ("obstacles[1].height_m: must be > 0, got
+// -0.2"). Keys the file omits take the defaults written here (and in schema.json's "default");
+// nothing the file sets is ever replaced by a default.
+//
+// Coordinates: world x along the guide path, y to the left, metres; angles in degrees in the
+// file and here (the simulation converts); heading anticlockwise positive.
+#pragma once
+
+#include "app/command.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace oa::sil {
+
+// Bad scenario input: a file that cannot be read, malformed JSON, a schema violation, a fault
+// kind not supported yet, or an override name the simulation does not know. The message names
+// the file and the JSON path; oa-sil maps it to exit code 2.
+struct scenario_error : usage_error {
+	using usage_error::usage_error;
+};
+
+using point2 = std::array<double, 2>; // {x_m, y_m}
+
+enum class shape_kind { box, cylinder, polygon };
+
+// A motion waypoint: the obstacle's reference point (box/cylinder centre, or the polygon's
+// first point) is at (x_m, y_m) at t_s; between waypoints it moves linearly in time; before
+// the first waypoint it stands where declared; after the last it stays there.
+struct waypoint {
+	double t_s = 0.0;
+	double x_m = 0.0;
+	double y_m = 0.0;
+};
+
+struct obstacle {
+	shape_kind shape = shape_kind::box;
+	// box and cylinder: centre; polygon: unused (points_m are absolute at t = 0).
+	double x_m = 0.0;
+	double y_m = 0.0;
+	double length_m = 0.0;  // box: along its yaw
+	double width_m = 0.0;   // box: across its yaw
+	double radius_m = 0.0;  // cylinder
+	std::vector<point2> points_m; // polygon: 3..64 vertices, any winding, simple
+	double height_m = 0.0;  // > 0, for the camera
+	double yaw_deg = 0.0;   // box only: anticlockwise rotation of its length from world x
+	std::string material = "painted"; // matt_black cardboard wood steel copper plastic painted gloss_white
+	std::string texture = "none";     // none uniform_bars text
+	std::vector<waypoint> motion;     // empty: static; otherwise a kinematic body, t_s increasing
+};
+
+struct wall {
+	point2 from_m{};
+	point2 to_m{};
+	double height_m = 2.0;
+	double thickness_m = 0.1; // centred on the from-to line
+	std::string material = "painted";
+	std::string texture = "none";
+};
+
+// A flat patch on the floor, never an obstacle: a box (centre, length along yaw, width across)
+// or a polygon.
+struct floor_marking {
+	shape_kind shape = shape_kind::box; // box or polygon
+	double x_m = 0.0;
+	double y_m = 0.0;
+	double length_m = 0.0;
+	double width_m = 0.0;
+	double yaw_deg = 0.0;
+	std::vector<point2> points_m;
+	double albedo = 0.9;   // 0..1
+	bool specular = false; // spilt liquid
+};
+
+// A fault injected at t_s. No kind is supported yet: parse_scenario rejects every entry with
+// "faults[i].kind: fault kind '<kind>' is not supported yet" (the fault-injection issue adds
+// them); the struct is here so that the format is fixed.
+struct fault {
+	double t_s = 0.0;
+	std::string kind;
+	double duration_s = 0.0;
+};
+
+// What a run is expected to give; each item unset is not checked. Checked by check_expect()
+// (sil/report/expect.hpp) against the run's summary.
+struct expectation {
+	std::optional<std::string> outcome;          // one of the summary outcomes
+	std::optional<bool> collision;
+	std::optional<bool> host_reacquired;
+	std::optional<bool> detected;                // first_detection_s is (not) null
+	std::optional<double> max_final_deviation_m; // |final_deviation_m| <= this
+	std::optional<double> max_abs_deviation_m;   // |max_deviation_m| <= this
+	std::optional<std::string> avoid_side;       // "left" (max_deviation_m > 0) or "right" (< 0)
+	std::optional<int> max_false_detections;     // false_detections <= this
+	std::optional<double> max_rejoin_time_s;     // rejoin_time_s not null and <= this
+	bool empty() const
+	{
+		return !outcome && !collision && !host_reacquired && !detected &&
+		       !max_final_deviation_m && !max_abs_deviation_m && !avoid_side &&
+		       !max_false_detections && !max_rejoin_time_s;
+	}
+};
+
+// An ordered name -> number map, in file order (overrides.fw, overrides.vehicle). The
+// simulation validates the names when it sets up and throws scenario_error naming
+// "overrides.fw.<name>" / "overrides.vehicle.<name>" for one it does not know.
+using override_map = std::vector<std::pair<std::string, double>>;
+
+struct scenario {
+	std::string source;       // the file it came from (or the name given to parse_scenario)
+	std::string name;         // required; [A-Za-z0-9_.-]+, used as the default output folder
+	std::uint64_t seed = 1;   // every random source of the run derives from it
+	double duration_s = 120.0; // simulated time limit: (0, 3600]
+	double vehicle_x_m = 0.0;
+	double vehicle_y_m = 0.0;
+	double vehicle_heading_deg = 0.0;
+	double host_speed_m_s = 0.1; // [0, 2]
+	std::string camera = "rendered"; // "rendered" or "geometric"
+	double aisle_left_m = 1.5;   // > aisle_right_m
+	double aisle_right_m = -1.5;
+	std::vector<obstacle> obstacles;
+	std::vector<wall> walls;
+	std::vector<floor_marking> floor_markings;
+	std::vector<fault> faults; // always empty after parse_scenario (see struct fault)
+	override_map overrides_fw;
+	override_map overrides_vehicle;
+	expectation expect;
+};
+
+// Parses and validates one scenario document. `source_name` prefixes every error message.
+// Throws scenario_error.
+scenario parse_scenario(const nlohmann::json &doc, const std::string &source_name);
+
+// Reads the file (errors for an unreadable file or malformed JSON give line and column) and
+// parses it. Throws scenario_error.
+scenario load_scenario(const std::string &path);
+
+// The JSON schema the files are checked against (sil/scenario/schema.json, compiled in).
+const nlohmann::json &scenario_schema();
+
+// Geometry helpers shared by the world, the camera and the report.
+// Footprint (counter-clockwise polygon, world metres) of the obstacle at time t_s, following
+// its motion; a cylinder is approximated by `cylinder_sides` sides (its vertices on the circle).
+std::vector<point2> obstacle_footprint(const obstacle &o, double t_s, int cylinder_sides = 32);
+// Offset of the obstacle's reference point at t_s from where it is declared (motion).
+point2 obstacle_offset_at(const obstacle &o, double t_s);
+// Footprint of a wall: the rectangle of its thickness around from-to, counter-clockwise.
+std::vector<point2> wall_footprint(const wall &w);
+// Footprint of a floor marking, counter-clockwise.
+std::vector<point2> marking_footprint(const floor_marking &m);
+
+const char *to_string(shape_kind s);
+
+} // namespace oa::sil

@@ -1,0 +1,131 @@
+// What one simulated run gives: the fields of summary.json (DESIGN.md section 5) and what
+// trajectory.png needs. Filled by run_scenario() (sil/sim/sim.hpp); written by sil/report.
+//
+// Metric definitions (ground truth, simulated time from the start of the run, seconds):
+//   deviation          the vehicle centre's true lateral offset from the guide path (y = 0),
+//                      metres, + to the left.
+//   first_detection_s  when the firmware first took the drives because of an obstacle
+//                      (null when it never did).
+//   detection_response_s  from the moment an obstacle first stands in the projector's light
+//                      where the letterbox rows look (the geometric camera's "code in view")
+//                      to the firmware taking the drives (null if either never happened).
+//   avoidance_response_s  from that same moment to the first avoidance motor command (a TURN
+//                      or ADVANCE move started by the firmware) (null if never).
+//   final_deviation_m  the deviation when the host re-acquires the wire, or at the end of the
+//                      run when it never does.
+//   max_deviation_m    the signed deviation of largest magnitude over the whole run (its sign
+//                      says on which side the vehicle went round).
+//   rejoin_time_s      from the firmware taking the drives to the host re-acquiring the wire
+//                      (null when it never re-acquires).
+//   turns, advances    TURN and ADVANCE moves the firmware completed.
+//   scans              frames the vision pipeline processed.
+//   false_detections   times the firmware took the drives while no obstacle stood in the
+//                      light (ground truth), or a poll confirmed with none in view.
+//   outcome            no_obstacle: the run ended without the firmware ever taking the drives;
+//                      rejoined: it took them and the host re-acquired the wire;
+//                      halted_cannot_pass: the firmware halted (cannot pass / aisle limit);
+//                      halted_fault: a safe stop on a fault;
+//                      collision: the vehicle touched an obstacle or a wall (run ends at once);
+//                      timeout: duration_s elapsed with the firmware still holding the drives.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace oa::sil {
+
+enum class run_outcome { no_obstacle, rejoined, halted_cannot_pass, halted_fault, collision, timeout };
+
+// "no_obstacle", "rejoined", ... as in summary.json.
+inline const char *to_string(run_outcome o)
+{
+	switch (o) {
+	case run_outcome::no_obstacle:
+		return "no_obstacle";
+	case run_outcome::rejoined:
+		return "rejoined";
+	case run_outcome::halted_cannot_pass:
+		return "halted_cannot_pass";
+	case run_outcome::halted_fault:
+		return "halted_fault";
+	case run_outcome::collision:
+		return "collision";
+	case run_outcome::timeout:
+		return "timeout";
+	}
+	return "unknown";
+}
+
+// One entry of summary.json's "events": kind is a short snake_case word (obstacle_detected,
+// drives_taken, turn_failed, cannot_pass, host_reacquired, collision, fault, ...), detail free
+// text for a human.
+struct run_event {
+	double t_s = 0.0;
+	std::string kind;
+	std::string detail;
+};
+
+// Who drives the vehicle at a trail sample (colours the trail in trajectory.png).
+enum class drive_phase {
+	host,     // host line follower on the wire
+	polling,  // firmware holds the drives, vehicle stopped, confirming
+	avoiding, // TURNAGV / ADVANCEAGV
+	recovering, // RECOVER
+	stopped,  // halted (cannot pass, fault) or stranded host
+};
+
+struct trail_sample {
+	double t_s = 0.0;
+	double x_m = 0.0;
+	double y_m = 0.0;
+	double heading_rad = 0.0;
+	drive_phase phase = drive_phase::host;
+};
+
+// A point of interest drawn on the picture.
+enum class marker_kind {
+	first_seen,   // vehicle pose when an obstacle first stood in view (code in the letterbox)
+	drives_taken, // the firmware took the drives from the host
+	drives_given, // the firmware gave them back
+	host_reacquired,
+	collision,    // the contact point
+	halted,
+};
+
+struct marker {
+	marker_kind kind = marker_kind::first_seen;
+	double t_s = 0.0;
+	double x_m = 0.0;
+	double y_m = 0.0;
+};
+
+struct run_result {
+	// summary.json, in its key order
+	std::string scenario;
+	std::uint64_t seed = 0;
+	run_outcome outcome = run_outcome::no_obstacle;
+	bool collision = false;
+	bool host_reacquired = false;
+	std::optional<double> first_detection_s;
+	std::optional<double> detection_response_s;
+	std::optional<double> avoidance_response_s;
+	std::optional<double> final_deviation_m;
+	std::optional<double> max_deviation_m;
+	std::optional<double> rejoin_time_s;
+	int turns = 0;
+	int advances = 0;
+	int scans = 0;
+	int false_detections = 0;
+	double sim_time_s = 0.0;
+	double wall_time_s = 0.0;     // not deterministic
+	double realtime_factor = 0.0; // sim_time_s / wall_time_s; not deterministic
+	std::vector<run_event> events;
+
+	// for trajectory.png (not in summary.json)
+	std::vector<trail_sample> trail; // every 20 ms of simulated time, and the last instant
+	std::vector<marker> markers;
+};
+
+} // namespace oa::sil
