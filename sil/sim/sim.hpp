@@ -4,6 +4,7 @@
 #pragma once
 
 #include "scenario/scenario.hpp"
+#include "sim/observer.hpp"
 #include "sim/run_result.hpp"
 
 #include <cstdint>
@@ -13,10 +14,6 @@
 
 namespace oa::sil {
 
-// Receives telemetry while a run goes (LCM publishing / logging). Defined by the telemetry part
-// (sil/telemetry); the simulation only holds a pointer to it.
-class run_observer;
-
 struct serial_input {
 	double t_s = 0.0;  // simulated time at which the bytes arrive at the firmware's port
 	std::string bytes; // sent one byte per character time
@@ -25,7 +22,9 @@ struct serial_input {
 struct run_options {
 	std::optional<std::uint64_t> seed;      // overrides the scenario's seed
 	double realtime = 0.0;                  // 0: flat out; X > 0: pace to X times real time
-	run_observer *observer = nullptr;       // not owned; may be null
+	observer *obs = nullptr;                // telemetry hooks (sil/sim/observer.hpp); not owned
+	std::int64_t motor_period_us = 10000;   // OA_MOTOR sample period for the observer
+	std::int64_t truth_period_us = 20000;   // SIM_TRUTH sample period for the observer
 	std::string lcm_url;                    // --lcm (empty: none); for the telemetry part
 	std::string log_path;                   // --log (empty: none); for the telemetry part
 	std::vector<serial_input> serial;       // scripted terminal input; empty: idle line
