@@ -29,11 +29,14 @@ extern int oa_test_failures;
 	do {                                                                                       \
 		long long oa_a_ = (long long)(a), oa_b_ = (long long)(b);                          \
 		if (oa_a_ != oa_b_) {                                                              \
-			printf("%s:%d: %s == %s failed: %lld != %lld\n", __FILE__, __LINE__, #a, #b,  \
-			       oa_a_, oa_b_);                                                      \
-			oa_test_failures++;                                                        \
+			oa_test_report_ne(__FILE__, __LINE__, #a, #b, oa_a_, oa_b_);               \
 		}                                                                                  \
 	} while (0)
+
+/* Reports a failed OA_CHECK_EQ and counts it. Formats the values itself, because newlib-nano's
+ * printf on the target has no %lld. */
+void oa_test_report_ne(const char *file, int line, const char *a, const char *b, long long va,
+		       long long vb);
 
 /* Runs every case, prints a line per case and the closing count; returns the number failed. */
 int oa_test_run(const char *suite, const struct oa_test_case *cases, int n);

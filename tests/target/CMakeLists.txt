@@ -1,0 +1,35 @@
+# Target test suite (cortex-m4 preset): every firmware unit test of tests/fw_*/ built for the
+# board and run under QEMU through CMAKE_CROSSCOMPILING_EMULATOR, plus the target-only tests
+# of this folder. New tests/fw_* folders join by themselves (glob).
+get_property(OA_TARGET_TEST_LIBS GLOBAL PROPERTY OA_BOARD_TEST_LIBS)
+get_property(OA_TARGET_TEST_LINK_OPTIONS GLOBAL PROPERTY OA_BOARD_TEST_LINK_OPTIONS)
+if(NOT OA_TARGET_TEST_LIBS)
+	message(FATAL_ERROR "board ${OA_TARGET_BOARD} provides no test start-up (OA_BOARD_TEST_LIBS)")
+endif()
+
+set(OA_TESTS_DIR ${PROJECT_SOURCE_DIR}/tests)
+add_subdirectory(${OA_TESTS_DIR}/unit ${CMAKE_CURRENT_BINARY_DIR}/unit)
+file(GLOB fw_dirs LIST_DIRECTORIES true RELATIVE ${OA_TESTS_DIR} ${OA_TESTS_DIR}/fw_*)
+list(SORT fw_dirs)
+foreach(dir IN LISTS fw_dirs)
+	if(IS_DIRECTORY ${OA_TESTS_DIR}/${dir} AND EXISTS ${OA_TESTS_DIR}/${dir}/CMakeLists.txt)
+		add_subdirectory(${OA_TESTS_DIR}/${dir} ${CMAKE_CURRENT_BINARY_DIR}/${dir})
+	endif()
+endforeach()
+
+# Self-tests of the runner and the board's fault path: they must fail, in the way matched here.
+foreach(case IN ITEMS 1 2)
+	add_executable(target_selftest_${case} target_selftest.c)
+	target_compile_definitions(target_selftest_${case} PRIVATE TARGET_SELFTEST_CASE=${case})
+	target_link_libraries(target_selftest_${case} PRIVATE oa_test ${OA_TARGET_TEST_LIBS})
+	target_link_options(target_selftest_${case} PRIVATE ${OA_TARGET_TEST_LINK_OPTIONS})
+endforeach()
+add_test(NAME target_check_eq_prints_64bit_values COMMAND target_selftest_1)
+set_tests_properties(target_check_eq_prints_64bit_values PROPERTIES LABELS target TIMEOUT 60
+	PASS_REGULAR_EXPRESSION
+	"-9223372036854775808 != 9223372036854775807.*1 != 2.*0 passed, 1 failed")
+add_test(NAME target_fault_exits_with_code_120 COMMAND target_selftest_2)
+# The fault is escalated to HardFault (exception 3), reported on the semihosting console; the
+# test must not get as far as the line after the faulting store.
+set_tests_properties(target_fault_exits_with_code_120 PROPERTIES LABELS target TIMEOUT 60
+	PASS_REGULAR_EXPRESSION "FAULT: exception 03" FAIL_REGULAR_EXPRESSION "still running")
