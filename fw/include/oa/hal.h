@@ -12,21 +12,7 @@
 
 #include <stdint.h>
 
-/** @brief Ports of the 8255 PIA (addresses A1:A0 of the chip). */
-enum oa_pia_port {
-	OA_PIA_PORT_A = 0,  /**< port A: data read back from the motor controllers */
-	OA_PIA_PORT_B = 1,  /**< port B: motor-controller address and data */
-	OA_PIA_PORT_C = 2,  /**< port C: bus control lines (ALE, CS, R/W, OE, HOST/8031) */
-	OA_PIA_CONTROL = 3, /**< control register: mode words and port C bit set/reset */
-};
-
-/** @brief Bus operations on an 8255 PIA. */
-struct oa_pia_ops {
-	/** Write @p value to @p port (a mode word or bit set/reset to OA_PIA_CONTROL). */
-	void (*write)(void *ctx, enum oa_pia_port port, uint8_t value);
-	/** Read @p port; an output port reads back its latch, as the 8255 does. */
-	uint8_t (*read)(void *ctx, enum oa_pia_port port);
-};
+#include "oa/pia.h" /* struct oa_pia_ops, enum oa_pia_port, struct oa_pia */
 
 /**
  * @brief Frame store operations (the video digitiser's 256 x 256 x 8-bit memory).
