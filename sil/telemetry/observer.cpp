@@ -1,0 +1,162 @@
+// Sample -> LCM message conversions and the telemetry observer.
+#include "telemetry/observer.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace oa::telemetry {
+
+namespace {
+
+constexpr double rad_to_deg = 180.0 / 3.14159265358979323846;
+
+int16_t to_i16(int v)
+{
+	return static_cast<int16_t>(std::clamp(v, -32768, 32767));
+}
+
+int8_t to_i8(int v)
+{
+	return static_cast<int8_t>(std::clamp(v, -128, 127));
+}
+
+} // namespace
+
+oa::scan_t to_msg(const oa::sil::scan_sample &s, int32_t scan_count)
+{
+	oa::scan_t m{};
+	m.utime = s.utime;
+	m.scan_count = scan_count;
+	std::copy(s.average.begin(), s.average.end(), m.average_grey);
+	std::copy(s.filtered.begin(), s.filtered.end(), m.filtered_grey);
+	std::copy(s.turning.begin(), s.turning.end(), m.turning);
+	m.code_cols.clear();
+	for (int c : s.codes) {
+		m.code_cols.push_back(to_i16(c));
+	}
+	std::sort(m.code_cols.begin(), m.code_cols.end());
+	m.ncodes = to_i16(static_cast<int>(m.code_cols.size()));
+	m.code_cols.resize(static_cast<std::size_t>(m.ncodes));
+	m.leftmost_col = m.code_cols.empty() ? int16_t{-1} : m.code_cols.front();
+	m.rightmost_col = m.code_cols.empty() ? int16_t{-1} : m.code_cols.back();
+	m.left = s.left;
+	m.centre = s.centre;
+	m.right = s.right;
+	m.detected = s.detected;
+	m.poll_positives = to_i8(s.poll_positive);
+	m.poll_scans = to_i8(s.poll_total);
+	return m;
+}
+
+oa::avoid_t to_msg(const oa::sil::avoid_sample &s)
+{
+	oa::avoid_t m{};
+	m.utime = s.utime;
+	m.phase = s.phase;
+	m.turnslog_steps = to_i16(s.turnslog_steps);
+	m.deverror_u = s.deverror_u;
+	m.destheta_steps = to_i16(s.destheta_steps);
+	m.errtheta_steps = to_i16(s.errtheta_steps);
+	m.canpass = s.canpass;
+	m.passedyet = s.passedyet;
+	m.side = to_i8(s.side);
+	return m;
+}
+
+oa::motor_t to_msg(const oa::sil::motor_sample &s)
+{
+	oa::motor_t m{};
+	m.utime = s.utime;
+	m.axis = to_i8(s.axis);
+	m.mode = s.mode;
+	m.flags = s.flags;
+	m.command_pos_counts = s.command_pos_counts;
+	m.actual_pos_counts = s.actual_pos_counts;
+	m.actual_vel_q12_4 = s.velocity_counts_per_sample_q4;
+	m.motor_command = to_i16(s.motor_command);
+	m.host_master = s.host_master;
+	return m;
+}
+
+oa::event_t to_msg(const oa::sil::sim_event &e)
+{
+	oa::event_t m{};
+	m.utime = e.utime;
+	m.kind = e.kind;
+	m.detail = e.detail;
+	return m;
+}
+
+oa::sim_truth_t to_msg(const oa::sil::truth_sample &s)
+{
+	oa::sim_truth_t m{};
+	m.utime = s.utime;
+	m.x_m = s.pose.x_m;
+	m.y_m = s.pose.y_m;
+	m.heading_deg = s.pose.heading_rad * rad_to_deg;
+	m.speed_m_s = s.speed_m_s;
+	m.yaw_rate_deg_s = s.yaw_rate_rad_s * rad_to_deg;
+	m.wheel_speed_m_s[0] = s.wheel_speed_m_s[0];
+	m.wheel_speed_m_s[1] = s.wheel_speed_m_s[1];
+	m.contact = s.contact;
+	m.obstacle_in_light = s.obstacle_in_light;
+	const std::size_t n = std::min<std::size_t>(s.obstacle_poses.size(), 32767);
+	m.nobstacles = static_cast<int16_t>(n);
+	for (std::size_t i = 0; i < n; ++i) {
+		m.obstacle_x_m.push_back(s.obstacle_poses[i].x_m);
+		m.obstacle_y_m.push_back(s.obstacle_poses[i].y_m);
+		m.obstacle_heading_deg.push_back(s.obstacle_poses[i].heading_rad * rad_to_deg);
+	}
+	return m;
+}
+
+oa::sim_frame_t to_msg(int64_t utime, const oa::sil::frame &f, int32_t frame_count)
+{
+	oa::sim_frame_t m{};
+	m.utime = utime;
+	m.frame_count = frame_count;
+	m.width_px = oa::sil::frame_width_px;
+	m.height_px = oa::sil::frame_height_px;
+	m.npixels = static_cast<int32_t>(f.px.size());
+	m.pixels_grey.assign(f.px.begin(), f.px.end());
+	return m;
+}
+
+void lcm_observer::on_scan(const oa::sil::scan_sample &s)
+{
+	out_.publish(chan_scan, to_msg(s, scans_++));
+}
+
+void lcm_observer::on_avoid(const oa::sil::avoid_sample &s)
+{
+	out_.publish(chan_avoid, to_msg(s));
+}
+
+void lcm_observer::on_motor(const oa::sil::motor_sample &s)
+{
+	out_.publish(chan_motor, to_msg(s));
+}
+
+void lcm_observer::on_event(const oa::sil::sim_event &e)
+{
+	out_.publish(chan_event, to_msg(e));
+}
+
+void lcm_observer::on_truth(const oa::sil::truth_sample &s)
+{
+	out_.publish(chan_truth, to_msg(s));
+}
+
+void lcm_observer::on_frame(std::int64_t utime, const oa::sil::frame &f)
+{
+	if (opt_.frames) {
+		out_.publish(chan_frame, to_msg(utime, f, frames_++));
+	}
+}
+
+void lcm_observer::on_fw_io(const oa::fw_io_t &io)
+{
+	out_.publish(chan_fw_io, io);
+}
+
+} // namespace oa::telemetry

@@ -1,0 +1,53 @@
+// The telemetry observer: turns the simulation loop's samples (sil/sim/observer.hpp) into the
+// oa LCM messages (sil/lcmtypes) and hands them to a sink (telemetry.hpp). It only reads the
+// samples; it never feeds anything back into the run.
+#pragma once
+
+#include "sim/observer.hpp"
+#include "telemetry/telemetry.hpp"
+
+#include <oa/avoid_t.hpp>
+#include <oa/event_t.hpp>
+#include <oa/fw_io_t.hpp>
+#include <oa/motor_t.hpp>
+#include <oa/scan_t.hpp>
+#include <oa/sim_frame_t.hpp>
+#include <oa/sim_truth_t.hpp>
+
+#include <cstdint>
+
+namespace oa::telemetry {
+
+// Sample -> message conversions (pure; also used by tests and replay).
+oa::scan_t to_msg(const oa::sil::scan_sample &s, int32_t scan_count);
+oa::avoid_t to_msg(const oa::sil::avoid_sample &s);
+oa::motor_t to_msg(const oa::sil::motor_sample &s);
+oa::event_t to_msg(const oa::sil::sim_event &e);
+oa::sim_truth_t to_msg(const oa::sil::truth_sample &s);
+oa::sim_frame_t to_msg(int64_t utime, const oa::sil::frame &f, int32_t frame_count);
+
+struct observer_options {
+	bool frames = false; // publish SIM_FRAME (64 KiB a frame, 40 frames/s): off by default
+};
+
+class lcm_observer final : public oa::sil::observer {
+public:
+	// Publishes to out (not owned; must outlive the observer).
+	explicit lcm_observer(sink &out, observer_options opt = {}) : out_(out), opt_(opt) {}
+	void on_scan(const oa::sil::scan_sample &s) override;
+	void on_avoid(const oa::sil::avoid_sample &s) override;
+	void on_motor(const oa::sil::motor_sample &s) override;
+	void on_event(const oa::sil::sim_event &e) override;
+	void on_truth(const oa::sil::truth_sample &s) override;
+	void on_frame(std::int64_t utime, const oa::sil::frame &f) override;
+	// The firmware's hardware-boundary traffic of one step (OA_FW_IO), for replay.
+	void on_fw_io(const oa::fw_io_t &io);
+
+private:
+	sink &out_;
+	observer_options opt_;
+	int32_t scans_ = 0;
+	int32_t frames_ = 0;
+};
+
+} // namespace oa::telemetry

@@ -1,0 +1,149 @@
+// Telemetry of the harness over LCM (see sil/README.md, "Telemetry (LCM)").
+//
+// One sink interface, three implementations: a live LCM publisher (lcm_sink), a writer of LCM
+// log files that needs no network (log_sink), and a fan-out to several (multi_sink). Every
+// message is stamped with simulated time: a log of the same scenario and seed is identical at
+// any speed-up. Telemetry is one-way: no sink subscribes to anything, so nothing received over
+// LCM can change what the firmware does.
+#pragma once
+
+#include <lcm/eventlog.h>
+#include <lcm/lcm-cpp.hpp>
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace oa::telemetry {
+
+// Channel names: DESIGN.md section 5. OA_FW_IO carries the firmware's hardware-boundary
+// traffic (inputs for replay); SIM_* is ground truth that the firmware never sees.
+inline constexpr const char *chan_scan = "OA_SCAN";
+inline constexpr const char *chan_avoid = "OA_AVOID";
+inline constexpr const char *chan_motor = "OA_MOTOR";
+inline constexpr const char *chan_event = "OA_EVENT";
+inline constexpr const char *chan_fw_io = "OA_FW_IO";
+inline constexpr const char *chan_truth = "SIM_TRUTH";
+inline constexpr const char *chan_frame = "SIM_FRAME";
+
+// Thrown when a sink cannot be opened (bad URL, unwritable file) or a write fails.
+struct telemetry_error : std::runtime_error {
+	using std::runtime_error::runtime_error;
+};
+
+// Where encoded messages go. utime is the message's simulated time in microseconds.
+class sink {
+public:
+	virtual ~sink() = default;
+	virtual void publish_raw(const std::string &channel, int64_t utime, const void *data,
+				 std::size_t len) = 0;
+
+	// Encodes an lcm-gen C++ message and publishes it.
+	template <typename Msg> void publish(const std::string &channel, const Msg &msg)
+	{
+		std::vector<uint8_t> buf(static_cast<std::size_t>(msg.getEncodedSize()));
+		if (msg.encode(buf.data(), 0, static_cast<int>(buf.size())) < 0) {
+			throw telemetry_error("cannot encode a message for " + channel);
+		}
+		publish_raw(channel, msg.utime, buf.data(), buf.size());
+	}
+
+	// Messages published so far.
+	uint64_t count() const
+	{
+		return count_;
+	}
+
+protected:
+	uint64_t count_ = 0;
+};
+
+// Publishes live on an LCM URL (memq://, udpm://239.255.76.67:7667?ttl=0, ...).
+class lcm_sink final : public sink {
+public:
+	// Opens its own LCM instance on url; throws telemetry_error naming the URL if it fails.
+	explicit lcm_sink(const std::string &url);
+	// Publishes on an LCM instance the caller owns (a test that also subscribes on memq://).
+	explicit lcm_sink(lcm::LCM &shared);
+	void publish_raw(const std::string &channel, int64_t utime, const void *data,
+			 std::size_t len) override;
+
+private:
+	std::unique_ptr<lcm::LCM> own_;
+	lcm::LCM *lcm_;
+};
+
+// Writes an LCM event log (the format lcm-logger writes and lcm-logplayer plays). Event
+// timestamps are the simulated utime, so logs are reproducible.
+class log_sink final : public sink {
+public:
+	// Creates or truncates path; throws telemetry_error naming the file if it cannot.
+	explicit log_sink(const std::string &path);
+	~log_sink() override;
+	log_sink(const log_sink &) = delete;
+	log_sink &operator=(const log_sink &) = delete;
+	void publish_raw(const std::string &channel, int64_t utime, const void *data,
+			 std::size_t len) override;
+	// Flushes to the file.
+	void flush();
+
+private:
+	lcm_eventlog_t *log_;
+	std::string path_;
+};
+
+// Sends every message to each of its sinks.
+class multi_sink final : public sink {
+public:
+	void add(std::unique_ptr<sink> s)
+	{
+		sinks_.push_back(std::move(s));
+	}
+	bool empty() const
+	{
+		return sinks_.empty();
+	}
+	void publish_raw(const std::string &channel, int64_t utime, const void *data,
+			 std::size_t len) override;
+
+private:
+	std::vector<std::unique_ptr<sink>> sinks_;
+};
+
+// Opens the sinks that a run's --lcm URL and --log FILE ask for (either may be empty); returns
+// nullptr when neither is set.
+std::unique_ptr<sink> open_sinks(const std::string &lcm_url, const std::string &log_path);
+
+// One event read back from a log.
+struct log_event {
+	int64_t eventnum;
+	int64_t utime;
+	std::string channel;
+	std::vector<uint8_t> data;
+};
+
+// Reads an LCM event log in order.
+class log_reader {
+public:
+	// Opens path; throws telemetry_error naming the file if it cannot.
+	explicit log_reader(const std::string &path);
+	~log_reader();
+	log_reader(const log_reader &) = delete;
+	log_reader &operator=(const log_reader &) = delete;
+	// The next event, or nothing at the end of the log (a truncated last event ends it too).
+	std::optional<log_event> next();
+
+private:
+	lcm_eventlog_t *log_;
+};
+
+// Decodes an lcm-gen C++ message; false when the data is not a Msg (wrong fingerprint, short).
+template <typename Msg> bool decode(const std::vector<uint8_t> &data, Msg &msg)
+{
+	return msg.decode(data.data(), 0, static_cast<int>(data.size())) >= 0;
+}
+
+} // namespace oa::telemetry

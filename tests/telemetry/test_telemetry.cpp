@@ -1,0 +1,249 @@
+// Telemetry sinks, the log reader and the sample -> message conversions.
+#include "telemetry/observer.hpp"
+#include "telemetry/telemetry.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+#include <iterator>
+#include <string>
+#include <vector>
+
+namespace {
+
+using namespace oa::telemetry;
+
+std::string temp_path(const std::string &name)
+{
+	return ::testing::TempDir() + "oa_telemetry_" + name;
+}
+
+std::vector<uint8_t> slurp(const std::string &path)
+{
+	std::ifstream in(path, std::ios::binary);
+	return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+uint64_t be(const std::vector<uint8_t> &b, std::size_t at, int n)
+{
+	uint64_t v = 0;
+	for (int i = 0; i < n; ++i) {
+		v = (v << 8) | b.at(at + static_cast<std::size_t>(i));
+	}
+	return v;
+}
+
+TEST(TelemetryLog, WritesTheDocumentedEventLogLayoutWithSimulatedTime)
+{
+	const std::string path = temp_path("layout.lcmlog");
+	{
+		log_sink log(path);
+		const uint8_t payload[3] = {0xAA, 0x01, 0xFF};
+		log.publish_raw("AB", 1234567, payload, sizeof payload);
+		log.publish_raw("OA_EVENT", -5, payload, 1);
+		EXPECT_EQ(log.count(), 2u);
+	}
+	// LCM log format, by hand: sync 0xEDA1DA01, eventnum i64, timestamp i64, channel length
+	// i32, data length i32, channel, data; all big-endian.
+	const auto b = slurp(path);
+	ASSERT_EQ(b.size(), 2 * 28u + 2 + 3 + 8 + 1);
+	EXPECT_EQ(be(b, 0, 4), 0xEDA1DA01u);
+	EXPECT_EQ(be(b, 4, 8), 0u);
+	EXPECT_EQ(be(b, 12, 8), 1234567u);
+	EXPECT_EQ(be(b, 20, 4), 2u);
+	EXPECT_EQ(be(b, 24, 4), 3u);
+	EXPECT_EQ(std::string(b.begin() + 28, b.begin() + 30), "AB");
+	EXPECT_EQ(b[30], 0xAA);
+	EXPECT_EQ(b[32], 0xFF);
+	EXPECT_EQ(be(b, 33, 4), 0xEDA1DA01u);
+	EXPECT_EQ(be(b, 37, 8), 1u);
+	EXPECT_EQ(be(b, 45, 8), static_cast<uint64_t>(int64_t{-5}));
+	std::remove(path.c_str());
+}
+
+TEST(TelemetryLog, ReaderReturnsEveryMessageDecodableInOrder)
+{
+	const std::string path = temp_path("roundtrip.lcmlog");
+	{
+		log_sink log(path);
+		for (int i = 0; i < 5; ++i) {
+			oa::event_t e{};
+			e.utime = 1000 * i;
+			e.kind = "k" + std::to_string(i);
+			e.detail = "detail";
+			log.publish(chan_event, e);
+		}
+	}
+	log_reader r(path);
+	int n = 0;
+	while (auto ev = r.next()) {
+		ASSERT_EQ(ev->channel, chan_event);
+		EXPECT_EQ(ev->eventnum, n);
+		EXPECT_EQ(ev->utime, 1000 * n);
+		oa::event_t e;
+		ASSERT_TRUE(decode(ev->data, e));
+		EXPECT_EQ(e.kind, "k" + std::to_string(n));
+		oa::scan_t wrong;
+		EXPECT_FALSE(decode(ev->data, wrong));
+		++n;
+	}
+	EXPECT_EQ(n, 5);
+	std::remove(path.c_str());
+}
+
+TEST(TelemetryLog, ReaderStopsAtATruncatedLastEvent)
+{
+	const std::string path = temp_path("truncated.lcmlog");
+	{
+		log_sink log(path);
+		const uint8_t payload[100] = {};
+		log.publish_raw("A", 1, payload, sizeof payload);
+		log.publish_raw("A", 2, payload, sizeof payload);
+	}
+	auto b = slurp(path);
+	b.resize(b.size() - 40);
+	{
+		std::ofstream out(path, std::ios::binary | std::ios::trunc);
+		out.write(reinterpret_cast<const char *>(b.data()),
+			  static_cast<std::streamsize>(b.size()));
+	}
+	log_reader r(path);
+	EXPECT_TRUE(r.next().has_value());
+	EXPECT_FALSE(r.next().has_value());
+	std::remove(path.c_str());
+}
+
+TEST(TelemetrySinks, UnwritableLogFileIsAnErrorNamingTheFile)
+{
+	try {
+		open_sinks("", "/nonexistent-dir/x.lcmlog");
+		FAIL() << "no error";
+	} catch (const telemetry_error &e) {
+		EXPECT_NE(std::string(e.what()).find("/nonexistent-dir/x.lcmlog"), std::string::npos);
+	}
+	EXPECT_THROW(log_reader("/nonexistent-dir/x.lcmlog"), telemetry_error);
+}
+
+TEST(TelemetrySinks, BadUrlIsAnErrorNamingTheUrl)
+{
+	try {
+		lcm_sink s("nosuchprovider://x");
+		FAIL() << "no error";
+	} catch (const telemetry_error &e) {
+		EXPECT_NE(std::string(e.what()).find("nosuchprovider://x"), std::string::npos);
+	}
+}
+
+TEST(TelemetrySinks, NoUrlAndNoLogOpensNothing)
+{
+	EXPECT_EQ(open_sinks("", ""), nullptr);
+}
+
+// Subscribed through the C API: the C++ member-function subscription of LCM 1.3.1's headers
+// trips UBSan's vptr check (and then crashes) in the sanitizer build.
+void catch_scan(const lcm_recv_buf_t *rbuf, const char *, void *user)
+{
+	oa::scan_t m;
+	if (m.decode(rbuf->data, 0, static_cast<int>(rbuf->data_size)) >= 0) {
+		static_cast<std::vector<oa::scan_t> *>(user)->push_back(m);
+	}
+}
+
+TEST(TelemetrySinks, MemqPublisherDeliversDecodedScans)
+{
+	lcm::LCM bus("memq://");
+	ASSERT_TRUE(bus.good());
+	std::vector<oa::scan_t> got;
+	lcm_subscribe(bus.getUnderlyingLCM(), chan_scan, catch_scan, &got);
+	lcm_sink s(bus);
+	lcm_observer obs(s);
+	oa::sil::scan_sample sample;
+	sample.utime = 25000;
+	sample.average[3] = 200;
+	sample.codes = {170, 40};
+	sample.left = true;
+	obs.on_scan(sample);
+	obs.on_scan(sample);
+	while (bus.handleTimeout(0) > 0) {
+	}
+	ASSERT_EQ(got.size(), 2u);
+	EXPECT_EQ(got[0].utime, 25000);
+	EXPECT_EQ(got[0].average_grey[3], 200);
+	EXPECT_EQ(got[0].scan_count, 0);
+	EXPECT_EQ(got[1].scan_count, 1);
+	EXPECT_TRUE(got[0].left);
+	EXPECT_FALSE(got[0].right);
+}
+
+TEST(TelemetryConvert, ScanCodesAreSortedWithLeftmostAndRightmost)
+{
+	oa::sil::scan_sample s;
+	s.codes = {200, 17, 96};
+	auto m = to_msg(s, 7);
+	ASSERT_EQ(m.ncodes, 3);
+	EXPECT_EQ(m.code_cols, (std::vector<int16_t>{17, 96, 200}));
+	EXPECT_EQ(m.leftmost_col, 17);
+	EXPECT_EQ(m.rightmost_col, 200);
+	s.codes.clear();
+	m = to_msg(s, 8);
+	EXPECT_EQ(m.ncodes, 0);
+	EXPECT_EQ(m.leftmost_col, -1);
+	EXPECT_EQ(m.rightmost_col, -1);
+}
+
+TEST(TelemetryConvert, TruthHeadingsAreDegreesAnticlockwise)
+{
+	oa::sil::truth_sample s;
+	s.pose = {1.5, -0.25, 3.14159265358979323846 / 2};
+	s.yaw_rate_rad_s = -3.14159265358979323846;
+	s.obstacle_poses = {{3.0, 0.05, 3.14159265358979323846 / 4}};
+	const auto m = to_msg(s);
+	EXPECT_DOUBLE_EQ(m.x_m, 1.5);
+	EXPECT_DOUBLE_EQ(m.y_m, -0.25);
+	EXPECT_NEAR(m.heading_deg, 90.0, 1e-12);
+	EXPECT_NEAR(m.yaw_rate_deg_s, -180.0, 1e-12);
+	ASSERT_EQ(m.nobstacles, 1);
+	EXPECT_NEAR(m.obstacle_heading_deg[0], 45.0, 1e-12);
+}
+
+TEST(TelemetryConvert, MotorKeepsSignedCountsAndCommand)
+{
+	oa::sil::motor_sample s;
+	s.axis = 1;
+	s.command_pos_counts = -0x800;
+	s.actual_pos_counts = 0x7FFFFF;
+	s.motor_command = -128;
+	s.host_master = false;
+	const auto m = to_msg(s);
+	EXPECT_EQ(m.axis, +oa::motor_t::AXIS_RIGHT);
+	EXPECT_EQ(m.command_pos_counts, -0x800);
+	EXPECT_EQ(m.actual_pos_counts, 0x7FFFFF);
+	EXPECT_EQ(m.motor_command, -128);
+	EXPECT_FALSE(m.host_master);
+}
+
+struct counting_sink final : sink {
+	std::vector<std::string> channels;
+	void publish_raw(const std::string &c, int64_t, const void *, std::size_t) override
+	{
+		channels.push_back(c);
+		++count_;
+	}
+};
+
+TEST(TelemetryObserver, FramesArePublishedOnlyWhenAskedFor)
+{
+	oa::sil::frame f;
+	counting_sink off;
+	lcm_observer a(off);
+	a.on_frame(0, f);
+	EXPECT_EQ(off.count(), 0u);
+	counting_sink on;
+	lcm_observer b(on, observer_options{true});
+	b.on_frame(0, f);
+	ASSERT_EQ(on.channels.size(), 1u);
+	EXPECT_EQ(on.channels[0], chan_frame);
+}
+
+} // namespace
