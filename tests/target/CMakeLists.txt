@@ -33,3 +33,17 @@ add_test(NAME target_fault_exits_with_code_120 COMMAND target_selftest_2)
 # test must not get as far as the line after the faulting store.
 set_tests_properties(target_fault_exits_with_code_120 PROPERTIES LABELS target TIMEOUT 60
 	PASS_REGULAR_EXPRESSION "FAULT: exception 03" FAIL_REGULAR_EXPRESSION "still running")
+
+# One scan of the benchmark frame on the target, checked against the Python reference
+# (scan/scan_model.py wrote scan/scan_frame.h); tools/bench/scan_cost.sh counts its
+# instructions. The same sources run on x86-64 and, built by SDCC, on the 8031 (mcs51/).
+if(EXISTS ${PROJECT_SOURCE_DIR}/fw/include/oa/vision.h)
+add_executable(target_scan scan/scan_main.c scan/scan_run.c)
+target_include_directories(target_scan PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/scan)
+target_link_libraries(target_scan PRIVATE oa_fw ${OA_TARGET_TEST_LIBS})
+target_link_options(target_scan PRIVATE ${OA_TARGET_TEST_LINK_OPTIONS})
+oa_fw_warnings(target_scan)
+add_test(NAME target_scan_matches_reference COMMAND target_scan)
+set_tests_properties(target_scan_matches_reference PROPERTIES LABELS target TIMEOUT 60
+	PASS_REGULAR_EXPRESSION "matches the reference")
+endif()
