@@ -1,0 +1,485 @@
+/*
+ * Vision pipeline (thesis chapters 5 and 6, appendix 3 routines average, lpf, locatepeaks,
+ * parse/extfeat/testfeat, contaction, learn). See oa/vision.h for the contract.
+ */
+#include "oa/vision.h"
+
+#include <stddef.h>
+
+#include "oa/err.h"
+
+#define VISION_MAX_ROWS_LOG2	8u
+#define VISION_MAX_FILTER_SHIFT 8u
+#define VISION_LAST_COL		(OA_VISION_WIDTH - 1u)
+
+void oa_vision_cfg_default(struct oa_vision_cfg *cfg)
+{
+	cfg->row0 = OA_VISION_ROW0_DEFAULT;
+	cfg->rows_log2 = OA_VISION_ROWS_LOG2_DEFAULT;
+	cfg->filter_shift = OA_VISION_FILTER_SHIFT_DEFAULT;
+	cfg->grouping = OA_VISION_GROUPING_SLIDING;
+	/* The listing's EPROM defaults (setup: f1min 2, f1max 6, f2min 2, f2max 6, f3min 4,
+	 * f3max 18h). */
+	cfg->tmpl.t1_min_px = 2u;
+	cfg->tmpl.t1_max_px = 6u;
+	cfg->tmpl.t2_min_px = 2u;
+	cfg->tmpl.t2_max_px = 6u;
+	cfg->tmpl.t3_min_px = 4u;
+	cfg->tmpl.t3_max_px = 24u;
+	cfg->min_contrast_grey = 0u;
+	cfg->left_col = OA_VISION_LEFT_COL_DEFAULT;
+	cfg->right_col = OA_VISION_RIGHT_COL_DEFAULT;
+	cfg->centre_side = OA_VISION_SIDE_LEFT;
+	cfg->learn_last_col = OA_VISION_LEARN_LAST_COL_DEFAULT;
+}
+
+int oa_vision_template_check(const struct oa_vision_template *tmpl)
+{
+	if (tmpl->t1_min_px > tmpl->t1_max_px || tmpl->t2_min_px > tmpl->t2_max_px ||
+	    tmpl->t3_min_px > tmpl->t3_max_px) {
+		return -OA_EINVAL;
+	}
+	return 0;
+}
+
+int oa_vision_cfg_check(const struct oa_vision_cfg *cfg)
+{
+	if (cfg->rows_log2 > VISION_MAX_ROWS_LOG2 || cfg->filter_shift > VISION_MAX_FILTER_SHIFT) {
+		return -OA_EINVAL;
+	}
+	if ((uint32_t)cfg->row0 + (1u << cfg->rows_log2) > OA_VISION_HEIGHT) {
+		return -OA_EINVAL;
+	}
+	if (cfg->grouping != OA_VISION_GROUPING_SLIDING &&
+	    cfg->grouping != OA_VISION_GROUPING_LISTING) {
+		return -OA_EINVAL;
+	}
+	if (cfg->centre_side != OA_VISION_SIDE_LEFT && cfg->centre_side != OA_VISION_SIDE_RIGHT &&
+	    cfg->centre_side != OA_VISION_SIDE_NONE) {
+		return -OA_EINVAL;
+	}
+	if (cfg->left_col > cfg->right_col) {
+		return -OA_EINVAL;
+	}
+	return oa_vision_template_check(&cfg->tmpl);
+}
+
+int oa_vision_init(struct oa_vision *v, const struct oa_vision_cfg *cfg)
+{
+	int err = oa_vision_cfg_check(cfg);
+
+	if (err != 0) {
+		return err;
+	}
+	v->cfg = cfg;
+	v->tmpl = cfg->tmpl;
+	v->scans = 0u;
+	return 0;
+}
+
+int oa_vision_set_template(struct oa_vision *v, const struct oa_vision_template *tmpl)
+{
+	int err = oa_vision_template_check(tmpl);
+
+	if (err != 0) {
+		return err;
+	}
+	v->tmpl = *tmpl;
+	return 0;
+}
+
+int oa_vision_average(const uint8_t *lines, uint8_t rows_log2, uint8_t average[OA_VISION_WIDTH])
+{
+	uint32_t rows;
+	uint32_t c;
+
+	if (rows_log2 > VISION_MAX_ROWS_LOG2) {
+		return -OA_EINVAL;
+	}
+	rows = 1u << rows_log2;
+	for (c = 0u; c < OA_VISION_WIDTH; c++) {
+		uint32_t sum = 0u;
+		uint32_t r;
+
+		for (r = 0u; r < rows; r++) {
+			sum += lines[r * OA_VISION_WIDTH + c];
+		}
+		/* sum <= 256 * 255, so sum >> rows_log2 <= 255. */
+		average[c] = (uint8_t)(sum >> rows_log2);
+	}
+	return 0;
+}
+
+int oa_vision_lowpass(const uint8_t x[OA_VISION_WIDTH], uint8_t shift, uint8_t y[OA_VISION_WIDTH])
+{
+	uint32_t gain;
+	uint32_t prev = 0u; /* y[-1] = 0 */
+	uint32_t c;
+
+	if (shift > VISION_MAX_FILTER_SHIFT) {
+		return -OA_EINVAL;
+	}
+	gain = (1u << shift) - 1u;
+	for (c = 0u; c < OA_VISION_WIDTH; c++) {
+		/* x + gain * prev <= 255 * 2^shift; the result is <= max(x, prev) <= 255. */
+		prev = (x[c] + gain * prev) >> shift;
+		y[c] = (uint8_t)prev;
+	}
+	return 0;
+}
+
+void oa_vision_turning(const uint8_t x[OA_VISION_WIDTH], uint8_t turning[OA_VISION_WIDTH])
+{
+	uint32_t c;
+
+	for (c = 0u; c < OA_VISION_WIDTH; c++) {
+		turning[c] = (uint8_t)OA_VISION_TURN_NONE;
+	}
+	for (c = OA_VISION_TURN_FIRST_COL; c <= OA_VISION_TURN_LAST_COL; c++) {
+		/*
+		 * The thesis' rule (section 5.3), strict on both sides. The 8031 listing
+		 * (locatepeaks) tests maxima with >=, which marks every column of a flat run as
+		 * a maximum; that floods the parser with false maxima on a plain surface, so the
+		 * text's rule is kept.
+		 */
+		if (x[c] < x[c - 2u] && x[c] < x[c + 2u]) {
+			turning[c] = (uint8_t)OA_VISION_TURN_MIN;
+		} else if (x[c] > x[c - 2u] && x[c] > x[c + 2u]) {
+			turning[c] = (uint8_t)OA_VISION_TURN_MAX;
+		}
+	}
+}
+
+/* First column >= from whose marker is kind, or -1 when the line ends first. */
+static int vision_find(const uint8_t turning[OA_VISION_WIDTH], uint32_t from,
+		       enum oa_vision_turn kind)
+{
+	uint32_t c;
+
+	for (c = from; c < OA_VISION_WIDTH; c++) {
+		if (turning[c] == (uint8_t)kind) {
+			return (int)c;
+		}
+	}
+	return -1;
+}
+
+static uint8_t vision_u8_min(uint8_t a, uint8_t b)
+{
+	return a < b ? a : b;
+}
+
+static uint8_t vision_u8_max(uint8_t a, uint8_t b)
+{
+	return a > b ? a : b;
+}
+
+int oa_vision_group_at(const uint8_t turning[OA_VISION_WIDTH],
+		       const uint8_t filtered[OA_VISION_WIDTH], uint8_t from_col,
+		       struct oa_vision_group *group)
+{
+	int max1 = vision_find(turning, from_col, OA_VISION_TURN_MAX);
+	int min1;
+	int max2;
+	int min2;
+
+	if (max1 < 0) {
+		return -OA_ERANGE;
+	}
+	min1 = vision_find(turning, (uint32_t)max1 + 1u, OA_VISION_TURN_MIN);
+	if (min1 < 0) {
+		return -OA_ERANGE;
+	}
+	max2 = vision_find(turning, (uint32_t)min1 + 1u, OA_VISION_TURN_MAX);
+	if (max2 < 0) {
+		return -OA_ERANGE;
+	}
+	min2 = vision_find(turning, (uint32_t)max2 + 1u, OA_VISION_TURN_MIN);
+	if (min2 < 0) {
+		return -OA_ERANGE;
+	}
+	/* All four are columns 0..255 in increasing order, so every difference fits a byte. */
+	group->max1_col = (uint8_t)max1;
+	group->min1_col = (uint8_t)min1;
+	group->max2_col = (uint8_t)max2;
+	group->min2_col = (uint8_t)min2;
+	group->t1_px = (uint8_t)(min1 - max1);
+	group->t2_px = (uint8_t)(max2 - min1);
+	group->t3_px = (uint8_t)(min2 - max2);
+	group->contrast_grey = (int16_t)((int)vision_u8_min(filtered[max1], filtered[max2]) -
+					 (int)vision_u8_max(filtered[min1], filtered[min2]));
+	return 0;
+}
+
+static bool vision_in(uint8_t v, uint8_t lo, uint8_t hi)
+{
+	return lo <= v && v <= hi;
+}
+
+bool oa_vision_group_is_code(const struct oa_vision_cfg *cfg, const struct oa_vision_template *tmpl,
+			     const struct oa_vision_group *group)
+{
+	if (!vision_in(group->t1_px, tmpl->t1_min_px, tmpl->t1_max_px) ||
+	    !vision_in(group->t2_px, tmpl->t2_min_px, tmpl->t2_max_px) ||
+	    !vision_in(group->t3_px, tmpl->t3_min_px, tmpl->t3_max_px)) {
+		return false;
+	}
+	/* Beyond the thesis: 0 disables the test, so the default behaves as the listing. */
+	if (cfg->min_contrast_grey > 0u && group->contrast_grey < (int16_t)cfg->min_contrast_grey) {
+		return false;
+	}
+	return true;
+}
+
+/*
+ * Where the group after the one starting at max1 (ending in g) starts searching: SLIDING at
+ * the next maximum after max1, LISTING after the group's second maximum (extfeat keeps the
+ * second maximum's address, and fnp increments before it reads).
+ */
+static uint32_t vision_next_from(enum oa_vision_grouping grouping, const struct oa_vision_group *g)
+{
+	if (grouping == OA_VISION_GROUPING_LISTING) {
+		return (uint32_t)g->max2_col + 1u;
+	}
+	return (uint32_t)g->max1_col + 1u;
+}
+
+/*
+ * The code map (contaction): leftmost and rightmost code columns, then the flags. The listing
+ * sets from-left and stops, so a view full of code reports left only; here both thresholds
+ * are tested, so a full view reports left and right (the listing's header comment lists
+ * "5 or 7 if obstacle is filling field of view", i.e. both bits).
+ */
+void oa_vision_code_map(const struct oa_vision_cfg *cfg, struct oa_vision_result *r)
+{
+	r->detected = r->code_count > 0u;
+	r->left = false;
+	r->centre = false;
+	r->right = false;
+	if (!r->detected) {
+		r->leftmost_col = (uint8_t)VISION_LAST_COL;
+		r->rightmost_col = 0u;
+		return;
+	}
+	r->leftmost_col = r->code_cols[0];
+	r->rightmost_col = r->code_cols[r->code_count - 1u];
+	r->left = r->leftmost_col < cfg->left_col;
+	r->right = r->rightmost_col >= cfg->right_col;
+	if (!r->left && !r->right) {
+		r->centre = true;
+		if (cfg->centre_side == OA_VISION_SIDE_LEFT) {
+			r->left = true;
+		} else if (cfg->centre_side == OA_VISION_SIDE_RIGHT) {
+			r->right = true;
+		}
+	}
+}
+
+void oa_vision_codes(const struct oa_vision_cfg *cfg, const struct oa_vision_template *tmpl,
+		     struct oa_vision_result *r)
+{
+	struct oa_vision_group g;
+	uint32_t from = 0u;
+
+	r->code_count = 0u;
+	while (from < OA_VISION_WIDTH &&
+	       oa_vision_group_at(r->turning, r->filtered, (uint8_t)from, &g) == 0) {
+		if (oa_vision_group_is_code(cfg, tmpl, &g)) {
+			/* Sliding groups from neighbouring maxima can share a second maximum;
+			 * max2 never decreases, so duplicates are adjacent. */
+			bool dup =
+			    r->code_count > 0u && r->code_cols[r->code_count - 1u] == g.max2_col;
+
+			if (!dup && r->code_count < OA_VISION_MAX_CODES) {
+				r->code_cols[r->code_count] = g.max2_col;
+				r->code_count++;
+			}
+		}
+		from = vision_next_from(cfg->grouping, &g);
+	}
+}
+
+int oa_vision_process(const struct oa_vision_cfg *cfg, const struct oa_vision_template *tmpl,
+		      struct oa_vision_result *r)
+{
+	int err = oa_vision_cfg_check(cfg);
+
+	if (err == 0) {
+		err = oa_vision_template_check(tmpl);
+	}
+	if (err != 0) {
+		return err;
+	}
+	(void)oa_vision_lowpass(r->average, cfg->filter_shift, r->filtered);
+	oa_vision_turning(r->filtered, r->turning);
+	oa_vision_codes(cfg, tmpl, r);
+	oa_vision_code_map(cfg, r);
+	return 0;
+}
+
+int oa_vision_process_lines(const struct oa_vision_cfg *cfg, const struct oa_vision_template *tmpl,
+			    const uint8_t *lines, struct oa_vision_result *r)
+{
+	int err = oa_vision_cfg_check(cfg);
+
+	if (err == 0) {
+		err = oa_vision_template_check(tmpl);
+	}
+	if (err != 0) {
+		return err;
+	}
+	(void)oa_vision_average(lines, cfg->rows_log2, r->average);
+	return oa_vision_process(cfg, tmpl, r);
+}
+
+/*
+ * Letterbox from the frame store, one line at a time. The column sums are 16 bits wide
+ * (256 * 255 < 2^16): the low byte accumulates in out->average and the high byte in
+ * out->filtered, while out->turning holds the line just read. Both are overwritten by the
+ * later stages, so the scan needs no RAM beyond the result.
+ */
+static int vision_read_letterbox(const struct oa_vision_cfg *cfg, const struct oa_framestore *fs,
+				 struct oa_vision_result *out)
+{
+	uint32_t rows = 1u << cfg->rows_log2;
+	uint32_t r;
+	uint32_t c;
+
+	for (c = 0u; c < OA_VISION_WIDTH; c++) {
+		out->average[c] = 0u;
+		out->filtered[c] = 0u;
+	}
+	for (r = 0u; r < rows; r++) {
+		uint16_t row = (uint16_t)(cfg->row0 + r);
+
+		if (fs->ops->read_line(fs->ctx, row, out->turning, (uint16_t)OA_VISION_WIDTH) !=
+		    0) {
+			return -OA_EIO;
+		}
+		for (c = 0u; c < OA_VISION_WIDTH; c++) {
+			uint32_t sum =
+			    ((uint32_t)out->filtered[c] << 8) + out->average[c] + out->turning[c];
+
+			out->average[c] = (uint8_t)(sum & 0xffu);
+			out->filtered[c] = (uint8_t)(sum >> 8);
+		}
+	}
+	for (c = 0u; c < OA_VISION_WIDTH; c++) {
+		uint32_t sum = ((uint32_t)out->filtered[c] << 8) + out->average[c];
+
+		out->average[c] = (uint8_t)(sum >> cfg->rows_log2);
+	}
+	return 0;
+}
+
+int oa_vision_scan(struct oa_vision *v, const struct oa_framestore *fs,
+		   struct oa_vision_result *out)
+{
+	int err = fs->ops->freeze(fs->ctx);
+
+	if (err == -OA_EAGAIN) {
+		return err;
+	}
+	if (err != 0) {
+		return -OA_EIO;
+	}
+	err = vision_read_letterbox(v->cfg, fs, out);
+	fs->ops->release(fs->ctx);
+	if (err != 0) {
+		return err;
+	}
+	err = oa_vision_process(v->cfg, &v->tmpl, out);
+	if (err != 0) {
+		return err;
+	}
+	v->scans++;
+	return 0;
+}
+
+void oa_vision_learn_begin(struct oa_vision_learn *learn)
+{
+	uint32_t i;
+
+	for (i = 0u; i < 3u; i++) {
+		learn->sum_min_px[i] = 0u;
+		learn->sum_max_px[i] = 0u;
+	}
+	learn->frames = 0u;
+	learn->empty_frames = 0u;
+}
+
+int oa_vision_learn_add(struct oa_vision_learn *learn, const struct oa_vision_cfg *cfg,
+			const struct oa_vision_result *frame)
+{
+	/* Per-frame extremes start as in the listing's learn loop: min 255, max 0. */
+	uint8_t lo[3] = {0xffu, 0xffu, 0xffu};
+	uint8_t hi[3] = {0u, 0u, 0u};
+	struct oa_vision_group g;
+	uint32_t from = 0u;
+	bool seen = false;
+	uint32_t i;
+	int err = oa_vision_cfg_check(cfg);
+
+	if (err != 0) {
+		return err;
+	}
+	if (learn->frames >= OA_VISION_LEARN_FRAMES) {
+		return -OA_EBUSY;
+	}
+	while (from < OA_VISION_WIDTH &&
+	       oa_vision_group_at(frame->turning, frame->filtered, (uint8_t)from, &g) == 0 &&
+	       g.min2_col <= cfg->learn_last_col) {
+		/* The listing's filter: only groups in the code's phase (T3 the long gap). The
+		 * contrast test (beyond the thesis) applies here as in detection. */
+		bool usable = g.t1_px < g.t3_px && g.t2_px < g.t3_px &&
+			      (cfg->min_contrast_grey == 0u ||
+			       g.contrast_grey >= (int16_t)cfg->min_contrast_grey);
+
+		if (usable) {
+			uint8_t t[3] = {g.t1_px, g.t2_px, g.t3_px};
+
+			for (i = 0u; i < 3u; i++) {
+				lo[i] = vision_u8_min(lo[i], t[i]);
+				hi[i] = vision_u8_max(hi[i], t[i]);
+			}
+			seen = true;
+		}
+		from = vision_next_from(cfg->grouping, &g);
+	}
+	if (seen) {
+		/* 16-bit sums: 8 * 255 fits. (The listing adds into single bytes with addc and
+		 * drops the carry, so its averages wrap once a sum passes 255.) */
+		for (i = 0u; i < 3u; i++) {
+			learn->sum_min_px[i] = (uint16_t)(learn->sum_min_px[i] + lo[i]);
+			learn->sum_max_px[i] = (uint16_t)(learn->sum_max_px[i] + hi[i]);
+		}
+	} else {
+		learn->empty_frames++;
+	}
+	learn->frames++;
+	return 0;
+}
+
+int oa_vision_learn_finish(const struct oa_vision_learn *learn, struct oa_vision_template *tmpl)
+{
+	struct oa_vision_template t;
+
+	if (learn->frames < OA_VISION_LEARN_FRAMES) {
+		return -OA_EAGAIN;
+	}
+	if (learn->empty_frames > 0u) {
+		return -OA_EDOM;
+	}
+	/* sum >> 3: the mean of eight values, truncated as the listing's divby8. */
+	t.t1_min_px = (uint8_t)(learn->sum_min_px[0] >> 3);
+	t.t2_min_px = (uint8_t)(learn->sum_min_px[1] >> 3);
+	t.t3_min_px = (uint8_t)(learn->sum_min_px[2] >> 3);
+	t.t1_max_px = (uint8_t)(learn->sum_max_px[0] >> 3);
+	t.t2_max_px = (uint8_t)(learn->sum_max_px[1] >> 3);
+	t.t3_max_px = (uint8_t)(learn->sum_max_px[2] >> 3);
+	if (oa_vision_template_check(&t) != 0) {
+		return -OA_EDOM;
+	}
+	*tmpl = t;
+	return 0;
+}
