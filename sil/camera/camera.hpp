@@ -59,7 +59,9 @@ struct scene {
 struct optics {
 	double mount_x_m = 0.5;             // both at the vehicle's front edge
 	double camera_z_m = 0.07;
-	double camera_pitch_deg = 14.0;     // pitched UP
+	// Pitched UP. 14.7 rather than DESIGN.md's "about 14": at 14.0 the lowest three letterbox
+	// rows meet the bare floor inside the projector's lit patch (oa-sil render --report).
+	double camera_pitch_deg = 14.7;
 	double camera_hfov_deg = 45.0;
 	double camera_vfov_deg = 35.0;
 	double projector_z_m = 1.0;         // vertically above the camera
