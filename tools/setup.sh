@@ -11,6 +11,8 @@ PACKAGES=(
 	nlohmann-json3-dev libcli11-dev libgtest-dev libgmock-dev
 	# telemetry: LCM 1.3.1 (pkg-config needs glib's .pc), lcm-spy's chart library, Java
 	liblcm-dev liblcm-bin liblcm-java libglib2.0-dev libjchart2d-java default-jdk-headless
+	# lcm-spy is a Swing GUI: it needs the full JRE (libawt_xawt), not only the headless one
+	default-jre
 	# lcm-spy under a virtual display, screenshots, a private network namespace
 	xvfb x11-apps imagemagick xdotool iproute2 util-linux
 	# docs

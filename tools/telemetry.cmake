@@ -1,0 +1,32 @@
+# Telemetry tools: tools/oa-plot, tools/oa-spy (lcm-spy under Xvfb in a private network
+# namespace), tools/oa-term. Included by tools/CMakeLists.txt; the test sources live in
+# tests/telemetry/.
+set(oa_tel_tests ${PROJECT_SOURCE_DIR}/tests/telemetry)
+set(oa_tel_env OA_LCMTYPES_PYDIR=${OA_LCMTYPES_PYDIR} OA_LCMTYPES_JAR=${OA_LCMTYPES_JAR})
+
+add_test(NAME tools_oa_plot_reads_logs_plots_and_exports_csv
+	 COMMAND ${CMAKE_COMMAND} -E env ${oa_tel_env}
+		 OA_PLOT=${CMAKE_CURRENT_SOURCE_DIR}/oa-plot
+		 OA_DEMO=$<TARGET_FILE:oa_telemetry_demo>
+		 ${Python3_EXECUTABLE} ${oa_tel_tests}/test_oa_plot.py)
+set_tests_properties(tools_oa_plot_reads_logs_plots_and_exports_csv PROPERTIES
+		     LABELS "tools;telemetry" TIMEOUT 300)
+
+add_test(NAME tools_oa_spy_rejects_an_unknown_argument
+	 COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/oa-spy --no-such-option)
+set_tests_properties(tools_oa_spy_rejects_an_unknown_argument PROPERTIES
+		     LABELS "tools;telemetry" WILL_FAIL TRUE)
+
+# lcm-spy itself: a udpm publisher inside unshare -n, lcm-spy on Xvfb; skipped (exit 77, with
+# the reason) where unshare, Xvfb, java or root is missing.
+file(STRINGS ${PROJECT_SOURCE_DIR}/sil/lcmtypes/CMakeLists.txt oa_tel_types_line
+     REGEX "^set\\(types ")
+string(REGEX MATCHALL "[a-z_]+_t" oa_tel_types "${oa_tel_types_line}")
+list(LENGTH oa_tel_types oa_tel_ntypes)
+add_test(NAME tools_oa_spy_decodes_every_channel_under_xvfb
+	 COMMAND ${oa_tel_tests}/spy_test.sh ${CMAKE_CURRENT_SOURCE_DIR}/oa-spy ${OA_LCMTYPES_JAR}
+		 ${CMAKE_CURRENT_BINARY_DIR}/oa_spy_test ${oa_tel_ntypes} ${Python3_EXECUTABLE}
+		 ${CMAKE_CURRENT_SOURCE_DIR}/oa-plot
+		 -- $<TARGET_FILE:oa_telemetry_demo> --duration-s 3 --realtime 1)
+set_tests_properties(tools_oa_spy_decodes_every_channel_under_xvfb PROPERTIES
+		     LABELS "tools;telemetry" TIMEOUT 120 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
