@@ -1,0 +1,494 @@
+#include "world/world.hpp"
+
+#include <box2d/box2d.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <stdexcept>
+
+namespace oa::sil {
+
+namespace {
+
+constexpr double pi = 3.14159265358979323846;
+constexpr double deg = pi / 180.0;
+constexpr int cylinder_sides = 32;
+constexpr std::uintptr_t tag_vehicle = 1;
+constexpr std::uintptr_t tag_obstacle = 0x10000; // + index
+constexpr std::uintptr_t tag_wall = 0x20000;	 // + index
+
+using pt = std::array<double, 2>;
+
+double signed_area(const std::vector<pt> &p)
+{
+	double a = 0.0;
+	for (size_t i = 0; i < p.size(); ++i) {
+		const pt &u = p[i];
+		const pt &v = p[(i + 1) % p.size()];
+		a += u[0] * v[1] - v[0] * u[1];
+	}
+	return 0.5 * a;
+}
+
+void make_ccw(std::vector<pt> &p)
+{
+	if (signed_area(p) < 0.0) {
+		std::reverse(p.begin(), p.end());
+	}
+}
+
+double cross(const pt &o, const pt &a, const pt &b)
+{
+	return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
+}
+
+bool inside_triangle(const pt &p, const pt &a, const pt &b, const pt &c)
+{
+	return cross(a, b, p) >= 0.0 && cross(b, c, p) >= 0.0 && cross(c, a, p) >= 0.0;
+}
+
+// Ear clipping of a simple counter-clockwise polygon into triangles (Box2D holds only convex
+// polygons of up to 8 vertices).
+std::vector<std::array<pt, 3>> triangulate(std::vector<pt> p)
+{
+	std::vector<std::array<pt, 3>> out;
+	size_t guard = 0;
+	while (p.size() > 3 && guard++ < 10000) {
+		bool clipped = false;
+		for (size_t i = 0; i < p.size(); ++i) {
+			const pt &a = p[(i + p.size() - 1) % p.size()];
+			const pt &b = p[i];
+			const pt &c = p[(i + 1) % p.size()];
+			if (cross(a, b, c) <= 1e-12) {
+				continue; // reflex or degenerate corner
+			}
+			bool ear = true;
+			for (size_t j = 0; j < p.size() && ear; ++j) {
+				const pt &q = p[j];
+				if (&q == &a || &q == &b || &q == &c) {
+					continue;
+				}
+				ear = !inside_triangle(q, a, b, c);
+			}
+			if (ear) {
+				out.push_back({a, b, c});
+				p.erase(p.begin() + static_cast<std::ptrdiff_t>(i));
+				clipped = true;
+				break;
+			}
+		}
+		if (!clipped) {
+			break; // not simple; take what we have
+		}
+	}
+	if (p.size() == 3) {
+		out.push_back({p[0], p[1], p[2]});
+	}
+	return out;
+}
+
+// Standard normal deviate from a 64-bit Mersenne twister, by Box-Muller written out so that
+// the sequence does not depend on the standard library's distribution implementation.
+double normal(std::mt19937_64 &rng)
+{
+	const double u1 = (static_cast<double>(rng() >> 11) + 1.0) * (1.0 / 9007199254740993.0);
+	const double u2 = static_cast<double>(rng() >> 11) * (1.0 / 9007199254740992.0);
+	return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * pi * u2);
+}
+
+const char *shape_name(shape_kind s)
+{
+	switch (s) {
+	case shape_kind::box:
+		return "box";
+	case shape_kind::cylinder:
+		return "cylinder";
+	case shape_kind::polygon:
+		return "polygon";
+	}
+	return "?";
+}
+
+} // namespace
+
+std::array<double, 2> world_obstacle_offset(const obstacle &o, double t_s)
+{
+	if (o.motion.empty()) {
+		return {0.0, 0.0};
+	}
+	const pt ref = o.shape == shape_kind::polygon && !o.points_m.empty()
+			       ? pt{o.points_m[0][0], o.points_m[0][1]}
+			       : pt{o.x_m, o.y_m};
+	// keyframes: the declared place at t = 0 (unless the first waypoint is at t <= 0),
+	// then the waypoints
+	std::vector<waypoint> k;
+	if (o.motion.front().t_s > 0.0) {
+		k.push_back({0.0, ref[0], ref[1]});
+	}
+	k.insert(k.end(), o.motion.begin(), o.motion.end());
+	pt at{k.back().x_m, k.back().y_m};
+	if (t_s <= k.front().t_s) {
+		at = {k.front().x_m, k.front().y_m};
+	} else {
+		for (size_t i = 0; i + 1 < k.size(); ++i) {
+			if (t_s <= k[i + 1].t_s) {
+				const double span = k[i + 1].t_s - k[i].t_s;
+				const double f = span > 0.0 ? (t_s - k[i].t_s) / span : 1.0;
+				at = {k[i].x_m + f * (k[i + 1].x_m - k[i].x_m),
+				      k[i].y_m + f * (k[i + 1].y_m - k[i].y_m)};
+				break;
+			}
+		}
+	}
+	return {at[0] - ref[0], at[1] - ref[1]};
+}
+
+std::vector<std::array<double, 2>> world_obstacle_footprint(const obstacle &o, double t_s)
+{
+	std::vector<pt> p;
+	switch (o.shape) {
+	case shape_kind::box: {
+		const double c = std::cos(o.yaw_deg * deg);
+		const double s = std::sin(o.yaw_deg * deg);
+		const double hl = 0.5 * o.length_m;
+		const double hw = 0.5 * o.width_m;
+		const double corners[4][2] = {{-hl, -hw}, {hl, -hw}, {hl, hw}, {-hl, hw}};
+		for (const auto &q : corners) {
+			p.push_back({o.x_m + c * q[0] - s * q[1], o.y_m + s * q[0] + c * q[1]});
+		}
+		break;
+	}
+	case shape_kind::cylinder:
+		for (int i = 0; i < cylinder_sides; ++i) {
+			const double a = 2.0 * pi * i / cylinder_sides;
+			p.push_back(
+				{o.x_m + o.radius_m * std::cos(a), o.y_m + o.radius_m * std::sin(a)});
+		}
+		break;
+	case shape_kind::polygon:
+		p = o.points_m;
+		make_ccw(p);
+		break;
+	}
+	const pt d = world_obstacle_offset(o, t_s);
+	for (auto &q : p) {
+		q[0] += d[0];
+		q[1] += d[1];
+	}
+	return p;
+}
+
+std::vector<std::array<double, 2>> world_wall_footprint(const wall &w)
+{
+	const double dx = w.to_m[0] - w.from_m[0];
+	const double dy = w.to_m[1] - w.from_m[1];
+	const double len = std::hypot(dx, dy);
+	const double nx = len > 0.0 ? -dy / len * 0.5 * w.thickness_m : 0.0;
+	const double ny = len > 0.0 ? dx / len * 0.5 * w.thickness_m : 0.5 * w.thickness_m;
+	std::vector<pt> p = {{w.from_m[0] - nx, w.from_m[1] - ny},
+			     {w.to_m[0] - nx, w.to_m[1] - ny},
+			     {w.to_m[0] + nx, w.to_m[1] + ny},
+			     {w.from_m[0] + nx, w.from_m[1] + ny}};
+	make_ccw(p);
+	return p;
+}
+
+struct world::impl : b2ContactListener {
+	world &w;
+	b2World b2w{b2Vec2(0.0f, 0.0f)};
+	b2Body *vehicle = nullptr;
+	std::vector<b2Body *> obstacles; // one per scenario obstacle
+	std::mt19937_64 rng;
+
+	explicit impl(world &owner, std::uint64_t seed) : w(owner), rng(seed ^ 0x5eedF00dULL)
+	{
+		b2w.SetContactListener(this);
+		b2w.SetAllowSleeping(false);
+	}
+
+	void BeginContact(b2Contact *c) override
+	{
+		const std::uintptr_t a = c->GetFixtureA()->GetBody()->GetUserData().pointer;
+		const std::uintptr_t b = c->GetFixtureB()->GetBody()->GetUserData().pointer;
+		if (a != tag_vehicle && b != tag_vehicle) {
+			return;
+		}
+		const std::uintptr_t other = a == tag_vehicle ? b : a;
+		contact_record r;
+		r.t_ns = w.t_ns_;
+		b2WorldManifold m;
+		c->GetWorldManifold(&m);
+		const b2Vec2 p = c->GetManifold()->pointCount > 0 ? m.points[0]
+								   : vehicle->GetPosition();
+		r.where_m = {static_cast<double>(p.x), static_cast<double>(p.y)};
+		if (other >= tag_wall) {
+			r.wall = static_cast<int>(other - tag_wall);
+			r.detail = "walls[" + std::to_string(r.wall) + "]";
+		} else {
+			r.obstacle = static_cast<int>(other - tag_obstacle);
+			r.detail = "obstacles[" + std::to_string(r.obstacle) + "] (" +
+				   shape_name(w.sc_.obstacles[static_cast<size_t>(r.obstacle)].shape) +
+				   ")";
+		}
+		w.contacts_.push_back(r);
+	}
+
+	void add_polygon(b2Body *body, const std::vector<pt> &poly)
+	{
+		for (const auto &tri : triangulate(poly)) {
+			b2Vec2 v[3];
+			for (int i = 0; i < 3; ++i) {
+				v[i].Set(static_cast<float>(tri[static_cast<size_t>(i)][0]),
+					 static_cast<float>(tri[static_cast<size_t>(i)][1]));
+			}
+			if (std::fabs(cross(tri[0], tri[1], tri[2])) < 1e-5) {
+				continue;
+			}
+			b2PolygonShape s;
+			s.Set(v, 3);
+			b2FixtureDef fd;
+			fd.shape = &s;
+			fd.friction = 0.5f;
+			body->CreateFixture(&fd);
+		}
+	}
+};
+
+world::world(const vehicle_params &vp, const scenario &sc, std::uint64_t seed,
+	     std::int64_t step_ns)
+	: impl_(std::make_unique<impl>(*this, seed)), vp_(vp), sc_(sc), step_ns_(step_ns)
+{
+	if (step_ns_ <= 0) {
+		throw std::invalid_argument("world: physics step must be > 0");
+	}
+	b2World &b2w = impl_->b2w;
+
+	b2BodyDef bd;
+	bd.type = b2_dynamicBody;
+	bd.position.Set(static_cast<float>(sc.vehicle_x_m), static_cast<float>(sc.vehicle_y_m));
+	bd.angle = static_cast<float>(sc.vehicle_heading_deg * deg);
+	bd.userData.pointer = tag_vehicle;
+	bd.allowSleep = false;
+	bd.bullet = true;
+	impl_->vehicle = b2w.CreateBody(&bd);
+	b2PolygonShape box;
+	box.SetAsBox(static_cast<float>(0.5 * vp.length_m), static_cast<float>(0.5 * vp.width_m));
+	b2FixtureDef fd;
+	fd.shape = &box;
+	fd.density = 1.0f;
+	fd.friction = 0.3f;
+	impl_->vehicle->CreateFixture(&fd);
+	b2MassData md;
+	md.mass = static_cast<float>(vp.mass_kg);
+	md.center.SetZero();
+	md.I = static_cast<float>(vp.inertia_kg_m2);
+	impl_->vehicle->SetMassData(&md);
+
+	for (size_t i = 0; i < sc.obstacles.size(); ++i) {
+		const obstacle &o = sc.obstacles[i];
+		b2BodyDef od;
+		od.type = o.motion.empty() ? b2_staticBody : b2_kinematicBody;
+		od.userData.pointer = tag_obstacle + i;
+		b2Body *body = b2w.CreateBody(&od);
+		if (o.shape == shape_kind::cylinder) {
+			b2CircleShape c;
+			c.m_p.Set(static_cast<float>(o.x_m), static_cast<float>(o.y_m));
+			c.m_radius = static_cast<float>(o.radius_m);
+			b2FixtureDef cf;
+			cf.shape = &c;
+			body->CreateFixture(&cf);
+		} else {
+			impl_->add_polygon(body, world_obstacle_footprint(o, -1e9));
+		}
+		if (body->GetFixtureList() == nullptr) {
+			throw std::invalid_argument("obstacles[" + std::to_string(i) +
+						    "]: footprint is degenerate");
+		}
+		// body origin = offset of the reference point from its declared place
+		const pt d0 = world_obstacle_offset(o, 0.0);
+		const pt dm = world_obstacle_offset(o, -1e9);
+		body->SetTransform(b2Vec2(static_cast<float>(d0[0] - dm[0]),
+					  static_cast<float>(d0[1] - dm[1])),
+				   0.0f);
+		impl_->obstacles.push_back(body);
+	}
+	for (size_t i = 0; i < sc.walls.size(); ++i) {
+		b2BodyDef wd;
+		wd.type = b2_staticBody;
+		wd.userData.pointer = tag_wall + i;
+		b2Body *body = b2w.CreateBody(&wd);
+		impl_->add_polygon(body, world_wall_footprint(sc.walls[i]));
+	}
+}
+
+world::~world() = default;
+
+void world::set_wheel_torque(int w, double torque_nm)
+{
+	if (w == 0 || w == 1) {
+		torque_[static_cast<size_t>(w)] = std::isfinite(torque_nm) ? torque_nm : 0.0;
+	}
+}
+
+std::array<double, 2> world::wheel_position_m(int w) const
+{
+	const b2Vec2 local(0.0f, static_cast<float>((w == 0 ? 0.5 : -0.5) * vp_.track_m));
+	const b2Vec2 p = impl_->vehicle->GetWorldPoint(local);
+	return {static_cast<double>(p.x), static_cast<double>(p.y)};
+}
+
+void world::step()
+{
+	b2Body *v = impl_->vehicle;
+	const double dt = static_cast<double>(step_ns_) * 1e-9;
+	const double t_next = static_cast<double>(t_ns_ + step_ns_) * 1e-9;
+
+	// moving obstacles: velocity that lands them on their path at the end of the step
+	for (size_t i = 0; i < impl_->obstacles.size(); ++i) {
+		const obstacle &o = sc_.obstacles[i];
+		if (o.motion.empty()) {
+			continue;
+		}
+		b2Body *b = impl_->obstacles[i];
+		const pt dm = world_obstacle_offset(o, -1e9);
+		const pt d = world_obstacle_offset(o, t_next);
+		const b2Vec2 now = b->GetPosition();
+		b->SetLinearVelocity(
+			b2Vec2(static_cast<float>((d[0] - dm[0] - static_cast<double>(now.x)) / dt),
+			       static_cast<float>((d[1] - dm[1] - static_cast<double>(now.y)) / dt)));
+	}
+
+	const b2Vec2 fwd = v->GetWorldVector(b2Vec2(1.0f, 0.0f));
+	const b2Vec2 left = v->GetWorldVector(b2Vec2(0.0f, 1.0f));
+	const b2Vec2 vel = v->GetLinearVelocity();
+
+	// side slip: remove the lateral velocity of the axle (through the centre of mass),
+	// limited by friction
+	const double v_lat = static_cast<double>(b2Dot(vel, left));
+	double j_lat = -vp_.mass_kg * v_lat;
+	const double j_max = vp_.lateral_mu * vp_.mass_kg * 9.81 * dt;
+	j_lat = std::max(-j_max, std::min(j_max, j_lat));
+	v->ApplyLinearImpulseToCenter(static_cast<float>(j_lat) * left, true);
+
+	// drive forces at the wheel contact points
+	const double radius[2] = {0.5 * vp_.wheel_diameter_m,
+				  0.5 * vp_.wheel_diameter_m * vp_.wheel_diameter_ratio};
+	for (int w = 0; w < 2; ++w) {
+		const double f = torque_[static_cast<size_t>(w)] / radius[w];
+		const auto p = wheel_position_m(w);
+		v->ApplyForce(static_cast<float>(f) * fwd,
+			      b2Vec2(static_cast<float>(p[0]), static_cast<float>(p[1])), true);
+	}
+	// casters: light drag
+	const b2Vec2 v_now = v->GetLinearVelocity();
+	v->ApplyForceToCenter(static_cast<float>(-vp_.caster_drag_n_s_m) * v_now, true);
+	v->ApplyTorque(static_cast<float>(-vp_.caster_drag_n_m_s *
+					  static_cast<double>(v->GetAngularVelocity())),
+		       true);
+
+	impl_->b2w.Step(static_cast<float>(dt), 8, 3);
+	t_ns_ += step_ns_;
+
+	// wheels roll with the ground; the slip process perturbs what the encoder sees
+	const double a = std::exp(-dt / vp_.slip_tau_s);
+	const double b = vp_.slip_sigma * std::sqrt(1.0 - a * a);
+	const b2Vec2 fwd2 = v->GetWorldVector(b2Vec2(1.0f, 0.0f));
+	for (int w = 0; w < 2; ++w) {
+		const auto p = wheel_position_m(w);
+		const b2Vec2 vp = v->GetLinearVelocityFromWorldPoint(
+			b2Vec2(static_cast<float>(p[0]), static_cast<float>(p[1])));
+		const double ground = static_cast<double>(b2Dot(vp, fwd2));
+		auto &s = slip_[static_cast<size_t>(w)];
+		if (vp_.slip_sigma > 0.0) {
+			s = a * s + b * normal(impl_->rng);
+		}
+		const double omega = ground / radius[w] * (1.0 + s);
+		wheel_ground_[static_cast<size_t>(w)] = ground;
+		wheel_omega_[static_cast<size_t>(w)] = omega;
+		wheel_angle_rad_[static_cast<size_t>(w)] += omega * dt;
+	}
+}
+
+pose2d world::pose() const
+{
+	const b2Vec2 p = impl_->vehicle->GetPosition();
+	return {static_cast<double>(p.x), static_cast<double>(p.y),
+		static_cast<double>(impl_->vehicle->GetAngle())};
+}
+
+double world::forward_speed_m_s() const
+{
+	const b2Body *v = impl_->vehicle;
+	return static_cast<double>(
+		b2Dot(v->GetLinearVelocity(), v->GetWorldVector(b2Vec2(1.0f, 0.0f))));
+}
+
+double world::lateral_speed_m_s() const
+{
+	const b2Body *v = impl_->vehicle;
+	return static_cast<double>(
+		b2Dot(v->GetLinearVelocity(), v->GetWorldVector(b2Vec2(0.0f, 1.0f))));
+}
+
+double world::yaw_rate_rad_s() const
+{
+	return static_cast<double>(impl_->vehicle->GetAngularVelocity());
+}
+
+scene world::scene_now() const
+{
+	scene s;
+	const double t = static_cast<double>(t_ns_) * 1e-9;
+	for (const obstacle &o : sc_.obstacles) {
+		solid so;
+		so.footprint_m = world_obstacle_footprint(o, t);
+		so.height_m = o.height_m;
+		so.material = o.material;
+		so.texture = o.texture;
+		s.solids.push_back(std::move(so));
+	}
+	for (const wall &w : sc_.walls) {
+		solid so;
+		so.footprint_m = world_wall_footprint(w);
+		so.height_m = w.height_m;
+		so.material = w.material;
+		so.texture = w.texture;
+		s.solids.push_back(std::move(so));
+	}
+	for (const auto &m : sc_.floor_markings) {
+		oa::sil::floor_marking fm;
+		if (m.shape == shape_kind::polygon) {
+			fm.footprint_m = m.points_m;
+			make_ccw(fm.footprint_m);
+		} else {
+			obstacle as_box;
+			as_box.x_m = m.x_m;
+			as_box.y_m = m.y_m;
+			as_box.length_m = m.length_m;
+			as_box.width_m = m.width_m;
+			as_box.yaw_deg = m.yaw_deg;
+			fm.footprint_m = world_obstacle_footprint(as_box, 0.0);
+		}
+		fm.albedo = m.albedo;
+		fm.specular = m.specular;
+		s.markings.push_back(std::move(fm));
+	}
+	return s;
+}
+
+std::vector<pose2d> world::obstacle_poses() const
+{
+	std::vector<pose2d> out;
+	const double t = static_cast<double>(t_ns_) * 1e-9;
+	for (const obstacle &o : sc_.obstacles) {
+		const pt d = world_obstacle_offset(o, t);
+		const pt ref = o.shape == shape_kind::polygon && !o.points_m.empty()
+				       ? pt{o.points_m[0][0], o.points_m[0][1]}
+				       : pt{o.x_m, o.y_m};
+		out.push_back({ref[0] + d[0], ref[1] + d[1], o.yaw_deg * deg});
+	}
+	return out;
+}
+
+} // namespace oa::sil
