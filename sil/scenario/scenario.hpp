@@ -70,7 +70,7 @@ struct wall {
 
 // A flat patch on the floor, never an obstacle: a box (centre, length along yaw, width across)
 // or a polygon.
-struct floor_marking {
+struct marking {
 	shape_kind shape = shape_kind::box; // box or polygon
 	double x_m = 0.0;
 	double y_m = 0.0;
@@ -130,23 +130,30 @@ struct scenario {
 	double aisle_right_m = -1.5;
 	std::vector<obstacle> obstacles;
 	std::vector<wall> walls;
-	std::vector<floor_marking> floor_markings;
+	std::vector<marking> floor_markings;
 	std::vector<fault> faults; // always empty after parse_scenario (see struct fault)
 	override_map overrides_fw;
 	override_map overrides_vehicle;
 	expectation expect;
 };
 
-// Parses and validates one scenario document. `source_name` prefixes every error message.
-// Throws scenario_error.
+// Parses and validates one scenario document. `source_name` prefixes every error message
+// ("<source_name>: obstacles[1].height_m: must be > 0, got -0.2"). Throws scenario_error.
+// The ordered_json form keeps the file's key order (overrides are applied in that order and
+// errors name the first offending key in the file); the json form sorts keys.
+scenario parse_scenario(const nlohmann::ordered_json &doc, const std::string &source_name);
 scenario parse_scenario(const nlohmann::json &doc, const std::string &source_name);
+
+// Parses JSON text (line and column in the error for malformed JSON, duplicate keys rejected
+// with their path) and validates it. Throws scenario_error.
+scenario parse_scenario_text(const std::string &text, const std::string &source_name);
 
 // Reads the file (errors for an unreadable file or malformed JSON give line and column) and
 // parses it. Throws scenario_error.
 scenario load_scenario(const std::string &path);
 
 // The JSON schema the files are checked against (sil/scenario/schema.json, compiled in).
-const nlohmann::json &scenario_schema();
+const nlohmann::ordered_json &scenario_schema();
 
 // Geometry helpers shared by the world, the camera and the report.
 // Footprint (counter-clockwise polygon, world metres) of the obstacle at time t_s, following
@@ -157,7 +164,7 @@ point2 obstacle_offset_at(const obstacle &o, double t_s);
 // Footprint of a wall: the rectangle of its thickness around from-to, counter-clockwise.
 std::vector<point2> wall_footprint(const wall &w);
 // Footprint of a floor marking, counter-clockwise.
-std::vector<point2> marking_footprint(const floor_marking &m);
+std::vector<point2> marking_footprint(const marking &m);
 
 const char *to_string(shape_kind s);
 

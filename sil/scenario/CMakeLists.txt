@@ -1,0 +1,11 @@
+# The scenario file: schema (schema.json, compiled in), validator, parser, geometry helpers.
+set(schema_cpp ${CMAKE_CURRENT_BINARY_DIR}/schema_text.cpp)
+add_custom_command(
+	OUTPUT ${schema_cpp}
+	COMMAND ${CMAKE_COMMAND} -DIN=${CMAKE_CURRENT_SOURCE_DIR}/schema.json -DOUT=${schema_cpp}
+		-P ${CMAKE_CURRENT_SOURCE_DIR}/embed_schema.cmake
+	DEPENDS schema.json embed_schema.cmake
+	COMMENT "Embedding the scenario schema")
+add_library(oa_sil_scenario STATIC scenario.cpp schema_validator.cpp ${schema_cpp})
+target_link_libraries(oa_sil_scenario PUBLIC nlohmann_json::nlohmann_json CLI11::CLI11)
+oa_sil_library(oa_sil_scenario)
