@@ -293,51 +293,36 @@ struct rendered_camera::impl {
 		return out;
 	}
 
-	// Auto-iris: meters a fixed sparse grid of the whole view (the CCD average), then
-	// moves the exposure towards the target as a first-order loop in log exposure.
+	// Auto-iris: meters the light falling on the CCD (a fixed sparse grid of the whole view,
+	// unclipped: the thesis' iris responds to the average light, not to the video level),
+	// then moves the exposure towards the target as a first-order loop in log exposure with
+	// time constant iris_settle_s / 4, so that the thesis' test (dark to gloss white, a step
+	// of about 30 times) comes within 5 % in about iris_settle_s.
 	void meter(const scene &s, double t_s)
 	{
 		double sum = 0.0;
 		int n = 0;
-		std::vector<double> rad;
-		rad.reserve(2048);
 		for (int v = 4; v < frame_height_px; v += 8) {
 			for (int u = 2; u < frame_width_px; u += 4) {
-				rad.push_back(shade(s, geom.camera_ray(u + 0.5, v + 0.5), 0));
-			}
-		}
-		auto mean_at = [&](double g) {
-			sum = 0.0;
-			n = 0;
-			for (double r : rad) {
-				sum += std::min(255.0, g * r);
+				sum += shade(s, geom.camera_ray(u + 0.5, v + 0.5), 0);
 				++n;
 			}
-			return n ? sum / n : 0.0;
-		};
+		}
+		const double mean_rad = sum / n;
 		if (!started) {
 			started = true;
-			if (p.iris_start_settled) {
-				gain = p.iris_gain_max;
-				// Fixed-point iteration to the settled exposure (clipping makes it
-				// non-linear; converges in a few steps).
-				for (int i = 0; i < 60; ++i) {
-					const double m = mean_at(gain);
-					gain = std::clamp(gain * p.iris_target_grey / std::max(m, 0.5),
-							  p.iris_gain_min, p.iris_gain_max);
-				}
-			} else {
-				gain = std::clamp(p.iris_initial_gain, p.iris_gain_min,
-						  p.iris_gain_max);
-			}
+			gain = p.iris_start_settled
+				       ? p.iris_target_grey / std::max(mean_rad, 1e-9)
+				       : p.iris_initial_gain;
+			gain = std::clamp(gain, p.iris_gain_min, p.iris_gain_max);
 		} else if (t_s > last_t_s) {
-			const double tau = p.iris_settle_s / 3.0; // 95 % in three time constants
+			const double tau = p.iris_settle_s / 4.0;
 			const double alpha = 1.0 - std::exp(-(t_s - last_t_s) / tau);
-			const double err = std::log(p.iris_target_grey / std::max(last_mean, 0.5));
+			const double err = std::log(p.iris_target_grey / std::max(last_mean, 1e-6));
 			gain = std::clamp(gain * std::exp(alpha * err), p.iris_gain_min,
 					  p.iris_gain_max);
 		}
-		last_mean = mean_at(gain);
+		last_mean = gain * mean_rad;
 		last_t_s = t_s;
 	}
 

@@ -45,7 +45,7 @@ struct render_params {
 	double optics_blur_px = 0.6;  // horizontal lens blur, camera pixels (sigma); 0 for none
 	double noise_grey = 1.5;      // sensor noise, grey levels (standard deviation)
 	double iris_target_grey = 80.0; // the mean grey the auto-iris holds
-	double iris_settle_s = 0.25;  // 95 % settling time of the auto-iris (thesis 9.2)
+	double iris_settle_s = 0.25;  // auto-iris: a 30x light step settles within 5 % (9.2)
 	double iris_gain_min = 1.0;   // grey levels per unit radiance, fully closed
 	double iris_gain_max = 4000.0; // fully open (darkness)
 	bool iris_start_settled = true; // the first frame is rendered at the settled exposure
@@ -88,8 +88,8 @@ public:
 
 	// Exposure the last frame was rendered with, grey levels per unit radiance.
 	double gain() const;
-	// Mean grey the auto-iris measured in the last frame (before noise and quantisation,
-	// after clipping at 255).
+	// Mean grey the auto-iris measured in the last frame: the light on the CCD times the
+	// exposure, before noise, quantisation and clipping.
 	double metered_grey() const;
 	// The code period of the mask, projector pixels.
 	double mask_period_px() const;
