@@ -1,0 +1,180 @@
+// The geometric camera, checked against DESIGN.md section 4's geometry and against the
+// firmware's own vision pipeline (fw/core/vision) reading the frame through the sil board.
+#include "camera/geometric.hpp"
+
+extern "C" {
+#include "oa/err.h"
+#include "oa/vision.h"
+#include "oa_board_sil.h"
+}
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace oa::sil;
+
+namespace {
+
+// A box facing the camera: its front face at `front_m` ahead of the camera (the mount is
+// 0.5 m ahead of the vehicle centre at the origin), `width_m` wide, centred at y.
+scene box_ahead(double front_m, double width_m = 0.4, double height_m = 0.5, double y = 0.0)
+{
+	const double x0 = 0.5 + front_m;
+	solid s;
+	s.footprint_m = {{x0, y - width_m / 2},
+			 {x0 + 0.3, y - width_m / 2},
+			 {x0 + 0.3, y + width_m / 2},
+			 {x0, y + width_m / 2}};
+	s.height_m = height_m;
+	scene sc;
+	sc.solids.push_back(s);
+	return sc;
+}
+
+struct vision_run {
+	oa_vision_result r{};
+	int rc = 0;
+};
+
+uint8_t bus_read(void *, enum oa_pia_port)
+{
+	return 0;
+}
+void bus_write(void *, enum oa_pia_port, uint8_t)
+{
+}
+
+// The firmware's scan of a frame, through the sil board's frame store.
+vision_run scan(const frame &f)
+{
+	static oa_board_sil board; // 66 KB: not on the stack
+	const oa_board_sil_bus bus = {bus_write, bus_read, nullptr};
+	EXPECT_EQ(oa_board_sil_init(&board, &bus, nullptr, nullptr), 0);
+	EXPECT_EQ(oa_board_sil_capture(&board, f.px.data()), 0);
+	oa_vision_cfg cfg;
+	oa_vision_cfg_default(&cfg);
+	oa_vision v;
+	EXPECT_EQ(oa_vision_init(&v, &cfg), 0);
+	const oa_framestore fs = oa_board_sil_framestore(&board);
+	vision_run out;
+	out.rc = oa_vision_scan(&v, &fs, &out.r);
+	return out;
+}
+
+frame render_letterbox(const scene &s, const pose2d &pose = {})
+{
+	geometric_camera cam;
+	frame f;
+	f.px.fill(77); // rows not asked for stay as they are
+	cam.render(s, pose, 0.0, 246, 253, f);
+	return f;
+}
+
+} // namespace
+
+TEST(GeometricCamera, LetterboxRowsLookTwoToThreeDegreesDown)
+{
+	const optics o;
+	// row 246 and row 253 elevations: 14 + (127.5 - r) * 35 / 256
+	EXPECT_NEAR(14.0 + (127.5 - 246) * 35.0 / 256, -2.2, 0.05);
+	EXPECT_NEAR(14.0 + (127.5 - 253) * 35.0 / 256, -3.16, 0.05);
+	// bare floor: the letterbox meets the floor beyond the lit patch (0.70 .. 1.43 m)
+	const scene bare;
+	const pixel_hit h = cast_pixel(bare, {}, o, 249, 128);
+	EXPECT_EQ(h.kind, pixel_hit::floor);
+	EXPECT_GT(h.range_m, 1.43);
+	EXPECT_FALSE(h.lit);
+}
+
+TEST(GeometricCamera, BareFloorGivesNoCode)
+{
+	const frame f = render_letterbox(scene{});
+	for (int r = 246; r <= 253; ++r) {
+		for (int c = 0; c < 256; ++c) {
+			ASSERT_EQ(f.row(r)[c], 30);
+		}
+	}
+	EXPECT_EQ(f.row(0)[0], 77); // untouched
+	const vision_run v = scan(f);
+	ASSERT_EQ(v.rc, 0);
+	EXPECT_FALSE(v.r.detected);
+	EXPECT_EQ(lit_letterbox_columns(scene{}, {}, optics{}), 0);
+}
+
+TEST(GeometricCamera, ObstacleAtOneMetreShowsTheCodeTheFirmwareAccepts)
+{
+	const scene s = box_ahead(1.0);
+	const frame f = render_letterbox(s);
+	// centre column sees the lit face: bright and dark levels alternate in the code
+	int bright = 0;
+	for (int c = 0; c < 256; ++c) {
+		bright += f.row(249)[c] == 200;
+	}
+	// face 0.4 m wide at 1.0 m: atan(0.2) * 2 = 22.6 deg -> about 129 columns; 6 of 16 bright
+	EXPECT_NEAR(bright, 129 * 6 / 16, 8);
+	const vision_run v = scan(f);
+	ASSERT_EQ(v.rc, 0);
+	EXPECT_TRUE(v.r.detected);
+	EXPECT_GE(v.r.code_count, 6);
+	// columns 64..192: past both thresholds (85, 170): seen across the whole view
+	EXPECT_TRUE(v.r.left);
+	EXPECT_TRUE(v.r.right);
+	EXPECT_GT(lit_letterbox_columns(s, {}, optics{}), 100);
+	// a narrow one in mid view is centre
+	const vision_run n = scan(render_letterbox(box_ahead(1.0, 0.1)));
+	ASSERT_EQ(n.rc, 0);
+	EXPECT_TRUE(n.r.detected);
+	EXPECT_TRUE(n.r.centre);
+}
+
+TEST(GeometricCamera, ObstacleAtTwoMetresIsNotInTheLetterbox)
+{
+	const scene s = box_ahead(2.0);
+	const vision_run v = scan(render_letterbox(s));
+	ASSERT_EQ(v.rc, 0);
+	EXPECT_FALSE(v.r.detected);
+	EXPECT_EQ(lit_letterbox_columns(s, {}, optics{}), 0);
+}
+
+TEST(GeometricCamera, TallFaceIsLitBetweenAboutZeroSixFiveAndOneFourMetres)
+{
+	// DESIGN.md section 4: a tall obstacle shows the code from about 1.4 m in to 0.65 m
+	auto in_view = [](double d) { return lit_letterbox_columns(box_ahead(d), {}, optics{}) > 0; };
+	EXPECT_FALSE(in_view(1.5));
+	EXPECT_TRUE(in_view(1.35));
+	EXPECT_TRUE(in_view(1.0));
+	EXPECT_TRUE(in_view(0.75));
+	EXPECT_FALSE(in_view(0.6));
+}
+
+TEST(GeometricCamera, ObstacleOnTheLeftIsReportedFromTheLeft)
+{
+	// a narrow box 1.0 m ahead, 0.3 m to the left: columns 127.5 - atan(0.3)*256/45*57.3
+	const scene s = box_ahead(1.0, 0.1, 0.5, 0.3);
+	const vision_run v = scan(render_letterbox(s));
+	ASSERT_EQ(v.rc, 0);
+	ASSERT_TRUE(v.r.detected);
+	EXPECT_TRUE(v.r.left);
+	EXPECT_FALSE(v.r.right);
+	EXPECT_LT(v.r.rightmost_col, 85);
+}
+
+TEST(GeometricCamera, CodeColumnsDoNotDependOnRange)
+{
+	const frame a = render_letterbox(box_ahead(0.8));
+	const frame b = render_letterbox(box_ahead(1.2));
+	for (int c = 100; c < 156; ++c) {
+		EXPECT_EQ(a.row(250)[c], b.row(250)[c]) << "column " << c;
+	}
+}
+
+TEST(GeometricCamera, VehicleHeadingTurnsTheView)
+{
+	// the box 1 m ahead seen with the vehicle turned 30 degrees left: out of the 22.5
+	// degree half field
+	const scene s = box_ahead(1.0, 0.2);
+	pose2d p;
+	p.heading_rad = 30.0 * 3.14159265358979 / 180.0;
+	EXPECT_EQ(lit_letterbox_columns(s, p, optics{}), 0);
+}
