@@ -154,9 +154,63 @@ void lcm_observer::on_frame(std::int64_t utime, const oa::sil::frame &f)
 	}
 }
 
-void lcm_observer::on_fw_io(const oa::fw_io_t &io)
+oa::fw_io_record_t to_msg(const oa_board_sil_io &io)
+{
+	oa::fw_io_record_t r{};
+	r.op = static_cast<int8_t>(io.kind);
+	r.port = static_cast<int8_t>(io.port);
+	r.value = io.value;
+	r.row = static_cast<int16_t>(io.row);
+	r.len = static_cast<int16_t>(io.len);
+	r.result = io.result;
+	if (io.kind == OA_BOARD_SIL_IO_FS_LINE && io.line != nullptr) {
+		r.data.assign(io.line, io.line + io.len);
+	}
+	r.ndata = static_cast<int16_t>(r.data.size());
+	return r;
+}
+
+void lcm_observer::on_fw_io(const oa_board_sil_io &io)
+{
+	if (io.kind == OA_BOARD_SIL_IO_TICK) {
+		finish();
+		io_ = oa::fw_io_t{};
+		io_.utime = static_cast<int64_t>(io.now_us);
+		io_.step_count = next_step_++;
+		io_open_ = true;
+		return;
+	}
+	if (!io_open_) {
+		/* before the first tick: the firmware's initialisation */
+		io_ = oa::fw_io_t{};
+		io_.step_count = -1;
+		io_open_ = true;
+	}
+	io_.records.push_back(to_msg(io));
+	io_.nrecords = static_cast<int32_t>(io_.records.size());
+}
+
+void lcm_observer::publish_fw_io(const oa::fw_io_t &io)
 {
 	out_.publish(chan_fw_io, io);
+}
+
+void lcm_observer::finish()
+{
+	if (io_open_) {
+		out_.publish(chan_fw_io, io_);
+		io_open_ = false;
+		io_ = oa::fw_io_t{};
+	}
+}
+
+lcm_observer::~lcm_observer()
+{
+	try {
+		finish();
+	} catch (...) {
+		/* a destructor must not throw; the run already reported its sink errors */
+	}
 }
 
 } // namespace oa::telemetry

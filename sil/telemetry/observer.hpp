@@ -25,6 +25,7 @@ oa::motor_t to_msg(const oa::sil::motor_sample &s);
 oa::event_t to_msg(const oa::sil::sim_event &e);
 oa::sim_truth_t to_msg(const oa::sil::truth_sample &s);
 oa::sim_frame_t to_msg(int64_t utime, const oa::sil::frame &f, int32_t frame_count);
+oa::fw_io_record_t to_msg(const oa_board_sil_io &io);
 
 struct observer_options {
 	bool frames = false; // publish SIM_FRAME (64 KiB a frame, 40 frames/s): off by default
@@ -40,14 +41,23 @@ public:
 	void on_event(const oa::sil::sim_event &e) override;
 	void on_truth(const oa::sil::truth_sample &s) override;
 	void on_frame(std::int64_t utime, const oa::sil::frame &f) override;
-	// The firmware's hardware-boundary traffic of one step (OA_FW_IO), for replay.
-	void on_fw_io(const oa::fw_io_t &io);
+	// One record of the sil board's I/O tap. Records are gathered per firmware step and
+	// published as one OA_FW_IO message when the next TICK arrives (or on finish()).
+	void on_fw_io(const oa_board_sil_io &io) override;
+	// Publishes a whole OA_FW_IO message (tests and tools that build one themselves).
+	void publish_fw_io(const oa::fw_io_t &io);
+	// Publishes the step still being gathered; call once at the end of the run.
+	void finish();
+	~lcm_observer() override;
 
 private:
 	sink &out_;
 	observer_options opt_;
 	int32_t scans_ = 0;
 	int32_t frames_ = 0;
+	oa::fw_io_t io_{};   // the step being gathered
+	bool io_open_ = false; // io_ holds records or a tick not yet published
+	int32_t next_step_ = 0;
 };
 
 } // namespace oa::telemetry

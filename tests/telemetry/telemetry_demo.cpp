@@ -110,7 +110,7 @@ int main(int argc, char **argv)
 				r.value = step & 0xFF;
 				io.records.push_back(r);
 				io.nrecords = 1;
-				obs.on_fw_io(io);
+				obs.publish_fw_io(io);
 			}
 			if (frames && t % 25000 == 0) {
 				oa::sil::frame f;

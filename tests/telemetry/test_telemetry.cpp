@@ -246,4 +246,77 @@ TEST(TelemetryObserver, FramesArePublishedOnlyWhenAskedFor)
 	EXPECT_EQ(on.channels[0], chan_frame);
 }
 
+struct fw_io_sink final : sink {
+	std::vector<oa::fw_io_t> got;
+	void publish_raw(const std::string &c, int64_t, const void *d, std::size_t n) override
+	{
+		ASSERT_EQ(c, chan_fw_io);
+		oa::fw_io_t m;
+		ASSERT_GE(m.decode(d, 0, static_cast<int>(n)), 0);
+		got.push_back(m);
+		++count_;
+	}
+};
+
+TEST(TelemetryObserver, TapRecordsAreGatheredPerStepWithInitBeforeTheFirstTick)
+{
+	fw_io_sink s;
+	{
+		lcm_observer obs(s);
+		oa_board_sil_io io{};
+		io.kind = OA_BOARD_SIL_IO_PIA_WRITE; /* initialisation: a mode word */
+		io.port = 3;
+		io.value = 0x82;
+		obs.on_fw_io(io);
+		io = {};
+		io.kind = OA_BOARD_SIL_IO_TICK;
+		io.now_us = 264;
+		obs.on_fw_io(io);
+		uint8_t line[4] = {9, 8, 7, 6};
+		io = {};
+		io.kind = OA_BOARD_SIL_IO_FS_LINE;
+		io.row = 246;
+		io.len = 4;
+		io.line = line;
+		obs.on_fw_io(io);
+		io = {};
+		io.kind = OA_BOARD_SIL_IO_SERIAL_RX;
+		io.result = -11;
+		obs.on_fw_io(io);
+		io = {};
+		io.kind = OA_BOARD_SIL_IO_TICK;
+		io.now_us = 528;
+		obs.on_fw_io(io); /* an empty step, published by the destructor */
+		EXPECT_EQ(s.got.size(), 2u);
+	}
+	ASSERT_EQ(s.got.size(), 3u);
+	EXPECT_EQ(s.got[0].step_count, -1);
+	ASSERT_EQ(s.got[0].nrecords, 1);
+	EXPECT_EQ(s.got[0].records[0].op, +oa::fw_io_record_t::OP_PIA_WRITE);
+	EXPECT_EQ(s.got[0].records[0].port, 3);
+	EXPECT_EQ(s.got[0].records[0].value, 0x82);
+	EXPECT_EQ(s.got[1].step_count, 0);
+	EXPECT_EQ(s.got[1].utime, 264);
+	ASSERT_EQ(s.got[1].nrecords, 2);
+	EXPECT_EQ(s.got[1].records[0].op, +oa::fw_io_record_t::OP_FS_LINE);
+	EXPECT_EQ(s.got[1].records[0].row, 246);
+	EXPECT_EQ(s.got[1].records[0].data, (std::vector<uint8_t>{9, 8, 7, 6}));
+	EXPECT_EQ(s.got[1].records[1].op, +oa::fw_io_record_t::OP_SERIAL_RX);
+	EXPECT_EQ(s.got[1].records[1].result, -11);
+	EXPECT_EQ(s.got[2].step_count, 1);
+	EXPECT_EQ(s.got[2].utime, 528);
+	EXPECT_EQ(s.got[2].nrecords, 0);
+}
+
+TEST(TelemetryObserver, TapOpCodesAreTheBoardKinds)
+{
+	EXPECT_EQ(+oa::fw_io_record_t::OP_PIA_WRITE, OA_BOARD_SIL_IO_PIA_WRITE);
+	EXPECT_EQ(+oa::fw_io_record_t::OP_PIA_READ, OA_BOARD_SIL_IO_PIA_READ);
+	EXPECT_EQ(+oa::fw_io_record_t::OP_FS_FREEZE, OA_BOARD_SIL_IO_FS_FREEZE);
+	EXPECT_EQ(+oa::fw_io_record_t::OP_FS_LINE, OA_BOARD_SIL_IO_FS_LINE);
+	EXPECT_EQ(+oa::fw_io_record_t::OP_FS_RELEASE, OA_BOARD_SIL_IO_FS_RELEASE);
+	EXPECT_EQ(+oa::fw_io_record_t::OP_SERIAL_RX, OA_BOARD_SIL_IO_SERIAL_RX);
+	EXPECT_EQ(+oa::fw_io_record_t::OP_SERIAL_TX, OA_BOARD_SIL_IO_SERIAL_TX);
+}
+
 } // namespace
