@@ -8,6 +8,9 @@
 #pragma once
 
 #include "camera/camera.hpp"
+extern "C" {
+#include "oa_board_sil.h"
+}
 
 #include <array>
 #include <cstdint>
@@ -88,6 +91,10 @@ public:
 	virtual void on_truth(const truth_sample &) {}
 	// A new camera frame was captured into the frame store (every 25 ms while not frozen).
 	virtual void on_frame(std::int64_t /*utime*/, const frame &) {}
+	// Every record of the sil board's I/O tap (fw/boards/sil/oa_board_sil.h), in the order
+	// the firmware causes them, TICK records included: what `oa-sil replay` feeds back into
+	// the firmware alone (OA_FW_IO). The record (and its line) is valid only during the call.
+	virtual void on_fw_io(const oa_board_sil_io &) {}
 };
 
 } // namespace oa::sil

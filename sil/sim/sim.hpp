@@ -19,6 +19,16 @@ struct serial_input {
 	std::string bytes; // sent one byte per character time
 };
 
+// A live serial line for the firmware's terminal port (oa-sil run --serial-pty): the loop
+// polls it once per firmware step. A run driven by a person is not reproducible; its
+// OA_FW_IO log still records every byte, so `oa-sil replay` reproduces it.
+class serial_link {
+public:
+	virtual ~serial_link() = default;
+	virtual int receive() = 0;		  // next byte for the firmware (0..255), or -1
+	virtual void send(std::uint8_t byte) = 0; // a byte the firmware sent
+};
+
 struct run_options {
 	std::optional<std::uint64_t> seed;      // overrides the scenario's seed
 	double realtime = 0.0;                  // 0: flat out; X > 0: pace to X times real time
@@ -28,6 +38,7 @@ struct run_options {
 	std::string lcm_url;                    // --lcm (empty: none); for the telemetry part
 	std::string log_path;                   // --log (empty: none); for the telemetry part
 	std::vector<serial_input> serial;       // scripted terminal input; empty: idle line
+	serial_link *serial_live = nullptr;     // --serial-pty: polled every step; not owned
 };
 
 // Runs the scenario to its end (outcome decided or duration_s elapsed) and returns the result.
