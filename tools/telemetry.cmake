@@ -30,3 +30,9 @@ add_test(NAME tools_oa_spy_decodes_every_channel_under_xvfb
 		 -- $<TARGET_FILE:oa_telemetry_demo> --duration-s 3 --realtime 1)
 set_tests_properties(tools_oa_spy_decodes_every_channel_under_xvfb PROPERTIES
 		     LABELS "tools;telemetry" TIMEOUT 120 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
+
+add_test(NAME tools_oa_term_drives_the_learning_dialogue_over_a_pty
+	 COMMAND ${CMAKE_COMMAND} -E env OA_TERM=${CMAKE_CURRENT_SOURCE_DIR}/oa-term
+		 ${Python3_EXECUTABLE} ${oa_tel_tests}/test_oa_term.py)
+set_tests_properties(tools_oa_term_drives_the_learning_dialogue_over_a_pty PROPERTIES
+		     LABELS "tools;telemetry" TIMEOUT 120)

@@ -1,10 +1,13 @@
 // Telemetry sinks, the log reader and the sample -> message conversions.
 #include "telemetry/observer.hpp"
+#include "telemetry/serial_pty.hpp"
 #include "telemetry/telemetry.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <fcntl.h>
+#include <unistd.h>
 #include <fstream>
 #include <iterator>
 #include <string>
@@ -317,6 +320,42 @@ TEST(TelemetryObserver, TapOpCodesAreTheBoardKinds)
 	EXPECT_EQ(+oa::fw_io_record_t::OP_FS_RELEASE, OA_BOARD_SIL_IO_FS_RELEASE);
 	EXPECT_EQ(+oa::fw_io_record_t::OP_SERIAL_RX, OA_BOARD_SIL_IO_SERIAL_RX);
 	EXPECT_EQ(+oa::fw_io_record_t::OP_SERIAL_TX, OA_BOARD_SIL_IO_SERIAL_TX);
+}
+
+TEST(TelemetrySerialPty, BytesCrossThePtyBothWaysUntranslated)
+{
+	pty_serial_link link;
+	ASSERT_EQ(link.path().rfind("/dev/pts/", 0), 0u) << link.path();
+	EXPECT_EQ(link.receive(), -1); /* nothing typed yet: no wait, no byte */
+	const int term = ::open(link.path().c_str(), O_RDWR | O_NOCTTY);
+	ASSERT_GE(term, 0);
+	const unsigned char typed[3] = {'Q', '\r', 0xFF};
+	ASSERT_EQ(::write(term, typed, 3), 3);
+	std::vector<int> got;
+	for (int i = 0; i < 1000 && got.size() < 3; ++i) {
+		const int c = link.receive();
+		if (c >= 0) {
+			got.push_back(c);
+		} else {
+			::usleep(1000);
+		}
+	}
+	EXPECT_EQ(got, (std::vector<int>{'Q', '\r', 0xFF})); /* raw: no CR -> LF, no 8th-bit strip */
+	link.send('\n');
+	link.send('C');
+	unsigned char back[2] = {};
+	std::size_t n = 0;
+	for (int i = 0; i < 1000 && n < 2; ++i) {
+		const ssize_t r = ::read(term, back + n, 2 - n);
+		if (r > 0) {
+			n += static_cast<std::size_t>(r);
+		}
+	}
+	ASSERT_EQ(n, 2u);
+	EXPECT_EQ(back[0], '\n'); /* raw: no LF -> CR LF */
+	EXPECT_EQ(back[1], 'C');
+	EXPECT_EQ(link.dropped(), 0u);
+	::close(term);
 }
 
 } // namespace
