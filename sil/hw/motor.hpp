@@ -1,0 +1,87 @@
+// DC motor + 5:1 worm gearbox + 500-line quadrature encoder behind an H-bridge (thesis 7.4,
+// appendix A4.2), the drive of one wheel of the experimental vehicle.
+//
+// Electrical model: armature resistance R and back-EMF constant Ke (= torque constant Kt, SI
+// units); the inductance is neglected (its time constant is far below the 264 us sample
+// period). The H-bridge is driven sign-magnitude from the HCTL-1100's PULSE and SIGN pins:
+// while PULSE is high the supply is across the armature (polarity from SIGN); while it is low
+// every transistor is off and, with no inductance, no current flows. Averaged over a step the
+// armature current is therefore duty * (s * V - Ke * w) / R, with duty in [0, 1] and s = +/-1.
+//
+// Mechanical model at the motor shaft: inertia J (rotor, worm and whatever load the world
+// does not simulate itself), Coulomb friction with stiction and viscous friction (the worm
+// gear's losses), and a load torque from the world at the wheel, divided by the gear ratio.
+// Integration: semi-implicit Euler; a speed that would cross zero under friction stops at zero.
+//
+// Encoder: on the worm (motor) shaft; 500 lines -> 2000 quadrature counts per motor revolution,
+// 10000 per wheel revolution. Positive rotation is the direction a positive voltage drives; the
+// board wires the encoder so that it counts up in that direction.
+//
+// The world can either apply a load torque (step(dt, wheel_load_torque_nm)) and read the shaft,
+// or impose the wheel speed (impose_wheel_speed) and read the torque the motor produces.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+
+namespace oa::sil::hw {
+
+struct dc_motor_params {
+	double supply_v = 24.0;			  // H-bridge supply
+	double resistance_ohm = 0.3;		  // armature resistance
+	double torque_constant_nm_per_a = 0.06;	  // Kt; the back-EMF constant Ke (V s/rad) equals it
+	double inertia_kg_m2 = 2.7e-3;		  // at the motor shaft, including reflected load
+	double coulomb_friction_nm = 0.15;	  // at the motor shaft
+	double viscous_friction_nm_s_per_rad = 2e-3; // at the motor shaft
+	double gear_ratio = 5.0;		  // motor revolutions per wheel revolution
+	int encoder_lines = 500;		  // lines per motor revolution (x4 counts)
+};
+
+class dc_motor {
+public:
+	explicit dc_motor(const dc_motor_params &p = {});
+
+	// Average signed duty of the H-bridge, -1..1 (clamped); + drives positive rotation.
+	void set_duty(double duty);
+	double duty() const { return duty_; }
+
+	// Advances the motor by dt_s seconds with @p wheel_load_torque_nm opposing positive wheel
+	// rotation (a torque the world applies at the wheel; 0 when the world simulates nothing).
+	void step(double dt_s, double wheel_load_torque_nm = 0.0);
+
+	// Makes the wheel turn at @p rad_s whatever the torque (the world owns the motion);
+	// release_wheel_speed() hands the motion back to the motor's own dynamics.
+	void impose_wheel_speed(double rad_s) { imposed_wheel_speed_ = rad_s; }
+	void release_wheel_speed() { imposed_wheel_speed_.reset(); }
+
+	double shaft_angle_rad() const { return angle_; }
+	double shaft_speed_rad_s() const { return speed_; }
+	double wheel_angle_rad() const { return angle_ / params_.gear_ratio; }
+	double wheel_speed_rad_s() const { return speed_ / params_.gear_ratio; }
+	double current_a() const { return current_; }
+	// Electromagnetic torque at the motor shaft.
+	double motor_torque_nm() const { return current_ * params_.torque_constant_nm_per_a; }
+	// The drive torque the wheel receives (motor torque times the gear ratio, friction-free).
+	double wheel_drive_torque_nm() const { return motor_torque_nm() * params_.gear_ratio; }
+
+	int counts_per_motor_rev() const { return 4 * params_.encoder_lines; }
+	int counts_per_wheel_rev() const
+	{
+		return static_cast<int>(4 * params_.encoder_lines * params_.gear_ratio + 0.5);
+	}
+	// Encoder position: floor(shaft angle / 2 pi * counts per revolution).
+	std::int64_t encoder_counts() const;
+
+	void set_shaft_angle(double rad) { angle_ = rad; }
+	const dc_motor_params &params() const { return params_; }
+
+private:
+	dc_motor_params params_;
+	double duty_ = 0.0;
+	double angle_ = 0.0;
+	double speed_ = 0.0;
+	double current_ = 0.0;
+	std::optional<double> imposed_wheel_speed_;
+};
+
+} // namespace oa::sil::hw

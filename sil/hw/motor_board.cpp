@@ -1,0 +1,174 @@
+#include "hw/motor_board.hpp"
+
+#include <algorithm>
+#include <cstdlib>
+
+namespace oa::sil::hw {
+
+namespace {
+
+// CHA/CHB levels of quadrature position p (0..3) for an encoder whose channel B leads A when
+// turning positively: 00, 01, 11, 10.
+void levels_of(std::int64_t count, bool &a, bool &b)
+{
+	switch (((count % 4) + 4) % 4) {
+	case 0:
+		a = false;
+		b = false;
+		break;
+	case 1:
+		a = false;
+		b = true;
+		break;
+	case 2:
+		a = true;
+		b = true;
+		break;
+	default:
+		a = true;
+		b = false;
+		break;
+	}
+}
+
+} // namespace
+
+motor_board::motor_board(const motor_board_params &p)
+    : params_(p), pia_(p.pia), chips_{hctl1100(p.chip), hctl1100(p.chip)},
+      motors_{dc_motor(p.motor), dc_motor(p.motor)}
+{
+	if (params_.chunk_clocks == 0) {
+		params_.chunk_clocks = 1;
+	}
+	update_bus();
+}
+
+bool motor_board::host_owns_bus() const
+{
+	return pc_bit(pia_.output_pins(pia8255::port_c), params_.wiring.host8031);
+}
+
+void motor_board::update_bus()
+{
+	const board_wiring &w = params_.wiring;
+	const std::uint8_t pc = pia_.output_pins(pia8255::port_c);
+	if (pc_bit(pc, w.host8031)) {
+		// The host owns the chips: the 8031's lines are cut off; its bus idles.
+		hctl1100::bus_pins idle{};
+		chips_[0].set_bus_pins(idle);
+		chips_[1].set_bus_pins(idle);
+		pia_.release_input_pins(pia8255::port_a);
+		return;
+	}
+	const bool writing = pc_bit(pc, w.ddrwr);
+	hctl1100::bus_pins pins{};
+	pins.ad = writing ? pia_.output_pins(pia8255::port_b) : 0xFF;
+	pins.ale = pc_bit(pc, w.ale);
+	pins.rw = pc_bit(pc, w.rw);
+	pins.cs_n = pc_bit(pc, w.cs_a);
+	pins.oe_n = pc_bit(pc, w.oe_a);
+	chips_[0].set_bus_pins(pins);
+	pins.cs_n = pc_bit(pc, w.cs_b);
+	pins.oe_n = pc_bit(pc, w.oe_b);
+	chips_[1].set_bus_pins(pins);
+
+	const auto a = chips_[0].ad_out();
+	const auto b = chips_[1].ad_out();
+	if ((a && b) || (writing && (a || b))) {
+		++contentions_;
+	}
+	if (!writing && (a || b)) {
+		const std::uint8_t v = static_cast<std::uint8_t>((a ? *a : 0xFF) & (b ? *b : 0xFF));
+		pia_.set_input_pins(pia8255::port_a, v);
+	} else {
+		pia_.release_input_pins(pia8255::port_a);
+	}
+}
+
+void motor_board::cpu_write(unsigned addr, std::uint8_t value)
+{
+	pia_.cpu_write(addr, value);
+	update_bus();
+}
+
+std::uint8_t motor_board::cpu_read(unsigned addr)
+{
+	update_bus();
+	return pia_.cpu_read(addr);
+}
+
+bool motor_board::host_write(unsigned chip, std::uint8_t reg, std::uint8_t value)
+{
+	if (!host_owns_bus()) {
+		return false;
+	}
+	chips_[chip & 1u].bus_write(reg, value);
+	return true;
+}
+
+std::optional<std::uint8_t> motor_board::host_read(unsigned chip, std::uint8_t reg)
+{
+	if (!host_owns_bus()) {
+		return std::nullopt;
+	}
+	return chips_[chip & 1u].bus_read(reg);
+}
+
+void motor_board::feed_and_advance(unsigned i, std::uint32_t clocks)
+{
+	hctl1100 &c = chips_[i];
+	std::int64_t target = motors_[i].encoder_counts();
+	if (params_.invert_encoder) {
+		target = -target;
+	}
+	std::int64_t delta = target - fed_counts_[i];
+	const std::uint32_t hold = std::max<std::uint32_t>(c.params().encoder_filter_clocks, 1);
+	const std::int64_t fit = clocks / hold;
+	const std::int64_t steps = std::min<std::int64_t>(std::llabs(delta), fit);
+	if (std::llabs(delta) > steps) {
+		// Faster than the filter can follow: hand over the excess as counts, and say so.
+		const std::int64_t excess = delta > 0 ? delta - steps : delta + steps;
+		overruns_ += static_cast<std::uint64_t>(std::llabs(excess));
+		fed_counts_[i] += excess;
+		c.inject_counts(static_cast<std::int32_t>(excess));
+		delta -= excess;
+	}
+	std::uint32_t left = clocks;
+	const int dir = delta > 0 ? 1 : -1;
+	for (std::int64_t s = 0; s < steps; ++s) {
+		fed_counts_[i] += dir;
+		bool a = false;
+		bool b = false;
+		levels_of(fed_counts_[i], a, b);
+		c.set_encoder(a, b);
+		const std::uint32_t slice = s + 1 == steps ? left : hold;
+		c.advance_clock(slice);
+		left -= slice;
+	}
+	if (left > 0) {
+		c.advance_clock(left);
+	}
+}
+
+void motor_board::advance_clock(std::uint64_t clocks)
+{
+	const double clk_hz = static_cast<double>(params_.chip.clock_hz);
+	while (clocks > 0) {
+		const std::uint32_t n =
+			static_cast<std::uint32_t>(std::min<std::uint64_t>(clocks, params_.chunk_clocks));
+		for (unsigned i = 0; i < 2; ++i) {
+			if (!params_.simulate_motors) {
+				chips_[i].advance_clock(n);
+				continue;
+			}
+			feed_and_advance(i, n);
+			const double duty =
+				static_cast<double>(chips_[i].take_signed_pulse_clocks()) / n;
+			motors_[i].set_duty(duty);
+			motors_[i].step(n / clk_hz, load_nm_[i]);
+		}
+		clocks -= n;
+	}
+}
+
+} // namespace oa::sil::hw
