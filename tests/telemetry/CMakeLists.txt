@@ -8,3 +8,5 @@ find_path(OA_CLI11_INCLUDE_DIR CLI/CLI.hpp REQUIRED)
 target_include_directories(oa_telemetry_demo SYSTEM PRIVATE ${OA_CLI11_INCLUDE_DIR})
 target_link_libraries(oa_telemetry_demo PRIVATE sil_telemetry)
 oa_host_warnings(oa_telemetry_demo)
+oa_add_gtest(telemetry_replay_test SOURCES test_replay.cpp LIBS sil_telemetry
+	     LABELS "sil;telemetry")
