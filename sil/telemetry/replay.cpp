@@ -1,11 +1,14 @@
 // Replay of a logged run into the firmware alone.
 #include "telemetry/replay.hpp"
 
+#include "telemetry/observer.hpp"
+
 extern "C" {
 #include "oa/err.h"
 }
 
 #include <cstdio>
+#include <memory>
 #include <cstring>
 #include <sstream>
 
@@ -25,6 +28,8 @@ std::string hex(int v)
 	std::snprintf(b, sizeof b, "0x%02X", static_cast<unsigned>(v) & 0xFFu);
 	return b;
 }
+
+} // namespace
 
 std::string describe(const oa::fw_io_record_t &r)
 {
@@ -48,6 +53,8 @@ std::string describe(const oa::fw_io_record_t &r)
 		return "unknown record op " + std::to_string(r.op);
 	}
 }
+
+namespace {
 
 template <typename T> std::string first_diff(const char *name, const T *a, const T *b, int n)
 {
@@ -118,170 +125,146 @@ std::string compare(const oa::avoid_t &logged, const oa::avoid_t &replayed)
 
 #undef OA_CMP
 
-replay_hal::replay_hal()
-{
-	pia_ops_.write = pia_write;
-	pia_ops_.read = pia_read;
-	fs_ops_.freeze = fs_freeze;
-	fs_ops_.read_line = fs_read_line;
-	fs_ops_.release = fs_release;
-	serial_ops_.getc = serial_getc;
-	serial_ops_.putc = serial_putc;
-}
+namespace {
 
-oa_pia replay_hal::pia()
-{
-	return oa_pia{&pia_ops_, this};
-}
-
-oa_framestore replay_hal::framestore()
-{
-	return oa_framestore{&fs_ops_, this};
-}
-
-oa_serial replay_hal::serial()
-{
-	return oa_serial{&serial_ops_, this};
-}
-
-void replay_hal::begin(const oa::fw_io_t &step)
-{
-	step_ = &step;
-	next_ = 0;
-}
-
-void replay_hal::end()
-{
-	if (step_ != nullptr && !diff_ && next_ < step_->records.size()) {
-		differ("the firmware stopped after " + std::to_string(next_) +
-		       " HAL calls; the log has " + std::to_string(step_->records.size()) +
-		       ", next " + describe(step_->records[next_]));
+// Serves a logged step to the board and compares every record the board's tap reports with
+// the logged one at the same position.
+class board_replayer {
+public:
+	board_replayer() : board_(std::make_unique<oa_board_sil>())
+	{
+		oa_board_sil_bus bus{};
+		bus.write = bus_write;
+		bus.read = bus_read;
+		bus.ctx = this;
+		oa_board_sil_init(board_.get(), &bus, tap, this);
 	}
-	step_ = nullptr;
-}
-
-void replay_hal::differ(const std::string &what)
-{
-	if (diff_) {
-		return;
+	oa_board_sil *board()
+	{
+		return board_.get();
 	}
-	replay_difference d;
-	if (step_ != nullptr) {
-		d.step_count = step_->step_count;
-		d.utime = step_->utime;
-	}
-	d.what = what;
-	diff_ = d;
-}
 
-const oa::fw_io_record_t *replay_hal::expect(int8_t op, const std::string &firmware_did)
-{
-	if (diff_ || step_ == nullptr) {
+	// Loads the board with the step's inputs: frame-store lines, freeze state, serial bytes.
+	void begin(const oa::fw_io_t &step)
+	{
+		step_ = &step;
+		next_ = 0;
+		oa_board_sil *b = board_.get();
+		bool freeze_seen = false;
+		for (const auto &r : step.records) {
+			if (r.op == oa::fw_io_record_t::OP_FS_LINE && r.result == 0 && r.row >= 0 &&
+			    r.row < static_cast<int>(OA_BOARD_SIL_FRAME_PX) && r.ndata == r.len &&
+			    r.len <= static_cast<int>(OA_BOARD_SIL_FRAME_PX)) {
+				std::memcpy(&b->store[static_cast<std::size_t>(r.row) *
+						      OA_BOARD_SIL_FRAME_PX],
+					    r.data.data(), r.data.size());
+			} else if (r.op == oa::fw_io_record_t::OP_FS_FREEZE && !freeze_seen) {
+				freeze_seen = true;
+				if (!b->frozen) {
+					b->fresh = r.result == 0;
+					b->has_frame = b->has_frame || r.result == 0;
+				}
+			} else if (r.op == oa::fw_io_record_t::OP_SERIAL_RX && r.result >= 0) {
+				oa_board_sil_serial_feed(b, static_cast<uint8_t>(r.result));
+			}
+		}
+	}
+
+	// Ends the step: drains what the firmware sent; logged records it did not make differ.
+	void end()
+	{
+		while (oa_board_sil_serial_take(board_.get()) >= 0) {
+		}
+		if (!diff_ && next_ < step_->records.size()) {
+			differ("the firmware stopped after " + std::to_string(next_) +
+			       " HAL calls; the log has " + std::to_string(step_->records.size()) +
+			       ", next " + describe(step_->records[next_]));
+		}
+		step_ = nullptr;
+	}
+	const std::optional<replay_difference> &difference() const
+	{
+		return diff_;
+	}
+
+private:
+	const oa::fw_io_record_t *logged_next() const
+	{
+		return step_ != nullptr && next_ < step_->records.size() ? &step_->records[next_]
+									 : nullptr;
+	}
+
+	static void bus_write(void *, enum oa_pia_port, uint8_t)
+	{
+		/* nothing behind the PIA in a replay: the write is checked at the tap */
+	}
+
+	static uint8_t bus_read(void *ctx, enum oa_pia_port port)
+	{
+		const auto *r = static_cast<board_replayer *>(ctx)->logged_next();
+		if (r != nullptr && r->op == oa::fw_io_record_t::OP_PIA_READ &&
+		    r->port == static_cast<int>(port)) {
+			return static_cast<uint8_t>(r->value);
+		}
+		return 0; /* a read the log does not have: the tap reports the difference */
+	}
+
+	static void tap(void *ctx, const oa_board_sil_io *io)
+	{
+		auto *self = static_cast<board_replayer *>(ctx);
+		if (io->kind != OA_BOARD_SIL_IO_TICK) {
+			self->check(to_msg(*io));
+		}
+	}
+
+	void check(const oa::fw_io_record_t &made)
+	{
+		if (diff_) {
+			return;
+		}
 		if (step_ == nullptr) {
-			differ("the firmware made a HAL call (" + firmware_did + ") outside a step");
+			differ("the firmware made a HAL call (" + describe(made) + ") outside a step");
+			return;
 		}
-		return nullptr;
-	}
-	if (next_ >= step_->records.size()) {
-		differ("HAL call #" + std::to_string(next_ + 1) + " of the step: the log has no more, the firmware made " + firmware_did);
-		return nullptr;
-	}
-	const oa::fw_io_record_t &r = step_->records[next_];
-	if (r.op != op) {
-		differ("HAL call #" + std::to_string(next_ + 1) + " of the step: logged " + describe(r) +
-		       ", firmware made " + firmware_did);
-		return nullptr;
-	}
-	++next_;
-	return &r;
-}
-
-void replay_hal::pia_write(void *ctx, enum oa_pia_port port, uint8_t value)
-{
-	auto *h = static_cast<replay_hal *>(ctx);
-	const std::string did = std::string("PIA write port ") + port_name(port) + " " + hex(value);
-	const auto *r = h->expect(oa::fw_io_record_t::OP_PIA_WRITE, did);
-	if (r != nullptr && (r->port != static_cast<int>(port) || r->value != value)) {
-		h->differ("HAL call #" + std::to_string(h->next_) + " of the step: logged " +
-			  describe(*r) + ", firmware made " + did);
-	}
-}
-
-uint8_t replay_hal::pia_read(void *ctx, enum oa_pia_port port)
-{
-	auto *h = static_cast<replay_hal *>(ctx);
-	const std::string did = std::string("PIA read port ") + port_name(port);
-	const auto *r = h->expect(oa::fw_io_record_t::OP_PIA_READ, did);
-	if (r == nullptr) {
-		return 0;
-	}
-	if (r->port != static_cast<int>(port)) {
-		h->differ("HAL call #" + std::to_string(h->next_) + " of the step: logged " +
-			  describe(*r) + ", firmware made " + did);
-		return 0;
-	}
-	return static_cast<uint8_t>(r->value);
-}
-
-int replay_hal::fs_freeze(void *ctx)
-{
-	auto *h = static_cast<replay_hal *>(ctx);
-	const auto *r = h->expect(oa::fw_io_record_t::OP_FS_FREEZE, "frame-store freeze");
-	return r != nullptr ? r->result : -OA_EAGAIN;
-}
-
-int replay_hal::fs_read_line(void *ctx, uint16_t row, uint8_t *line, uint16_t len)
-{
-	auto *h = static_cast<replay_hal *>(ctx);
-	const std::string did = "frame-store line row " + std::to_string(row) + " length " +
-				std::to_string(len);
-	const auto *r = h->expect(oa::fw_io_record_t::OP_FS_LINE, did);
-	if (r == nullptr) {
-		return -OA_EIO;
-	}
-	if (r->row != row || r->len != len) {
-		h->differ("HAL call #" + std::to_string(h->next_) + " of the step: logged " +
-			  describe(*r) + ", firmware made " + did);
-		return -OA_EIO;
-	}
-	if (r->result == 0) {
-		if (r->ndata != len || line == nullptr) {
-			h->differ("the logged line (row " + std::to_string(row) + ") holds " +
-				  std::to_string(r->ndata) + " pixels, not " + std::to_string(len));
-			return -OA_EIO;
+		const auto *r = logged_next();
+		const std::string n = "HAL call #" + std::to_string(next_ + 1) + " of the step: ";
+		if (r == nullptr) {
+			differ(n + "the log has no more, the firmware made " + describe(made));
+			return;
 		}
-		std::memcpy(line, r->data.data(), len);
+		++next_;
+		if (r->op != made.op || r->port != made.port || r->value != made.value ||
+		    r->row != made.row || r->len != made.len) {
+			differ(n + "logged " + describe(*r) + ", firmware made " + describe(made));
+		} else if (r->result != made.result) {
+			differ(n + describe(*r) + " returned " + std::to_string(made.result) +
+			       " in the replay, " + std::to_string(r->result) + " in the log");
+		} else if (r->data != made.data) {
+			differ(n + describe(*r) + ": the pixels differ from the log");
+		}
 	}
-	return r->result;
-}
 
-void replay_hal::fs_release(void *ctx)
-{
-	static_cast<replay_hal *>(ctx)->expect(oa::fw_io_record_t::OP_FS_RELEASE,
-					       "frame-store release");
-}
-
-int replay_hal::serial_getc(void *ctx)
-{
-	auto *h = static_cast<replay_hal *>(ctx);
-	const auto *r = h->expect(oa::fw_io_record_t::OP_SERIAL_RX, "serial receive");
-	return r != nullptr ? r->result : -OA_EAGAIN;
-}
-
-int replay_hal::serial_putc(void *ctx, uint8_t c)
-{
-	auto *h = static_cast<replay_hal *>(ctx);
-	const std::string did = "serial send " + hex(c);
-	const auto *r = h->expect(oa::fw_io_record_t::OP_SERIAL_TX, did);
-	if (r == nullptr) {
-		return 0;
+	void differ(const std::string &what)
+	{
+		if (diff_) {
+			return;
+		}
+		replay_difference d;
+		if (step_ != nullptr) {
+			d.step_count = step_->step_count;
+			d.utime = step_->utime;
+		}
+		d.what = what;
+		diff_ = d;
 	}
-	if (r->value != c) {
-		h->differ("HAL call #" + std::to_string(h->next_) + " of the step: logged " +
-			  describe(*r) + ", firmware made " + did);
-	}
-	return r->result;
-}
+
+	std::unique_ptr<oa_board_sil> board_;
+	const oa::fw_io_t *step_ = nullptr;
+	std::size_t next_ = 0;
+	std::optional<replay_difference> diff_;
+};
+
+} // namespace
 
 namespace {
 
@@ -312,10 +295,7 @@ replay_result replay_log(const std::string &path, replay_target &fw)
 {
 	log_reader log(path);
 	replay_result res;
-	replay_hal hal;
-	const oa_pia pia = hal.pia();
-	const oa_framestore fs = hal.framestore();
-	const oa_serial serial = hal.serial();
+	board_replayer hal;
 	bool inited = false;
 	bool any_io = false;
 	std::deque<oa::scan_t> logged_scans, fw_scans;
@@ -341,17 +321,18 @@ replay_result replay_log(const std::string &path, replay_target &fw)
 					throw telemetry_error("'" + path + "' holds two initialisations");
 				}
 				hal.begin(io);
-				fw.init(pia, fs, serial);
+				fw.init(hal.board());
 				hal.end();
 				inited = true;
 			} else {
 				if (!inited) {
 					hal.begin(no_init);
-					fw.init(pia, fs, serial);
+					fw.init(hal.board());
 					hal.end();
 					inited = true;
 				}
 				hal.begin(io);
+				oa_board_sil_tick(hal.board(), static_cast<uint32_t>(io.utime));
 				fw.step(static_cast<uint32_t>(io.utime));
 				hal.end();
 				++res.steps;

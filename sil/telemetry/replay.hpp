@@ -12,8 +12,7 @@
 #include <oa/scan_t.hpp>
 
 extern "C" {
-#include "oa/hal.h"
-#include "oa/pia.h"
+#include "oa_board_sil.h"
 }
 
 #include <cstdint>
@@ -23,12 +22,14 @@ extern "C" {
 
 namespace oa::telemetry {
 
-// The firmware under replay, behind the same HAL as on the sil board.
+// The firmware under replay, on a sil board (fw/boards/sil) whose inputs the replay serves
+// from the log: the same firmware binding as in a run, without the simulator.
 class replay_target {
 public:
 	virtual ~replay_target() = default;
-	// Initialise the firmware on these ports (its HAL calls are checked like a step's).
-	virtual void init(const oa_pia &pia, const oa_framestore &fs, const oa_serial &serial) = 0;
+	// Start the firmware on this board (its HAL calls are checked against the log's
+	// initialisation, OA_FW_IO step -1). The board outlives the target's use of it.
+	virtual void init(oa_board_sil *board) = 0;
 	// One firmware step at now_us.
 	virtual void step(uint32_t now_us) = 0;
 	// After a step: the scan the firmware finished in it, if any (as OA_SCAN carries it).
@@ -44,9 +45,10 @@ public:
 };
 
 struct replay_difference {
-	int32_t step_count = 0; // -1: initialisation
-	int64_t utime = 0;
-	std::string what; // "PIA write #3 of the step: logged port B 0x12, firmware port B 0x13"
+	int32_t step_count = 0; // firmware step (-1: initialisation; -2: a telemetry channel)
+	int64_t utime = 0;	// simulated time of the step or message, microseconds
+	std::string what;	// e.g. "HAL call #2 of the step: logged PIA write port B 0x01,
+				// firmware made PIA write port B 0x00"
 };
 
 struct replay_result {
@@ -57,42 +59,8 @@ struct replay_result {
 	uint64_t avoids = 0;
 };
 
-// Serves one step's logged records to the firmware's HAL ops and checks what it does.
-class replay_hal {
-public:
-	replay_hal();
-	oa_pia pia();
-	oa_framestore framestore();
-	oa_serial serial();
-	// The records the next firmware call sequence must match.
-	void begin(const oa::fw_io_t &step);
-	// Ends the step: records the firmware did not ask for are a difference too.
-	void end();
-	const std::optional<replay_difference> &difference() const
-	{
-		return diff_;
-	}
-
-private:
-	static void pia_write(void *ctx, enum oa_pia_port port, uint8_t value);
-	static uint8_t pia_read(void *ctx, enum oa_pia_port port);
-	static int fs_freeze(void *ctx);
-	static int fs_read_line(void *ctx, uint16_t row, uint8_t *line, uint16_t len);
-	static void fs_release(void *ctx);
-	static int serial_getc(void *ctx);
-	static int serial_putc(void *ctx, uint8_t c);
-	// The next logged record if it is of kind op, else records the difference and returns
-	// nullptr (the firmware then gets a neutral answer until the step ends).
-	const oa::fw_io_record_t *expect(int8_t op, const std::string &firmware_did);
-	void differ(const std::string &what);
-
-	oa_pia_ops pia_ops_{};
-	oa_framestore_ops fs_ops_{};
-	oa_serial_ops serial_ops_{};
-	const oa::fw_io_t *step_ = nullptr;
-	std::size_t next_ = 0;
-	std::optional<replay_difference> diff_;
-};
+// Describes a tap record the way differences are reported ("PIA write port B 0x12").
+std::string describe(const oa::fw_io_record_t &r);
 
 // Names what differs between two scans or avoidance states ("" when identical).
 std::string compare(const oa::scan_t &logged, const oa::scan_t &replayed);

@@ -13,17 +13,17 @@ namespace {
 using namespace oa::telemetry;
 using rec = oa::fw_io_record_t;
 
-// Stand-in firmware: init writes mode word 0x82 to the control port; each step reads port A,
+// Stand-in firmware on the sil board's ops: init writes mode word 0x82 to the control port; each step reads port A,
 // writes A + 1 to port B, takes a frame if there is one (line 246, 4 pixels) and reports it as
 // a scan, and echoes one received serial byte.
 class toy_fw final : public replay_target {
 public:
 	int extra_writes = 0;
-	void init(const oa_pia &p, const oa_framestore &f, const oa_serial &s) override
+	void init(oa_board_sil *board) override
 	{
-		pia_ = p;
-		fs_ = f;
-		ser_ = s;
+		pia_ = oa_board_sil_pia(board);
+		fs_ = oa_board_sil_framestore(board);
+		ser_ = oa_board_sil_serial(board);
 		pia_.ops->write(pia_.ctx, OA_PIA_CONTROL, 0x82);
 	}
 	void step(uint32_t now_us) override
@@ -101,7 +101,7 @@ struct toy_log {
 	oa::fw_io_t init = step(-1, 0, {r(rec::OP_PIA_WRITE, 3, 0x82)});
 	// step 0: port A reads 0x10 -> B 0x11; no frame yet; 'Q' arrives and is echoed
 	oa::fw_io_t s0 = step(0, 264, {r(rec::OP_PIA_READ, 0, 0x10), r(rec::OP_PIA_WRITE, 1, 0x11),
-				       r(rec::OP_FS_FREEZE, 0, 0, -11), r(rec::OP_SERIAL_RX, 0, 0, 'Q'),
+				       r(rec::OP_FS_FREEZE, 0, 0, -11), r(rec::OP_SERIAL_RX, 0, 'Q', 'Q'),
 				       r(rec::OP_SERIAL_TX, 0, 'Q', 0)});
 	// step 1: port A 0xFF -> B 0x00; a frame: line 246 = 9 8 7 6; no serial byte
 	oa::fw_io_t s1 = step(1, 528, {r(rec::OP_PIA_READ, 0, 0xFF), r(rec::OP_PIA_WRITE, 1, 0x00),
