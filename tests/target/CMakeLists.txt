@@ -47,3 +47,27 @@ add_test(NAME target_scan_matches_reference COMMAND target_scan)
 set_tests_properties(target_scan_matches_reference PROPERTIES LABELS target TIMEOUT 60
 	PASS_REGULAR_EXPRESSION "matches the reference")
 endif()
+
+# The 8031's own budget: the vision core built by SDCC for the MCS-51 (a separate CMake
+# project with its own toolchain, mcs51/) and one scan run on uCsim s51 as an 8031. The test
+# prints the cycle count and the time at 12 MHz; it fails when the result differs from the
+# reference or the internal stack leaves the 8031's 128 bytes.
+if(EXISTS ${PROJECT_SOURCE_DIR}/fw/include/oa/vision.h)
+	find_program(OA_SDCC sdcc REQUIRED)
+	find_program(OA_S51 s51 REQUIRED)
+	include(ExternalProject)
+	ExternalProject_Add(oa_mcs51
+		SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/mcs51
+		BINARY_DIR ${CMAKE_CURRENT_BINARY_DIR}/mcs51
+		CMAKE_ARGS --toolchain ${PROJECT_SOURCE_DIR}/tools/cmake/sdcc-mcs51.cmake
+			   -DCMAKE_C_COMPILER=${OA_SDCC}
+		INSTALL_COMMAND ""
+		BUILD_ALWAYS ON)
+	add_test(NAME mcs51_scan_cycles
+		 COMMAND ${CMAKE_COMMAND} -DS51=${OA_S51}
+			 -DIHX=${CMAKE_CURRENT_BINARY_DIR}/mcs51/scan51.ihx
+			 -DMEM=${CMAKE_CURRENT_BINARY_DIR}/mcs51/scan51.mem
+			 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/mcs51
+			 -P ${CMAKE_CURRENT_SOURCE_DIR}/mcs51/run_s51.cmake)
+	set_tests_properties(mcs51_scan_cycles PROPERTIES LABELS "target;mcs51" TIMEOUT 300)
+endif()

@@ -29,6 +29,7 @@ int main(int argc, char **argv)
 	       "digest 0x%04X %s\n",
 	       n, (unsigned)s.result.code_count, (unsigned)s.result.leftmost_col,
 	       (unsigned)s.result.rightmost_col, s.result.left, s.result.centre, s.result.right,
-	       (unsigned)scan_run_digest(&s.result), bad == 0 ? "matches the reference" : "MISMATCH");
+	       (unsigned)scan_run_digest(&s.result),
+	       bad == 0 ? "matches the reference" : "MISMATCH");
 	return bad;
 }

@@ -34,9 +34,9 @@ static void scan_fs_release(void *ctx)
 }
 
 static const struct oa_framestore_ops scan_fs_ops = {
-	scan_fs_freeze,
-	scan_fs_read_line,
-	scan_fs_release,
+    scan_fs_freeze,
+    scan_fs_read_line,
+    scan_fs_release,
 };
 
 int scan_run_init(struct scan_run *s)

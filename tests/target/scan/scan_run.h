@@ -17,7 +17,7 @@ struct scan_run {
 	struct oa_vision vision;
 	struct oa_framestore fs;
 	struct oa_vision_result result;
-	uint16_t frames;  /* frames frozen so far */
+	uint16_t frames;   /* frames frozen so far */
 	uint16_t bad_rows; /* read_line calls for rows the test frame does not hold */
 };
 
