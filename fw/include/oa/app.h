@@ -1,0 +1,297 @@
+/**
+ * @file
+ * @brief The supervisor: the only firmware entry point a board calls.
+ *
+ * It arbitrates the drives between the host navigation computer and the avoidance
+ * (subsumption: avoidance above host navigation), runs the scan loop and the majority poll,
+ * executes the motion primitives over the HCTL-1100 driver as appendix 3 does, and talks to the
+ * serial terminal (learning sequence, reports, the listing's messages).
+ *
+ * A board fills a `struct oa_app_board` with its PIA, frame store and serial port, keeps a
+ * `const struct oa_app_cfg` (start from oa_app_cfg_default()), calls oa_app_init() once and
+ * then oa_app_step() from its main loop, as often as it likes. Nothing waits: every wait of the
+ * listing (a key, a frame, a move) is a state.
+ *
+ * Sequence: at reset the learning-sequence offer ('Q' skips it and keeps the defaults, any
+ * other key asks for the calibration board and 'C'); then "Press 'C' to continue"; 'C' resets
+ * the motor controllers, stops both motors and hands the drives to the host; then one scan per
+ * frame while the host drives. On a first positive scan the unit takes the drives, stops both
+ * motors and scans two more frames; it starts the avoidance only if at least 2 of the 3 scans
+ * saw the obstacle, else it gives the drives back. During the avoidance each finished move is
+ * followed by a settling frame and a poll. DONE: both motors at zero velocity in
+ * proportional velocity mode, drives given back, the AGV STATUS REPORT. FAILED: both motors
+ * stopped, the drives KEPT (the host must not drive into the obstacle), FAILED DURING TURN or
+ * FAILED DURING ADVANCE, the report, and "Press 'C' to continue": 'C' gives the drives back,
+ * any other key re-initialises. A fault (a move not finished in time, the frame store not
+ * delivering, a bus error) is a safe stop the same way. While the host drives, 'R' prints the
+ * report; any other byte on the line is ignored.
+ *
+ * Time: `now_us` is a free-running 32-bit microsecond clock; it wraps after 71.6 minutes and
+ * every interval is taken as a wrap-safe unsigned difference, so only intervals (timeouts,
+ * at most 2^31 us) matter, never the absolute value.
+ */
+#ifndef OA_APP_H
+#define OA_APP_H
+
+#include <stdbool.h>
+#include <stddef.h>
+#include <stdint.h>
+
+#include "oa/avoid.h"
+#include "oa/hal.h"
+#include "oa/hctl1100.h"
+#include "oa/pia.h"
+#include "oa/poll.h"
+#include "oa/terminal.h"
+#include "oa/vision.h"
+
+/** @brief Motion primitives in encoder counts (appendix 3's constants). */
+struct oa_motion_cfg {
+	int32_t turn_counts;		 /**< TURN: each wheel, counts; listing 290h, 1..65535 */
+	int32_t turn_right_extra_counts; /**< added to both wheels on a right turn; listing 28h */
+	int32_t turn_left_extra_counts;	 /**< added to both wheels on a left turn; listing 0 */
+	int32_t advance_counts;		 /**< ADVANCE: both wheels, counts; listing 800h */
+};
+
+/** @brief Everything the firmware is configured with; const, owned by the board. */
+struct oa_app_cfg {
+	struct oa_vision_cfg vision; /**< the vision pipeline */
+	struct oa_avoid_cfg avoid;   /**< the avoidance state machine */
+	struct oa_hctl_cfg hctl;     /**< the motor controllers */
+	struct oa_motion_cfg motion; /**< TURN and ADVANCE */
+	struct oa_poll_cfg poll;     /**< the majority poll */
+	uint32_t move_timeout_us;    /**< a move not finished in this time is a fault, 1..2^31 */
+	uint32_t frame_timeout_us;   /**< no new frame in this time while scanning is a fault */
+	uint8_t settle_frames;	     /**< frames skipped after a move before its poll, 0..10 */
+	bool boot_dialogue;	     /**< run the learning-sequence offer at reset (listing) */
+	bool nul_delimiter;	     /**< end each message with a 0 byte (listing) */
+};
+
+/** @brief The board's hardware, as ops structs (see oa/hal.h and oa/pia.h). */
+struct oa_app_board {
+	struct oa_pia pia;	 /**< the 8255 to the motor-controller board */
+	struct oa_framestore fs; /**< the video frame store */
+	struct oa_serial serial; /**< the terminal line */
+};
+
+/** @brief Supervisor state. */
+enum oa_app_state {
+	OA_APP_STATE_OFFER = 0, /**< learning-sequence offer shown, waiting for a key */
+	OA_APP_STATE_POSITION,	/**< waiting for 'C' with the calibration board in view */
+	OA_APP_STATE_LEARN,	/**< learning the template from 8 frames */
+	OA_APP_STATE_PRESS_C,	/**< "Press 'C' to continue" shown, waiting */
+	OA_APP_STATE_SCAN,	/**< the host drives; one scan per frame */
+	OA_APP_STATE_POLL,	/**< drives taken, vehicle stopped, confirming 2 of 3 */
+	OA_APP_STATE_MOVING,	/**< a TURN or ADVANCE is running */
+	OA_APP_STATE_SETTLE,	/**< move finished, skipping settling frames */
+	OA_APP_STATE_MOVE_POLL, /**< polling after a move */
+	OA_APP_STATE_HALTED,	/**< avoidance FAILED: stopped, drives kept */
+	OA_APP_STATE_FAULT,	/**< a fault: stopped, drives kept */
+};
+
+/** @brief Events, in the order they can happen; the newest is kept with a sequence number. */
+enum oa_app_event {
+	OA_APP_EVENT_NONE = 0,	     /**< nothing yet */
+	OA_APP_EVENT_RUNNING,	     /**< scan loop started, host has the drives */
+	OA_APP_EVENT_LEARNED,	     /**< a template was learned */
+	OA_APP_EVENT_LEARN_FAILED,   /**< calibration rejected, defaults kept */
+	OA_APP_EVENT_OBSTACLE,	     /**< first positive scan: drives taken, vehicle stopped */
+	OA_APP_EVENT_POLL_REJECTED,  /**< fewer than 2 of 3 scans agreed: drives given back */
+	OA_APP_EVENT_AVOIDING,	     /**< poll confirmed: avoidance started */
+	OA_APP_EVENT_DONE,	     /**< back on the path: drives given back */
+	OA_APP_EVENT_FAILED_TURN,    /**< FAILED DURING TURN: stopped, drives kept */
+	OA_APP_EVENT_FAILED_ADVANCE, /**< FAILED DURING ADVANCE: stopped, drives kept */
+	OA_APP_EVENT_FAULT_MOVE,     /**< a move did not finish in time */
+	OA_APP_EVENT_FAULT_FRAME,    /**< the frame store stopped delivering */
+	OA_APP_EVENT_FAULT_IO,	     /**< a bus or driver error */
+	OA_APP_EVENT_RESUMED,	     /**< 'C' after a halt: drives given back */
+	OA_APP_EVENT_COUNT,	     /**< number of events (not an event) */
+};
+
+/** @brief Counters since init. */
+struct oa_app_counts {
+	uint32_t scans;		 /**< frames scanned */
+	uint32_t turns;		 /**< TURN moves finished */
+	uint32_t advances;	 /**< ADVANCE moves finished */
+	uint32_t detections;	 /**< first positive scans (polls started from the scan loop) */
+	uint32_t polls_rejected; /**< of which the poll rejected (false detections) */
+	uint32_t avoidances;	 /**< avoidances started */
+	uint32_t faults;	 /**< faults */
+};
+
+/** @brief Supervisor state, owned by the caller (about 3 KB). Read through the accessors. */
+struct oa_app {
+	const struct oa_app_cfg *cfg;	 /**< configuration, not copied */
+	struct oa_app_board board;	 /**< copied at init */
+	struct oa_vision vision;	 /**< vision state */
+	struct oa_vision_result scan;	 /**< the last scan */
+	struct oa_vision_learn learn;	 /**< calibration in progress */
+	struct oa_hctl hctl;		 /**< motor-controller driver */
+	struct oa_avoid avoid;		 /**< avoidance state machine */
+	struct oa_poll poll;		 /**< majority poll */
+	struct oa_terminal term;	 /**< serial terminal */
+	struct oa_app_counts counts;	 /**< counters */
+	enum oa_app_state state;	 /**< current state */
+	enum oa_avoid_cmd move;		 /**< the move running (MOVING) */
+	enum oa_avoid_phase shown_phase; /**< phase last announced on the terminal */
+	enum oa_app_event event;	 /**< newest event */
+	uint32_t event_seq;		 /**< events so far; changes with every event */
+	int fault_err;			 /**< the error behind the last fault, 0 or -OA_E... */
+	uint32_t since_us;		 /**< start of the current wait (move, frame) */
+	uint8_t settle_left;		 /**< settling frames still to skip */
+	bool started;			 /**< oa_app_step() has run once (since_us valid) */
+};
+
+/** @brief Type of a settable configuration field. */
+enum oa_app_field_type {
+	OA_APP_FIELD_UINT = 0, /**< unsigned integer of `size` bytes */
+	OA_APP_FIELD_INT = 1,  /**< signed integer of `size` bytes (enums too) */
+	OA_APP_FIELD_BOOL = 2, /**< bool, 0 or 1 */
+};
+
+/** @brief One configuration field that can be set by name (the harness's `overrides.fw`). */
+struct oa_app_cfg_field {
+	const char *name;	     /**< the name, e.g. "enough_advances" */
+	uint16_t offset;	     /**< byte offset in struct oa_app_cfg */
+	uint8_t size;		     /**< size in bytes: 1, 2 or 4 */
+	enum oa_app_field_type type; /**< how the bytes are read */
+	int32_t min;		     /**< least allowed value */
+	int32_t max;		     /**< greatest allowed value */
+	const char *doc;	     /**< unit and meaning, one line */
+};
+
+/**
+ * @brief Fill a configuration with the listing's defaults.
+ * @param[out] cfg vision, avoidance and HCTL-1100 defaults of their modules; TURN 290h (+28h
+ *             on right turns), ADVANCE 800h; move timeout 10 s, frame timeout 1 s, one
+ *             settling frame, the boot dialogue and NUL delimiters on.
+ */
+void oa_app_cfg_default(struct oa_app_cfg *cfg);
+
+/**
+ * @brief Check a configuration (every module's check and the supervisor's own ranges).
+ * @param[in] cfg the configuration.
+ * @retval 0 valid.
+ * @retval -OA_EINVAL a field out of range, or NULL.
+ */
+int oa_app_cfg_check(const struct oa_app_cfg *cfg);
+
+/**
+ * @brief The table of configuration fields settable by name.
+ * @param[out] count number of entries.
+ * @return the table, constant, in no particular order.
+ */
+const struct oa_app_cfg_field *oa_app_cfg_fields(size_t *count);
+
+/**
+ * @brief Set a configuration field by name.
+ * @param[in,out] cfg the configuration.
+ * @param[in] name field name from oa_app_cfg_fields().
+ * @param[in] value new value.
+ * @retval 0 set.
+ * @retval -OA_EINVAL no field has that name (or a NULL argument).
+ * @retval -OA_ERANGE value outside the field's min..max; nothing changed.
+ */
+int oa_app_cfg_set(struct oa_app_cfg *cfg, const char *name, int32_t value);
+
+/**
+ * @brief Read a configuration field by name.
+ * @param[in] cfg the configuration.
+ * @param[in] name field name.
+ * @param[out] value the value.
+ * @retval 0 read.
+ * @retval -OA_EINVAL no field has that name (or a NULL argument).
+ */
+int oa_app_cfg_get(const struct oa_app_cfg *cfg, const char *name, int32_t *value);
+
+/**
+ * @brief Initialise the supervisor; the host keeps the drives.
+ *
+ * Initialises the vision, the HCTL-1100 driver (PIA mode word, HOST/8031 to the host) and
+ * the terminal, and queues the learning-sequence offer (or, without the boot dialogue,
+ * "System is Now Running" and goes to the scan loop on the first step).
+ *
+ * @param[out] app the state.
+ * @param[in] cfg configuration; must outlive @p app.
+ * @param[in] board the hardware (copied).
+ * @retval 0 ready.
+ * @retval -OA_EINVAL a NULL argument or an invalid configuration.
+ */
+int oa_app_init(struct oa_app *app, const struct oa_app_cfg *cfg, const struct oa_app_board *board);
+
+/**
+ * @brief Run the supervisor once. Never waits.
+ * @param[in,out] app the state.
+ * @param[in] now_us free-running microsecond clock (wraps; see the file comment).
+ * @retval 0 stepped (faults are states and events, not return values).
+ * @retval -OA_EINVAL @p app is NULL.
+ */
+int oa_app_step(struct oa_app *app, uint32_t now_us);
+
+/**
+ * @brief Current state.
+ * @param[in] app the state.
+ * @return the state.
+ */
+enum oa_app_state oa_app_get_state(const struct oa_app *app);
+
+/**
+ * @brief Name a state.
+ * @param[in] state the state.
+ * @return a constant lower-case name ("scan", "poll", ...); "unknown" otherwise.
+ */
+const char *oa_app_state_name(enum oa_app_state state);
+
+/**
+ * @brief The last scan result.
+ * @param[in] app the state.
+ * @return the result (all zero before the first scan), owned by @p app.
+ */
+const struct oa_vision_result *oa_app_last_scan(const struct oa_app *app);
+
+/**
+ * @brief The avoidance state: phase, turnslog (nav.heading_steps), deverror
+ *        (nav.deviation_u), destheta, errtheta, canpass, passedyet, side.
+ * @param[in] app the state.
+ * @return the state machine, owned by @p app.
+ */
+const struct oa_avoid *oa_app_avoid(const struct oa_app *app);
+
+/**
+ * @brief The counters.
+ * @param[in] app the state.
+ * @return the counters, owned by @p app.
+ */
+const struct oa_app_counts *oa_app_counts(const struct oa_app *app);
+
+/**
+ * @brief The newest event.
+ * @param[in] app the state.
+ * @param[out] seq when not NULL, the number of events so far (changes with each event).
+ * @return the event.
+ */
+enum oa_app_event oa_app_last_event(const struct oa_app *app, uint32_t *seq);
+
+/**
+ * @brief Describe an event.
+ * @param[in] event the event.
+ * @return a constant one-line text ("obstacle detected, drives taken", ...).
+ */
+const char *oa_app_event_text(enum oa_app_event event);
+
+/**
+ * @brief The error behind the last fault.
+ * @param[in] app the state.
+ * @return 0 when no fault happened, else a negative OA_E... code (name it with
+ *         oa_strerror()).
+ */
+int oa_app_last_fault(const struct oa_app *app);
+
+/**
+ * @brief Whether the unit holds the drives (the host does not).
+ * @param[in] app the state.
+ * @return true while the avoidance owns the motor-controller board.
+ */
+bool oa_app_has_drives(const struct oa_app *app);
+
+#endif /* OA_APP_H */
