@@ -7,3 +7,6 @@ oa_sil_library(sil_hw)
 add_executable(hw_step_response bench/step_response.cpp)
 target_link_libraries(hw_step_response PRIVATE sil_hw oa_fw)
 oa_host_warnings(hw_step_response)
+add_test(NAME bench_hw_step_response_runs COMMAND hw_step_response)
+set_tests_properties(bench_hw_step_response_runs PROPERTIES LABELS bench TIMEOUT 300
+		     PASS_REGULAR_EXPRESSION "TURN \\(\\+290h/-290h\\) *: finished")

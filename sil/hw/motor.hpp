@@ -26,15 +26,22 @@
 
 namespace oa::sil::hw {
 
+// Defaults: the thesis gives only "350 W DC motors", the 5:1 worm gearboxes, 500-line encoders
+// and an 80 kg vehicle (7.3, 7.4). The rest is chosen, not measured: a 24 V supply; Kt = Ke =
+// 0.15 N m/A and R = 0.3 ohm (no-load 160 rad/s at the motor, about 1.2 m/s at the wheel; about
+// 480 W peak electrical input at half speed); J = rotor 3e-4 plus half the vehicle reflected
+// through the gear (40 kg x (38.9 mm)^2 / 25 = 2.4e-3); Coulomb 0.3 N m and viscous
+// 0.01 N m s/rad for the worm gear's losses. With these the listing's tuning gives the moves
+// the thesis calls "almost critically damped" (sil/README.md lists the benchmark's numbers).
 struct dc_motor_params {
-	double supply_v = 24.0;			  // H-bridge supply
-	double resistance_ohm = 0.3;		  // armature resistance
-	double torque_constant_nm_per_a = 0.06;	  // Kt; the back-EMF constant Ke (V s/rad) equals it
-	double inertia_kg_m2 = 2.7e-3;		  // at the motor shaft, including reflected load
-	double coulomb_friction_nm = 0.15;	  // at the motor shaft
-	double viscous_friction_nm_s_per_rad = 2e-3; // at the motor shaft
-	double gear_ratio = 5.0;		  // motor revolutions per wheel revolution
-	int encoder_lines = 500;		  // lines per motor revolution (x4 counts)
+	double supply_v = 24.0;			      // H-bridge supply
+	double resistance_ohm = 0.3;		      // armature resistance
+	double torque_constant_nm_per_a = 0.15;	      // Kt; the back-EMF constant Ke (V s/rad) equals it
+	double inertia_kg_m2 = 2.7e-3;		      // at the motor shaft, including reflected load
+	double coulomb_friction_nm = 0.3;	      // at the motor shaft
+	double viscous_friction_nm_s_per_rad = 0.01; // at the motor shaft
+	double gear_ratio = 5.0;		      // motor revolutions per wheel revolution
+	int encoder_lines = 500;		      // lines per motor revolution (x4 counts)
 };
 
 class dc_motor {

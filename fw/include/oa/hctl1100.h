@@ -36,6 +36,10 @@
 
 #include "oa/pia.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /** @brief Port C bit 0: OE of motor B (active low). Wiring decoded from the listing. */
 #define OA_HCTL_PC_OEB 0u
 /** @brief Port C bit 1: HOST/8031 master select; high = host owns the drives. */
@@ -109,12 +113,15 @@ struct oa_hctl_cfg {
 	uint16_t tolerance_counts; /**< move finished when |command - actual| < this; listing 40h */
 };
 
-/** @brief Initializer for a `const struct oa_hctl_cfg` with the listing's values. */
+/**
+ * @brief Initializer for a `const struct oa_hctl_cfg` with the listing's values.
+ *
+ * Positional (in member order) so that C++17 code, the harness, can use it too.
+ */
 #define OA_HCTL_CFG_LISTING                                                                        \
 	{                                                                                          \
-		.gain_k = 0x05u, .zero_a = 0xE5u, .pole_b = 0x40u, .sample_timer = 0x20u,          \
-		.pwm_init = 0x64u, .status = OA_HCTL_STATUS_SIGN_INHIBIT, .accel_q8_8 = 0x0001u,   \
-		.max_vel_counts = 0x01u, .tolerance_counts = 0x40u                                 \
+		0x05u, 0xE5u, 0x40u, 0x20u, 0x64u, OA_HCTL_STATUS_SIGN_INHIBIT, 0x0001u, 0x01u,    \
+		    0x40u                                                                          \
 	}
 
 /** @brief Driver state (caller-owned; one instance drives both chips of one board). */
@@ -524,5 +531,9 @@ int oa_hctl_stop(struct oa_hctl *h);
  * @retval -OA_EINVAL @p h is NULL. @retval -OA_EBUSY the host owns the board.
  */
 int oa_hctl_configure_both(struct oa_hctl *h);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* OA_HCTL1100_H */

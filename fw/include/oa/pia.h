@@ -19,6 +19,10 @@
 #include <stdbool.h>
 #include <stdint.h>
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /** @brief Ports of the 8255 PIA (addresses A1:A0 of the chip). */
 enum oa_pia_port {
 	OA_PIA_PORT_A = 0,  /**< port A: data read back from the motor controllers */
@@ -122,5 +126,9 @@ int oa_pia_write(const struct oa_pia *pia, enum oa_pia_port port, uint8_t value)
  * @retval -OA_EINVAL a NULL argument, or @p port is the control register or not a port.
  */
 int oa_pia_read(const struct oa_pia *pia, enum oa_pia_port port, uint8_t *value);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* OA_PIA_H */
