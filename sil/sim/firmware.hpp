@@ -1,0 +1,50 @@
+// The firmware as the simulation loop sees it: the real oa_app on the sil board, stepped at a
+// fixed tick, and the few read-outs the metrics need. firmware.cpp binds it to fw/app.
+#pragma once
+
+#include "scenario/scenario.hpp"
+#include "sim/observer.hpp"
+
+extern "C" {
+#include "oa_board_sil.h"
+}
+
+#include <cstdint>
+#include <memory>
+#include <string>
+
+namespace oa::sil {
+
+// What the firmware reports about itself (its telemetry accessors), sampled after each step.
+struct fw_status {
+	bool present = false;	   // false: no firmware linked (the host drives alone)
+	int turns = 0;		   // TURN moves completed
+	int advances = 0;	   // ADVANCE moves completed
+	int scans = 0;		   // frames the vision processed
+	bool halted_cannot_pass = false; // FAILED: cannot pass / aisle limit, keeps the drives
+	bool halted_fault = false;	 // a safe stop on a fault, keeps the drives
+	std::string phase = "idle";	 // the avoidance phase name
+	std::string fail_reason;	 // why it halted, for the event detail
+	int turnslog_steps = 0;
+	int deviation_u = 0;
+	bool poll_active = false;	 // confirming (majority poll), vehicle stopped
+	bool recovering = false;	 // RECOVER
+	bool avoiding = false;		 // TURNAGV / ADVANCEAGV
+};
+
+class firmware {
+public:
+	virtual ~firmware() = default;
+	virtual void step(std::uint32_t now_us) = 0;
+	virtual fw_status status() const = 0;
+	// The last scan, if one completed in the last step (for the observer).
+	virtual bool take_scan(scan_sample &out) = 0;
+	virtual bool take_avoid(avoid_sample &out) = 0;
+};
+
+// The firmware on the board, configured from the scenario (aisle limit from "aisle",
+// overrides.fw applied by name). Throws scenario_error naming "overrides.fw.<name>" for a
+// name or value the firmware's configuration table rejects.
+std::unique_ptr<firmware> make_firmware(oa_board_sil *board, const scenario &sc);
+
+} // namespace oa::sil
