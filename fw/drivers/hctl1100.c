@@ -247,8 +247,7 @@ int oa_hctl_set_flag(struct oa_hctl *h, enum oa_hctl_motor m, enum oa_hctl_flag 
 	if (rc != 0) {
 		return rc;
 	}
-	if ((int)flag < (int)OA_HCTL_F0_PROFILE || (int)flag > (int)OA_HCTL_F5_INTEGRAL_VEL ||
-	    flag == OA_HCTL_F1_INIT_IDLE) {
+	if ((unsigned)flag > (unsigned)OA_HCTL_F5_INTEGRAL_VEL || flag == OA_HCTL_F1_INIT_IDLE) {
 		return -OA_EINVAL;
 	}
 	reg_write(h, m, HCTL_REG_FLAG, (uint8_t)((unsigned)flag | (value ? HCTL_FLAG_SET : 0u)));
