@@ -71,3 +71,16 @@ if(EXISTS ${PROJECT_SOURCE_DIR}/fw/include/oa/vision.h)
 			 -P ${CMAKE_CURRENT_SOURCE_DIR}/mcs51/run_s51.cmake)
 	set_tests_properties(mcs51_scan_cycles PROPERTIES LABELS "target;mcs51" TIMEOUT 300)
 endif()
+
+# The firmware image itself under QEMU: it offers the learning sequence on the semihosting
+# console, takes 'Q' and 'C' from UART0, and with no motor-controller board and no digitiser
+# on the bus (QEMU's PSRAM stands in for the external bus) it must end in the safe stop with
+# the drives kept, never hang or run on. timeout ends QEMU, since main never returns.
+if(TARGET oa_fw_mps2_an386)
+	list(JOIN CMAKE_CROSSCOMPILING_EMULATOR " " oa_emulator)
+	add_test(NAME board_image_without_motor_board_stops_safely
+		 COMMAND sh -c "printf QC | timeout 5 ${oa_emulator} $<TARGET_FILE:oa_fw_mps2_an386> 2>&1")
+	set_tests_properties(board_image_without_motor_board_stops_safely PROPERTIES
+		LABELS target TIMEOUT 30 PASS_REGULAR_EXPRESSION
+		"LEARNING SEQUENCE.*Learning Sequence Aborted.*FAULT: AGV STOPPED, DRIVES KEPT")
+endif()

@@ -1,0 +1,166 @@
+#include "board.h"
+
+#include "oa/err.h"
+#include "semihost.h"
+
+/* CMSDK APB UART: DATA, STATE (bit 1 RX full), CTRL (bit 1 RX enable), BAUDDIV. */
+#define UART_DATA	  0u
+#define UART_STATE	  1u
+#define UART_CTRL	  2u
+#define UART_BAUDDIV	  4u
+#define UART_STATE_RXFULL 0x2u
+#define UART_CTRL_TX_RX	  0x3u
+/* 25 MHz / 9600 baud; QEMU accepts any divider of 16 or more. */
+#define UART_BAUDDIV_9600 2604u
+
+/* CMSDK APB timer: CTRL (bit 0 enable), VALUE (counts down), RELOAD. */
+#define TIMER_CTRL	   0u
+#define TIMER_VALUE	   1u
+#define TIMER_RELOAD	   2u
+#define TIMER_TICKS_PER_US (OA_BOARD_TIMER_HZ / 1000000u)
+
+/* --- PIA: an 8255 on the external bus --------------------------------------------------- */
+
+static void board_pia_write(void *ctx, enum oa_pia_port port, uint8_t value)
+{
+	struct oa_board *b = ctx;
+
+	b->pia[(uint32_t)port * (OA_BOARD_PIA_STRIDE / 4u)] = value;
+}
+
+static uint8_t board_pia_read(void *ctx, enum oa_pia_port port)
+{
+	struct oa_board *b = ctx;
+
+	return (uint8_t)(b->pia[(uint32_t)port * (OA_BOARD_PIA_STRIDE / 4u)] & 0xffu);
+}
+
+static const struct oa_pia_ops board_pia_ops = {
+    board_pia_write,
+    board_pia_read,
+};
+
+/* --- frame store: a memory window with a capture counter and a freeze line ------------- */
+
+static int board_fs_freeze(void *ctx)
+{
+	struct oa_board *b = ctx;
+	uint32_t seq = *b->fs_seq;
+
+	if (seq == b->fs_released_seq) {
+		return -OA_EAGAIN;
+	}
+	*b->fs_ctrl = 1u;
+	b->fs_frozen_seq = seq;
+	b->fs_frozen = 1u;
+	return 0;
+}
+
+static int board_fs_read_line(void *ctx, uint16_t row, uint8_t *line, uint16_t len)
+{
+	struct oa_board *b = ctx;
+	const volatile uint8_t *src;
+	uint16_t i;
+
+	if (row >= 256u || len > 256u) {
+		return -OA_EINVAL;
+	}
+	if (b->fs_frozen == 0u) {
+		return -OA_EIO;
+	}
+	src = b->fs + (uint32_t)row * 256u;
+	for (i = 0u; i < len; i++) {
+		line[i] = src[i];
+	}
+	return 0;
+}
+
+static void board_fs_release(void *ctx)
+{
+	struct oa_board *b = ctx;
+
+	b->fs_released_seq = b->fs_frozen_seq;
+	b->fs_frozen = 0u;
+	*b->fs_ctrl = 0u;
+}
+
+static const struct oa_framestore_ops board_fs_ops = {
+    board_fs_freeze,
+    board_fs_read_line,
+    board_fs_release,
+};
+
+/* --- serial: transmit on the semihosting console, receive from UART0 -------------------- */
+
+static int board_serial_getc(void *ctx)
+{
+	struct oa_board *b = ctx;
+
+	if ((b->uart[UART_STATE] & UART_STATE_RXFULL) == 0u) {
+		return -OA_EAGAIN;
+	}
+	return (int)(b->uart[UART_DATA] & 0xffu);
+}
+
+static int board_serial_putc(void *ctx, uint8_t c)
+{
+	struct oa_board *b = ctx;
+
+	/* The listing ends each message with a NUL for its terminal; a console shows none. */
+	if (c != 0u && b->stdout_handle >= 0) {
+		(void)oa_semihost_write(b->stdout_handle, &c, 1u);
+	}
+	return 0;
+}
+
+static const struct oa_serial_ops board_serial_ops = {
+    board_serial_getc,
+    board_serial_putc,
+};
+
+/* --- board ------------------------------------------------------------------------------ */
+
+void oa_board_init(struct oa_board *b, struct oa_app_board *board)
+{
+	b->pia = (volatile uint32_t *)OA_BOARD_PIA_BASE;
+	b->fs = (const volatile uint8_t *)OA_BOARD_FS_BASE;
+	b->fs_seq = (volatile uint32_t *)OA_BOARD_FS_SEQ;
+	b->fs_ctrl = (volatile uint32_t *)OA_BOARD_FS_CTRL;
+	b->uart = (volatile uint32_t *)OA_BOARD_UART0_BASE;
+	b->timer = (volatile uint32_t *)OA_BOARD_TIMER0_BASE;
+	b->fs_released_seq = *b->fs_seq;
+	b->fs_frozen_seq = b->fs_released_seq;
+	b->fs_frozen = 0u;
+	b->stdout_handle = oa_semihost_open_stdout();
+
+	b->uart[UART_BAUDDIV] = UART_BAUDDIV_9600;
+	b->uart[UART_CTRL] = UART_CTRL_TX_RX;
+
+	b->timer[TIMER_CTRL] = 0u;
+	b->timer[TIMER_RELOAD] = 0xffffffffu;
+	b->timer[TIMER_VALUE] = 0xffffffffu;
+	b->timer[TIMER_CTRL] = 1u;
+	b->timer_last = b->timer[TIMER_VALUE];
+	b->timer_rem_ticks = 0u;
+	b->now_us = 0u;
+
+	board->pia.ops = &board_pia_ops;
+	board->pia.ctx = b;
+	board->fs.ops = &board_fs_ops;
+	board->fs.ctx = b;
+	board->serial.ops = &board_serial_ops;
+	board->serial.ctx = b;
+}
+
+uint32_t oa_board_now_us(struct oa_board *b)
+{
+	uint32_t value = b->timer[TIMER_VALUE];
+	/* The timer counts down and reloads 0xffffffff: the elapsed ticks are the wrap-safe
+	 * difference, valid while oa_board_now_us() runs at least every 171 s. */
+	uint32_t ticks = (b->timer_last - value) + b->timer_rem_ticks;
+
+	b->timer_last = value;
+	b->now_us += ticks / TIMER_TICKS_PER_US;
+	b->timer_rem_ticks = ticks % TIMER_TICKS_PER_US;
+	return b->now_us;
+}

@@ -1,0 +1,67 @@
+/**
+ * @file
+ * @brief The mps2-an386 board's HAL: the 8255 PIA and the frame store as memory-mapped
+ *        devices on the board's external bus, the serial line on the semihosting console and
+ *        UART0, the tick from the APB timer 0. See README.md for the memory map.
+ *
+ * All state is in `struct oa_board`, owned by main. Nothing blocks: the serial transmitter
+ * always accepts (semihosting writes complete before returning), the receiver answers
+ * -OA_EAGAIN when UART0 holds no byte.
+ */
+#ifndef OA_BOARD_MPS2_AN386_H
+#define OA_BOARD_MPS2_AN386_H
+
+#include <stdint.h>
+
+#include "oa/app.h"
+
+/** @brief External bus window of the 8255: ports A, B, C and control, one per 32-bit word. */
+#define OA_BOARD_PIA_BASE 0x21010000u
+/** @brief Address step between the 8255's registers (A1:A0 wired to bus A3:A2). */
+#define OA_BOARD_PIA_STRIDE 4u
+/** @brief Frame store memory window: 256 x 256 bytes, row-major, row 0 at the top. */
+#define OA_BOARD_FS_BASE 0x21000000u
+/** @brief Frame store capture counter (read): +1 for every complete frame captured. */
+#define OA_BOARD_FS_SEQ (OA_BOARD_FS_BASE + 0x10000u - 8u)
+/** @brief Frame store control (write): 1 freezes the store, 0 lets the digitiser capture. */
+#define OA_BOARD_FS_CTRL (OA_BOARD_FS_BASE + 0x10000u - 4u)
+/** @brief CMSDK APB UART0 (receive side of the terminal line). */
+#define OA_BOARD_UART0_BASE 0x40004000u
+/** @brief CMSDK APB timer 0: the tick source. */
+#define OA_BOARD_TIMER0_BASE 0x40000000u
+/** @brief Clock of the APB timer: the board's 25 MHz system clock. */
+#define OA_BOARD_TIMER_HZ 25000000u
+
+/** @brief The board's state: the bus windows and the devices' bookkeeping. */
+struct oa_board {
+	volatile uint32_t *pia;	    /**< 8255 registers, OA_BOARD_PIA_STRIDE apart */
+	const volatile uint8_t *fs; /**< frame store pixels */
+	volatile uint32_t *fs_seq;  /**< capture counter */
+	volatile uint32_t *fs_ctrl; /**< freeze control */
+	volatile uint32_t *uart;    /**< UART0 registers */
+	volatile uint32_t *timer;   /**< timer 0 registers */
+	uint32_t fs_released_seq;   /**< capture counter when the store was last released */
+	uint32_t fs_frozen_seq;	    /**< capture counter of the frozen frame */
+	uint8_t fs_frozen;	    /**< 1 while the store is frozen */
+	int32_t stdout_handle;	    /**< semihosting handle of the console, or -1 */
+	uint32_t timer_last;	    /**< timer value at the last oa_board_now_us() */
+	uint32_t timer_rem_ticks;   /**< ticks not yet counted as a whole microsecond */
+	uint32_t now_us;	    /**< the free-running microsecond clock */
+};
+
+/**
+ * @brief Set up the board (timer running, UART0 receiver on, console opened) and fill the
+ *        firmware's view of it.
+ * @param[out] b     board state.
+ * @param[out] board the PIA, frame store and serial ops for oa_app_init().
+ */
+void oa_board_init(struct oa_board *b, struct oa_app_board *board);
+
+/**
+ * @brief Read the tick: the free-running microsecond clock (wraps at 2^32).
+ * @param[in,out] b board state.
+ * @return microseconds since oa_board_init().
+ */
+uint32_t oa_board_now_us(struct oa_board *b);
+
+#endif /* OA_BOARD_MPS2_AN386_H */

@@ -1,0 +1,23 @@
+/*
+ * The firmware image's main loop: set up the board, then step the supervisor from the tick,
+ * for ever. The supervisor never waits, so the loop runs as fast as the core allows; every
+ * timing decision uses the microsecond clock passed in.
+ */
+#include "board.h"
+
+int main(void)
+{
+	static struct oa_board b;
+	static struct oa_app_cfg cfg;
+	static struct oa_app app;
+	struct oa_app_board board;
+
+	oa_board_init(&b, &board);
+	oa_app_cfg_default(&cfg);
+	if (oa_app_init(&app, &cfg, &board) != 0) {
+		return 1;
+	}
+	for (;;) {
+		(void)oa_app_step(&app, oa_board_now_us(&b));
+	}
+}
