@@ -3,6 +3,7 @@
 // settling time and move duration in simulated time. Usage: hw_step_response [--csv FILE]
 // (the CSV holds the step-response trace: t_ms, command, actual, motor command).
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -146,6 +147,19 @@ int main(int argc, char **argv)
 		std::printf("%-22s: finished (F0 clear, |error| < 40h) after %6.0f ms, overshoot %3.0f "
 			    "counts, error 1 s later %d counts, peak |MC| %d\n",
 			    mv.name, r.finished_ms, r.overshoot_counts, r.final_error, r.peak_mc);
+	}
+	// Emulation speed (the wall clock is read only to report it): both chips and both drives.
+	{
+		rig r;
+		oa_hctl_start_prop_velocity(&r.drv, OA_HCTL_MOTOR_A, 3 * 16);
+		oa_hctl_start_prop_velocity(&r.drv, OA_HCTL_MOTOR_B, -3 * 16);
+		const auto t0 = std::chrono::steady_clock::now();
+		r.board.advance_clock(10 * clk_hz);
+		const double wall_s =
+			std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+		std::printf("emulation speed: 10 s of motor board (2 chips + 2 drives, %u clocks per "
+			    "drive step) in %.3f s wall = %.1f x real time\n",
+			    hw::motor_board_params{}.chunk_clocks, wall_s, 10.0 / wall_s);
 	}
 	if (csv) {
 		std::fclose(csv);
