@@ -51,6 +51,15 @@ endif()
 
 find_package(Python3 3.9 REQUIRED COMPONENTS Interpreter)
 
+if(OA_FUZZ)
+	# Fuzzing build (preset fuzz): only what the fuzz targets need, all of it instrumented.
+	add_compile_options(-fsanitize=fuzzer-no-link)
+	add_subdirectory(fw)
+	add_subdirectory(tests/unit)
+	add_subdirectory(tests/fuzz)
+	return()
+endif()
+
 add_subdirectory(fw)
 add_subdirectory(sil)
 add_subdirectory(tests)
