@@ -676,3 +676,30 @@ int oa_hctl_stop(struct oa_hctl *h)
 
 	return rc != 0 ? rc : oa_hctl_start_prop_velocity(h, OA_HCTL_MOTOR_B, 0);
 }
+
+int oa_hctl_set_commutator(struct oa_hctl *h, enum oa_hctl_motor m,
+			   const struct oa_hctl_commutator *c)
+{
+	int rc = check(h, m);
+
+	if (rc != 0) {
+		return rc;
+	}
+	if (c == NULL || c->ring > 0x7Fu) {
+		return -OA_EINVAL;
+	}
+	reg_write(h, m, HCTL_REG_COMMUT_RING, c->ring);
+	reg_write(h, m, HCTL_REG_COMMUT_VTIM, c->velocity_timer);
+	reg_write(h, m, HCTL_REG_COMMUT_X, c->x);
+	reg_write(h, m, HCTL_REG_COMMUT_Y, c->y);
+	reg_write(h, m, HCTL_REG_COMMUT_OFS, (uint8_t)c->offset);
+	reg_write(h, m, HCTL_REG_COMMUT_MAXAD, c->max_advance);
+	return 0;
+}
+
+int oa_hctl_clear_positions(struct oa_hctl *h)
+{
+	int rc = oa_hctl_clear_actual_position(h, OA_HCTL_MOTOR_A);
+
+	return rc != 0 ? rc : oa_hctl_clear_actual_position(h, OA_HCTL_MOTOR_B);
+}

@@ -602,6 +602,7 @@ void hctl1100::do_sample()
 	++samples_;
 	const std::int32_t diff = wrap24(std::int64_t{actual_} - actual_prev_);
 	actual_prev_ = actual_;
+	sample_vel_ = diff;
 	switch (state_) {
 	case state::reset:
 	case state::init_idle:

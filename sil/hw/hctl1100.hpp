@@ -163,6 +163,10 @@ public:
 	std::uint8_t flags() const { return flags_; }
 	std::int32_t actual_position() const { return actual_; }
 	std::int32_t command_position() const { return cmd_pos_; }
+	// Counts moved during the last sample period (kept in every mode, for telemetry); the
+	// chip's own R35H:R34H is computed only in proportional-velocity mode.
+	std::int32_t sample_velocity() const { return sample_vel_; }
+	std::int16_t actual_velocity_register() const { return actual_vel_; }
 	std::int32_t filter_x_prev() const { return x_prev_; }
 	std::int32_t filter_mc_prev() const { return mc_prev_; }
 	const std::vector<event> &events() const { return events_; }
@@ -206,6 +210,7 @@ private:
 	std::uint8_t act_latch_[2] = {0, 0}; // MSB, mid latched by an R14H read
 	std::uint8_t preset_stage_[2] = {0, 0};
 	std::int16_t actual_vel_ = 0;
+	std::int32_t sample_vel_ = 0;
 
 	std::int32_t x_prev_ = 0;
 	std::int32_t mc_prev_ = 0;

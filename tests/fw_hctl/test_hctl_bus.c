@@ -416,6 +416,29 @@ static void move_is_finished_only_with_f0_clear_and_both_errors_below_40h(void)
 	OA_CHECK(!done);
 }
 
+static void commutator_registers_are_written_r18_to_r1f(void)
+{
+	static const uint8_t want[][2] = {{0x18, 0x30}, {0x19, 0x05}, {0x1A, 0x08},
+					  {0x1B, 0x08}, {0x1C, 0xFE}, {0x1F, 0x10}};
+	const struct oa_hctl_commutator c = {0x30, 0x05, 0x08, 0x08, -2, 0x10};
+	const struct oa_hctl_commutator bad = {0x80, 0, 0, 0, 0, 0};
+
+	setup(true);
+	OA_CHECK_EQ(oa_hctl_set_commutator(&hctl, OA_HCTL_MOTOR_A, &c), 0);
+	check_writes(0, 0, want, OA_TEST_COUNT(want));
+	OA_CHECK_EQ(oa_hctl_set_commutator(&hctl, OA_HCTL_MOTOR_A, &bad), -OA_EINVAL);
+	OA_CHECK_EQ(oa_hctl_set_commutator(&hctl, OA_HCTL_MOTOR_A, NULL), -OA_EINVAL);
+}
+
+static void clear_positions_writes_r13h_on_both_chips(void)
+{
+	setup(true);
+	OA_CHECK_EQ(oa_hctl_clear_positions(&hctl), 0);
+	OA_CHECK_EQ(fake.n_tx, 2);
+	OA_CHECK(!fake.tx[0].is_read && fake.tx[0].chip == 0 && fake.tx[0].reg == 0x13);
+	OA_CHECK(!fake.tx[1].is_read && fake.tx[1].chip == 1 && fake.tx[1].reg == 0x13);
+}
+
 static void stop_puts_both_in_proportional_velocity_at_zero(void)
 {
 	static const uint8_t want[][2] = {
@@ -464,6 +487,9 @@ int main(void)
 		 trapezoid_move_follows_init_clear_zero_profile_start},
 		{"move_is_finished_only_with_f0_clear_and_both_errors_below_40h",
 		 move_is_finished_only_with_f0_clear_and_both_errors_below_40h},
+		{"commutator_registers_are_written_r18_to_r1f",
+		 commutator_registers_are_written_r18_to_r1f},
+		{"clear_positions_writes_r13h_on_both_chips", clear_positions_writes_r13h_on_both_chips},
 		{"stop_puts_both_in_proportional_velocity_at_zero",
 		 stop_puts_both_in_proportional_velocity_at_zero},
 	};

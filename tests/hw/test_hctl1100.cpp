@@ -437,6 +437,12 @@ TEST(Hctl1100, ProportionalVelocityDrivesKTimesTheVelocityErrorOver4)
 	EXPECT_EQ(c.motor_command(), 32); // (64/4) * (5 - 3)
 	EXPECT_EQ(c.bus_read(0x34), 3);
 	EXPECT_EQ(c.bus_read(0x35), 0);
+	EXPECT_EQ(c.sample_velocity(), 3);
+	c.inject_counts(-7);
+	c.step_samples(1);
+	EXPECT_EQ(c.actual_velocity_register(), -7);
+	EXPECT_EQ(c.bus_read(0x34), 0xF9);
+	EXPECT_EQ(c.bus_read(0x35), 0xFF);
 }
 
 TEST(Hctl1100, PwmDutyIsTheCommandInHundredthsOfThePeriod)

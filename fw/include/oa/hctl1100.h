@@ -524,6 +524,36 @@ int oa_hctl_move_finished(struct oa_hctl *h, bool *finished);
  */
 int oa_hctl_stop(struct oa_hctl *h);
 
+/** @brief Commutator registers R18H-R1FH (for brushless motors; unused by the DC drives). */
+struct oa_hctl_commutator {
+	uint8_t ring;		/**< R18H ring, 00h..7Fh, counts per electrical cycle */
+	uint8_t velocity_timer; /**< R19H velocity timer */
+	uint8_t x;		/**< R1AH X: interval with one phase on */
+	uint8_t y;		/**< R1BH Y: phase overlap; X + Y = ring / phases */
+	int8_t offset;		/**< R1CH offset, two's complement */
+	uint8_t max_advance;	/**< R1FH maximum phase advance */
+};
+
+/**
+ * @brief Write the commutator registers R18H, R19H, R1AH, R1BH, R1CH, R1FH in that order.
+ * @param[in,out] h driver state.
+ * @param[in]     m the controller.
+ * @param[in]     c the values; ring above 7Fh is refused.
+ * @retval 0 written.
+ * @retval -OA_EINVAL bad argument, NULL @p c or ring above 7Fh.
+ * @retval -OA_EBUSY the host owns the board.
+ */
+int oa_hctl_set_commutator(struct oa_hctl *h, enum oa_hctl_motor m,
+			   const struct oa_hctl_commutator *c);
+
+/**
+ * @brief Clear the actual position of both controllers (R13H on A, then on B).
+ * @param[in,out] h driver state.
+ * @retval 0 both cleared.
+ * @retval -OA_EINVAL @p h is NULL. @retval -OA_EBUSY the host owns the board.
+ */
+int oa_hctl_clear_positions(struct oa_hctl *h);
+
 /**
  * @brief Configure both controllers (oa_hctl_configure() on A then B).
  * @param[in,out] h driver state.
