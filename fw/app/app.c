@@ -355,6 +355,32 @@ bool oa_app_has_drives(const struct oa_app *app)
 	return oa_hctl_has_drives(&app->hctl);
 }
 
+int oa_app_load_settings(struct oa_app *app, const uint8_t *buf, size_t len)
+{
+	struct oa_settings s;
+	int rc;
+
+	if (app == NULL || buf == NULL) {
+		return -OA_EINVAL;
+	}
+	rc = oa_settings_unpack(buf, len, &s);
+	if (rc != 0) {
+		return rc;
+	}
+	return oa_vision_set_template(&app->vision, &s.tmpl) == 0 ? 0 : -OA_EBADMSG;
+}
+
+int oa_app_save_settings(const struct oa_app *app, uint8_t buf[OA_SETTINGS_SIZE])
+{
+	struct oa_settings s;
+
+	if (app == NULL || buf == NULL) {
+		return -OA_EINVAL;
+	}
+	s.tmpl = app->vision.tmpl;
+	return oa_settings_pack(&s, buf);
+}
+
 /* --- helpers ---------------------------------------------------------------------------- */
 
 static void emit(struct oa_app *app, enum oa_app_event ev)

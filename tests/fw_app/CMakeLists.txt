@@ -6,3 +6,4 @@ oa_add_fw_test(test_fw_terminal SOURCES test_terminal.c fakes.c LABELS app)
 oa_add_fw_test(test_fw_app SOURCES test_app.c fakes.c ${PROJECT_SOURCE_DIR}/tests/fw_hctl/fake_pia.c
 	       LABELS app)
 target_include_directories(test_fw_app PRIVATE ${PROJECT_SOURCE_DIR}/tests/fw_hctl)
+oa_add_fw_test(test_fw_settings SOURCES test_settings.c LABELS app)

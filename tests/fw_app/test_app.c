@@ -748,6 +748,57 @@ static void app_cfg_table_names_are_unique_and_defaults_in_range(void)
 	OA_CHECK_EQ(oa_app_cfg_check(&cfg), 0);
 }
 
+static void app_learned_template_survives_a_power_cycle(void)
+{
+	uint8_t rec[OA_SETTINGS_SIZE];
+	int i;
+
+	setup();
+	boot();
+	key('L');
+	key('C');
+	for (i = 0; i < 8; i++) {
+		frame(VIEW_BOARD);
+	}
+	OA_CHECK_EQ(oa_app_last_event(&app, NULL), OA_APP_EVENT_LEARNED);
+	OA_CHECK_EQ(oa_app_save_settings(&app, rec), 0);
+	boot(); /* power cycle: defaults again */
+	OA_CHECK_EQ(app.vision.tmpl.t3_max_px, 24);
+	OA_CHECK_EQ(oa_app_load_settings(&app, rec, sizeof(rec)), 0);
+	OA_CHECK(app.vision.tmpl.t3_max_px != 24);
+	rec[5] ^= 0x01u; /* corrupted storage: defaults stay */
+	boot();
+	OA_CHECK_EQ(oa_app_load_settings(&app, rec, sizeof(rec)), -OA_EBADMSG);
+	OA_CHECK_EQ(app.vision.tmpl.t3_max_px, 24);
+}
+
+static void app_hand_over_order_on_the_pia(void)
+{
+	int i, last_c = -1;
+
+	setup();
+	boot_running();
+	pia.n_ops = 0;
+	frame(VIEW_LEFT);
+	/* the very first access is the port C write that takes the drives */
+	OA_CHECK(pia.n_ops > 0);
+	OA_CHECK(!pia.ops[0].is_read && pia.ops[0].port == OA_PIA_PORT_C &&
+		 (pia.ops[0].value & FK_HOST) == 0u);
+	frame(VIEW_CLEAR);
+	pia.n_ops = 0;
+	pia.n_tx = 0;
+	frame(VIEW_CLEAR); /* poll rejects: stop, then give back */
+	for (i = 0; i < pia.n_ops; i++) {
+		if (!pia.ops[i].is_read && pia.ops[i].port == OA_PIA_PORT_C) {
+			last_c = i;
+		}
+	}
+	OA_CHECK(last_c == pia.n_ops - 1); /* nothing after the hand-back */
+	OA_CHECK(last_c >= 0 && (pia.ops[last_c].value & FK_HOST) != 0u);
+	OA_CHECK(stopped_both());
+	OA_CHECK_EQ(fake_pia_violations(&pia), 0);
+}
+
 static void app_init_rejects_bad_arguments(void)
 {
 	struct oa_app_board b;
@@ -801,6 +852,8 @@ int main(void)
 		CASE(app_cfg_fields_set_and_get_by_name),
 		CASE(app_cfg_rejects_unknown_names_and_bad_values),
 		CASE(app_cfg_table_names_are_unique_and_defaults_in_range),
+		CASE(app_learned_template_survives_a_power_cycle),
+		CASE(app_hand_over_order_on_the_pia),
 		CASE(app_init_rejects_bad_arguments),
 	};
 	return oa_test_run("app", cases, OA_TEST_COUNT(cases));

@@ -42,6 +42,7 @@
 #include "oa/hctl1100.h"
 #include "oa/pia.h"
 #include "oa/poll.h"
+#include "oa/settings.h"
 #include "oa/terminal.h"
 #include "oa/vision.h"
 
@@ -286,6 +287,29 @@ const char *oa_app_event_text(enum oa_app_event event);
  *         oa_strerror()).
  */
 int oa_app_last_fault(const struct oa_app *app);
+
+/**
+ * @brief Load persisted settings (a record saved by oa_app_save_settings()).
+ *
+ * Call after oa_app_init() and before the first step. A bad record (erased or corrupted
+ * storage) changes nothing: the configuration's template stays in force.
+ * @param[in,out] app the state.
+ * @param[in] buf the record.
+ * @param[in] len its length in bytes.
+ * @retval 0 the stored template is in force.
+ * @retval -OA_EBADMSG the record failed its checks (size, magic, version, CRC, template).
+ * @retval -OA_EINVAL a NULL argument.
+ */
+int oa_app_load_settings(struct oa_app *app, const uint8_t *buf, size_t len);
+
+/**
+ * @brief Pack the template in force for storage (after ::OA_APP_EVENT_LEARNED).
+ * @param[in] app the state.
+ * @param[out] buf OA_SETTINGS_SIZE bytes.
+ * @retval 0 packed.
+ * @retval -OA_EINVAL a NULL argument.
+ */
+int oa_app_save_settings(const struct oa_app *app, uint8_t buf[OA_SETTINGS_SIZE]);
 
 /**
  * @brief Whether the unit holds the drives (the host does not).
