@@ -1,5 +1,6 @@
 #include "render/geometry.hpp"
 
+#include <algorithm>
 #include <limits>
 
 namespace oa::sil::render_geom {
@@ -21,22 +22,52 @@ double signed_area(const std::vector<std::array<double, 2>> &poly)
 	return 0.5 * a;
 }
 
+// True if the ray's plan view can meet the box within (t_min, t_max) (slab test).
+bool hits_box(const prepared_solid &ps, const ray &r, double t_min, double t_max)
+{
+	double lo = t_min, hi = t_max;
+	const double o[2] = {r.origin.x, r.origin.y};
+	const double d[2] = {r.dir.x, r.dir.y};
+	const double mn[2] = {ps.xmin, ps.ymin};
+	const double mx[2] = {ps.xmax, ps.ymax};
+	for (int k = 0; k < 2; ++k) {
+		if (std::fabs(d[k]) < 1e-15) {
+			if (o[k] < mn[k] || o[k] > mx[k]) {
+				return false;
+			}
+			continue;
+		}
+		double a = (mn[k] - o[k]) / d[k];
+		double b = (mx[k] - o[k]) / d[k];
+		if (a > b) {
+			std::swap(a, b);
+		}
+		lo = std::max(lo, a);
+		hi = std::min(hi, b);
+		if (lo > hi) {
+			return false;
+		}
+	}
+	return true;
+}
+
 // Intersects the ray with the vertical faces and the top of one prism; updates best.
-void cast_solid(const solid &so, int index, const ray &r, double t_min, hit &best)
+void cast_solid(const solid &so, const prepared_solid &pr, int index, const ray &r, double t_min,
+		hit &best)
 {
 	const auto &fp = so.footprint_m;
 	const std::size_t n = fp.size();
-	if (n < 3 || so.height_m <= 0.0) {
+	if (n < 3 || so.height_m <= 0.0 || !hits_box(pr, r, t_min, best.t_m)) {
 		return;
 	}
-	const double orient = signed_area(fp) >= 0.0 ? 1.0 : -1.0;
+	const double orient = pr.orient;
 	double perimeter = 0.0;
 	for (std::size_t i = 0; i < n; ++i) {
 		const auto &a = fp[i];
 		const auto &b = fp[(i + 1) % n];
 		const double ex = b[0] - a[0];
 		const double ey = b[1] - a[1];
-		const double len = std::hypot(ex, ey);
+		const double len = pr.edge_len_m[i];
 		// Solve o + t d = a + s e in the plane: [d.x -e.x; d.y -e.y] [t s]' = a - o.
 		const double det = -r.dir.x * ey + r.dir.y * ex;
 		if (std::fabs(det) > 1e-12 && len > 0.0) {
@@ -159,12 +190,47 @@ bool inside_polygon(const std::vector<std::array<double, 2>> &poly, double x, do
 	return in;
 }
 
+prepared_scene prepare(const scene &s)
+{
+	prepared_scene ps;
+	ps.s = &s;
+	for (const auto &so : s.solids) {
+		prepared_solid pr;
+		const auto &fp = so.footprint_m;
+		pr.orient = signed_area(fp) >= 0.0 ? 1.0 : -1.0;
+		pr.xmin = pr.ymin = 1e300;
+		pr.xmax = pr.ymax = -1e300;
+		for (std::size_t i = 0; i < fp.size(); ++i) {
+			const auto &a = fp[i];
+			const auto &b = fp[(i + 1) % fp.size()];
+			pr.edge_len_m.push_back(std::hypot(b[0] - a[0], b[1] - a[1]));
+			pr.xmin = std::min(pr.xmin, a[0]);
+			pr.xmax = std::max(pr.xmax, a[0]);
+			pr.ymin = std::min(pr.ymin, a[1]);
+			pr.ymax = std::max(pr.ymax, a[1]);
+		}
+		ps.solids.push_back(std::move(pr));
+	}
+	return ps;
+}
+
 hit cast(const scene &s, const ray &r, double t_min, double t_max, bool include_floor)
 {
+	return cast(prepare(s), r, t_min, t_max, include_floor);
+}
+
+bool occluded(const scene &s, vec3 a, vec3 b)
+{
+	return occluded(prepare(s), a, b);
+}
+
+hit cast(const prepared_scene &ps, const ray &r, double t_min, double t_max, bool include_floor)
+{
+	const scene &s = *ps.s;
 	hit best;
 	best.t_m = t_max;
 	for (std::size_t i = 0; i < s.solids.size(); ++i) {
-		cast_solid(s.solids[i], static_cast<int>(i), r, t_min, best);
+		cast_solid(s.solids[i], ps.solids[i], static_cast<int>(i), r, t_min, best);
 	}
 	if (include_floor && r.dir.z < -1e-12) {
 		const double t = -r.origin.z / r.dir.z;
@@ -190,7 +256,7 @@ hit cast(const scene &s, const ray &r, double t_min, double t_max, bool include_
 	return best;
 }
 
-bool occluded(const scene &s, vec3 a, vec3 b)
+bool occluded(const prepared_scene &s, vec3 a, vec3 b)
 {
 	const vec3 d = b - a;
 	const double len = norm(d);

@@ -81,11 +81,26 @@ private:
 	vec3 to_vehicle(vec3 w) const;
 };
 
+// A scene with what every ray needs precomputed: each solid's winding, edge lengths and
+// bounding box. Holds a pointer to the scene, which must outlive it.
+struct prepared_solid {
+	double orient = 1.0; // +1 counter-clockwise footprint, -1 clockwise
+	double xmin = 0.0, xmax = 0.0, ymin = 0.0, ymax = 0.0;
+	std::vector<double> edge_len_m;
+};
+struct prepared_scene {
+	const scene *s = nullptr;
+	std::vector<prepared_solid> solids;
+};
+prepared_scene prepare(const scene &s);
+
 // Nearest hit of a ray with the floor (markings decide `index`) and the solids' sides and
 // tops, with t in (t_min, t_max). include_floor: false for a ray reflected off the floor.
+hit cast(const prepared_scene &ps, const ray &r, double t_min, double t_max, bool include_floor);
 hit cast(const scene &s, const ray &r, double t_min, double t_max, bool include_floor);
 
 // True if any solid blocks the open segment from a to b (used for projector shadows).
+bool occluded(const prepared_scene &ps, vec3 a, vec3 b);
 bool occluded(const scene &s, vec3 a, vec3 b);
 
 // True if point (x, y) is inside the polygon (even-odd rule).

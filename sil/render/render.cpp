@@ -241,10 +241,27 @@ struct rendered_camera::impl {
 		return 1.0;
 	}
 
-	// Radiance seen along ray r (unit direction), relative units.
-	double shade(const scene &s, const ray &r, int depth) const
+	// The scene of the current render call, prepared, with each solid's material.
+	struct frame_scene {
+		prepared_scene ps;
+		std::vector<material_props> mats;
+	};
+
+	frame_scene prepare_frame(const scene &s) const
 	{
-		const hit h = cast(s, r, 1e-9, 1e9, depth == 0);
+		frame_scene fs{prepare(s), {}};
+		for (const auto &so : s.solids) {
+			fs.mats.push_back(is_material(so.material) ? material(so.material)
+								   : material("painted"));
+		}
+		return fs;
+	}
+
+	// Radiance seen along ray r (unit direction), relative units.
+	double shade(const frame_scene &fs, const ray &r, int depth) const
+	{
+		const scene &s = *fs.ps.s;
+		const hit h = cast(fs.ps, r, 1e-9, 1e9, depth == 0);
 		if (h.kind == hit_kind::none) {
 			return p.ambient * p.background_albedo;
 		}
@@ -260,7 +277,7 @@ struct rendered_camera::impl {
 			mp.albedo = albedo;
 		} else {
 			const solid &so = s.solids[static_cast<std::size_t>(h.index)];
-			mp = is_material(so.material) ? material(so.material) : material("painted");
+			mp = fs.mats[static_cast<std::size_t>(h.index)];
 			mp.albedo *= texture_factor(so, h);
 		}
 		double e_proj = 0.0; // projector irradiance through the mask, square to the beam
@@ -271,7 +288,7 @@ struct rendered_camera::impl {
 			const vec3 to_p = pp - h.p;
 			const double d2 = dot(to_p, to_p);
 			l = (1.0 / std::sqrt(d2)) * to_p;
-			if (dot(h.n, l) > 0.0 && !occluded(s, pp, h.p)) {
+			if (dot(h.n, l) > 0.0 && !occluded(fs.ps, pp, h.p)) {
 				e_proj = p.projector_irradiance_1m * mask_at((*px)[0], (*px)[1]) / d2;
 			}
 		}
@@ -288,7 +305,7 @@ struct rendered_camera::impl {
 			const double fr = schlick(-r.dir.z, 0.02);
 			ray rr{h.p, {r.dir.x, r.dir.y, -r.dir.z}};
 			rr.origin.z = 1e-7;
-			out = (1.0 - fr) * out + fr * shade(s, rr, depth + 1);
+			out = (1.0 - fr) * out + fr * shade(fs, rr, depth + 1);
 		}
 		return out;
 	}
@@ -298,12 +315,12 @@ struct rendered_camera::impl {
 	// then moves the exposure towards the target as a first-order loop in log exposure with
 	// time constant iris_settle_s / 4, so that the thesis' test (dark to gloss white, a step
 	// of about 30 times) comes within 5 % in about iris_settle_s.
-	void meter(const scene &s, double t_s)
+	void meter(const frame_scene &s, double t_s)
 	{
 		double sum = 0.0;
 		int n = 0;
-		for (int v = 4; v < frame_height_px; v += 8) {
-			for (int u = 2; u < frame_width_px; u += 4) {
+		for (int v = 4; v < frame_height_px; v += 16) {
+			for (int u = 4; u < frame_width_px; u += 8) {
 				sum += shade(s, geom.camera_ray(u + 0.5, v + 0.5), 0);
 				++n;
 			}
@@ -326,7 +343,7 @@ struct rendered_camera::impl {
 		last_t_s = t_s;
 	}
 
-	void render_row(const scene &s, int v, double t_s, frame &out) const
+	void render_row(const frame_scene &s, int v, double t_s, frame &out) const
 	{
 		const int ss = p.supersample;
 		cv::Mat sub(ss, frame_width_px * ss, CV_64F);
@@ -367,11 +384,12 @@ void rendered_camera::render(const scene &s, const pose2d &pose, double t_s, int
 			     int rows_to, frame &out)
 {
 	d_->geom.set_pose(pose);
-	d_->meter(s, t_s);
+	const auto fs = d_->prepare_frame(s);
+	d_->meter(fs, t_s);
 	const int a = std::max(0, rows_from);
 	const int b = std::min(frame_height_px - 1, rows_to);
 	for (int v = a; v <= b; ++v) {
-		d_->render_row(s, v, t_s, out);
+		d_->render_row(fs, v, t_s, out);
 	}
 }
 

@@ -1,0 +1,161 @@
+// oa-sil render SCENARIO.json [--t S] --out FRAME.png: the rendered camera's frame at time S
+// with the letterbox rows marked, and a plot of the firmware's letterbox signals (average,
+// filtered line, turning points, codes). oa-sil render --report: the geometry report.
+//
+// Without running the simulation the vehicle is where the host would have driven it by S
+// (start pose, along its heading at host.speed_m_s) unless --pose says otherwise; the
+// auto-iris starts settled on that view.
+#include "command.hpp"
+#include "render/plot.hpp"
+#include "render/render.hpp"
+#include "render/report.hpp"
+#include "render/scenario_scene.hpp"
+
+extern "C" {
+#include "oa/vision.h"
+}
+
+#include <opencv2/imgcodecs.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <string>
+#include <vector>
+
+namespace {
+
+struct render_options {
+	std::string scenario_path;
+	double t_s = 0.0;
+	std::string out;
+	std::string plot;
+	std::string pgm;
+	std::string mask;
+	std::vector<double> pose;
+	bool report = false;
+	std::int64_t seed = -1;
+};
+
+std::string plot_path_for(const std::string &out)
+{
+	const auto dot = out.find_last_of('.');
+	const auto slash = out.find_last_of('/');
+	const std::string stem =
+		(dot == std::string::npos || (slash != std::string::npos && dot < slash))
+			? out
+			: out.substr(0, dot);
+	return stem + "_letterbox.png";
+}
+
+int run_render(const render_options &ro)
+{
+	using oa::sil::usage_error;
+	const oa::sil::optics o;
+	const oa::sil::render_params rp;
+	if (ro.report) {
+		std::cout << oa::sil::format_geometry_report(
+			oa::sil::compute_geometry_report(o, rp));
+		if (ro.scenario_path.empty()) {
+			return 0;
+		}
+	}
+	if (ro.scenario_path.empty()) {
+		throw usage_error("render: a SCENARIO.json is needed (or --report alone)");
+	}
+	if (ro.out.empty()) {
+		throw usage_error("render: --out FRAME.png is needed");
+	}
+	if (!(ro.t_s >= 0.0) || !std::isfinite(ro.t_s)) {
+		throw usage_error("--t " + std::to_string(ro.t_s) + ": must be >= 0 seconds");
+	}
+	const oa::sil::scenario sc = oa::sil::load_scenario(ro.scenario_path);
+	if (ro.t_s > sc.duration_s) {
+		throw usage_error("--t " + std::to_string(ro.t_s) + ": beyond the scenario's " +
+				  "duration_s " + std::to_string(sc.duration_s));
+	}
+	oa::sil::pose2d pose = oa::sil::host_drive_pose(sc, ro.t_s);
+	if (!ro.pose.empty()) {
+		if (ro.pose.size() != 3) {
+			throw usage_error("--pose needs X_M,Y_M,HEADING_DEG, got " +
+					  std::to_string(ro.pose.size()) + " values");
+		}
+		pose = {ro.pose[0], ro.pose[1], ro.pose[2] * 3.14159265358979323846 / 180.0};
+	}
+	const std::uint64_t seed = ro.seed >= 0 ? static_cast<std::uint64_t>(ro.seed) : sc.seed;
+	oa::sil::rendered_camera cam(o, rp, seed);
+	oa::sil::frame f;
+	const oa::sil::scene s = oa::sil::scenario_scene(sc, ro.t_s);
+	cam.render(s, pose, ro.t_s, 0, oa::sil::frame_height_px - 1, f);
+
+	// The firmware's own pipeline on the letterbox.
+	oa_vision_cfg cfg;
+	oa_vision_cfg_default(&cfg);
+	oa_vision_result r{};
+	if (oa_vision_process_lines(&cfg, &cfg.tmpl, f.row(cfg.row0), &r) != 0) {
+		throw usage_error("render: the firmware's vision pipeline rejected its default "
+				  "configuration");
+	}
+	oa::sil::scan_signals sig;
+	for (int c = 0; c < oa::sil::frame_width_px; ++c) {
+		const auto i = static_cast<std::size_t>(c);
+		sig.average[i] = r.average[i];
+		sig.filtered[i] = r.filtered[i];
+		sig.turning[i] = r.turning[i];
+	}
+	for (int i = 0; i < r.code_count; ++i) {
+		sig.codes.push_back(r.code_cols[i]);
+	}
+	sig.left = r.left;
+	sig.centre = r.centre;
+	sig.right = r.right;
+	sig.detected = r.detected;
+
+	char caption[160];
+	std::snprintf(caption, sizeof caption, "%s t=%.2fs x=%.2f y=%.2f  %s", sc.name.c_str(),
+		      ro.t_s, pose.x_m, pose.y_m, r.detected ? "CODE" : "no code");
+	const int rows = 1 << cfg.rows_log2;
+	try {
+		oa::sil::write_image(ro.out,
+				     oa::sil::draw_marked_frame(f, cfg.row0, rows, sig.codes, caption));
+		const std::string plot = ro.plot.empty() ? plot_path_for(ro.out) : ro.plot;
+		oa::sil::write_image(plot, oa::sil::draw_letterbox_plot(sig, sc.name));
+		if (!ro.pgm.empty()) {
+			const cv::Mat raw(oa::sil::frame_height_px, oa::sil::frame_width_px, CV_8U,
+					  f.px.data());
+			oa::sil::write_image(ro.pgm, raw);
+		}
+		if (!ro.mask.empty()) {
+			cam.write_mask(ro.mask);
+		}
+		std::cout << "render: " << ro.out << " and " << plot << ": " << static_cast<int>(r.code_count)
+			  << " code columns, detected " << (r.detected ? "yes" : "no")
+			  << ", exposure " << cam.gain() << " grey/unit\n";
+	} catch (const std::runtime_error &e) {
+		throw usage_error(std::string("render: ") + e.what());
+	}
+	return 0;
+}
+
+} // namespace
+
+OA_SIL_COMMAND([](CLI::App &app) {
+	auto ro = std::make_shared<render_options>();
+	auto *sub = app.add_subcommand("render", "Render the camera frame of a scenario at a time, "
+						 "with the letterbox marked; or print the geometry "
+						 "report");
+	sub->add_option("scenario", ro->scenario_path, "Scenario file (JSON)");
+	sub->add_option("--t", ro->t_s, "Simulated time, seconds (default 0)");
+	sub->add_option("--out", ro->out, "Frame with the letterbox marked (PNG)");
+	sub->add_option("--plot", ro->plot,
+			"Letterbox plot (PNG; default: FRAME_letterbox.png beside --out)");
+	sub->add_option("--pgm", ro->pgm, "Also write the raw 256 x 256 frame (PGM, for detect)");
+	sub->add_option("--mask", ro->mask, "Also write the projector mask (PNG)");
+	sub->add_option("--pose", ro->pose, "Vehicle pose X_M,Y_M,HEADING_DEG instead of the "
+					    "host's drive")
+		->delimiter(',')
+		->expected(3);
+	sub->add_option("--seed", ro->seed, "Noise seed (default: the scenario's)");
+	sub->add_flag("--report", ro->report, "Print the geometry report of the optics");
+	return oa::sil::command{sub, [ro] { return run_render(*ro); }};
+});

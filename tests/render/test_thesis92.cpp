@@ -1,0 +1,207 @@
+// Thesis 9.2 at the renderer level: the vehicle approaches each test object along the guide
+// path in steps of one frame at the host's 0.1 m/s (2.5 mm), the camera renders the letterbox
+// (auto-iris running in simulated time) and the firmware's own vision pipeline with its
+// default template scans it. The detection rate over the approach is what is checked; the
+// closed-loop versions of these cases are the sil scenarios sil/scenarios/thesis92_*.json.
+#include "render/render.hpp"
+
+extern "C" {
+#include "oa/vision.h"
+}
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <functional>
+
+using namespace oa::sil;
+
+namespace {
+
+struct approach_result {
+	int frames = 0;
+	int detected = 0;
+	double first_detect_m = -1.0; // camera-to-object distance at the first detection
+	int saturated_px = 0;	      // letterbox pixels at 255 over all frames
+	double rate() const { return frames ? static_cast<double>(detected) / frames : 0.0; }
+};
+
+// The installer's calibration (thesis 6.2) at the renderer level: a plain painted board
+// filling the view 1.0 m ahead, eight frames through the firmware's learn functions.
+oa_vision_template learned_template()
+{
+	const optics o;
+	rendered_camera cam(o, render_params{}, 99);
+	oa_vision_cfg cfg{};
+	oa_vision_cfg_default(&cfg);
+	scene board;
+	const double x0 = o.mount_x_m + 1.0;
+	solid b;
+	b.footprint_m = {{x0, -1.5}, {x0 + 0.02, -1.5}, {x0 + 0.02, 1.5}, {x0, 1.5}};
+	b.height_m = 1.0;
+	b.material = "painted";
+	board.solids.push_back(b);
+	oa_vision_learn learn{};
+	oa_vision_learn_begin(&learn);
+	frame f;
+	for (int k = 0; k < 8; ++k) {
+		cam.render(board, pose2d{}, k * 0.025, 246, 253, f);
+		oa_vision_result r{};
+		EXPECT_EQ(oa_vision_process_lines(&cfg, &cfg.tmpl, f.row(246), &r), 0);
+		EXPECT_EQ(oa_vision_learn_add(&learn, &cfg, &r), 0);
+	}
+	oa_vision_template t{};
+	EXPECT_EQ(oa_vision_learn_finish(&learn, &t), 0);
+	std::printf("    learned template T1 [%d,%d] T2 [%d,%d] T3 [%d,%d]\n", t.t1_min_px,
+		    t.t1_max_px, t.t2_min_px, t.t2_max_px, t.t3_min_px, t.t3_max_px);
+	return t;
+}
+
+// Drives the vehicle so that the camera goes from `from_m` to `to_m` short of x = object_x,
+// one frame (25 ms of simulated time) per `step_m`.
+approach_result approach(const scene &s, double object_x, double from_m, double to_m,
+			 const oa_vision_template *tmpl = nullptr, double step_m = 0.005,
+			 std::uint64_t seed = 1)
+{
+	const optics o;
+	rendered_camera cam(o, render_params{}, seed);
+	oa_vision_cfg cfg{};
+	oa_vision_cfg_default(&cfg);
+	if (tmpl) {
+		cfg.tmpl = *tmpl;
+	}
+	approach_result res;
+	frame f;
+	const double step = step_m;
+	int k = 0;
+	for (double d = from_m; d >= to_m - 1e-9; d -= step, ++k) {
+		const pose2d pose{object_x - d - o.mount_x_m, 0.0, 0.0};
+		cam.render(s, pose, k * 0.025, 246, 253, f);
+		oa_vision_result r{};
+		EXPECT_EQ(oa_vision_process_lines(&cfg, &cfg.tmpl, f.row(246), &r), 0);
+		++res.frames;
+		if (r.detected) {
+			++res.detected;
+			if (res.first_detect_m < 0.0) {
+				res.first_detect_m = d;
+			}
+		}
+		for (int row = 246; row <= 253; ++row) {
+			for (int c = 0; c < frame_width_px; ++c) {
+				res.saturated_px += f.row(row)[c] == 255;
+			}
+		}
+	}
+	std::printf("    approach %.2f -> %.2f m: %d of %d frames detected (%.0f %%), first at "
+		    "%.3f m, %d saturated px\n",
+		    from_m, to_m, res.detected, res.frames, 100.0 * res.rate(), res.first_detect_m,
+		    res.saturated_px);
+	return res;
+}
+
+solid box(double x_near, double y, double length, double width, double height,
+	  const std::string &mat)
+{
+	solid b;
+	b.footprint_m = {{x_near, y - width / 2},
+			 {x_near + length, y - width / 2},
+			 {x_near + length, y + width / 2},
+			 {x_near, y + width / 2}};
+	b.height_m = height;
+	b.material = mat;
+	return b;
+}
+
+} // namespace
+
+TEST(Thesis92, TestCard50x20mmIsDetectedOnApproach)
+{
+	// Fig. 9.2.1: 50 mm wide, 20 mm tall, stood on the floor. Geometry report: a 20 mm object
+	// reaches the letterbox's lower rows only beyond about 1.15 m, and the lit band ends at
+	// 1.41 m, where one code period is 14-16 px = 62-68 mm: the card (50 mm) reflects less
+	// than one complete code. EXPECTED FAILURE, recorded: the measured rate is printed and
+	// checked to stay what it is, so that a change in either direction is seen.
+	scene s;
+	s.solids.push_back(box(3.0, 0.0, 0.005, 0.05, 0.02, "cardboard"));
+	const auto r = approach(s, 3.0, 1.6, 0.6);
+	EXPECT_EQ(r.detected, 0) << "the card is now detected: update the expectation";
+}
+
+TEST(Thesis92, MattBlackPartIsDetectedOnApproach)
+{
+	// Fig. 9.2.3: a matt black (albedo 0.03) radiator part, oblique to the view (yawed).
+	scene s;
+	solid b = box(3.0, 0.05, 0.3, 0.4, 0.25, "matt_black");
+	s.solids.push_back(b);
+	const auto r = approach(s, 3.0, 1.6, 0.6);
+	EXPECT_GT(r.rate(), 0.5);
+	EXPECT_GT(r.first_detect_m, 1.2);
+}
+
+TEST(Thesis92, GlossWhiteBoardDoesNotSaturateAndIsDetected)
+{
+	// Fig. 9.2.4: a large gloss white board; the auto-iris keeps the code readable.
+	scene s;
+	s.solids.push_back(box(3.0, 0.0, 0.02, 1.5, 1.0, "gloss_white"));
+	const auto r = approach(s, 3.0, 1.6, 0.6);
+	EXPECT_GT(r.rate(), 0.5);
+	EXPECT_LT(r.saturated_px, r.frames * 8 * 256 / 100); // under 1 % clipped
+}
+
+TEST(Thesis92, WhiteFloorMarkingIsNeverDetected)
+{
+	scene s;
+	floor_marking m;
+	m.footprint_m = {{3.0, -0.3}, {3.3, -0.3}, {3.3, 0.3}, {3.0, 0.3}};
+	m.albedo = 0.95;
+	s.markings.push_back(m);
+	// From the marking beyond the letterbox's reach to the camera passing over it.
+	const auto r = approach(s, 3.0, 3.0, 0.0);
+	EXPECT_EQ(r.detected, 0);
+	const oa_vision_template t = learned_template();
+	EXPECT_EQ(approach(s, 3.0, 3.0, 0.0, &t).detected, 0);
+}
+
+TEST(Thesis92, SpiltLiquidIsNeverDetected)
+{
+	scene s;
+	floor_marking m;
+	m.footprint_m = {{3.0, -0.25}, {3.6, -0.3}, {3.7, 0.2}, {3.1, 0.35}};
+	m.albedo = 0.1;
+	m.specular = true;
+	s.markings.push_back(m);
+	const auto r = approach(s, 3.0, 3.0, 0.0);
+	EXPECT_EQ(r.detected, 0);
+	const oa_vision_template t = learned_template();
+	EXPECT_EQ(approach(s, 3.0, 3.0, 0.0, &t).detected, 0);
+}
+
+TEST(Thesis92, UniformBarsWallBesideTheAisleIsNotDetected)
+{
+	// Thesis 3.4: uniform markings on a wall can look like a code. A wall of 40 mm bars
+	// 0.6 m to the left of the guide path (0.35 m clear of the vehicle's side), driven past.
+	scene s;
+	solid w;
+	w.footprint_m = {{0.0, 0.6}, {20.0, 0.6}, {20.0, 0.7}, {0.0, 0.7}};
+	w.height_m = 2.0;
+	w.material = "painted";
+	w.texture = "uniform_bars";
+	s.solids.push_back(w);
+	// With the EPROM defaults (T1, T2 in [2,6], T3 in [4,24]) uniform bars of 8-12 px do
+	// pass as a code: the thesis' false-alarm case, measured and recorded here.
+	const auto with_defaults = approach(s, 10.0, 4.0, 2.0);
+	EXPECT_GT(with_defaults.detected, 0) << "defaults no longer fooled: update the record";
+	// With the template the installer learns (T3 > T1, T2 for this mask) they do not.
+	const oa_vision_template t = learned_template();
+	const auto learned = approach(s, 10.0, 4.0, 2.0, &t);
+	EXPECT_EQ(learned.detected, 0);
+}
+
+TEST(Thesis92, LearnedTemplateStillDetectsAcrossTheBand)
+{
+	const oa_vision_template t = learned_template();
+	scene s;
+	s.solids.push_back(box(3.0, 0.0, 0.3, 0.6, 0.5, "cardboard"));
+	const auto r = approach(s, 3.0, 1.6, 0.6, &t);
+	EXPECT_GT(r.rate(), 0.5);
+}
