@@ -32,7 +32,12 @@ void dc_motor::set_duty(double duty)
 
 std::int64_t dc_motor::encoder_counts() const
 {
-	return static_cast<std::int64_t>(std::floor(angle_ / two_pi * counts_per_motor_rev()));
+	const double c = std::floor(angle_ / two_pi * counts_per_motor_rev());
+	if (!std::isfinite(c)) {
+		return 0;
+	}
+	// far beyond any run; keeps the conversion defined
+	return static_cast<std::int64_t>(std::clamp(c, -4.0e18, 4.0e18));
 }
 
 void dc_motor::step(double dt_s, double wheel_load_torque_nm)
@@ -50,7 +55,7 @@ void dc_motor::step(double dt_s, double wheel_load_torque_nm)
 	current_ = mag * (v - ke * speed_) / p.resistance_ohm;
 
 	if (imposed_wheel_speed_) {
-		speed_ = *imposed_wheel_speed_ * p.gear_ratio;
+		speed_ = std::isfinite(*imposed_wheel_speed_) ? *imposed_wheel_speed_ * p.gear_ratio : 0.0;
 		angle_ += speed_ * dt_s;
 		return;
 	}
@@ -69,6 +74,9 @@ void dc_motor::step(double dt_s, double wheel_load_torque_nm)
 		speed_ = (next > 0.0) != (speed_ > 0.0) ? 0.0 : next;
 	}
 	angle_ += speed_ * dt_s;
+	if (!std::isfinite(angle_)) {
+		angle_ = 0.0;
+	}
 }
 
 } // namespace oa::sil::hw

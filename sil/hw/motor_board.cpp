@@ -130,7 +130,7 @@ void motor_board::feed_and_advance(unsigned i, std::uint32_t clocks)
 		const std::int64_t excess = delta > 0 ? delta - steps : delta + steps;
 		overruns_ += static_cast<std::uint64_t>(std::llabs(excess));
 		fed_counts_[i] += excess;
-		c.inject_counts(static_cast<std::int32_t>(excess));
+		c.inject_counts(static_cast<std::int32_t>(excess % (std::int64_t{1} << 24)));
 		delta -= excess;
 	}
 	std::uint32_t left = clocks;

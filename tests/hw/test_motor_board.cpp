@@ -1,7 +1,10 @@
 // The motor board of appendix A4.1: PIA, HOST/8031 buffers, two HCTL-1100s, two drives.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
+#include <limits>
+#include <utility>
 
 #include "hw/motor_board.hpp"
 
@@ -114,4 +117,37 @@ TEST(MotorBoard, PositionLoopClosesThroughTheMotorModel)
 	EXPECT_EQ(b.encoder_overruns(), 0u);
 	EXPECT_EQ(b.motor(0).encoder_counts(), b.chip(0).actual_position());
 	EXPECT_EQ(b.chip(1).actual_position(), 0); // chip B untouched
+}
+
+TEST(MotorBoard, AbsurdWorldInputsNeitherCrashNorPoisonTheCounters)
+{
+	motor_board b;
+	b.motor(0).set_shaft_angle(1e300);
+	b.motor(1).impose_wheel_speed(std::nan(""));
+	b.set_wheel_load_torque(0, std::numeric_limits<double>::infinity());
+	b.advance_clock(10'000);
+	b.motor(0).set_shaft_angle(-1e6); // a jump of millions of counts in one step
+	b.advance_clock(1'000);
+	EXPECT_GT(b.encoder_overruns(), 0u);
+	EXPECT_TRUE(std::isfinite(b.motor(0).shaft_angle_rad()));
+	EXPECT_TRUE(std::isfinite(b.motor(1).shaft_angle_rad()));
+	EXPECT_GE(b.chip(0).actual_position(), -0x800000);
+	EXPECT_LE(b.chip(0).actual_position(), 0x7FFFFF);
+}
+
+TEST(MotorBoard, SameInputsGiveTheSameRunBitForBit)
+{
+	auto run = [] {
+		motor_board b;
+		b.chip(0).bus_write(0x22, 0x05);
+		b.chip(0).bus_write(0x0E, 0x90);
+		b.chip(0).bus_write(0x05, 0x03);
+		b.advance_clock(400'000);
+		return std::make_pair(b.chip(0).actual_position(), b.motor(0).shaft_angle_rad());
+	};
+	const auto a = run();
+	const auto c = run();
+	EXPECT_EQ(a.first, c.first);
+	EXPECT_EQ(a.second, c.second);
+	EXPECT_NE(a.first, 0);
 }
