@@ -26,7 +26,9 @@ struct rig {
 	unsigned illegal_after_init[2] = {0, 0};
 	unsigned contentions_after_init = 0;
 
-	explicit rig(const oa_hctl_cfg &c = OA_HCTL_CFG_LISTING) : cfg(c)
+	explicit rig(const oa_hctl_cfg &c = OA_HCTL_CFG_LISTING,
+		     const hw::motor_board_params &p = hw::motor_board_params{})
+	    : cfg(c), board(p)
 	{
 		const oa_pia pia = hw::make_pia(board);
 		EXPECT_EQ(oa_hctl_init(&drv, &pia, &cfg), 0);
@@ -103,6 +105,17 @@ TEST(ClosedLoop, TurnOfPlusMinus290hEndsWithinTolerance)
 	bool done = false;
 	EXPECT_EQ(oa_hctl_move_finished(&r.drv, &done), 0);
 	EXPECT_TRUE(done);
+}
+
+TEST(ClosedLoop, AMiswiredEncoderRunsAwayInsteadOfFinishing)
+{
+	// The same move with the encoder counting the other way: positive feedback. Shows that the
+	// passing tests above close the loop through the encoder and the motor model.
+	hw::motor_board_params p;
+	p.invert_encoder = true;
+	rig r(OA_HCTL_CFG_LISTING, p);
+	EXPECT_EQ(r.run_move(0x290, -0x290, 2000), -1);
+	EXPECT_GT(std::abs(r.board.chip(0).actual_position()), 0x400);
 }
 
 TEST(ClosedLoop, MoveIsNotFinishedWhileTheProfileRuns)
