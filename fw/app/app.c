@@ -445,6 +445,12 @@ static void fault(struct oa_app *app, enum oa_app_event ev, int err, uint32_t no
 	enter(app, OA_APP_STATE_FAULT, now_us);
 }
 
+/* "System Now Using Defaults": the configuration's template, whatever was learned or loaded. */
+static void use_defaults(struct oa_app *app)
+{
+	(void)oa_vision_set_template(&app->vision, &app->cfg->vision.tmpl);
+}
+
 static void offer(struct oa_app *app, uint32_t now_us)
 {
 	oa_term_message(&app->term, OA_TERM_MSG_OFFER);
@@ -590,6 +596,7 @@ static void on_key(struct oa_app *app, uint8_t c, uint32_t now_us)
 	case OA_APP_STATE_OFFER:
 		oa_term_putc(&app->term, c); /* echo */
 		if (c == (uint8_t)'Q') {
+			use_defaults(app);
 			oa_term_message(&app->term, OA_TERM_MSG_ABORTED);
 			oa_term_message(&app->term, OA_TERM_MSG_PRESS_C);
 			enter(app, OA_APP_STATE_PRESS_C, now_us);
@@ -604,6 +611,7 @@ static void on_key(struct oa_app *app, uint8_t c, uint32_t now_us)
 			oa_vision_learn_begin(&app->learn);
 			enter(app, OA_APP_STATE_LEARN, now_us);
 		} else {
+			use_defaults(app);
 			oa_term_message(&app->term, OA_TERM_MSG_ABORTED);
 			oa_term_message(&app->term, OA_TERM_MSG_PRESS_C);
 			enter(app, OA_APP_STATE_PRESS_C, now_us);
@@ -687,6 +695,7 @@ static void step_learn(struct oa_app *app, uint32_t now_us)
 		oa_term_learned(&app->term, px);
 		emit(app, OA_APP_EVENT_LEARNED);
 	} else {
+		use_defaults(app);
 		oa_term_message(&app->term, OA_TERM_MSG_LEARN_FAILED);
 		emit(app, OA_APP_EVENT_LEARN_FAILED);
 	}

@@ -766,6 +766,9 @@ static void app_learned_template_survives_a_power_cycle(void)
 	OA_CHECK_EQ(app.vision.tmpl.t3_max_px, 24);
 	OA_CHECK_EQ(oa_app_load_settings(&app, rec, sizeof(rec)), 0);
 	OA_CHECK(app.vision.tmpl.t3_max_px != 24);
+	/* the boot dialogue's 'Q' means "System Now Using Defaults": the stored one goes */
+	key('Q');
+	OA_CHECK_EQ(app.vision.tmpl.t3_max_px, 24);
 	rec[5] ^= 0x01u; /* corrupted storage: defaults stay */
 	boot();
 	OA_CHECK_EQ(oa_app_load_settings(&app, rec, sizeof(rec)), -OA_EBADMSG);

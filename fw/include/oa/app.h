@@ -292,7 +292,10 @@ int oa_app_last_fault(const struct oa_app *app);
  * @brief Load persisted settings (a record saved by oa_app_save_settings()).
  *
  * Call after oa_app_init() and before the first step. A bad record (erased or corrupted
- * storage) changes nothing: the configuration's template stays in force.
+ * storage) changes nothing: the configuration's template stays in force. Every way out of
+ * the boot dialogue other than a successful learning ('Q', no 'C', a rejected calibration)
+ * prints "System Now Using Defaults" and puts the configuration's template back, so a board
+ * that runs on a stored template turns `boot_dialogue` off.
  * @param[in,out] app the state.
  * @param[in] buf the record.
  * @param[in] len its length in bytes.
