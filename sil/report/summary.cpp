@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
@@ -10,19 +11,23 @@ namespace {
 
 using ojson = nlohmann::ordered_json;
 
-double round_to(double v, double step)
+// Rounds to `decimals` decimal places through text, so that the double written is the one
+// nearest the short decimal (23.324, not 23.323999999999998).
+double round_to(double v, int decimals)
 {
-	const double r = std::round(v / step) * step;
+	char buf[64];
+	std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+	const double r = std::strtod(buf, nullptr);
 	return r == 0.0 ? 0.0 : r; // no -0
 }
 
-ojson opt(const std::optional<double> &v, double step)
+ojson opt(const std::optional<double> &v, int step)
 {
 	return v ? ojson(round_to(*v, step)) : ojson(nullptr);
 }
 
-constexpr double us = 1e-6;
-constexpr double um = 1e-6;
+constexpr int us = 6; // decimals of seconds: 1 us
+constexpr int um = 6; // decimals of metres: 1 um
 
 std::string fixed(double v, int decimals)
 {
@@ -63,7 +68,7 @@ nlohmann::ordered_json summary_json(const run_result &r)
 	}
 	j["events"] = ev;
 	j["wall_time_s"] = round_to(r.wall_time_s, us);
-	j["realtime_factor"] = std::round(r.realtime_factor * 10.0) / 10.0;
+	j["realtime_factor"] = round_to(r.realtime_factor, 1);
 	return j;
 }
 

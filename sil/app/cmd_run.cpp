@@ -1,0 +1,100 @@
+// oa-sil run SCENARIO.json: one scenario headless (sil/README.md, "Scenarios and oa-sil
+// run/sweep"). Prints one summary line; writes DIR/summary.json and DIR/trajectory.png.
+// Exit 0 when the run completed (whatever its outcome), 1 when the scenario's expect block is
+// not met, 2 on bad input.
+#include "command.hpp"
+#include "run_common.hpp"
+#include "telemetry/observer.hpp"
+#include "telemetry/serial_pty.hpp"
+#include "telemetry/telemetry.hpp"
+
+#include <iostream>
+#include <memory>
+
+namespace {
+
+struct run_args {
+	std::string scenario;
+	std::string out;
+	std::string log;
+	std::string lcm;
+	double realtime = 0.0;
+	std::string seed;
+	bool serial_pty = false;
+	bool frames = false;
+};
+
+int run_command(const run_args &a)
+{
+	using namespace oa::sil;
+	const scenario sc = load_scenario(a.scenario);
+	run_options opt;
+	if (!a.seed.empty()) {
+		opt.seed = parse_seed(a.seed);
+	}
+	opt.realtime = a.realtime;
+	opt.lcm_url = a.lcm;
+	opt.log_path = a.log;
+	const std::string out = a.out.empty() ? "out/" + sc.name : a.out;
+	make_output_dir(out, "--out");
+
+	std::unique_ptr<oa::telemetry::sink> sink;
+	std::unique_ptr<oa::telemetry::lcm_observer> obs;
+	std::unique_ptr<oa::telemetry::pty_serial_link> pty;
+	try {
+		sink = oa::telemetry::open_sinks(a.lcm, a.log);
+		if (a.serial_pty) {
+			pty = std::make_unique<oa::telemetry::pty_serial_link>();
+		}
+	} catch (const oa::telemetry::telemetry_error &e) {
+		throw usage_error(std::string(a.serial_pty && sink ? "--serial-pty: " : "") + e.what());
+	}
+	if (sink) {
+		oa::telemetry::observer_options oo;
+		oo.frames = a.frames;
+		obs = std::make_unique<oa::telemetry::lcm_observer>(*sink, oo);
+		opt.obs = obs.get();
+		try {
+			obs->publish_scenario(a.scenario, opt.seed); /* what oa-sil replay configures from */
+		} catch (const oa::telemetry::telemetry_error &e) {
+			throw usage_error(e.what());
+		}
+	}
+	if (pty) {
+		std::cerr << "oa-sil: serial port on " << pty->path() << "\n";
+		opt.serial_live = pty.get();
+	}
+
+	const run_result r = run_checked(sc, opt);
+	if (obs) {
+		obs->finish();
+	}
+	write_outputs(sc, r, out);
+	std::cout << summary_line(r) << std::endl;
+	const auto failed = check_expect(sc.expect, r);
+	for (const auto &f : failed) {
+		std::cerr << "oa-sil: " << sc.name << ": expect not met: " << f << "\n";
+	}
+	return failed.empty() ? 0 : 1;
+}
+
+} // namespace
+
+OA_SIL_COMMAND([](CLI::App &app) {
+	auto a = std::make_shared<run_args>();
+	auto *sub = app.add_subcommand("run", "Run one scenario headless; write summary.json and "
+					      "trajectory.png");
+	sub->add_option("scenario", a->scenario, "Scenario file (JSON, sil/scenario/schema.json)")
+		->required();
+	sub->add_option("--out", a->out, "Output directory (default: out/<scenario name>)");
+	sub->add_option("--log", a->log, "Write the telemetry to this LCM log file");
+	sub->add_option("--lcm", a->lcm, "Publish the telemetry live on this LCM URL");
+	sub->add_option("--realtime", a->realtime,
+			"Pace the run to X times real time (default: flat out)")
+		->check(CLI::PositiveNumber);
+	sub->add_option("--seed", a->seed, "Override the scenario's seed");
+	sub->add_flag("--serial-pty", a->serial_pty,
+		      "Connect the firmware's serial port to a new pseudo-terminal");
+	sub->add_flag("--frames", a->frames, "Also publish every camera frame (SIM_FRAME)");
+	return oa::sil::command{sub, [a] { return run_command(*a); }};
+});
