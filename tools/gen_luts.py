@@ -149,12 +149,42 @@ def verify(directory, c_m2, cap_steps):
     return errors
 
 
+def self_test(files, c_m2, cap_steps):
+    """Write fresh tables to a temporary folder, then spoil one entry of each table at a time:
+    the verifier must pass the fresh ones and reject every spoiled one."""
+    import tempfile
+    spoil = {"sin.c": ("\t88,", "\t87,"), "recovery_thesis.c": ("{151, 1}", "{150, 1}"),
+             "recovery_hyperbola.c": ("{415, 1}", "{416, 1}")}
+    with tempfile.TemporaryDirectory() as d:
+        for name, text in files.items():
+            with open(os.path.join(d, name), "w") as f:
+                f.write(text)
+        if verify(d, c_m2, cap_steps):
+            print("gen_luts self-test: fresh tables rejected")
+            return 1
+        for name, (old, new) in spoil.items():
+            if old not in files[name]:
+                print("gen_luts self-test: %s has no %r to spoil" % (name, old))
+                return 1
+            with open(os.path.join(d, name), "w") as f:
+                f.write(files[name].replace(old, new, 1))
+            if not verify(d, c_m2, cap_steps):
+                print("gen_luts self-test: spoiled %s passed the verifier" % name)
+                return 1
+            with open(os.path.join(d, name), "w") as f:
+                f.write(files[name])
+    print("gen_luts self-test: the verifier rejects each spoiled table")
+    return 0
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     g = ap.add_mutually_exclusive_group(required=True)
     g.add_argument("--out", metavar="DIR", help="write the tables into DIR")
     g.add_argument("--compare", metavar="DIR", help="fail when DIR differs from a fresh run")
     g.add_argument("--verify", metavar="DIR", help="recompute DIR's entries in double precision")
+    g.add_argument("--self-test", action="store_true",
+                   help="check that --compare and --verify catch a wrong entry")
     ap.add_argument("--c-m2", type=float, default=DEFAULT_C_M2,
                     help="hyperbola constant c of y = c / x in m^2 (default %(default)s)")
     ap.add_argument("--cap-steps", type=int, default=DEFAULT_CAP_STEPS,
@@ -163,6 +193,8 @@ def main():
     if a.c_m2 <= 0 or not 1 <= a.cap_steps <= 18:
         ap.error("--c-m2 must be > 0 and --cap-steps 1..18")
     files = generate(a.c_m2, a.cap_steps)
+    if a.self_test:
+        return self_test(files, a.c_m2, a.cap_steps)
     if a.out:
         os.makedirs(a.out, exist_ok=True)
         for name, text in files.items():
