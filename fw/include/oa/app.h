@@ -120,7 +120,8 @@ struct oa_app_counts {
 	uint32_t faults;	 /**< faults */
 };
 
-/** @brief Supervisor state, owned by the caller (about 3 KB). Read through the accessors. */
+/** @brief Supervisor state, owned by the caller (2128 bytes on the Cortex-M4, 1 KiB of it the
+ *         terminal queue). Read through the accessors. */
 struct oa_app {
 	const struct oa_app_cfg *cfg;	 /**< configuration, not copied */
 	struct oa_app_board board;	 /**< copied at init */
