@@ -13,29 +13,75 @@ constexpr double pi = 3.14159265358979323846;
 constexpr double deg = pi / 180.0;
 constexpr double far_m = 50.0; // nothing beyond is seen
 
-// A horizontal ray from the camera for one column, and where it is inside each solid.
+// Per-frame tables: row slopes, the projector's field as slopes, the solids worth testing.
+struct view {
+	const optics *o = nullptr;
+	double ox = 0.0, oy = 0.0;   // camera position, world
+	double heading = 0.0;
+	double tan_lo = 0.0, tan_hi = 0.0; // projector field: dz/d between these is lit
+	double max_range_m = far_m;	   // nothing beyond is seen by the rows in use
+	std::vector<size_t> near;	   // solids within max_range_m of the camera
+};
+
+double row_slope(const optics &o, int row)
+{
+	return std::tan((o.camera_pitch_deg + (127.5 - row) * o.camera_vfov_deg / frame_height_px) *
+			deg);
+}
+
+view make_view(const scene &s, const pose2d &pose, const optics &o, int rows_from, int rows_to)
+{
+	view v;
+	v.o = &o;
+	v.heading = pose.heading_rad;
+	v.ox = pose.x_m + std::cos(pose.heading_rad) * o.mount_x_m;
+	v.oy = pose.y_m + std::sin(pose.heading_rad) * o.mount_x_m;
+	v.tan_lo = std::tan((o.projector_pitch_deg - 0.5 * o.projector_vfov_deg) * deg);
+	v.tan_hi = std::tan((o.projector_pitch_deg + 0.5 * o.projector_vfov_deg) * deg);
+	// the highest row in use decides how far the view reaches (if it looks down at all)
+	const double top_slope = row_slope(o, rows_from);
+	(void)rows_to;
+	if (top_slope < 0.0) {
+		v.max_range_m = std::min(far_m, -o.camera_z_m / top_slope);
+	}
+	for (size_t k = 0; k < s.solids.size(); ++k) {
+		const auto &p = s.solids[k].footprint_m;
+		double minx = 1e300, maxx = -1e300, miny = 1e300, maxy = -1e300;
+		for (const auto &q : p) {
+			minx = std::min(minx, q[0]);
+			maxx = std::max(maxx, q[0]);
+			miny = std::min(miny, q[1]);
+			maxy = std::max(maxy, q[1]);
+		}
+		const double dx = std::max({minx - v.ox, 0.0, v.ox - maxx});
+		const double dy = std::max({miny - v.oy, 0.0, v.oy - maxy});
+		if (!p.empty() && std::hypot(dx, dy) <= v.max_range_m) {
+			v.near.push_back(k);
+		}
+	}
+	return v;
+}
+
+// A horizontal ray from the camera for one column, and where it is inside each near solid.
 struct column_ray {
-	double ox = 0.0, oy = 0.0; // camera position, world
 	double dx = 0.0, dy = 0.0; // unit direction, world
 	double az_rad = 0.0;	   // azimuth in the vehicle frame
-	// per solid: sorted (entry, exit) ranges along the ray
+	// per near solid (same order as view::near): sorted (entry, exit) ranges along the ray
 	std::vector<std::vector<std::pair<double, double>>> inside;
 };
 
-column_ray make_column(const scene &s, const pose2d &pose, const optics &o, int col)
+void make_column(const scene &s, const view &v, int col, column_ray &r,
+		 std::vector<double> &ts)
 {
-	column_ray r;
-	const double c = std::cos(pose.heading_rad);
-	const double sn = std::sin(pose.heading_rad);
-	r.ox = pose.x_m + c * o.mount_x_m;
-	r.oy = pose.y_m + sn * o.mount_x_m;
+	const optics &o = *v.o;
 	r.az_rad = (127.5 - col) * o.camera_hfov_deg / frame_width_px * deg;
-	r.dx = std::cos(pose.heading_rad + r.az_rad);
-	r.dy = std::sin(pose.heading_rad + r.az_rad);
-	r.inside.resize(s.solids.size());
-	std::vector<double> ts;
-	for (size_t k = 0; k < s.solids.size(); ++k) {
-		const auto &p = s.solids[k].footprint_m;
+	r.dx = std::cos(v.heading + r.az_rad);
+	r.dy = std::sin(v.heading + r.az_rad);
+	r.inside.resize(v.near.size());
+	for (size_t j = 0; j < v.near.size(); ++j) {
+		const auto &p = s.solids[v.near[j]].footprint_m;
+		auto &in = r.inside[j];
+		in.clear();
 		ts.clear();
 		const size_t n = p.size();
 		for (size_t i = 0; i < n; ++i) {
@@ -47,9 +93,9 @@ column_ray make_column(const scene &s, const pose2d &pose, const optics &o, int 
 			if (std::fabs(den) < 1e-15) {
 				continue; // parallel
 			}
-			const double wx = a[0] - r.ox;
-			const double wy = a[1] - r.oy;
-			const double t = (wx * ey - wy * ex) / den; // along the ray
+			const double wx = a[0] - v.ox;
+			const double wy = a[1] - v.oy;
+			const double t = (wx * ey - wy * ex) / den;	// along the ray
 			const double u = (wx * r.dy - wy * r.dx) / den; // along the edge
 			if (t > 0.0 && t < far_m && u >= 0.0 && u < 1.0) {
 				ts.push_back(t);
@@ -59,32 +105,28 @@ column_ray make_column(const scene &s, const pose2d &pose, const optics &o, int 
 		// an odd count means the camera stands inside (or grazes a vertex): start at 0
 		size_t i = 0;
 		if (ts.size() % 2 == 1) {
-			r.inside[k].push_back({0.0, ts[0]});
+			in.push_back({0.0, ts[0]});
 			i = 1;
 		}
 		for (; i + 1 < ts.size(); i += 2) {
-			r.inside[k].push_back({ts[i], ts[i + 1]});
+			in.push_back({ts[i], ts[i + 1]});
 		}
 	}
-	return r;
 }
 
-pixel_hit cast_row(const scene &s, const column_ray &r, const optics &o, int row)
+pixel_hit cast_row(const scene &s, const view &v, const column_ray &r, double slope)
 {
+	const optics &o = *v.o;
 	pixel_hit h;
-	const double el = (o.camera_pitch_deg + (127.5 - row) * o.camera_vfov_deg /
-						frame_height_px) *
-			  deg;
-	const double slope = std::tan(el); // dz per metre of horizontal range
 	const double z0 = o.camera_z_m;
 	double best = std::numeric_limits<double>::infinity();
 	if (slope < 0.0) {
 		best = -z0 / slope;
 		h.kind = pixel_hit::floor;
 	}
-	for (size_t k = 0; k < s.solids.size(); ++k) {
-		const double hgt = s.solids[k].height_m;
-		for (const auto &iv : r.inside[k]) {
+	for (size_t j = 0; j < v.near.size(); ++j) {
+		const double hgt = s.solids[v.near[j]].height_m;
+		for (const auto &iv : r.inside[j]) {
 			if (iv.first >= best) {
 				break;
 			}
@@ -92,7 +134,7 @@ pixel_hit cast_row(const scene &s, const column_ray &r, const optics &o, int row
 			if (z_in >= 0.0 && z_in <= hgt) {
 				best = iv.first;
 				h.kind = pixel_hit::face;
-				h.solid = static_cast<int>(k);
+				h.solid = static_cast<int>(v.near[j]);
 				break;
 			}
 			if (z_in > hgt && slope < 0.0) {
@@ -100,7 +142,7 @@ pixel_hit cast_row(const scene &s, const column_ray &r, const optics &o, int row
 				if (d_top > iv.first && d_top < iv.second && d_top < best) {
 					best = d_top;
 					h.kind = pixel_hit::top;
-					h.solid = static_cast<int>(k);
+					h.solid = static_cast<int>(v.near[j]);
 					break;
 				}
 			}
@@ -112,15 +154,22 @@ pixel_hit cast_row(const scene &s, const column_ray &r, const optics &o, int row
 	h.range_m = best;
 	h.z_m = z0 + slope * best;
 	// lit: the projector, above the camera, sees the point inside its field
-	const double el_p = std::atan2(h.z_m - o.projector_z_m, best) / deg;
+	const double g = (h.z_m - o.projector_z_m) / best; // tan of the projector's elevation
 	const double az_deg = r.az_rad / deg;
-	h.lit = std::fabs(el_p - o.projector_pitch_deg) <= 0.5 * o.projector_vfov_deg &&
+	h.lit = g >= v.tan_lo && g <= v.tan_hi &&
 		std::fabs(az_deg) <= 0.5 * o.projector_hfov_deg;
-	const double u_px = az_deg * frame_width_px / o.camera_hfov_deg; // + to the left
-	const double p = o.code_period_px;
-	// phase grows with the column (to the right); 0 at the frame's left edge
-	h.code_phase_px = std::fmod(std::fmod(-u_px + 128.0, p) + p, p);
+	if (h.lit) {
+		const double u_px = az_deg * frame_width_px / o.camera_hfov_deg; // + to the left
+		const double p = o.code_period_px;
+		// phase grows with the column (to the right); 0 at the frame's left edge
+		h.code_phase_px = std::fmod(std::fmod(-u_px + 128.0, p) + p, p);
+	}
 	return h;
+}
+
+bool lit_solid(const pixel_hit &h)
+{
+	return h.lit && (h.kind == pixel_hit::face || h.kind == pixel_hit::top);
 }
 
 } // namespace
@@ -141,35 +190,60 @@ void geometric_camera::render(const scene &s, const pose2d &pose, double /*t_s*/
 {
 	rows_from = std::max(0, rows_from);
 	rows_to = std::min(frame_height_px - 1, rows_to);
-	for (int c = 0; c < frame_width_px; ++c) {
-		const column_ray r = make_column(s, pose, o_, c);
+	if (rows_from > rows_to) {
+		return;
+	}
+	const view v = make_view(s, pose, o_, rows_from, rows_to);
+	if (v.near.empty()) {
 		for (int row = rows_from; row <= rows_to; ++row) {
-			const pixel_hit h = cast_row(s, r, o_, row);
-			std::uint8_t v = lv_.dark;
-			if (h.lit && (h.kind == pixel_hit::face || h.kind == pixel_hit::top)) {
-				v = code_level(h.code_phase_px);
-			}
-			out.row(row)[c] = v;
+			std::fill(out.row(row), out.row(row) + frame_width_px, lv_.dark);
+		}
+		return;
+	}
+	std::vector<double> slope;
+	for (int row = rows_from; row <= rows_to; ++row) {
+		slope.push_back(row_slope(o_, row));
+	}
+	column_ray r;
+	std::vector<double> ts;
+	for (int c = 0; c < frame_width_px; ++c) {
+		make_column(s, v, c, r, ts);
+		for (int row = rows_from; row <= rows_to; ++row) {
+			const pixel_hit h = cast_row(s, v, r, slope[static_cast<size_t>(row - rows_from)]);
+			out.row(row)[c] = lit_solid(h) ? code_level(h.code_phase_px) : lv_.dark;
 		}
 	}
 }
 
 pixel_hit cast_pixel(const scene &s, const pose2d &pose, const optics &o, int row, int col)
 {
-	return cast_row(s, make_column(s, pose, o, col), o, row);
+	const view v = make_view(s, pose, o, row, row);
+	column_ray r;
+	std::vector<double> ts;
+	make_column(s, v, col, r, ts);
+	return cast_row(s, v, r, row_slope(o, row));
 }
 
 int lit_letterbox_columns(const scene &s, const pose2d &pose, const optics &o)
 {
+	const int r0 = o.letterbox_row0;
+	const int r1 = o.letterbox_row0 + o.letterbox_rows - 1;
+	const view v = make_view(s, pose, o, r0, r1);
+	if (v.near.empty()) {
+		return 0;
+	}
+	std::vector<double> slope;
+	for (int row = r0; row <= r1; ++row) {
+		slope.push_back(row_slope(o, row));
+	}
 	int columns = 0;
+	column_ray r;
+	std::vector<double> ts;
 	for (int c = 0; c < frame_width_px; ++c) {
-		const column_ray r = make_column(s, pose, o, c);
+		make_column(s, v, c, r, ts);
 		int lit = 0;
-		for (int row = o.letterbox_row0; row < o.letterbox_row0 + o.letterbox_rows; ++row) {
-			const pixel_hit h = cast_row(s, r, o, row);
-			if (h.lit && (h.kind == pixel_hit::face || h.kind == pixel_hit::top)) {
-				++lit;
-			}
+		for (const double sl : slope) {
+			lit += lit_solid(cast_row(s, v, r, sl)) ? 1 : 0;
 		}
 		if (2 * lit >= o.letterbox_rows && lit > 0) {
 			++columns;
