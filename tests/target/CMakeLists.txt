@@ -84,3 +84,26 @@ if(TARGET oa_fw_mps2_an386)
 		LABELS target TIMEOUT 30 PASS_REGULAR_EXPRESSION
 		"LEARNING SEQUENCE.*Learning Sequence Aborted.*FAULT: AGV STOPPED, DRIVES KEPT")
 endif()
+
+# Cross-target golden replay: the vector recorded from a harness run (tests/replay/vectors)
+# replayed through the firmware on the Cortex-M4 under QEMU; its output stream (scan results,
+# avoidance decisions, PIA writes, serial bytes) must be byte-identical to the host's
+# committed golden stream, and every output must be the recorded one. QEMU reads the vector
+# through semihosting from the test's working directory.
+if(EXISTS ${PROJECT_SOURCE_DIR}/fw/include/oa/app.h)
+	set(OA_REPLAY_DIR ${PROJECT_SOURCE_DIR}/tests/replay)
+	add_executable(target_replay ${OA_REPLAY_DIR}/replay.c ${OA_REPLAY_DIR}/oa_vector.c)
+	target_include_directories(target_replay PRIVATE ${OA_REPLAY_DIR})
+	target_link_libraries(target_replay PRIVATE oa_fw ${OA_TARGET_TEST_LIBS})
+	target_link_options(target_replay PRIVATE ${OA_TARGET_TEST_LINK_OPTIONS})
+	oa_fw_warnings(target_replay)
+	list(JOIN CMAKE_CROSSCOMPILING_EMULATOR "|" oa_emulator_bar)
+	add_test(NAME target_replay_output_is_byte_identical_to_host
+		 COMMAND ${CMAKE_COMMAND} "-DCMD=${oa_emulator_bar}|$<TARGET_FILE:target_replay>"
+			 -DWORKDIR=${OA_REPLAY_DIR}/vectors
+			 -DOUT=${CMAKE_CURRENT_BINARY_DIR}/replay_target.out
+			 -DEXPECTED=${OA_REPLAY_DIR}/vectors/replay.out
+			 -P ${OA_REPLAY_DIR}/run_replay.cmake)
+	set_tests_properties(target_replay_output_is_byte_identical_to_host PROPERTIES
+			     LABELS "target;replay" TIMEOUT 600)
+endif()

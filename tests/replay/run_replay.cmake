@@ -1,0 +1,47 @@
+# cmake -DCMD=<exe>[|<arg>...] -DWORKDIR=<dir> -DOUT=<file> -DEXPECTED=<file>
+#       [-DEXPECT_RC=<n>] [-DEXPECT_MATCH=<regex>] -P run_replay.cmake
+# Runs the golden replay (CMD, '|'-separated, e.g. the QEMU command line and the ELF) in
+# WORKDIR, its output stream into OUT, and fails unless the exit status is EXPECT_RC (0) and
+# OUT equals EXPECTED byte for byte (then it names the first line that differs). With
+# EXPECT_MATCH the output must match that regex instead (used by the tampered-vector test).
+string(REPLACE "|" ";" cmd "${CMD}")
+if(NOT DEFINED EXPECT_RC)
+	set(EXPECT_RC 0)
+endif()
+execute_process(COMMAND ${cmd} WORKING_DIRECTORY ${WORKDIR} OUTPUT_FILE ${OUT}
+		ERROR_VARIABLE err RESULT_VARIABLE rc TIMEOUT 600)
+file(READ ${OUT} out LIMIT 200000 OFFSET 0)
+string(REGEX MATCH "replay: [^\n]*" summary "${out}")
+file(STRINGS ${OUT} last_lines REGEX "^replay: ")
+message(STATUS "${last_lines}")
+if(NOT rc EQUAL EXPECT_RC)
+	message(FATAL_ERROR "replay exited with ${rc}, expected ${EXPECT_RC}: ${last_lines} ${err}")
+endif()
+if(DEFINED EXPECT_MATCH)
+	file(STRINGS ${OUT} matched REGEX "${EXPECT_MATCH}")
+	if(NOT matched)
+		message(FATAL_ERROR "replay output has no line matching '${EXPECT_MATCH}'")
+	endif()
+	message(STATUS "${matched}")
+	return()
+endif()
+execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files ${OUT} ${EXPECTED} RESULT_VARIABLE same)
+if(NOT same EQUAL 0)
+	file(STRINGS ${OUT} a)
+	file(STRINGS ${EXPECTED} b)
+	list(LENGTH a na)
+	list(LENGTH b nb)
+	set(i 0)
+	while(i LESS na AND i LESS nb)
+		list(GET a ${i} la)
+		list(GET b ${i} lb)
+		if(NOT la STREQUAL lb)
+			break()
+		endif()
+		math(EXPR i "${i} + 1")
+	endwhile()
+	math(EXPR line "${i} + 1")
+	message(FATAL_ERROR "output stream differs from ${EXPECTED} at line ${line} "
+			    "(${na} lines against ${nb})")
+endif()
+message(STATUS "output stream identical to ${EXPECTED}")
