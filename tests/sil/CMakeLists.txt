@@ -1,0 +1,74 @@
+# SIL scenarios through oa-sil (label sil): each test scenario of sil/scenarios/ run headless
+# and its summary.json checked here against the issue's expectations (check_run.py, not the
+# scenario's own expect block); determinism at any pacing; bad input rejected with exit 2 and a
+# message naming the key; oa-sil sweep. Scenario runs take minutes in the dev (ASan) build.
+if(NOT TARGET oa-sil)
+	return()
+endif()
+set(sil_dir ${PROJECT_SOURCE_DIR}/sil/scenarios)
+set(here ${CMAKE_CURRENT_SOURCE_DIR})
+set(out ${CMAKE_CURRENT_BINARY_DIR}/out)
+
+function(oa_sil_scenario_test name)
+	add_test(NAME sil_${name}
+		 COMMAND ${Python3_EXECUTABLE} ${here}/check_run.py --oa-sil $<TARGET_FILE:oa-sil>
+			 --scenario ${sil_dir}/${name}.json --out ${out}/${name} ${ARGN})
+	set_tests_properties(sil_${name} PROPERTIES LABELS sil TIMEOUT 1500)
+endfunction()
+
+oa_sil_scenario_test(no_obstacle --outcome no_obstacle --detected false --collision false
+		     --max-abs-dev 0.02 --max-false 0)
+oa_sil_scenario_test(single_box_centre --outcome rejoined --collision false
+		     --host-reacquired true --max-final-dev 0.02)
+oa_sil_scenario_test(from_left --outcome rejoined --collision false --side right)
+oa_sil_scenario_test(from_right --outcome rejoined --collision false --side left)
+oa_sil_scenario_test(narrow_gap --outcome halted_cannot_pass --collision false)
+oa_sil_scenario_test(wall_across --outcome halted_cannot_pass --collision false)
+oa_sil_scenario_test(default --outcome rejoined --collision false --host-reacquired true)
+
+add_test(NAME sil_determinism_any_pacing
+	 COMMAND ${Python3_EXECUTABLE} ${here}/check_determinism.py --oa-sil $<TARGET_FILE:oa-sil>
+		 --scenario ${sil_dir}/default.json --out ${out}/determinism)
+set_tests_properties(sil_determinism_any_pacing PROPERTIES LABELS sil TIMEOUT 3000)
+
+add_test(NAME sil_sweep_parallel_results_and_exit_codes
+	 COMMAND ${Python3_EXECUTABLE} ${here}/check_sweep.py --oa-sil $<TARGET_FILE:oa-sil>
+		 --dir ${here}/sweep --out ${out}/sweep)
+set_tests_properties(sil_sweep_parallel_results_and_exit_codes PROPERTIES LABELS sil TIMEOUT 600)
+
+# Bad input: exit 2, one line naming the key (or the option), nothing written.
+function(oa_sil_reject name regex)
+	add_test(NAME sil_rejects_${name}
+		 COMMAND ${Python3_EXECUTABLE} ${here}/check_reject.py --regex=${regex} --
+			 $<TARGET_FILE:oa-sil> ${ARGN})
+	set_tests_properties(sil_rejects_${name} PROPERTIES LABELS sil TIMEOUT 120)
+endfunction()
+function(oa_sil_reject_file name regex)
+	oa_sil_reject(${name} "^oa-sil: .*invalid/${name}\\.json: ${regex}" run
+		      ${here}/invalid/${name}.json --out ${out}/invalid/${name})
+endfunction()
+oa_sil_reject_file(unknown_key "unknown key 'colour' at obstacles\\[0\\]")
+oa_sil_reject_file(wrong_type "obstacles\\[0\\]\\.height_m: must be a number, got a string 'tall'")
+oa_sil_reject_file(out_of_range "host\\.speed_m_s: must be <= 2, got 3")
+oa_sil_reject_file(negative_height "obstacles\\[1\\]\\.height_m: must be > 0, got -0\\.2")
+oa_sil_reject_file(missing_required "walls\\[0\\]: missing required key 'to_m'")
+oa_sil_reject_file(bad_enum "camera: must be one of rendered, geometric, got 'fisheye'")
+oa_sil_reject_file(malformed "malformed JSON: .*line 5, column 10")
+oa_sil_reject_file(unsupported_fault "faults\\[0\\]\\.kind: fault kind 'camera_freeze' is not supported yet")
+oa_sil_reject_file(duplicate_key "duplicate key 'speed_m_s' at host")
+oa_sil_reject_file(motion_backwards "obstacles\\[0\\]\\.motion\\[1\\]\\.t_s: must be greater")
+oa_sil_reject_file(not_an_object "must be an object, got an array")
+oa_sil_reject_file(unknown_fw_override "overrides\\.fw\\.no_such_field")
+oa_sil_reject_file(unknown_vehicle_override "overrides\\.vehicle\\.warp_drive")
+oa_sil_reject(missing_file "no/such/scenario\\.json: cannot open" run no/such/scenario.json)
+oa_sil_reject(bad_seed "--seed: must be a non-negative integer, got '-1'" run
+	      ${sil_dir}/no_obstacle.json --seed=-1 --out ${out}/invalid/bad_seed)
+oa_sil_reject(bad_realtime "--realtime: .*0" run ${sil_dir}/no_obstacle.json --realtime 0
+	      --out ${out}/invalid/bad_realtime)
+oa_sil_reject(bad_out "--out .*: cannot create the directory" run ${sil_dir}/no_obstacle.json
+	      --out ${here}/sweep/quick_passes.json/x)
+oa_sil_reject(sweep_bad_file_before_any_run "invalid/bad_enum\\.json: camera" sweep
+	      ${here}/sweep ${here}/invalid/bad_enum.json --out ${out}/invalid/sweep_bad)
+oa_sil_reject(sweep_missing_path "no/such/dir: no such scenario file or directory" sweep
+	      no/such/dir --out ${out}/invalid/sweep_missing)
+oa_sil_reject(sweep_bad_jobs "--jobs: .*0" sweep ${here}/sweep --jobs 0 --out ${out}/invalid/jobs)
