@@ -1,7 +1,11 @@
 // Sample -> LCM message conversions and the telemetry observer.
 #include "telemetry/observer.hpp"
 
+#include <nlohmann/json.hpp>
+
 #include <algorithm>
+#include <fstream>
+#include <sstream>
 #include <cmath>
 
 namespace oa::telemetry {
@@ -188,6 +192,28 @@ void lcm_observer::on_fw_io(const oa_board_sil_io &io)
 	}
 	io_.records.push_back(to_msg(io));
 	io_.nrecords = static_cast<int32_t>(io_.records.size());
+}
+
+void lcm_observer::publish_scenario(const std::string &path, std::optional<uint64_t> seed)
+{
+	std::ifstream in(path);
+	std::stringstream text;
+	text << in.rdbuf();
+	if (!in) {
+		throw telemetry_error("cannot read scenario '" + path + "' for the log");
+	}
+	nlohmann::ordered_json doc = nlohmann::ordered_json::parse(text.str(), nullptr, false);
+	if (doc.is_discarded() || !doc.is_object()) {
+		throw telemetry_error("scenario '" + path + "' is not a JSON object");
+	}
+	if (seed) {
+		doc["seed"] = *seed;
+	}
+	oa::event_t e{};
+	e.utime = 0;
+	e.kind = event_kind_scenario;
+	e.detail = doc.dump();
+	out_.publish(chan_event, e);
 }
 
 void lcm_observer::publish_fw_io(const oa::fw_io_t &io)

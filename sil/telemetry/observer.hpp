@@ -15,6 +15,8 @@
 #include <oa/sim_truth_t.hpp>
 
 #include <cstdint>
+#include <optional>
+#include <string>
 
 namespace oa::telemetry {
 
@@ -26,6 +28,9 @@ oa::event_t to_msg(const oa::sil::sim_event &e);
 oa::sim_truth_t to_msg(const oa::sil::truth_sample &s);
 oa::sim_frame_t to_msg(int64_t utime, const oa::sil::frame &f, int32_t frame_count);
 oa::fw_io_record_t to_msg(const oa_board_sil_io &io);
+
+// The OA_EVENT kind that carries the run's scenario JSON.
+inline constexpr const char *event_kind_scenario = "scenario";
 
 struct observer_options {
 	bool frames = false; // publish SIM_FRAME (64 KiB a frame, 40 frames/s): off by default
@@ -46,6 +51,10 @@ public:
 	void on_fw_io(const oa_board_sil_io &io) override;
 	// Publishes a whole OA_FW_IO message (tests and tools that build one themselves).
 	void publish_fw_io(const oa::fw_io_t &io);
+	// Publishes the run's scenario (the file's JSON, with "seed" set to seed when given) as
+	// OA_EVENT kind "scenario" at utime 0: what `oa-sil replay` configures the firmware from.
+	// Call before the run starts. Throws telemetry_error when the file cannot be read.
+	void publish_scenario(const std::string &path, std::optional<uint64_t> seed);
 	// Publishes the step still being gathered; call once at the end of the run.
 	void finish();
 	~lcm_observer() override;

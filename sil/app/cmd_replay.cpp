@@ -1,0 +1,118 @@
+// oa-sil replay LOG.lcmlog: feeds a logged run's firmware inputs (OA_FW_IO) back into the
+// firmware alone, on a sil board with nothing behind it, and checks that every logged firmware
+// output (PIA writes, serial bytes, OA_SCAN, OA_AVOID) comes out bit for bit (sil/README.md,
+// "Telemetry (LCM)"). Exit 0 identical, 1 with the first difference, 2 for a log it cannot use.
+#include "command.hpp"
+#include "scenario/scenario.hpp"
+#include "sim/firmware.hpp"
+#include "telemetry/observer.hpp"
+#include "telemetry/replay.hpp"
+
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+namespace {
+
+// The firmware as a run binds it (sil/sim/firmware.hpp), configured from the logged scenario.
+class run_firmware final : public oa::telemetry::replay_target {
+public:
+	explicit run_firmware(const oa::sil::scenario &sc) : sc_(sc) {}
+	void init(oa_board_sil *board) override
+	{
+		fw_ = oa::sil::make_firmware(board, sc_);
+	}
+	void step(uint32_t now_us) override
+	{
+		fw_->step(now_us);
+		(void)fw_->status(); /* as the run loop does after every step */
+	}
+	std::optional<oa::scan_t> take_scan() override
+	{
+		oa::sil::scan_sample s;
+		if (!fw_->take_scan(s)) {
+			return std::nullopt;
+		}
+		return oa::telemetry::to_msg(s, scans_++);
+	}
+	std::optional<oa::avoid_t> take_avoid() override
+	{
+		oa::sil::avoid_sample a;
+		if (!fw_->take_avoid(a)) {
+			return std::nullopt;
+		}
+		return oa::telemetry::to_msg(a);
+	}
+
+private:
+	const oa::sil::scenario &sc_;
+	std::unique_ptr<oa::sil::firmware> fw_;
+	int32_t scans_ = 0;
+};
+
+// The scenario the run logged (OA_EVENT kind "scenario"), or the one given with --scenario.
+oa::sil::scenario logged_scenario(const std::string &log_path, const std::string &override_path)
+{
+	if (!override_path.empty()) {
+		return oa::sil::load_scenario(override_path);
+	}
+	oa::telemetry::log_reader log(log_path);
+	while (auto ev = log.next()) {
+		if (ev->channel != oa::telemetry::chan_event) {
+			continue;
+		}
+		oa::event_t e;
+		if (oa::telemetry::decode(ev->data, e) && e.kind == oa::telemetry::event_kind_scenario) {
+			return oa::sil::parse_scenario_text(e.detail, log_path + " (logged scenario)");
+		}
+	}
+	throw oa::sil::usage_error(log_path + ": no logged scenario (OA_EVENT kind \"scenario\"); "
+					      "give --scenario FILE");
+}
+
+std::string seconds(int64_t utime)
+{
+	std::ostringstream os;
+	os << std::fixed << std::setprecision(6) << static_cast<double>(utime) * 1e-6;
+	return os.str();
+}
+
+int replay_command(const std::string &log_path, const std::string &scenario_path)
+{
+	try {
+		const oa::sil::scenario sc = logged_scenario(log_path, scenario_path);
+		run_firmware fw(sc);
+		const auto res = oa::telemetry::replay_log(log_path, fw);
+		if (res.first_difference) {
+			const auto &d = *res.first_difference;
+			std::cout << "replay: DIFFERENT at t=" << seconds(d.utime) << " s";
+			if (d.step_count == -1) {
+				std::cout << " (initialisation)";
+			} else if (d.step_count >= 0) {
+				std::cout << " (step " << d.step_count << ")";
+			}
+			std::cout << ": " << d.what << "\n";
+			return 1;
+		}
+		std::cout << "replay: identical: " << res.steps << " steps, " << res.records
+			  << " HAL records, " << res.scans << " scans, " << res.avoids
+			  << " avoidance states\n";
+		return 0;
+	} catch (const oa::telemetry::telemetry_error &e) {
+		throw oa::sil::usage_error(e.what());
+	}
+}
+
+} // namespace
+
+OA_SIL_COMMAND([](CLI::App &app) {
+	auto log = std::make_shared<std::string>();
+	auto sc = std::make_shared<std::string>();
+	auto *sub = app.add_subcommand("replay", "Replay a logged run into the firmware alone and "
+						 "check its outputs bit for bit");
+	sub->add_option("log", *log, "LCM log written by oa-sil run --log")->required();
+	sub->add_option("--scenario", *sc,
+			"Configure the firmware from this scenario instead of the logged one");
+	return oa::sil::command{sub, [log, sc] { return replay_command(*log, *sc); }};
+});
