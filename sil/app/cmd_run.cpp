@@ -8,6 +8,8 @@
 #include "telemetry/serial_pty.hpp"
 #include "telemetry/telemetry.hpp"
 
+#include <cmath>
+#include <cstdlib>
 #include <iostream>
 #include <memory>
 
@@ -91,7 +93,16 @@ OA_SIL_COMMAND([](CLI::App &app) {
 	sub->add_option("--lcm", a->lcm, "Publish the telemetry live on this LCM URL");
 	sub->add_option("--realtime", a->realtime,
 			"Pace the run to X times real time (default: flat out)")
-		->check(CLI::PositiveNumber);
+		->check(CLI::Validator(
+			[](std::string &v) -> std::string {
+				char *end = nullptr;
+				const double x = std::strtod(v.c_str(), &end);
+				if (v.empty() || *end != '\0' || !std::isfinite(x) || !(x > 0.0)) {
+					return "must be a positive factor of real time, got '" + v + "'";
+				}
+				return "";
+			},
+			"X>0"));
 	sub->add_option("--seed", a->seed, "Override the scenario's seed");
 	sub->add_flag("--serial-pty", a->serial_pty,
 		      "Connect the firmware's serial port to a new pseudo-terminal");
