@@ -2,7 +2,7 @@
 # firmware alone on the host (these tests) and on the Cortex-M4 under QEMU (tests/target); the
 # output streams must be byte-identical to vectors/replay.out.
 set(OA_REPLAY_DIR ${CMAKE_CURRENT_SOURCE_DIR})
-add_executable(oa_replay replay.c oa_vector.c)
+add_executable(oa_replay replay.c oa_vector.c stack_probe_none.c)
 target_link_libraries(oa_replay PRIVATE oa_fw)
 target_include_directories(oa_replay PRIVATE ${OA_REPLAY_DIR})
 oa_fw_warnings(oa_replay)

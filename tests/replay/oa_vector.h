@@ -15,10 +15,10 @@
 
 #include <stdint.h>
 
-#define OA_VECTOR_MAGIC	       "OAVEC1\0\0"
-#define OA_VECTOR_MAGIC_LEN    8u
-#define OA_VECTOR_NAME_LEN     32u
-#define OA_VECTOR_RECORD_LEN   16u
+#define OA_VECTOR_MAGIC		"OAVEC1\0\0"
+#define OA_VECTOR_MAGIC_LEN	8u
+#define OA_VECTOR_NAME_LEN	32u
+#define OA_VECTOR_RECORD_LEN	16u
 #define OA_VECTOR_MAX_OVERRIDES 16u
 
 /* What a record describes; the values are those of the sil board's I/O tap. */

@@ -25,30 +25,41 @@
 #include "oa/app.h"
 #include "oa/err.h"
 #include "oa_vector.h"
+#include "stack_probe.h"
 
 struct replay {
 	FILE *f;
-	long record;	  /* records consumed */
-	bool have;	  /* `next` holds a record not yet consumed */
-	bool eof;	  /* no record left */
-	bool diverged;	  /* the firmware left the recording */
-	bool bad_file;	  /* the vector is truncated or malformed */
+	long record;   /* records consumed */
+	bool have;     /* `next` holds a record not yet consumed */
+	bool eof;      /* no record left */
+	bool diverged; /* the firmware left the recording */
+	bool bad_file; /* the vector is truncated or malformed */
 	struct oa_vector_record next;
 	uint8_t line[256]; /* pixels of `next` when it is a line read */
 	uint32_t crc;	   /* CRC-32 of everything printed */
 	bool dirty;	   /* the current step printed something */
 	uint32_t step_us;  /* now_us of the current step */
 	long steps;
+	size_t out_len;	 /* bytes waiting in out */
+	char out[16384]; /* the output stream, printed after each step */
 };
 
-static const char *const kind_names[] = {"pia write",	"pia read",  "fs freeze", "fs line",
-					 "fs release",	"serial rx", "serial tx", "tick"};
+static void flush(struct replay *rp)
+{
+	fwrite(rp->out, 1, rp->out_len, stdout);
+	rp->out_len = 0;
+}
+
+static const char *const kind_names[] = {"pia write",  "pia read",  "fs freeze", "fs line",
+					 "fs release", "serial rx", "serial tx", "tick"};
 
 static const char *kind_name(uint8_t kind)
 {
 	return kind < 8u ? kind_names[kind] : "unknown";
 }
 
+/* Appends to the step's output buffer (printed after the step, so that no stdio runs inside
+ * the firmware's calls and the stack probe measures the firmware, not printf). */
 static void emit(struct replay *rp, const char *s)
 {
 	size_t n = strlen(s);
@@ -60,17 +71,37 @@ static void emit(struct replay *rp, const char *s)
 		for (int b = 0; b < 8; b++) {
 			rp->crc = (rp->crc >> 1) ^ (0xEDB88320u & (0u - (rp->crc & 1u)));
 		}
+		if (rp->out_len == sizeof(rp->out)) {
+			flush(rp);
+		}
+		rp->out[rp->out_len++] = s[i];
 	}
-	fputs(s, stdout);
+}
+
+/* Formats a letter and a byte as "<letter><hex><hex>" into tok (4 bytes). */
+static void hex_token(char tok[4], char letter, uint8_t v)
+{
+	static const char hex[] = "0123456789ABCDEF";
+
+	tok[0] = letter;
+	tok[1] = hex[v >> 4];
+	tok[2] = hex[v & 0xfu];
+	tok[3] = '\0';
 }
 
 static void emit_token(struct replay *rp, const char *tok)
 {
-	char head[16];
-
 	if (!rp->dirty) {
-		snprintf(head, sizeof(head), "%lu", (unsigned long)rp->step_us);
-		emit(rp, head);
+		char head[12];
+		uint32_t t = rp->step_us;
+		int i = (int)sizeof(head) - 1;
+
+		head[i] = '\0';
+		do {
+			head[--i] = (char)('0' + (int)(t % 10u));
+			t /= 10u;
+		} while (t != 0u);
+		emit(rp, head + i);
 		rp->dirty = true;
 	}
 	emit(rp, " ");
@@ -110,6 +141,7 @@ static void diverge(struct replay *rp, const char *what, unsigned a, unsigned b)
 {
 	if (!rp->diverged) {
 		rp->diverged = true;
+		flush(rp);
 		printf("\nreplay: DIVERGED at record %ld (step at %lu us): the firmware did %s "
 		       "(%u, %u), the recording has %s (%u, %u)\n",
 		       rp->record, (unsigned long)rp->step_us, what, a, b,
@@ -134,9 +166,11 @@ static bool take(struct replay *rp, uint8_t kind, const char *what, unsigned a, 
 static void rp_pia_write(void *ctx, enum oa_pia_port port, uint8_t value)
 {
 	struct replay *rp = ctx;
-	char tok[8];
+	char tok[5];
 
-	snprintf(tok, sizeof(tok), "W%u%02X", (unsigned)port, (unsigned)value);
+	hex_token(tok + 1, '0', value);
+	tok[0] = 'W';
+	tok[1] = (char)('0' + (int)port);
 	emit_token(rp, tok);
 	if (take(rp, OA_VECTOR_PIA_WRITE, "pia write", (unsigned)port, value) &&
 	    (rp->next.port != (uint8_t)port || rp->next.value != value)) {
@@ -206,9 +240,9 @@ static int rp_serial_getc(void *ctx)
 static int rp_serial_putc(void *ctx, uint8_t c)
 {
 	struct replay *rp = ctx;
-	char tok[8];
+	char tok[4];
 
-	snprintf(tok, sizeof(tok), "T%02X", (unsigned)c);
+	hex_token(tok, 'T', c);
 	emit_token(rp, tok);
 	if (!take(rp, OA_VECTOR_SERIAL_TX, "serial tx", c, 0u)) {
 		return 0;
@@ -271,7 +305,7 @@ int main(int argc, char **argv)
 	static struct oa_app app;
 	struct oa_app_board board;
 	const char *path = argc > 1 ? argv[1] : "replay.oav";
-	uint32_t scans = 0, seq = 0;
+	uint32_t scans = 0, seq = 0, stack_max = 0;
 	struct oa_avoid last_avoid;
 	char tok[48];
 
@@ -300,6 +334,7 @@ int main(int argc, char **argv)
 		emit(&rp, "\n");
 		rp.dirty = false;
 	}
+	flush(&rp);
 	memcpy(&last_avoid, oa_app_avoid(&app), sizeof(last_avoid));
 	while (!rp.diverged && peek(&rp)) {
 		const struct oa_avoid *av;
@@ -313,7 +348,9 @@ int main(int argc, char **argv)
 		rp.have = false;
 		rp.record++;
 		rp.steps++;
+		replay_stack_paint();
 		(void)oa_app_step(&app, rp.step_us);
+		stack_max = replay_stack_used() > stack_max ? replay_stack_used() : stack_max;
 		if (oa_app_counts(&app)->scans != scans) {
 			const struct oa_vision_result *r = oa_app_last_scan(&app);
 
@@ -343,10 +380,17 @@ int main(int argc, char **argv)
 			emit(&rp, "\n");
 			rp.dirty = false;
 		}
+		flush(&rp);
 	}
+	flush(&rp);
 	fclose(rp.f);
 	if (rp.bad_file) {
 		return 2;
+	}
+	/* Not part of the compared stream: the host has no probe (0), the target measures. */
+	if (stack_max > 0u) {
+		fprintf(stderr, "replay: deepest stack of one oa_app_step(): %lu bytes\n",
+			(unsigned long)stack_max);
 	}
 	printf("replay: %ld records, %ld steps, final state %s, stream crc32 0x%08lX: %s\n",
 	       rp.record, rp.steps, oa_app_state_name(oa_app_get_state(&app)),

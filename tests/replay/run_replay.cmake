@@ -4,6 +4,8 @@
 # WORKDIR, its output stream into OUT, and fails unless the exit status is EXPECT_RC (0) and
 # OUT equals EXPECTED byte for byte (then it names the first line that differs). With
 # EXPECT_MATCH the output must match that regex instead (used by the tampered-vector test).
+# With STACK_LIMIT, the deepest stack of one firmware step that a target's probe reports on
+# stderr must not exceed that many bytes.
 string(REPLACE "|" ";" cmd "${CMD}")
 if(NOT DEFINED EXPECT_RC)
 	set(EXPECT_RC 0)
@@ -14,6 +16,20 @@ file(READ ${OUT} out LIMIT 200000 OFFSET 0)
 string(REGEX MATCH "replay: [^\n]*" summary "${out}")
 file(STRINGS ${OUT} last_lines REGEX "^replay: ")
 message(STATUS "${last_lines}")
+string(STRIP "${err}" err_text)
+if(err_text)
+	message(STATUS "${err_text}")
+endif()
+if(DEFINED STACK_LIMIT)
+	if(NOT err MATCHES "deepest stack of one oa_app_step\\(\\): ([0-9]+) bytes")
+		message(FATAL_ERROR "no stack measurement reported")
+	endif()
+	if(CMAKE_MATCH_1 GREATER STACK_LIMIT)
+		message(FATAL_ERROR "a firmware step used ${CMAKE_MATCH_1} bytes of stack, more than "
+				    "the ${STACK_LIMIT} the image reserves")
+	endif()
+	message(STATUS "stack: ${CMAKE_MATCH_1} of ${STACK_LIMIT} bytes")
+endif()
 if(NOT rc EQUAL EXPECT_RC)
 	message(FATAL_ERROR "replay exited with ${rc}, expected ${EXPECT_RC}: ${last_lines} ${err}")
 endif()

@@ -89,10 +89,12 @@ endif()
 # replayed through the firmware on the Cortex-M4 under QEMU; its output stream (scan results,
 # avoidance decisions, PIA writes, serial bytes) must be byte-identical to the host's
 # committed golden stream, and every output must be the recorded one. QEMU reads the vector
-# through semihosting from the test's working directory.
+# through semihosting from the test's working directory. The stack probe also checks that no
+# firmware step needs more than the 1 KiB stack the image reserves (ld/mps2_an386_fw.ld).
 if(EXISTS ${PROJECT_SOURCE_DIR}/fw/include/oa/app.h)
 	set(OA_REPLAY_DIR ${PROJECT_SOURCE_DIR}/tests/replay)
-	add_executable(target_replay ${OA_REPLAY_DIR}/replay.c ${OA_REPLAY_DIR}/oa_vector.c)
+	add_executable(target_replay ${OA_REPLAY_DIR}/replay.c ${OA_REPLAY_DIR}/oa_vector.c
+		       stack_probe_cortex_m.c)
 	target_include_directories(target_replay PRIVATE ${OA_REPLAY_DIR})
 	target_link_libraries(target_replay PRIVATE oa_fw ${OA_TARGET_TEST_LIBS})
 	target_link_options(target_replay PRIVATE ${OA_TARGET_TEST_LINK_OPTIONS})
@@ -102,7 +104,7 @@ if(EXISTS ${PROJECT_SOURCE_DIR}/fw/include/oa/app.h)
 		 COMMAND ${CMAKE_COMMAND} "-DCMD=${oa_emulator_bar}|$<TARGET_FILE:target_replay>"
 			 -DWORKDIR=${OA_REPLAY_DIR}/vectors
 			 -DOUT=${CMAKE_CURRENT_BINARY_DIR}/replay_target.out
-			 -DEXPECTED=${OA_REPLAY_DIR}/vectors/replay.out
+			 -DEXPECTED=${OA_REPLAY_DIR}/vectors/replay.out -DSTACK_LIMIT=1024
 			 -P ${OA_REPLAY_DIR}/run_replay.cmake)
 	set_tests_properties(target_replay_output_is_byte_identical_to_host PROPERTIES
 			     LABELS "target;replay" TIMEOUT 600)
