@@ -19,6 +19,8 @@ PACKAGES=(
 	doxygen graphviz
 	# target: Cortex-M4 under QEMU, and the 8031 with SDCC + uCsim
 	gcc-arm-none-eabi libnewlib-arm-none-eabi qemu-system-arm sdcc sdcc-ucsim
+	# benchmarks: instructions per scan on x86-64 (tools/bench/scan_cost.sh)
+	valgrind
 	# tools and Python references
 	python3 python3-matplotlib python3-numpy
 )
