@@ -10,7 +10,8 @@
 #               number of instructions executed. Runs of 1 and 11 scans; the difference / 10
 #               is one scan (start-up, checks and printing cancel out). The image is the
 #               cortex-m4 preset's (MinSizeRel, -Os). QEMU is not cycle-accurate, so this is
-#               instructions, not cycles.
+#               instructions, not cycles. The script first checks the method on a loop of
+#               known length (qemu_count_check.c) and stops if the count is not exact.
 #
 # Usage: tools/bench/scan_cost.sh [cortex-m4 build dir, default build/cortex-m4]
 set -euo pipefail
@@ -47,6 +48,24 @@ count() {
 		echo "scan_cost: Cortex-M4 result differs from the reference" >&2; exit 1; }
 	grep -c '^Trace' "$work/q$1.log"
 }
+# The method itself: 1000 more passes of a 4-instruction loop must count as 4000 more.
+board=$root/fw/boards/mps2-an386
+arm-none-eabi-gcc -mcpu=cortex-m4 -mthumb -Os -std=gnu99 -I"$board/startup" \
+	"$root/tools/bench/qemu_count_check.c" "$board/startup/vectors.c" \
+	"$board/startup/semihost.c" "$board/startup/reset_rdimon.c" -o "$work/check.elf" \
+	--specs=nano.specs --specs=rdimon.specs -Wl,--gc-sections -L"$board/ld" \
+	-T"$board/ld/mps2_an386_test.ld"
+loop() {
+	"${qemu[@]}" -D "$work/l$1.log" -kernel "$work/check.elf" -append "$1" >/dev/null
+	grep -c '^Trace' "$work/l$1.log"
+}
+l1=$(loop 1000)
+l2=$(loop 2000)
+if [ $((l2 - l1)) -ne 4000 ]; then
+	echo "scan_cost: QEMU counted $((l2 - l1)) instructions for 4000: method broken" >&2
+	exit 1
+fi
 n1=$(count 1)
 n11=$(count 11)
 printf '%-34s %12d\n' "Cortex-M4 (arm-none-eabi-gcc -Os)" $(((n11 - n1) / 10))
+echo "(QEMU count check: 1000 passes of a 4-instruction loop counted as $((l2 - l1)))"
