@@ -3,6 +3,7 @@
 # tests/telemetry/.
 set(oa_tel_tests ${PROJECT_SOURCE_DIR}/tests/telemetry)
 set(oa_tel_env OA_LCMTYPES_PYDIR=${OA_LCMTYPES_PYDIR} OA_LCMTYPES_JAR=${OA_LCMTYPES_JAR})
+set(oa_tel_decode_cp "OA_SPY_DECODE_CP=${OA_LCM_JAR}:${OA_LCMTYPES_JAR}:${OA_SPY_DECODE_DIR}")
 
 add_test(NAME tools_oa_plot_reads_logs_plots_and_exports_csv
 	 COMMAND ${CMAKE_COMMAND} -E env ${oa_tel_env}
@@ -24,7 +25,7 @@ file(STRINGS ${PROJECT_SOURCE_DIR}/sil/lcmtypes/CMakeLists.txt oa_tel_types_line
 string(REGEX MATCHALL "[a-z_]+_t" oa_tel_types "${oa_tel_types_line}")
 list(LENGTH oa_tel_types oa_tel_ntypes)
 add_test(NAME tools_oa_spy_decodes_every_channel_under_xvfb
-	 COMMAND ${oa_tel_tests}/spy_test.sh ${CMAKE_CURRENT_SOURCE_DIR}/oa-spy ${OA_LCMTYPES_JAR}
+	 COMMAND ${CMAKE_COMMAND} -E env ${oa_tel_decode_cp} ${oa_tel_tests}/spy_test.sh ${CMAKE_CURRENT_SOURCE_DIR}/oa-spy ${OA_LCMTYPES_JAR}
 		 ${CMAKE_CURRENT_BINARY_DIR}/oa_spy_test ${oa_tel_ntypes} ${Python3_EXECUTABLE}
 		 ${CMAKE_CURRENT_SOURCE_DIR}/oa-plot
 		 -- $<TARGET_FILE:oa_telemetry_demo> --duration-s 3 --realtime 1)
@@ -36,3 +37,15 @@ add_test(NAME tools_oa_term_drives_the_learning_dialogue_over_a_pty
 		 ${Python3_EXECUTABLE} ${oa_tel_tests}/test_oa_term.py)
 set_tests_properties(tools_oa_term_drives_the_learning_dialogue_over_a_pty PROPERTIES
 		     LABELS "tools;telemetry" TIMEOUT 120)
+
+# The same with a real run: oa-sil run --lcm udpm://... --realtime 2, watched by lcm-spy.
+add_test(NAME tools_oa_spy_watches_a_live_oa_sil_run_under_xvfb
+	 COMMAND ${CMAKE_COMMAND} -E env "OA_SPY_CHANNELS=OA_EVENT OA_FW_IO OA_MOTOR SIM_TRUTH"
+		 ${oa_tel_decode_cp}
+		 ${oa_tel_tests}/spy_test.sh ${CMAKE_CURRENT_SOURCE_DIR}/oa-spy ${OA_LCMTYPES_JAR}
+		 ${CMAKE_CURRENT_BINARY_DIR}/oa_spy_run_test ${oa_tel_ntypes} ${Python3_EXECUTABLE}
+		 ${CMAKE_CURRENT_SOURCE_DIR}/oa-plot
+		 -- $<TARGET_FILE:oa-sil> run ${oa_tel_tests}/spy_box.json
+		 --out ${CMAKE_CURRENT_BINARY_DIR}/oa_spy_run_test/run --realtime 2)
+set_tests_properties(tools_oa_spy_watches_a_live_oa_sil_run_under_xvfb PROPERTIES
+		     LABELS "tools;telemetry" TIMEOUT 180 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)

@@ -10,3 +10,27 @@ target_link_libraries(oa_telemetry_demo PRIVATE sil_telemetry)
 oa_host_warnings(oa_telemetry_demo)
 oa_add_gtest(telemetry_replay_test SOURCES test_replay.cpp LIBS sil_telemetry
 	     LABELS "sil;telemetry")
+
+# oa-sil run --log, then oa-sil replay of the log: identical; tampered copies: different.
+add_test(NAME telemetry_replay_of_a_recorded_run_is_identical
+	 COMMAND ${CMAKE_COMMAND} -E env OA_LCMTYPES_PYDIR=${OA_LCMTYPES_PYDIR}
+		 ${CMAKE_CURRENT_SOURCE_DIR}/replay_test.sh $<TARGET_FILE:oa-sil>
+		 ${CMAKE_CURRENT_SOURCE_DIR}/replay_box.json
+		 ${CMAKE_CURRENT_BINARY_DIR}/replay_run ${Python3_EXECUTABLE}
+		 ${CMAKE_CURRENT_SOURCE_DIR}/tamper_log.py)
+set_tests_properties(telemetry_replay_of_a_recorded_run_is_identical PROPERTIES
+		     LABELS "sil;telemetry" TIMEOUT 900)
+
+# The lcm-spy test's decoder: lcm-spy's own type database over the project's jar.
+find_package(Java COMPONENTS Development REQUIRED)
+set(spy_decode_dir ${CMAKE_CURRENT_BINARY_DIR}/spy_decode)
+add_custom_command(
+	OUTPUT ${spy_decode_dir}/SpyDecodeLog.class
+	COMMAND ${CMAKE_COMMAND} -E make_directory ${spy_decode_dir}
+	COMMAND ${Java_JAVAC_EXECUTABLE} -nowarn -cp ${OA_LCM_JAR} -d ${spy_decode_dir}
+		${CMAKE_CURRENT_SOURCE_DIR}/SpyDecodeLog.java
+	DEPENDS SpyDecodeLog.java
+	COMMENT "javac SpyDecodeLog"
+	VERBATIM)
+add_custom_target(oa_spy_decode_log ALL DEPENDS ${spy_decode_dir}/SpyDecodeLog.class)
+set(OA_SPY_DECODE_DIR ${spy_decode_dir} CACHE INTERNAL "class dir of SpyDecodeLog")

@@ -5,7 +5,11 @@
 #
 #   spy_test.sh OA_SPY TYPES_JAR OUT_DIR NTYPES PYTHON OA_PLOT -- PUBLISHER ARGS...
 #
-# PUBLISHER is started with --lcm URL appended. Exit 77 (ctest: skipped) with the reason when
+# $OA_SPY_DECODE_CP is the class path of SpyDecodeLog (lcm.jar, the type jar, its class dir):
+# the recorded traffic is decoded once more with lcm-spy's own type database, so a stale or
+# missing type (a row lcm-spy would show as undecodable) fails the test.
+# PUBLISHER is started with --lcm URL appended. $OA_SPY_CHANNELS (default: every oa channel
+# but SIM_FRAME) lists the channels the recorded traffic must hold, decodable. Exit 77 (ctest: skipped) with the reason when
 # unshare, Xvfb, java or root is missing.
 set -euo pipefail
 spy=$1 jar=$2 out=$3 ntypes=$4 python=$5 plot=$6
@@ -24,7 +28,7 @@ if [ -z "${OA_SPY_IN_NETNS:-}" ]; then
 	unshare -n true 2>/dev/null || skip "unshare -n is not permitted here"
 	rm -rf "$out"
 	mkdir -p "$out"
-	exec env OA_SPY_IN_NETNS=1 unshare -n "$0" "$spy" "$jar" "$out" "$ntypes" "$python" "$plot" -- "$@"
+	exec env OA_SPY_IN_NETNS=1 OA_SPY_CHANNELS="${OA_SPY_CHANNELS:-}" OA_SPY_DECODE_CP="${OA_SPY_DECODE_CP:-}" unshare -n "$0" "$spy" "$jar" "$out" "$ntypes" "$python" "$plot" -- "$@"
 fi
 
 # Inside the private namespace: only lo, which now carries the multicast group.
@@ -69,10 +73,20 @@ fi
 # The same multicast traffic, recorded by lcm-logger, decodes with the project's types.
 "$python" "$plot" "$out/run.lcmlog" --summary >"$out/summary.txt"
 cat "$out/summary.txt"
-for ch in OA_SCAN OA_AVOID OA_MOTOR OA_EVENT OA_FW_IO SIM_TRUTH; do
+for ch in ${OA_SPY_CHANNELS:-OA_SCAN OA_AVOID OA_MOTOR OA_EVENT OA_FW_IO SIM_TRUTH}; do
 	if ! grep -Eq "^$ch +[1-9][0-9]* +oa\." "$out/summary.txt"; then
 		echo "FAIL: channel $ch missing or undecodable in the udpm log"
 		exit 1
 	fi
 done
+if [ -n "${OA_SPY_DECODE_CP:-}" ]; then
+	drc=0
+	java -cp "$OA_SPY_DECODE_CP" SpyDecodeLog "$out/run.lcmlog" >"$out/spy_decode.txt" || drc=$?
+	echo "lcm-spy's type database:"
+	cat "$out/spy_decode.txt"
+	if [ "$drc" -ne 0 ]; then
+		echo "FAIL: lcm-spy's type database cannot decode every message (stale type jar?)"
+		exit 1
+	fi
+fi
 echo "PASS: lcm-spy decoded the oa types; screenshot $out/spy.png"
