@@ -31,8 +31,12 @@ inline run_result run_checked(const scenario &sc, const run_options &opt)
 {
 	try {
 		return run_scenario(sc, opt);
-	} catch (const usage_error &) {
-		throw;
+	} catch (const usage_error &e) {
+		const std::string msg = e.what();
+		if (msg.rfind(sc.source + ":", 0) == 0) {
+			throw;
+		}
+		throw usage_error(sc.source + ": " + msg);
 	} catch (const std::exception &e) {
 		throw usage_error(sc.source + ": the simulation rejected the scenario: " + e.what());
 	}
