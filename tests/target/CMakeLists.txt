@@ -63,6 +63,10 @@ if(EXISTS ${PROJECT_SOURCE_DIR}/fw/include/oa/vision.h)
 			   -DCMAKE_C_COMPILER=${OA_SDCC}
 		INSTALL_COMMAND ""
 		BUILD_ALWAYS ON)
+	ExternalProject_Add_Step(oa_mcs51 fw51_all
+		COMMAND sh -c "rm -f fw51_all.mem fw51_all.ihx && ${CMAKE_COMMAND} --build . --target fw51_all > fw51_all.log 2>&1 || echo 'mcs51: SDCC could not build fw51_all (all of fw/ but app.c), see fw51_all.log'"
+		WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/mcs51
+		DEPENDEES build ALWAYS ON)
 	add_test(NAME mcs51_scan_cycles
 		 COMMAND ${CMAKE_COMMAND} -DS51=${OA_S51}
 			 -DIHX=${CMAKE_CURRENT_BINARY_DIR}/mcs51/scan51.ihx

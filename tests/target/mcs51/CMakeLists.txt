@@ -23,3 +23,17 @@ add_executable(scan51 scan51.c ${OA_ROOT}/tests/target/scan/scan_run.c
 target_include_directories(scan51 PRIVATE ${OA_ROOT}/fw/include ${OA_ROOT}/tests/target/scan)
 # Linked after our own objects, so only what they do not define comes from the library.
 target_link_options(scan51 PRIVATE -L${SDCC_LIB_SRC}/../large)
+
+# How much of the rest of the firmware the 8031 could hold: every firmware source SDCC 4.2
+# compiles, linked into one image with the scan program (sdld keeps every module it is given,
+# so the image's ROM size in fw51_all.mem is their sum). fw/app/app.c is left out: SDCC's
+# mcs51 port cannot return a struct by value ("error 54: Function cannot return aggregate",
+# app.c's scan_flags()), which C99 allows.
+file(GLOB_RECURSE fw_sources ${OA_ROOT}/fw/core/*.c ${OA_ROOT}/fw/drivers/*.c ${OA_ROOT}/fw/app/*.c)
+list(REMOVE_ITEM fw_sources ${OA_ROOT}/fw/app/app.c)
+list(SORT fw_sources)
+# Not part of "all": a firmware change SDCC cannot compile must not break the target build;
+# tests/target builds it in a step that may fail, and the ctest reports what happened.
+add_executable(fw51_all EXCLUDE_FROM_ALL scan51.c ${OA_ROOT}/tests/target/scan/scan_run.c ${fw_sources} ${helpers})
+target_include_directories(fw51_all PRIVATE ${OA_ROOT}/fw/include ${OA_ROOT}/tests/target/scan)
+target_link_options(fw51_all PRIVATE -L${SDCC_LIB_SRC}/../large)

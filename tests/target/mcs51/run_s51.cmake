@@ -67,6 +67,14 @@ string(REGEX MATCH "PAGED EXT. RAM +0x[0-9a-f]+ +0x[0-9a-f]+ +([0-9]+)" pr "${me
 set(pram ${CMAKE_MATCH_1})
 string(REGEX MATCH "ROM/EPROM/FLASH +0x[0-9a-f]+ +0x[0-9a-f]+ +([0-9]+)" rr "${mem}")
 set(rom ${CMAKE_MATCH_1})
+if(EXISTS ${map}/fw51_all.mem)
+	file(READ ${map}/fw51_all.mem allmem)
+	string(REGEX MATCH "ROM/EPROM/FLASH +0x[0-9a-f]+ +0x[0-9a-f]+ +([0-9]+)" ar "${allmem}")
+	message(STATUS "8031 ROM of the scan program plus all of fw/ but app.c: ${CMAKE_MATCH_1} bytes"
+		       " of 65536 (app.c: SDCC cannot return a struct by value)")
+else()
+	message(STATUS "8031: all of fw/ but app.c did not build with SDCC; see ${map}/fw51_all.log")
+endif()
 string(REGEX MATCH "codes [^\n]*" result "${out}")
 message(STATUS "8031 result: ${result}")
 message(STATUS "8031 one scan: ${clks} oscillator clocks = ${machine_cycles} machine cycles"
