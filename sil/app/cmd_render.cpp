@@ -20,6 +20,7 @@ extern "C" {
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -36,6 +37,13 @@ struct render_options {
 	bool report = false;
 	std::int64_t seed = -1;
 };
+
+std::string num(double v)
+{
+	std::ostringstream s;
+	s << v;
+	return s.str();
+}
 
 std::string plot_path_for(const std::string &out)
 {
@@ -67,12 +75,12 @@ int run_render(const render_options &ro)
 		throw usage_error("render: --out FRAME.png is needed");
 	}
 	if (!(ro.t_s >= 0.0) || !std::isfinite(ro.t_s)) {
-		throw usage_error("--t " + std::to_string(ro.t_s) + ": must be >= 0 seconds");
+		throw usage_error("--t " + num(ro.t_s) + ": must be >= 0 seconds");
 	}
 	const oa::sil::scenario sc = oa::sil::load_scenario(ro.scenario_path);
 	if (ro.t_s > sc.duration_s) {
-		throw usage_error("--t " + std::to_string(ro.t_s) + ": beyond the scenario's " +
-				  "duration_s " + std::to_string(sc.duration_s));
+		throw usage_error("--t " + num(ro.t_s) + ": beyond the scenario's duration_s " +
+				  num(sc.duration_s));
 	}
 	oa::sil::pose2d pose = oa::sil::host_drive_pose(sc, ro.t_s);
 	if (!ro.pose.empty()) {

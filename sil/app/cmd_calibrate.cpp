@@ -1,0 +1,219 @@
+// oa-sil calibrate SCENARIO.json: the installer's calibration (thesis 6.2). The real firmware
+// (fw/app) boots on the sil board, offers its learning sequence on the serial terminal, and
+// the command answers as an installer at a terminal would: any key but 'Q' to continue, then
+// 'C' with a plain board filling the view; the firmware learns its template from eight frames
+// of the rendered camera and prints it. The command prints the terminal dialogue and the
+// learned template (T1MIN,T1MAX,T2MIN,T2MAX,T3MIN,T3MAX, as oa-sil detect --template takes).
+//
+// The board: a plain flat board square to the view, --distance ahead of the camera (default
+// 1.0 m, inside the detection band of oa-sil render --report), wide and tall enough to fill
+// the view, of --material (default painted). Everything runs in simulated time: 1 ms firmware
+// ticks, a frame every 25 ms, the motor board clocked at 2 MHz.
+#include "command.hpp"
+#include "hw/motor_board.hpp"
+#include "render/render.hpp"
+#include "scenario/scenario.hpp"
+
+// C headers where a function shares its struct's name (oa_app_counts): fine in C, a -Wshadow
+// warning in C++.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wshadow"
+extern "C" {
+#include "oa/app.h"
+#include "oa_board_sil.h"
+}
+#pragma GCC diagnostic pop
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <iostream>
+#include <memory>
+#include <string>
+
+namespace {
+
+struct calibrate_options {
+	std::string scenario_path;
+	double distance_m = 1.0;
+	std::string material = "painted";
+	bool json = false;
+	bool show_dialogue = true;
+};
+
+void bus_write(void *ctx, enum oa_pia_port port, std::uint8_t v)
+{
+	static_cast<oa::sil::hw::motor_board *>(ctx)->cpu_write(static_cast<unsigned>(port), v);
+}
+
+std::uint8_t bus_read(void *ctx, enum oa_pia_port port)
+{
+	return static_cast<oa::sil::hw::motor_board *>(ctx)->cpu_read(static_cast<unsigned>(port));
+}
+
+// Printable form of the terminal's bytes: CR dropped, NUL delimiters dropped.
+std::string printable(const std::string &raw)
+{
+	std::string s;
+	for (char c : raw) {
+		if (c != '\r' && c != '\0') {
+			s += c;
+		}
+	}
+	return s;
+}
+
+int run_calibrate(const calibrate_options &co)
+{
+	using oa::sil::usage_error;
+	if (!(co.distance_m >= 0.3 && co.distance_m <= 3.0)) {
+		throw usage_error("--distance " + std::to_string(co.distance_m) +
+				  ": must be 0.3..3.0 m");
+	}
+	if (!oa::sil::is_material(co.material)) {
+		throw usage_error("--material '" + co.material +
+				  "': not one of matt_black cardboard wood steel copper plastic "
+				  "painted gloss_white");
+	}
+	const oa::sil::scenario sc = oa::sil::load_scenario(co.scenario_path);
+	const oa::sil::optics o;
+	const oa::sil::pose2d pose{sc.vehicle_x_m, sc.vehicle_y_m,
+				   sc.vehicle_heading_deg * 3.14159265358979323846 / 180.0};
+
+	// The plain board square to the view.
+	oa::sil::scene board;
+	{
+		const double c = std::cos(pose.heading_rad), s = std::sin(pose.heading_rad);
+		const double ahead = o.mount_x_m + co.distance_m;
+		auto at = [&](double fwd, double left) {
+			return std::array<double, 2>{pose.x_m + fwd * c - left * s,
+						     pose.y_m + fwd * s + left * c};
+		};
+		oa::sil::solid b;
+		b.footprint_m = {at(ahead, -3.0), at(ahead + 0.02, -3.0), at(ahead + 0.02, 3.0),
+				 at(ahead, 3.0)};
+		b.height_m = 2.0;
+		b.material = co.material;
+		board.solids.push_back(b);
+	}
+
+	oa::sil::hw::motor_board mb;
+	auto sil_board = std::make_unique<oa_board_sil>();
+	const oa_board_sil_bus bus = {bus_write, bus_read, &mb};
+	if (oa_board_sil_init(sil_board.get(), &bus, nullptr, nullptr) != 0) {
+		throw std::runtime_error("calibrate: the sil board did not initialise");
+	}
+	oa_app_cfg cfg;
+	oa_app_cfg_default(&cfg);
+	cfg.boot_dialogue = true;
+	oa_app_board hw{};
+	hw.pia = oa_board_sil_pia(sil_board.get());
+	hw.fs = oa_board_sil_framestore(sil_board.get());
+	hw.serial = oa_board_sil_serial(sil_board.get());
+	auto app = std::make_unique<oa_app>();
+	if (oa_app_init(app.get(), &cfg, &hw) != 0) {
+		throw std::runtime_error("calibrate: the firmware did not initialise");
+	}
+
+	oa::sil::rendered_camera cam(o, oa::sil::render_params{}, sc.seed);
+	oa::sil::frame fr;
+	std::string dialogue;
+	std::string since_key; // output since the last key we typed
+	bool sent_any = false, sent_c = false;
+	const std::int64_t end_us = 30'000'000;
+	std::int64_t t_us = 0;
+	int result = -1; // 0 learned, 1 rejected
+	for (; t_us < end_us && result < 0; t_us += 1000) {
+		if (t_us % 25000 == 0 && !oa_board_sil_is_frozen(sil_board.get())) {
+			cam.render(board, pose, static_cast<double>(t_us) * 1e-6, o.letterbox_row0,
+				   o.letterbox_row0 + o.letterbox_rows - 1, fr);
+			oa_board_sil_capture(sil_board.get(), fr.px.data());
+		}
+		const auto now32 = static_cast<std::uint32_t>(t_us);
+		oa_board_sil_tick(sil_board.get(), now32);
+		oa_app_step(app.get(), now32);
+		mb.advance_clock(2000);
+		for (int c; (c = oa_board_sil_serial_take(sil_board.get())) >= 0;) {
+			dialogue += static_cast<char>(c);
+			since_key += static_cast<char>(c);
+		}
+		const auto state = oa_app_get_state(app.get());
+		if (!sent_any && state == OA_APP_STATE_OFFER &&
+		    since_key.find("Press 'Q' Now") != std::string::npos) {
+			oa_board_sil_serial_feed(sil_board.get(), 'L');
+			dialogue += "[installer types L]";
+			since_key.clear();
+			sent_any = true;
+		} else if (sent_any && !sent_c && state == OA_APP_STATE_POSITION &&
+			   since_key.find("Press 'C' To Continue") != std::string::npos) {
+			oa_board_sil_serial_feed(sil_board.get(), 'C');
+			dialogue += "[installer types C]";
+			since_key.clear();
+			sent_c = true;
+		} else if (sent_c && state != OA_APP_STATE_LEARN &&
+			   state != OA_APP_STATE_POSITION) {
+			uint32_t seq = 0;
+			const auto ev = oa_app_last_event(app.get(), &seq);
+			if (ev == OA_APP_EVENT_LEARNED || ev == OA_APP_EVENT_LEARN_FAILED) {
+				// Let the terminal drain the rest of the report.
+				if (since_key.find("continue") != std::string::npos ||
+				    since_key.find("Defaults") != std::string::npos) {
+					result = ev == OA_APP_EVENT_LEARNED ? 0 : 1;
+				}
+			}
+		}
+	}
+	if (result < 0) {
+		throw std::runtime_error("calibrate: the firmware's learning sequence did not finish "
+					 "within 30 s of simulated time (state " +
+					 std::string(oa_app_state_name(oa_app_get_state(app.get()))) +
+					 ")");
+	}
+	const oa_vision_template &t = app->vision.tmpl;
+	if (co.json) {
+		nlohmann::json j;
+		j["learned"] = result == 0;
+		j["template"] = {t.t1_min_px, t.t1_max_px, t.t2_min_px,
+				 t.t2_max_px, t.t3_min_px, t.t3_max_px};
+		j["board"] = {{"distance_m", co.distance_m}, {"material", co.material}};
+		j["sim_time_s"] = static_cast<double>(t_us) * 1e-6;
+		j["dialogue"] = printable(dialogue);
+		std::cout << j.dump(2) << "\n";
+	} else {
+		if (co.show_dialogue) {
+			std::cout << printable(dialogue) << "\n";
+		}
+		std::cout << (result == 0 ? "learned" : "rejected (defaults kept)") << " template "
+			  << int(t.t1_min_px) << "," << int(t.t1_max_px) << "," << int(t.t2_min_px)
+			  << "," << int(t.t2_max_px) << "," << int(t.t3_min_px) << ","
+			  << int(t.t3_max_px) << "\n";
+	}
+	return result == 0 ? 0 : 1;
+}
+
+} // namespace
+
+OA_SIL_COMMAND([](CLI::App &app) {
+	auto co = std::make_shared<calibrate_options>();
+	auto *sub = app.add_subcommand("calibrate",
+				       "Run the firmware's learning sequence on a plain board and "
+				       "print the learned template");
+	sub->add_option("scenario", co->scenario_path, "Scenario file (JSON): seed, start pose")
+		->required();
+	sub->add_option("--distance", co->distance_m,
+			"Board distance ahead of the camera, m (default 1.0)");
+	sub->add_option("--material", co->material, "Board material (default painted)");
+	sub->add_flag("--json", co->json, "Print JSON (learned, template, dialogue)");
+	sub->add_flag("!--dialogue", co->show_dialogue, "Do not print the terminal dialogue");
+	return oa::sil::command{sub, [co] {
+					try {
+						return run_calibrate(*co);
+					} catch (const std::runtime_error &e) {
+						if (dynamic_cast<const oa::sil::usage_error *>(&e)) {
+							throw;
+						}
+						std::cerr << "oa-sil: " << e.what() << "\n";
+						return 1;
+					}
+				}};
+});
