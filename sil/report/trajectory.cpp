@@ -423,7 +423,10 @@ void write_trajectory_png(const scenario &sc, const run_result &r, const std::st
 		 sc.vehicle_y_m + 0.5 * veh_len * std::sin(h0), cv::Scalar(150, 150, 150));
 	if (!r.trail.empty()) {
 		const auto &e = r.trail.back();
-		cv_.fill(body(e.x_m, e.y_m, e.heading_rad, veh_len, veh_wid), cv::Scalar(215, 200, 185));
+		// translucent, so that the trail and markers under the body stay visible
+		cv::Mat under = img.clone();
+		cv_.fill(body(e.x_m, e.y_m, e.heading_rad, veh_len, veh_wid), cv::Scalar(200, 170, 140));
+		cv::addWeighted(img, 0.3, under, 0.7, 0.0, img);
 		cv_.outline(body(e.x_m, e.y_m, e.heading_rad, veh_len, veh_wid), cv::Scalar(120, 80, 40), 2);
 		cv_.line(e.x_m, e.y_m, e.x_m + 0.5 * veh_len * std::cos(e.heading_rad),
 			 e.y_m + 0.5 * veh_len * std::sin(e.heading_rad), cv::Scalar(120, 80, 40), 2);

@@ -72,3 +72,9 @@ oa_sil_reject(sweep_bad_file_before_any_run "invalid/bad_enum\\.json: camera" sw
 oa_sil_reject(sweep_missing_path "no/such/dir: no such scenario file or directory" sweep
 	      no/such/dir --out ${out}/invalid/sweep_missing)
 oa_sil_reject(sweep_bad_jobs "--jobs: .*0" sweep ${here}/sweep --jobs 0 --out ${out}/invalid/jobs)
+
+# Benchmark, not a test: `ninja bench_sil_realtime` prints the realtime factor of default.json
+# (build type matters: use the release preset for the figures in sil/README.md).
+add_custom_target(bench_sil_realtime
+	COMMAND ${Python3_EXECUTABLE} ${here}/bench_realtime.py --oa-sil $<TARGET_FILE:oa-sil>
+	DEPENDS oa-sil USES_TERMINAL)
