@@ -22,7 +22,7 @@ PACKAGES=(
 	# benchmarks: instructions per scan on x86-64 (tools/bench/scan_cost.sh)
 	valgrind
 	# tools and Python references
-	python3 python3-matplotlib python3-numpy
+	python3 python3-matplotlib python3-numpy python3-jsonschema
 )
 
 missing=()
