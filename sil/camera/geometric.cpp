@@ -245,7 +245,7 @@ int lit_letterbox_columns(const scene &s, const pose2d &pose, const optics &o)
 		for (const double sl : slope) {
 			lit += lit_solid(cast_row(s, v, r, sl)) ? 1 : 0;
 		}
-		if (2 * lit >= o.letterbox_rows && lit > 0) {
+		if (lit > 0) {
 			++columns;
 		}
 	}

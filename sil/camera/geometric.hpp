@@ -60,7 +60,8 @@ private:
 pixel_hit cast_pixel(const scene &s, const pose2d &pose, const optics &o, int row, int col);
 
 // Ground truth "an obstacle stands in the light where the letterbox looks": the number of
-// columns in which at least half of the letterbox rows see a lit obstacle face or top.
+// columns in which at least one letterbox row sees a lit obstacle face or top (one lit row
+// of eight already gives the firmware's 8-line average a code of 1/8 the contrast).
 int lit_letterbox_columns(const scene &s, const pose2d &pose, const optics &o);
 
 } // namespace oa::sil

@@ -139,10 +139,11 @@ std::string host_follower::step(std::int64_t now_us, bool host_has_bus, double p
 	const double sample_s = static_cast<double>(p_.sample_period_ns) * 1e-9;
 	const double dt_s = static_cast<double>(now_us - last_us_) * 1e-6;
 	last_us_ = now_us;
-	for (int c = 0; c < 2; ++c) {
+	for (int wheel = 0; wheel < 2; ++wheel) {
+		const int c = p_.chip_of_wheel[static_cast<size_t>(wheel)];
 		const auto i = static_cast<size_t>(c);
 		const std::int32_t pos = read_position(bus, c);
-		const double target = target_m_s[c] * p_.counts_per_m * sample_s; // counts/sample
+		const double target = target_m_s[wheel] * p_.counts_per_m * sample_s; // counts/sample
 		if (dt_s > 0.0) {
 			const double measured =
 				static_cast<double>(pos - last_pos_[i]) / (dt_s / sample_s);

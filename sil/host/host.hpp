@@ -24,8 +24,8 @@
 
 namespace oa::sil {
 
-// The host's side of the motor-controller bus: register-level access to chip 0 (left wheel,
-// HCTL-1100 "A") and chip 1 (right wheel, "B").
+// The host's side of the motor-controller bus: register-level access to chip 0 (HCTL-1100
+// "A", the right wheel) and chip 1 ("B", the left wheel).
 class hctl_bus {
 public:
 	virtual ~hctl_bus() = default;
@@ -42,6 +42,9 @@ struct host_params {
 	double counts_per_m = 10000.0 / 0.244140625; // quadrature counts per metre of wheel travel
 	double track_m = 0.367;
 	std::int64_t sample_period_ns = 264000; // HCTL-1100 sample time (T = 20h at 2 MHz)
+	// Chip of the left and of the right wheel: the listing's motor A (chip 0) is the right
+	// wheel, motor B (chip 1) the left.
+	std::array<int, 2> chip_of_wheel{{1, 0}};
 	double speed_loop_gain = 15.0; // outer loop: command correction per velocity error, 1/s
 	// Filter written when the host (re)initialises the controllers: the thesis values.
 	std::uint8_t gain_k = 0x05;
@@ -70,7 +73,7 @@ public:
 	state current_state() const { return state_; }
 	std::int64_t reacquired_us() const { return reacquired_us_; }
 	const host_params &params() const { return p_; }
-	// Velocity command last written to each chip, 12.4 counts per sample.
+	// Velocity command last written to each chip (index: chip), 12.4 counts per sample.
 	std::array<int, 2> command_q4() const { return cmd_q4_; }
 
 private:

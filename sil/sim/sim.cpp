@@ -7,10 +7,10 @@
 //   firmware   oa_app_step(now_us) through the board (the I/O tap records every crossing);
 //   host       every 20 ms: the line follower on the host side of the bus mux;
 //   motors     the motor board (8255, mux, two HCTL-1100s, two DC drives) runs 2000 clocks of
-//              its 2 MHz clock (each chip samples on its own 16(T+1)-clock period), with the
-//              wheel speeds of the world imposed on the motors; their mean drive torque over
-//              the tick goes to the world;
-//   physics    one 1 ms Box2D step; contacts end the run.
+//              its 2 MHz clock (each chip samples on its own 16(T+1)-clock period; the board
+//              turns each motor's shaft angle into encoder edges), loaded by the world's drag;
+//   physics    one 1 ms Box2D step with the body following the wheel speeds (worm drives
+//              cannot be back-driven); contacts end the run.
 // No decision reads the wall clock; --realtime only sleeps between ticks.
 #include "sim/sim.hpp"
 
@@ -36,7 +36,8 @@ constexpr std::int64_t tick_us = 1000;	     // firmware and physics
 constexpr std::int64_t frame_us = 25000;     // 40 frames/s
 constexpr std::int64_t trail_us = 20000;     // trail sample
 constexpr std::uint64_t clocks_per_tick = 2000; // 2 MHz
-constexpr std::uint64_t motor_chunk_clocks = 100; // one PWM period
+// World wheel 0 is the left wheel; the listing's motor A (chip 0) drives the right wheel.
+constexpr unsigned chip_of_wheel[2] = {1, 0};
 constexpr std::int64_t settle_after_rejoin_us = 3'000'000;
 constexpr std::int64_t halt_confirm_us = 2'000'000;
 
@@ -143,7 +144,6 @@ run_result run_scenario(const scenario &sc, const run_options &opt)
 	}
 
 	hw::motor_board_params mbp;
-	mbp.chunk_clocks = static_cast<std::uint32_t>(motor_chunk_clocks);
 	mbp.motor.gear_ratio = vp.gear_ratio;
 	mbp.motor.encoder_lines = static_cast<int>(vp.encoder_counts_per_rev / 4.0 + 0.5);
 	hw::motor_board mb(mbp);
@@ -323,20 +323,14 @@ run_result run_scenario(const scenario &sc, const run_options &opt)
 				emit(t_us, ev, "");
 			}
 		}
-		// ---- motors and physics
-		for (unsigned i = 0; i < 2; ++i) {
-			mb.motor(i).impose_wheel_speed(w->wheel_omega_rad_s(static_cast<int>(i)));
+		// ---- motors and physics: the worm drives own the wheels' motion (they cannot be
+		// back-driven); the body follows the wheels and loads the motors with its drag
+		for (int wheel = 0; wheel < 2; ++wheel) {
+			mb.set_wheel_load_torque(chip_of_wheel[wheel], w->wheel_load_torque_nm(wheel));
 		}
-		std::array<double, 2> torque{0.0, 0.0};
-		for (std::uint64_t c = 0; c < clocks_per_tick; c += motor_chunk_clocks) {
-			mb.advance_clock(motor_chunk_clocks);
-			for (unsigned i = 0; i < 2; ++i) {
-				torque[i] += mb.motor(i).wheel_drive_torque_nm();
-			}
-		}
-		for (unsigned i = 0; i < 2; ++i) {
-			const double mean = torque[i] * motor_chunk_clocks / clocks_per_tick;
-			w->set_wheel_torque(static_cast<int>(i), mean * vp.gearbox_efficiency);
+		mb.advance_clock(clocks_per_tick);
+		for (int wheel = 0; wheel < 2; ++wheel) {
+			w->set_wheel_speed(wheel, mb.motor(chip_of_wheel[wheel]).wheel_speed_rad_s());
 		}
 		w->step();
 		t_us += tick_us;

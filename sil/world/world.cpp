@@ -331,6 +331,20 @@ void world::set_wheel_torque(int w, double torque_nm)
 	}
 }
 
+void world::set_wheel_speed(int w, double omega_rad_s)
+{
+	if (w == 0 || w == 1) {
+		speed_cmd_[static_cast<size_t>(w)] = std::isfinite(omega_rad_s) ? omega_rad_s : 0.0;
+		speed_drive_ = true;
+	}
+}
+
+double world::wheel_load_torque_nm(int w) const
+{
+	const double radius = 0.5 * vp_.wheel_diameter_m * (w == 1 ? vp_.wheel_diameter_ratio : 1.0);
+	return 0.5 * vp_.caster_drag_n_s_m * wheel_ground_speed_m_s(w) * radius;
+}
+
 std::array<double, 2> world::wheel_position_m(int w) const
 {
 	const b2Vec2 local(0.0f, static_cast<float>((w == 0 ? 0.5 : -0.5) * vp_.track_m));
@@ -359,6 +373,12 @@ void world::step()
 			       static_cast<float>((d[1] - dm[1] - static_cast<double>(now.y)) / dt)));
 	}
 
+	const double radius[2] = {0.5 * vp_.wheel_diameter_m,
+				  0.5 * vp_.wheel_diameter_m * vp_.wheel_diameter_ratio};
+	if (speed_drive_) {
+		step_speed_drive(dt, radius);
+		return;
+	}
 	const b2Vec2 fwd = v->GetWorldVector(b2Vec2(1.0f, 0.0f));
 	const b2Vec2 left = v->GetWorldVector(b2Vec2(0.0f, 1.0f));
 	const b2Vec2 vel = v->GetLinearVelocity();
@@ -372,8 +392,6 @@ void world::step()
 	v->ApplyLinearImpulseToCenter(static_cast<float>(j_lat) * left, true);
 
 	// drive forces at the wheel contact points
-	const double radius[2] = {0.5 * vp_.wheel_diameter_m,
-				  0.5 * vp_.wheel_diameter_m * vp_.wheel_diameter_ratio};
 	for (int w = 0; w < 2; ++w) {
 		const double f = torque_[static_cast<size_t>(w)] / radius[w];
 		const auto p = wheel_position_m(w);
@@ -408,6 +426,34 @@ void world::step()
 		wheel_omega_[static_cast<size_t>(w)] = omega;
 		wheel_angle_rad_[static_cast<size_t>(w)] += omega * dt;
 	}
+}
+
+void world::step_speed_drive(double dt, const double radius[2])
+{
+	b2Body *v = impl_->vehicle;
+	const double a = std::exp(-dt / vp_.slip_tau_s);
+	const double b = vp_.slip_sigma * std::sqrt(1.0 - a * a);
+	double ground[2];
+	for (int w = 0; w < 2; ++w) {
+		auto &s = slip_[static_cast<size_t>(w)];
+		if (vp_.slip_sigma > 0.0) {
+			s = a * s + b * normal(impl_->rng);
+		}
+		const double omega = speed_cmd_[static_cast<size_t>(w)];
+		ground[w] = omega * radius[w] * (1.0 - s);
+		wheel_omega_[static_cast<size_t>(w)] = omega;
+		wheel_ground_[static_cast<size_t>(w)] = ground[w];
+		wheel_angle_rad_[static_cast<size_t>(w)] += omega * dt;
+	}
+	const double speed = 0.5 * (ground[0] + ground[1]);
+	const double yaw_rate = (ground[1] - ground[0]) / vp_.track_m;
+	// velocity at the mid-step heading, so that a steady turn follows its arc
+	const double h = static_cast<double>(v->GetAngle()) + 0.5 * yaw_rate * dt;
+	v->SetLinearVelocity(b2Vec2(static_cast<float>(speed * std::cos(h)),
+				    static_cast<float>(speed * std::sin(h))));
+	v->SetAngularVelocity(static_cast<float>(yaw_rate));
+	impl_->b2w.Step(static_cast<float>(dt), 8, 3);
+	t_ns_ += step_ns_;
 }
 
 pose2d world::pose() const

@@ -53,9 +53,17 @@ public:
 	world(const world &) = delete;
 	world &operator=(const world &) = delete;
 
-	// Torque at wheel `w` (0 left, 1 right) about its axle, N m, + drives forward; held until
-	// set again.
+	// Force drive: torque at wheel `w` (0 left, 1 right) about its axle, N m, + drives
+	// forward; held until set again. The body moves under the wheels' forces; the wheels roll.
 	void set_wheel_torque(int w, double torque_nm);
+	// Speed drive: wheel `w` turns at omega (rad/s, + forward), as a worm gearbox that cannot
+	// be back-driven imposes; the body follows the wheels' ground speeds without side slip
+	// (rolling with each wheel's own radius, less the seeded slip). Once used, the world stays
+	// in speed drive. The simulation loop drives the world this way, from the motor models.
+	void set_wheel_speed(int w, double omega_rad_s);
+	// The resisting force of the casters on wheel w's share of the vehicle, as a torque at
+	// that wheel, N m, + opposing forward rotation (the load the motor model sees).
+	double wheel_load_torque_nm(int w) const;
 	// Advances one physics step.
 	void step();
 
@@ -86,6 +94,7 @@ public:
 	const vehicle_params &params() const { return vp_; }
 
 private:
+	void step_speed_drive(double dt, const double radius[2]);
 	struct impl;
 	std::unique_ptr<impl> impl_;
 	vehicle_params vp_;
@@ -93,6 +102,8 @@ private:
 	std::int64_t step_ns_;
 	std::int64_t t_ns_ = 0;
 	std::array<double, 2> torque_{};
+	std::array<double, 2> speed_cmd_{};
+	bool speed_drive_ = false;
 	std::array<double, 2> wheel_angle_rad_{};
 	std::array<double, 2> wheel_omega_{};
 	std::array<double, 2> wheel_ground_{};

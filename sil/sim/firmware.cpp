@@ -1,0 +1,171 @@
+// The firmware binding: the real oa_app (fw/app) on the sil board.
+#include "sim/firmware.hpp"
+
+// oa/app.h names a function after its struct (oa_app_counts), which C++'s -Wshadow flags.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wshadow"
+extern "C" {
+#include "oa/app.h"
+#include "oa/err.h"
+}
+#pragma GCC diagnostic pop
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace oa::sil {
+
+namespace {
+
+constexpr double metres_per_u = 0.05 / 256.0; // 1 u = ADVANCE / 256
+
+class app_firmware : public firmware {
+public:
+	app_firmware(oa_board_sil *board, const scenario &sc)
+	{
+		oa_app_cfg_default(&cfg_);
+		// No operator sits at the terminal of a simulated run: start scanning at once
+		// (overrides.fw.boot_dialogue = 1 brings the learning-sequence offer back).
+		cfg_.boot_dialogue = false;
+		// The aisle: the vehicle's centre may stray as far as the nearer edge of the band
+		// less half the vehicle's width.
+		const double half_band = std::min(sc.aisle_left_m, -sc.aisle_right_m) - 0.25;
+		const long limit_u = std::lround(std::max(0.0, half_band) / metres_per_u);
+		cfg_.avoid.aisle_limit_u = static_cast<uint16_t>(std::clamp(limit_u, 1L, 32000L));
+		for (const auto &kv : sc.overrides_fw) {
+			set(kv.first, kv.second, sc.source);
+		}
+		if (oa_app_cfg_check(&cfg_) != 0) {
+			throw scenario_error(sc.source +
+					     ": overrides.fw: the firmware rejects this combination "
+					     "of configuration values");
+		}
+		const oa_app_board hw = {oa_board_sil_pia(board), oa_board_sil_framestore(board),
+					 oa_board_sil_serial(board)};
+		if (oa_app_init(&app_, &cfg_, &hw) != 0) {
+			throw scenario_error(sc.source + ": the firmware refused to start");
+		}
+	}
+
+	void step(std::uint32_t now_us) override { oa_app_step(&app_, now_us); }
+
+	fw_status status() const override
+	{
+		fw_status s;
+		s.present = true;
+		const struct oa_app_counts *c = oa_app_counts(&app_);
+		s.turns = static_cast<int>(c->turns);
+		s.advances = static_cast<int>(c->advances);
+		s.scans = static_cast<int>(c->scans);
+		const oa_app_state st = oa_app_get_state(&app_);
+		s.halted_cannot_pass = st == OA_APP_STATE_HALTED;
+		s.halted_fault = st == OA_APP_STATE_FAULT;
+		const oa_avoid *av = oa_app_avoid(&app_);
+		s.phase = oa_avoid_phase_name(av->phase);
+		s.turnslog_steps = av->nav.heading_steps;
+		s.deviation_u = av->nav.deviation_u;
+		s.poll_active = st == OA_APP_STATE_POLL;
+		s.recovering = av->phase == OA_AVOID_PHASE_RECOVER;
+		s.avoiding = st == OA_APP_STATE_MOVING || st == OA_APP_STATE_SETTLE ||
+			     st == OA_APP_STATE_MOVE_POLL;
+		if (s.halted_cannot_pass) {
+			s.fail_reason = oa_avoid_fail_name(av->fail);
+		} else if (s.halted_fault) {
+			s.fail_reason = std::string(oa_app_event_text(oa_app_last_event(&app_, nullptr))) +
+					" (" + oa_strerror(oa_app_last_fault(&app_)) + ")";
+		}
+		return s;
+	}
+
+	bool take_scan(scan_sample &out) override
+	{
+		const struct oa_app_counts *c = oa_app_counts(&app_);
+		if (c->scans == last_scans_) {
+			return false;
+		}
+		last_scans_ = c->scans;
+		const oa_vision_result *r = oa_app_last_scan(&app_);
+		std::copy(r->average, r->average + frame_width_px, out.average.begin());
+		std::copy(r->filtered, r->filtered + frame_width_px, out.filtered.begin());
+		std::copy(r->turning, r->turning + frame_width_px, out.turning.begin());
+		out.codes.assign(r->code_cols, r->code_cols + r->code_count);
+		out.left = r->left;
+		out.centre = r->centre;
+		out.right = r->right;
+		out.detected = r->detected;
+		out.poll_positive = app_.poll.positives;
+		out.poll_total = app_.poll.scans;
+		return true;
+	}
+
+	bool take_avoid(avoid_sample &out) override
+	{
+		const oa_avoid *av = oa_app_avoid(&app_);
+		const long key = static_cast<long>(av->phase) * 1000003L +
+				 static_cast<long>(av->nav.heading_steps) * 40009L +
+				 av->nav.deviation_u + (av->canpass ? 7L : 0L) +
+				 (av->passedyet ? 13L : 0L);
+		if (have_avoid_ && key == last_avoid_key_) {
+			return false;
+		}
+		have_avoid_ = true;
+		last_avoid_key_ = key;
+		out.phase = oa_avoid_phase_name(av->phase);
+		out.turnslog_steps = av->nav.heading_steps;
+		out.deverror_u = av->nav.deviation_u;
+		out.destheta_steps = av->destheta_deg / 5;
+		out.errtheta_steps = av->errtheta_deg / 5;
+		out.canpass = av->canpass;
+		out.passedyet = av->passedyet;
+		out.side = av->side == OA_SIDE_LEFT ? 1 : -1;
+		return true;
+	}
+
+private:
+	void set(const std::string &name, double value, const std::string &source)
+	{
+		const std::string key = source + ": overrides.fw." + name;
+		if (!std::isfinite(value) || value != std::floor(value) || value < -2147483648.0 ||
+		    value > 2147483647.0) {
+			throw scenario_error(key + ": must be an integer");
+		}
+		const int rc = oa_app_cfg_set(&cfg_, name.c_str(), static_cast<int32_t>(value));
+		if (rc == 0) {
+			return;
+		}
+		size_t n = 0;
+		const oa_app_cfg_field *f = oa_app_cfg_fields(&n);
+		std::ostringstream m;
+		if (rc == -OA_ERANGE) {
+			for (size_t i = 0; i < n; ++i) {
+				if (name == f[i].name) {
+					m << key << ": must be in [" << f[i].min << ", " << f[i].max
+					  << "] (" << f[i].doc << "), got " << value;
+				}
+			}
+		} else {
+			m << key << ": unknown firmware configuration field (known:";
+			for (size_t i = 0; i < n; ++i) {
+				m << ' ' << f[i].name;
+			}
+			m << ')';
+		}
+		throw scenario_error(m.str());
+	}
+
+	oa_app_cfg cfg_{};
+	oa_app app_{};
+	uint32_t last_scans_ = 0;
+	long last_avoid_key_ = 0;
+	bool have_avoid_ = false;
+};
+
+} // namespace
+
+std::unique_ptr<firmware> make_firmware(oa_board_sil *board, const scenario &sc)
+{
+	return std::make_unique<app_firmware>(board, sc);
+}
+
+} // namespace oa::sil
