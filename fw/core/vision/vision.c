@@ -90,19 +90,19 @@ int oa_vision_set_template(struct oa_vision *v, const struct oa_vision_template 
 
 int oa_vision_average(const uint8_t *lines, uint8_t rows_log2, uint8_t average[OA_VISION_WIDTH])
 {
-	uint16_t rows;
-	uint16_t c;
+	uint_fast16_t rows;
+	uint_fast16_t c;
 
 	if (rows_log2 > VISION_MAX_ROWS_LOG2) {
 		return -OA_EINVAL;
 	}
-	rows = (uint16_t)(1u << rows_log2);
+	rows = (uint_fast16_t)(1u << rows_log2);
 	for (c = 0u; c < OA_VISION_WIDTH; c++) {
-		uint16_t sum = 0u; /* <= 256 * 255 = 65280: 16 bits suffice */
-		uint16_t r;
+		uint_fast16_t sum = 0u; /* <= 256 * 255 = 65280: 16 bits suffice */
+		uint_fast16_t r;
 
 		for (r = 0u; r < rows; r++) {
-			sum = (uint16_t)(sum + lines[(size_t)r * OA_VISION_WIDTH + c]);
+			sum = (uint_fast16_t)(sum + lines[(size_t)r * OA_VISION_WIDTH + c]);
 		}
 		/* sum >> rows_log2 <= 255 */
 		average[c] = (uint8_t)(sum >> rows_log2);
@@ -112,8 +112,8 @@ int oa_vision_average(const uint8_t *lines, uint8_t rows_log2, uint8_t average[O
 
 int oa_vision_lowpass(const uint8_t x[OA_VISION_WIDTH], uint8_t shift, uint8_t y[OA_VISION_WIDTH])
 {
-	uint16_t prev = 0u; /* y[-1] = 0 */
-	uint16_t c;
+	uint_fast16_t prev = 0u; /* y[-1] = 0 */
+	uint_fast16_t c;
 
 	if (shift > VISION_MAX_FILTER_SHIFT) {
 		return -OA_EINVAL;
@@ -121,9 +121,10 @@ int oa_vision_lowpass(const uint8_t x[OA_VISION_WIDTH], uint8_t shift, uint8_t y
 	for (c = 0u; c < OA_VISION_WIDTH; c++) {
 		/* (2^k - 1) * prev as (prev << k) - prev, no multiply: x + that <= 255 * 2^k
 		 * <= 65280 for k <= 8, so 16 bits suffice; the result is <= max(x, prev). */
-		uint16_t acc = (uint16_t)(x[c] + (uint16_t)((uint16_t)(prev << shift) - prev));
+		uint_fast16_t acc =
+		    (uint_fast16_t)(x[c] + (uint_fast16_t)((uint_fast16_t)(prev << shift) - prev));
 
-		prev = (uint16_t)(acc >> shift);
+		prev = (uint_fast16_t)(acc >> shift);
 		y[c] = (uint8_t)prev;
 	}
 	return 0;
@@ -131,7 +132,7 @@ int oa_vision_lowpass(const uint8_t x[OA_VISION_WIDTH], uint8_t shift, uint8_t y
 
 void oa_vision_turning(const uint8_t x[OA_VISION_WIDTH], uint8_t turning[OA_VISION_WIDTH])
 {
-	uint16_t c;
+	uint_fast16_t c;
 
 	for (c = 0u; c < OA_VISION_WIDTH; c++) {
 		turning[c] = (uint8_t)OA_VISION_TURN_NONE;
@@ -152,10 +153,10 @@ void oa_vision_turning(const uint8_t x[OA_VISION_WIDTH], uint8_t turning[OA_VISI
 }
 
 /* First column >= from whose marker is kind, or -1 when the line ends first. */
-static int vision_find(const uint8_t turning[OA_VISION_WIDTH], uint16_t from,
+static int vision_find(const uint8_t turning[OA_VISION_WIDTH], uint_fast16_t from,
 		       enum oa_vision_turn kind)
 {
-	uint16_t c;
+	uint_fast16_t c;
 
 	for (c = from; c < OA_VISION_WIDTH; c++) {
 		if (turning[c] == (uint8_t)kind) {
@@ -187,15 +188,15 @@ int oa_vision_group_at(const uint8_t turning[OA_VISION_WIDTH],
 	if (max1 < 0) {
 		return -OA_ERANGE;
 	}
-	min1 = vision_find(turning, (uint16_t)(max1 + 1), OA_VISION_TURN_MIN);
+	min1 = vision_find(turning, (uint_fast16_t)(max1 + 1), OA_VISION_TURN_MIN);
 	if (min1 < 0) {
 		return -OA_ERANGE;
 	}
-	max2 = vision_find(turning, (uint16_t)(min1 + 1), OA_VISION_TURN_MAX);
+	max2 = vision_find(turning, (uint_fast16_t)(min1 + 1), OA_VISION_TURN_MAX);
 	if (max2 < 0) {
 		return -OA_ERANGE;
 	}
-	min2 = vision_find(turning, (uint16_t)(max2 + 1), OA_VISION_TURN_MIN);
+	min2 = vision_find(turning, (uint_fast16_t)(max2 + 1), OA_VISION_TURN_MIN);
 	if (min2 < 0) {
 		return -OA_ERANGE;
 	}
@@ -237,12 +238,13 @@ bool oa_vision_group_is_code(const struct oa_vision_cfg *cfg, const struct oa_vi
  * the next maximum after max1, LISTING after the group's second maximum (extfeat keeps the
  * second maximum's address, and fnp increments before it reads).
  */
-static uint16_t vision_next_from(enum oa_vision_grouping grouping, const struct oa_vision_group *g)
+static uint_fast16_t vision_next_from(enum oa_vision_grouping grouping,
+				      const struct oa_vision_group *g)
 {
 	if (grouping == OA_VISION_GROUPING_LISTING) {
-		return (uint16_t)(g->max2_col + 1u);
+		return (uint_fast16_t)(g->max2_col + 1u);
 	}
-	return (uint16_t)(g->max1_col + 1u);
+	return (uint_fast16_t)(g->max1_col + 1u);
 }
 
 /*
@@ -280,7 +282,7 @@ void oa_vision_codes(const struct oa_vision_cfg *cfg, const struct oa_vision_tem
 		     struct oa_vision_result *r)
 {
 	struct oa_vision_group g;
-	uint16_t from = 0u;
+	uint_fast16_t from = 0u;
 
 	r->code_count = 0u;
 	while (from < OA_VISION_WIDTH &&
@@ -345,9 +347,9 @@ static int vision_read_letterbox(const struct oa_vision_cfg *cfg, const struct o
 	uint8_t *lo = out->average;
 	uint8_t *hi = out->filtered;
 	const uint8_t *line = out->turning;
-	uint16_t rows = (uint16_t)(1u << cfg->rows_log2);
-	uint16_t r;
-	uint16_t c;
+	uint_fast16_t rows = (uint_fast16_t)(1u << cfg->rows_log2);
+	uint_fast16_t r;
+	uint_fast16_t c;
 
 	for (c = 0u; c < OA_VISION_WIDTH; c++) {
 		lo[c] = 0u;
@@ -366,17 +368,16 @@ static int vision_read_letterbox(const struct oa_vision_cfg *cfg, const struct o
 
 		for (c = 0u; c < OA_VISION_WIDTH; c++) {
 			/* byte add with carry into the high byte: cheap on 8-bit cores */
-			uint8_t sum = (uint8_t)(*pl + *px++);
+			uint_fast16_t sum = (uint_fast16_t)*pl + *px++;
 
-			if (sum < *pl) {
-				(*ph)++;
-			}
-			*pl++ = sum;
+			*pl++ = (uint8_t)(sum & 0xffu);
+			*ph = (uint8_t)(*ph + (sum >> 8));
 			ph++;
 		}
 	}
 	for (c = 0u; c < OA_VISION_WIDTH; c++) {
-		uint16_t sum = (uint16_t)((uint16_t)((uint16_t)hi[c] << 8) | lo[c]);
+		uint_fast16_t sum =
+		    (uint_fast16_t)((uint_fast16_t)((uint_fast16_t)hi[c] << 8) | lo[c]);
 
 		lo[c] = (uint8_t)(sum >> cfg->rows_log2);
 	}
@@ -426,7 +427,7 @@ int oa_vision_learn_add(struct oa_vision_learn *learn, const struct oa_vision_cf
 	uint8_t lo[3] = {0xffu, 0xffu, 0xffu};
 	uint8_t hi[3] = {0u, 0u, 0u};
 	struct oa_vision_group g;
-	uint16_t from = 0u;
+	uint_fast16_t from = 0u;
 	bool seen = false;
 	uint8_t i;
 	int err = oa_vision_cfg_check(cfg);
