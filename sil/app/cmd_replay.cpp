@@ -25,6 +25,7 @@ public:
 	}
 	void step(uint32_t now_us) override
 	{
+		now_us_ = now_us;
 		fw_->step(now_us);
 		(void)fw_->status(); /* as the run loop does after every step */
 	}
@@ -34,7 +35,11 @@ public:
 		if (!fw_->take_scan(s)) {
 			return std::nullopt;
 		}
-		return oa::telemetry::to_msg(s, scans_++);
+		oa::scan_t m = oa::telemetry::to_msg(s, scans_++);
+		if (m.utime == 0) {
+			m.utime = now_us_; /* stamped as lcm_observer does */
+		}
+		return m;
 	}
 	std::optional<oa::avoid_t> take_avoid() override
 	{
@@ -42,13 +47,18 @@ public:
 		if (!fw_->take_avoid(a)) {
 			return std::nullopt;
 		}
-		return oa::telemetry::to_msg(a);
+		oa::avoid_t m = oa::telemetry::to_msg(a);
+		if (m.utime == 0) {
+			m.utime = now_us_;
+		}
+		return m;
 	}
 
 private:
 	const oa::sil::scenario &sc_;
 	std::unique_ptr<oa::sil::firmware> fw_;
 	int32_t scans_ = 0;
+	uint32_t now_us_ = 0;
 };
 
 // The scenario the run logged (OA_EVENT kind "scenario"), or the one given with --scenario.

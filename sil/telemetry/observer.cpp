@@ -128,12 +128,20 @@ oa::sim_frame_t to_msg(int64_t utime, const oa::sil::frame &f, int32_t frame_cou
 
 void lcm_observer::on_scan(const oa::sil::scan_sample &s)
 {
-	out_.publish(chan_scan, to_msg(s, scans_++));
+	oa::scan_t m = to_msg(s, scans_++);
+	if (m.utime == 0 && io_open_ && io_.step_count >= 0) {
+		m.utime = io_.utime; /* a sample without a time: the step it came from */
+	}
+	out_.publish(chan_scan, m);
 }
 
 void lcm_observer::on_avoid(const oa::sil::avoid_sample &s)
 {
-	out_.publish(chan_avoid, to_msg(s));
+	oa::avoid_t m = to_msg(s);
+	if (m.utime == 0 && io_open_ && io_.step_count >= 0) {
+		m.utime = io_.utime;
+	}
+	out_.publish(chan_avoid, m);
 }
 
 void lcm_observer::on_motor(const oa::sil::motor_sample &s)

@@ -36,6 +36,8 @@ struct observer_options {
 	bool frames = false; // publish SIM_FRAME (64 KiB a frame, 40 frames/s): off by default
 };
 
+// Scan and avoidance samples that come without a time (utime 0) are stamped with the time of
+// the firmware step they came from, known from the I/O tap's TICK record.
 class lcm_observer final : public oa::sil::observer {
 public:
 	// Publishes to out (not owned; must outlive the observer).

@@ -34,3 +34,11 @@ add_custom_command(
 	VERBATIM)
 add_custom_target(oa_spy_decode_log ALL DEPENDS ${spy_decode_dir}/SpyDecodeLog.class)
 set(OA_SPY_DECODE_DIR ${spy_decode_dir} CACHE INTERNAL "class dir of SpyDecodeLog")
+
+# The host terminal through a real run (needs the firmware app in the harness).
+add_test(NAME telemetry_serial_pty_learning_dialogue_in_a_run
+	 COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/serial_pty_run_test.sh $<TARGET_FILE:oa-sil>
+		 ${CMAKE_CURRENT_SOURCE_DIR}/pty_board.json ${PROJECT_SOURCE_DIR}/tools/oa-term
+		 ${Python3_EXECUTABLE} ${CMAKE_CURRENT_BINARY_DIR}/pty_run)
+set_tests_properties(telemetry_serial_pty_learning_dialogue_in_a_run PROPERTIES
+		     LABELS "sil;telemetry" TIMEOUT 300 RUN_SERIAL TRUE)
