@@ -8,6 +8,8 @@
 #include "telemetry/serial_pty.hpp"
 #include "telemetry/telemetry.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
@@ -24,7 +26,52 @@ struct run_args {
 	std::string seed;
 	bool serial_pty = false;
 	bool frames = false;
+	std::vector<std::string> serial; // "T_S:TEXT"
 };
+
+// "12.5:L\r" -> bytes "L\r" arriving at 12.5 s. Escapes: \r \n \t \\ \xHH.
+oa::sil::serial_input parse_serial(const std::string &spec)
+{
+	using oa::sil::usage_error;
+	const auto colon = spec.find(':');
+	if (colon == std::string::npos || colon == 0) {
+		throw usage_error("--serial: expected T_S:TEXT, got '" + spec + "'");
+	}
+	oa::sil::serial_input in;
+	char *end = nullptr;
+	const std::string t = spec.substr(0, colon);
+	in.t_s = std::strtod(t.c_str(), &end);
+	if (*end != '\0' || !std::isfinite(in.t_s) || in.t_s < 0.0) {
+		throw usage_error("--serial: time must be a number of seconds >= 0, got '" + t + "'");
+	}
+	const std::string text = spec.substr(colon + 1);
+	for (std::size_t i = 0; i < text.size(); ++i) {
+		if (text[i] != '\\') {
+			in.bytes += text[i];
+			continue;
+		}
+		const char e = i + 1 < text.size() ? text[i + 1] : '\0';
+		i += 1;
+		if (e == 'r') {
+			in.bytes += '\r';
+		} else if (e == 'n') {
+			in.bytes += '\n';
+		} else if (e == 't') {
+			in.bytes += '\t';
+		} else if (e == '\\') {
+			in.bytes += '\\';
+		} else if (e == 'x' && i + 2 < text.size() &&
+			   std::isxdigit(static_cast<unsigned char>(text[i + 1])) &&
+			   std::isxdigit(static_cast<unsigned char>(text[i + 2]))) {
+			in.bytes += static_cast<char>(std::stoi(text.substr(i + 1, 2), nullptr, 16));
+			i += 2;
+		} else {
+			throw usage_error("--serial: unknown escape in '" + spec +
+					  "' (use \\r \\n \\t \\\\ \\xHH)");
+		}
+	}
+	return in;
+}
 
 int run_command(const run_args &a)
 {
@@ -35,6 +82,11 @@ int run_command(const run_args &a)
 		opt.seed = parse_seed(a.seed);
 	}
 	opt.realtime = a.realtime;
+	for (const auto &spec : a.serial) {
+		opt.serial.push_back(parse_serial(spec));
+	}
+	std::stable_sort(opt.serial.begin(), opt.serial.end(),
+			 [](const serial_input &x, const serial_input &y) { return x.t_s < y.t_s; });
 	opt.lcm_url = a.lcm;
 	opt.log_path = a.log;
 	const std::string out = a.out.empty() ? "out/" + sc.name : a.out;
@@ -106,6 +158,9 @@ OA_SIL_COMMAND([](CLI::App &app) {
 	sub->add_option("--seed", a->seed, "Override the scenario's seed");
 	sub->add_flag("--serial-pty", a->serial_pty,
 		      "Connect the firmware's serial port to a new pseudo-terminal");
+	sub->add_option("--serial", a->serial,
+			"Type TEXT on the firmware's serial port at T_S seconds (T_S:TEXT, repeatable; "
+			"escapes \\r \\n \\t \\\\ \\xHH)");
 	sub->add_flag("--frames", a->frames, "Also publish every camera frame (SIM_FRAME)");
 	return oa::sil::command{sub, [a] { return run_command(*a); }};
 });
