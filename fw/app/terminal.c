@@ -24,8 +24,8 @@ static const char *const texts[OA_TERM_MSG_COUNT] = {
     [OA_TERM_MSG_T3MIN] = "\r\n\r\n T3min = ",
     [OA_TERM_MSG_T3MAX] = "\r\n T3max = ",
     [OA_TERM_MSG_RUNNING] = "\r\n\r\n\r\n System is Now Running\r\n",
-    [OA_TERM_MSG_PRESS_C] = "\r\n\r\n Press 'C' to continue, any other key will re-initialise "
-			    "the system\r\n\r\n",
+    [OA_TERM_MSG_PRESS_C] = ("\r\n\r\n Press 'C' to continue, any other key will re-initialise "
+			     "the system\r\n\r\n"),
     [OA_TERM_MSG_HELLO] = "\r\nNow Doing Obstacle Avoidance\r\n",
     [OA_TERM_MSG_TURNING] = "\r\nAGV is now turning to avoid obstacle",
     [OA_TERM_MSG_PROCEEDING] = "\r\nAGV is now proceeding past obstacle",
