@@ -1,13 +1,15 @@
 #!/usr/bin/env python3
 """An independent reference for the scenario validator: Debian's python3-jsonschema (draft
-2020-12) must accept every scenario file the project ships and reject each schema-level invalid
-file, and the JSON path oa-sil names must be one that jsonschema reports too.
+2020-12) must accept every scenario file the project ships (and oa-sil must load each) and
+reject each schema-level invalid file, and the JSON path oa-sil names must be one that
+jsonschema reports too.
 
   check_schema_agrees.py --oa-sil EXE --schema sil/scenario/schema.json --valid F... \
                          --invalid F...
 """
 import argparse
 import json
+import os
 import re
 import subprocess
 import sys
@@ -34,11 +36,18 @@ def main():
     jsonschema.Draft202012Validator.check_schema(schema)
     v = jsonschema.Draft202012Validator(schema)
     bad = []
+    no_dir = os.path.join(a.schema, "never")
     for path in a.valid:
         with open(path, encoding="utf-8") as f:
             errs = list(v.iter_errors(json.load(f)))
         if errs:
             bad.append(f"{path}: jsonschema rejects a shipped file: {errs[0].message}")
+        # oa-sil loads it too: with an output folder it cannot create (under a plain file,
+        # which not even root can do), a file that loads fails at --out and nothing runs
+        p = subprocess.run([a.oa_sil, "run", path, "--out", no_dir],
+                           capture_output=True, text=True)
+        if p.returncode != 2 or f"--out {no_dir}" not in p.stderr:
+            bad.append(f"{path}: oa-sil does not load a shipped file: {p.stderr.strip()}")
     for path in a.invalid:
         with open(path, encoding="utf-8") as f:
             errs = list(v.iter_errors(json.load(f)))
@@ -52,7 +61,7 @@ def main():
             e = stack.pop()
             paths.add(dotted(e.absolute_path))
             stack.extend(e.context or [])
-        p = subprocess.run([a.oa_sil, "run", path, "--out", "/nonexistent/never"],
+        p = subprocess.run([a.oa_sil, "run", path, "--out", no_dir],
                            capture_output=True, text=True)
         m = re.match(r"oa-sil: [^:]*: (?:unknown key '([^']*)' at (\S+)|([^:]*):|must be)",
                      p.stderr)
