@@ -1,19 +1,28 @@
-# cmake -DCMD=<exe>[|<arg>...] -DWORKDIR=<dir> -DOUT=<file> -DEXPECTED=<file>
-#       [-DEXPECT_RC=<n>] [-DEXPECT_MATCH=<regex>] -P run_replay.cmake
-# Runs the golden replay (CMD, '|'-separated, e.g. the QEMU command line and the ELF) in
-# WORKDIR, its output stream into OUT, and fails unless the exit status is EXPECT_RC (0) and
-# OUT equals EXPECTED byte for byte (then it names the first line that differs). With
+# cmake -DCMD=<exe>[|<arg>...] -DWORKDIR=<dir> [-DVECTOR=<vector.tar.xz>]
+#       [-DEXPECTED=<expected.tar.xz>] [-DEXPECT_RC=<n>] [-DEXPECT_MATCH=<regex>]
+#       [-DSTACK_LIMIT=<bytes>] -P run_replay.cmake
+# Unpacks VECTOR (replay.oav) and EXPECTED (expected.out) into WORKDIR, runs the golden replay
+# there (CMD, '|'-separated, e.g. the QEMU command line and the ELF), its output stream into
+# WORKDIR/replay.out, and fails unless the exit status is EXPECT_RC (0) and the stream equals
+# expected.out byte for byte (then it names the first line that differs). With
 # EXPECT_MATCH the output must match that regex instead (used by the tampered-vector test).
 # With STACK_LIMIT, the deepest stack of one firmware step that a target's probe reports on
 # stderr must not exceed that many bytes.
 string(REPLACE "|" ";" cmd "${CMD}")
+file(MAKE_DIRECTORY ${WORKDIR})
+foreach(archive IN ITEMS ${VECTOR} ${EXPECTED})
+	execute_process(COMMAND ${CMAKE_COMMAND} -E tar xf ${archive} WORKING_DIRECTORY ${WORKDIR}
+			RESULT_VARIABLE rc)
+	if(NOT rc EQUAL 0)
+		message(FATAL_ERROR "cannot unpack ${archive}")
+	endif()
+endforeach()
+set(OUT ${WORKDIR}/replay.out)
 if(NOT DEFINED EXPECT_RC)
 	set(EXPECT_RC 0)
 endif()
 execute_process(COMMAND ${cmd} WORKING_DIRECTORY ${WORKDIR} OUTPUT_FILE ${OUT}
 		ERROR_VARIABLE err RESULT_VARIABLE rc TIMEOUT 600)
-file(READ ${OUT} out LIMIT 200000 OFFSET 0)
-string(REGEX MATCH "replay: [^\n]*" summary "${out}")
 file(STRINGS ${OUT} last_lines REGEX "^replay: ")
 message(STATUS "${last_lines}")
 string(STRIP "${err}" err_text)
@@ -41,10 +50,11 @@ if(DEFINED EXPECT_MATCH)
 	message(STATUS "${matched}")
 	return()
 endif()
-execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files ${OUT} ${EXPECTED} RESULT_VARIABLE same)
+set(expected_out ${WORKDIR}/expected.out)
+execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files ${OUT} ${expected_out} RESULT_VARIABLE same)
 if(NOT same EQUAL 0)
 	file(STRINGS ${OUT} a)
-	file(STRINGS ${EXPECTED} b)
+	file(STRINGS ${expected_out} b)
 	list(LENGTH a na)
 	list(LENGTH b nb)
 	set(i 0)
@@ -57,7 +67,7 @@ if(NOT same EQUAL 0)
 		math(EXPR i "${i} + 1")
 	endwhile()
 	math(EXPR line "${i} + 1")
-	message(FATAL_ERROR "output stream differs from ${EXPECTED} at line ${line} "
+	message(FATAL_ERROR "output stream ${OUT} differs from ${EXPECTED} at line ${line} "
 			    "(${na} lines against ${nb})")
 endif()
 message(STATUS "output stream identical to ${EXPECTED}")

@@ -1,10 +1,12 @@
-# cmake -DPYTHON=<python3> -DIN=<vector> -DOUT_DIR=<dir> -DREPLAY=<exe> -DRUN=<run_replay.cmake>
-#       -P tamper.cmake
+# cmake -DPYTHON=<python3> -DVECTOR=<vector.tar.xz> -DOUT_DIR=<dir> -DREPLAY=<exe>
+#       -DRUN=<run_replay.cmake> -P tamper.cmake
 # Copies the vector with one input changed and checks that the replay reports the divergence
 # (exit 1, "DIVERGED"). The input changed is the operator's 'C' (a serial receive record,
 # kind 5, result 43h) which becomes 'X': the firmware then re-initialises instead of starting,
 # its bus cycles leave the recording, and the replay must say where.
-file(MAKE_DIRECTORY ${OUT_DIR})
+file(MAKE_DIRECTORY ${OUT_DIR}/original)
+execute_process(COMMAND ${CMAKE_COMMAND} -E tar xf ${VECTOR} WORKING_DIRECTORY ${OUT_DIR}/original)
+set(IN ${OUT_DIR}/original/replay.oav)
 execute_process(COMMAND ${PYTHON} -c "
 import struct, sys
 d = bytearray(open(sys.argv[1], 'rb').read())
@@ -27,7 +29,7 @@ if(NOT rc EQUAL 0)
 	message(FATAL_ERROR "could not write the tampered vector")
 endif()
 execute_process(COMMAND ${CMAKE_COMMAND} -DCMD=${REPLAY} -DWORKDIR=${OUT_DIR}
-		-DOUT=${OUT_DIR}/replay.out -DEXPECT_RC=1 -DEXPECT_MATCH=DIVERGED -P ${RUN}
+		-DEXPECT_RC=1 -DEXPECT_MATCH=DIVERGED -P ${RUN}
 		RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)
 	message(FATAL_ERROR "the replay did not report the changed read-back")

@@ -89,8 +89,9 @@ if(TARGET oa_fw_mps2_an386)
 		"LEARNING SEQUENCE.*Learning Sequence Aborted.*FAULT: AGV STOPPED, DRIVES KEPT")
 endif()
 
-# Cross-target golden replay: the vector recorded from a harness run (tests/replay/vectors)
-# replayed through the firmware on the Cortex-M4 under QEMU; its output stream (scan results,
+# Cross-target golden replay: the vectors of tests/replay/vectors (a harness run of
+# single_box_centre, and a synthetic scene on the harness' motor-board emulator) replayed
+# through the firmware on the Cortex-M4 under QEMU; its output stream (scan results,
 # avoidance decisions, PIA writes, serial bytes) must be byte-identical to the host's
 # committed golden stream, and every output must be the recorded one. QEMU reads the vector
 # through semihosting from the test's working directory. The stack probe also checks that no
@@ -104,12 +105,14 @@ if(EXISTS ${PROJECT_SOURCE_DIR}/fw/include/oa/app.h)
 	target_link_options(target_replay PRIVATE ${OA_TARGET_TEST_LINK_OPTIONS})
 	oa_fw_warnings(target_replay)
 	list(JOIN CMAKE_CROSSCOMPILING_EMULATOR "|" oa_emulator_bar)
-	add_test(NAME target_replay_output_is_byte_identical_to_host
-		 COMMAND ${CMAKE_COMMAND} "-DCMD=${oa_emulator_bar}|$<TARGET_FILE:target_replay>"
-			 -DWORKDIR=${OA_REPLAY_DIR}/vectors
-			 -DOUT=${CMAKE_CURRENT_BINARY_DIR}/replay_target.out
-			 -DEXPECTED=${OA_REPLAY_DIR}/vectors/replay.out -DSTACK_LIMIT=1024
-			 -P ${OA_REPLAY_DIR}/run_replay.cmake)
-	set_tests_properties(target_replay_output_is_byte_identical_to_host PROPERTIES
-			     LABELS "target;replay" TIMEOUT 600)
+	foreach(v IN ITEMS synthetic harness_single_box)
+		add_test(NAME target_replay_${v}_is_byte_identical_to_host
+			 COMMAND ${CMAKE_COMMAND} "-DCMD=${oa_emulator_bar}|$<TARGET_FILE:target_replay>"
+				 -DWORKDIR=${CMAKE_CURRENT_BINARY_DIR}/replay_${v}
+				 -DVECTOR=${OA_REPLAY_DIR}/vectors/${v}/vector.tar.xz
+				 -DEXPECTED=${OA_REPLAY_DIR}/vectors/${v}/expected.tar.xz
+				 -DSTACK_LIMIT=1024 -P ${OA_REPLAY_DIR}/run_replay.cmake)
+		set_tests_properties(target_replay_${v}_is_byte_identical_to_host PROPERTIES
+				     LABELS "target;replay" TIMEOUT 600)
+	endforeach()
 endif()
