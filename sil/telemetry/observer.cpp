@@ -71,7 +71,7 @@ oa::motor_t to_msg(const oa::sil::motor_sample &s)
 {
 	oa::motor_t m{};
 	m.utime = s.utime;
-	m.axis = to_i8(s.axis);
+	m.chip = to_i8(s.axis); /* the sample's axis is the chip index */
 	m.mode = s.mode;
 	m.flags = s.flags;
 	m.command_pos_counts = s.command_pos_counts;

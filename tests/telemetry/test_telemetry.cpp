@@ -219,7 +219,7 @@ TEST(TelemetryConvert, MotorKeepsSignedCountsAndCommand)
 	s.motor_command = -128;
 	s.host_master = false;
 	const auto m = to_msg(s);
-	EXPECT_EQ(m.axis, +oa::motor_t::AXIS_RIGHT);
+	EXPECT_EQ(m.chip, +oa::motor_t::CHIP_B);
 	EXPECT_EQ(m.command_pos_counts, -0x800);
 	EXPECT_EQ(m.actual_pos_counts, 0x7FFFFF);
 	EXPECT_EQ(m.motor_command, -128);
