@@ -357,15 +357,14 @@ static int vision_read_letterbox(const struct oa_vision_cfg *cfg, const struct o
 	}
 	for (r = 0u; r < rows; r++) {
 		uint16_t row = (uint16_t)(cfg->row0 + r);
+		uint8_t *pl = lo;
+		uint8_t *ph = hi;
+		const uint8_t *px = line;
 
 		if (fs->ops->read_line(fs->ctx, row, out->turning, (uint16_t)OA_VISION_WIDTH) !=
 		    0) {
 			return -OA_EIO;
 		}
-		uint8_t *pl = lo;
-		uint8_t *ph = hi;
-		const uint8_t *px = line;
-
 		for (c = 0u; c < OA_VISION_WIDTH; c++) {
 			/* byte add with carry into the high byte: cheap on 8-bit cores */
 			uint_fast16_t sum = (uint_fast16_t)*pl + *px++;
@@ -376,8 +375,7 @@ static int vision_read_letterbox(const struct oa_vision_cfg *cfg, const struct o
 		}
 	}
 	for (c = 0u; c < OA_VISION_WIDTH; c++) {
-		uint_fast16_t sum =
-		    (uint_fast16_t)((uint_fast16_t)((uint_fast16_t)hi[c] << 8) | lo[c]);
+		uint_fast16_t sum = ((uint_fast16_t)hi[c] << 8) | lo[c];
 
 		lo[c] = (uint8_t)(sum >> cfg->rows_log2);
 	}
