@@ -116,3 +116,28 @@ if(EXISTS ${PROJECT_SOURCE_DIR}/fw/include/oa/app.h)
 				     LABELS "target;replay" TIMEOUT 600)
 	endforeach()
 endif()
+
+# The budget is enforced by the image's linker script: a probe that with the start-up code
+# needs more than the 16 KiB of flash, or more than the 3 KiB of RAM left beside the 1 KiB
+# stack, must not link; the same probe inside the budget must.
+get_property(oa_board_dir GLOBAL PROPERTY OA_BOARD_DIR)
+set(oa_probe_cmd ${CMAKE_C_COMPILER} -mcpu=cortex-m4 -mthumb -Os -std=c99 -nostartfiles
+    --specs=nano.specs -Wl,--gc-sections -I${oa_board_dir}/startup
+    ${CMAKE_CURRENT_SOURCE_DIR}/budget_probe.c ${oa_board_dir}/startup/vectors.c
+    ${oa_board_dir}/startup/reset_bare.c ${oa_board_dir}/startup/semihost.c
+    -L${oa_board_dir}/ld -T${oa_board_dir}/ld/mps2_an386_fw.ld)
+add_test(NAME budget_link_rejects_flash_over_16k
+	 COMMAND ${oa_probe_cmd} -DFLASH_BYTES=16384 -DRAM_BYTES=4
+		 -o ${CMAKE_CURRENT_BINARY_DIR}/budget_flash.elf)
+set_tests_properties(budget_link_rejects_flash_over_16k PROPERTIES LABELS target
+	PASS_REGULAR_EXPRESSION "region .FLASH. overflowed")
+add_test(NAME budget_link_rejects_ram_over_4k
+	 COMMAND ${oa_probe_cmd} -DFLASH_BYTES=4 -DRAM_BYTES=3073
+		 -o ${CMAKE_CURRENT_BINARY_DIR}/budget_ram.elf)
+set_tests_properties(budget_link_rejects_ram_over_4k PROPERTIES LABELS target
+	PASS_REGULAR_EXPRESSION "region .RAM. overflowed")
+# The control: the same probe inside the budget links.
+add_test(NAME budget_link_accepts_what_fits
+	 COMMAND ${oa_probe_cmd} -DFLASH_BYTES=14336 -DRAM_BYTES=2048
+		 -o ${CMAKE_CURRENT_BINARY_DIR}/budget_fits.elf)
+set_tests_properties(budget_link_accepts_what_fits PROPERTIES LABELS target)
