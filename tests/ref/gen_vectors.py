@@ -255,6 +255,23 @@ def build():
     return v
 
 
+def build_calibrations():
+    """(name, frames, grouping, about, want_ok) for the calibration vectors: 8 frames of a
+    plain board filling the view, each with its own noise."""
+    cal = []
+    for (bb, gg, ll) in [(3, 3, 7), (4, 3, 9)]:
+        frames = [frame_with(code_row(bb, gg, ll, phase=k), noise=6, seed=500 + k)
+                  for k in range(8)]
+        cal.append(("calib_b%dg%dl%d" % (bb, gg, ll), frames, "sliding",
+                    "plain board, bars %d, gap %d, dark %d, 8 frames with their own noise and "
+                    "phase" % (bb, gg, ll), True))
+    frames = [frame_with(code_row(3, 3, 7, phase=k), noise=6, seed=500 + k) for k in range(7)]
+    frames.append(frame_with(np.full(W, 128), filler=128))
+    cal.append(("calib_one_frame_without_code", frames, "sliding",
+                "the board left the view in the last frame: rejected", False))
+    return cal
+
+
 def check_intent(name, result, intent):
     if not intent:
         return
@@ -290,8 +307,25 @@ def main():
             fp.write(dump_expected(result))
         manifest.append({"name": name, "frame": frame_name, "args": args,
                          "expected": name + ".json", "about": about})
+    calibrations = []
+    for name, frames, grouping, about, want_ok in build_calibrations():
+        names = []
+        for fr in frames:
+            key = fr.tobytes()
+            frame_name = frames_written.get(key)
+            if frame_name is None:
+                frame_name = "%s_%d.pgm" % (name, len(names))
+                write_pgm(os.path.join(out, frame_name), fr)
+                frames_written[key] = frame_name
+            names.append(frame_name)
+        tmpl = ref.learn(frames, grouping=grouping)
+        if (tmpl is not None) != want_ok:
+            raise SystemExit("calibration %s: reference gives %r" % (name, tmpl))
+        calibrations.append({"name": name, "frames": names, "grouping": grouping,
+                             "about": about,
+                             "template": list(tmpl) if tmpl is not None else None})
     with open(os.path.join(out, "vectors.json"), "w") as fp:
-        json.dump({"vectors": manifest}, fp, indent=1)
+        json.dump({"vectors": manifest, "calibrations": calibrations}, fp, indent=1)
         fp.write("\n")
 
 

@@ -150,3 +150,37 @@ def detect(frame, template=DEFAULT_TEMPLATE, grouping="sliding", row0=246, rows=
         "right": right,
         "detected": bool(codes),
     }
+
+
+def learn(frames, grouping="sliding", row0=246, rows=8, min_contrast=0, last_col=239,
+          shift=2):
+    """The learn sequence's arithmetic (thesis 6.2, listing `learn`) over 8 frames.
+
+    Per frame: min and max of T1, T2, T3 over the groups with T1 < T3 and T2 < T3 whose last
+    point lies at or before `last_col` (and, if min_contrast > 0, with enough contrast).
+    Then each of the six values is the truncated mean of the 8 frames' values. Returns the
+    template (T1min, T1max, T2min, T2max, T3min, T3max), or None when rejected: a frame in
+    which no group qualified, or a mean min above its mean max.
+    """
+    assert len(frames) == 8
+    lows, highs = [], []
+    for fr in frames:
+        filt = lowpass(letterbox(fr, row0, rows), shift)
+        turn = turning_points(filt)
+        ts = []
+        for g in groups(turn, filt, grouping):
+            t1, t2, t3 = features(g)
+            if g[3] > last_col or not (t1 < t3 and t2 < t3):
+                continue
+            if min_contrast and contrast(g, filt) < min_contrast:
+                continue
+            ts.append((t1, t2, t3))
+        if not ts:
+            return None
+        lows.append([min(t[i] for t in ts) for i in range(3)])
+        highs.append([max(t[i] for t in ts) for i in range(3)])
+    lo = [sum(f[i] for f in lows) // 8 for i in range(3)]
+    hi = [sum(f[i] for f in highs) // 8 for i in range(3)]
+    if any(lo[i] > hi[i] for i in range(3)):
+        return None
+    return (lo[0], hi[0], lo[1], hi[1], lo[2], hi[2])
