@@ -6,11 +6,14 @@ them). Build the release preset first for meaningful figures:
   cmake --preset release && cmake --build --preset release --target oa-sil
   tests/sil/bench_realtime.py --oa-sil build/release/sil/app/oa-sil [--runs 3] [SCENARIO]
 
-Each run is pinned to one CPU (taskset) when taskset exists, and the median is reported.
+Each run is pinned to one CPU (taskset) when taskset exists, and the median is reported. The
+wall-clock factor suffers when other work shares the machine; the simulated seconds per CPU
+second of the process (getrusage, including the whole oa-sil run: loading, picture) does not.
 """
 import argparse
 import json
 import os
+import resource
 import shutil
 import statistics
 import subprocess
@@ -32,18 +35,25 @@ def main():
     with tempfile.TemporaryDirectory() as tmp:
         for i in range(a.runs):
             out = os.path.join(tmp, str(i))
+            before = resource.getrusage(resource.RUSAGE_CHILDREN)
             p = subprocess.run(pin + [a.oa_sil, "run", a.scenario, "--out", out],
                                capture_output=True, text=True)
             if p.returncode not in (0, 1):
                 sys.exit(f"oa-sil run failed ({p.returncode}): {p.stderr.strip()}")
             with open(os.path.join(out, "summary.json"), encoding="utf-8") as f:
                 s = json.load(f)
+            after = resource.getrusage(resource.RUSAGE_CHILDREN)
+            cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+            s["cpu_s"] = cpu
             rows.append(s)
             print(f"run {i + 1}: sim {s['sim_time_s']:.1f} s, wall {s['wall_time_s']:.3f} s, "
-                  f"{s['realtime_factor']:.0f}x real time ({s['outcome']})")
+                  f"{s['realtime_factor']:.0f}x real time; process CPU {cpu:.3f} s, "
+                  f"{s['sim_time_s'] / cpu:.0f} sim s per CPU s ({s['outcome']})")
     rtf = statistics.median(r["realtime_factor"] for r in rows)
-    print(f"{rows[0]['scenario']}: median realtime factor {rtf:.0f}x over {a.runs} runs "
-          f"(sim {rows[0]['sim_time_s']:.1f} s{', one core' if pin else ''})")
+    per_cpu = statistics.median(r["sim_time_s"] / r["cpu_s"] for r in rows)
+    print(f"{rows[0]['scenario']}: median realtime factor {rtf:.0f}x, {per_cpu:.0f} simulated "
+          f"seconds per CPU second, over {a.runs} runs (sim {rows[0]['sim_time_s']:.1f} s"
+          f"{', one core' if pin else ''}; os.getloadavg {os.getloadavg()[0]:.1f})")
     return 0
 
 
