@@ -27,3 +27,54 @@ add_test(NAME calibrate_rejects_unknown_material
 	 COMMAND oa-sil calibrate ${thesis92} --material unobtainium)
 set_tests_properties(calibrate_rejects_unknown_material PROPERTIES LABELS render
 	PASS_REGULAR_EXPRESSION "--material 'unobtainium': not one of")
+
+# Benchmark, not a test: render cost per frame (sil/README.md).
+add_executable(bench_render bench_render.cpp)
+target_link_libraries(bench_render PRIVATE sil_render)
+oa_host_warnings(bench_render)
+
+# Closed loop (label sil): the harness scenarios with the rendered camera, held to the same
+# expectations as tests/sil/CMakeLists.txt holds the geometric camera to, and the thesis 9.2
+# scenarios (sil/scenarios/thesis92_*.json). Minutes each in the dev (ASan) build.
+set(check_run ${PROJECT_SOURCE_DIR}/tests/sil/check_run.py)
+set(scen ${PROJECT_SOURCE_DIR}/sil/scenarios)
+set(rout ${CMAKE_CURRENT_BINARY_DIR}/out)
+function(oa_render_rendered_test name)
+	add_test(NAME sil_rendered_${name}
+		 COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/run_rendered.py
+			 --check ${check_run} --oa-sil $<TARGET_FILE:oa-sil>
+			 --scenario ${scen}/${name}.json --out ${rout}/rendered_${name} ${ARGN})
+	set_tests_properties(sil_rendered_${name} PROPERTIES LABELS "sil;render" TIMEOUT 1500)
+endfunction()
+function(oa_render_thesis_test name)
+	add_test(NAME sil_${name}
+		 COMMAND ${Python3_EXECUTABLE} ${check_run} --oa-sil $<TARGET_FILE:oa-sil>
+			 --scenario ${scen}/${name}.json --out ${rout}/${name} ${ARGN})
+	set_tests_properties(sil_${name} PROPERTIES LABELS "sil;render" TIMEOUT 1500)
+endfunction()
+if(EXISTS ${check_run})
+	oa_render_rendered_test(no_obstacle --outcome no_obstacle --detected false --collision false
+				--max-abs-dev 0.02 --max-false 0)
+	oa_render_rendered_test(single_box_centre --outcome rejoined --collision false
+				--host-reacquired true --max-final-dev 0.02)
+	oa_render_rendered_test(from_left --outcome rejoined --collision false --side right)
+	oa_render_rendered_test(from_right --outcome rejoined --collision false --side left)
+	oa_render_rendered_test(narrow_gap --outcome halted_cannot_pass --collision false)
+	oa_render_rendered_test(wall_across --outcome halted_cannot_pass --collision false)
+	oa_render_rendered_test(default --outcome rejoined --collision false --host-reacquired true)
+
+	oa_render_thesis_test(thesis92_matt_black --detected true)
+	oa_render_thesis_test(thesis92_gloss_white --detected true)
+	oa_render_thesis_test(thesis92_floor_marking --outcome no_obstacle --detected false
+			      --collision false --max-false 0)
+	# With the learned template the bars wall leaves the vehicle on its wire (a rare single
+	# positive scan, 0-1.3 % of frames depending on the heading, is rejected by the poll).
+	oa_render_thesis_test(thesis92_bars_wall --collision false --max-abs-dev 0.02)
+	# Expected failures, recorded (sil/README.md, "Structured-light renderer"): the 50 x 20 mm
+	# card is narrower than one code period where it reaches the letterbox; uniform bars pass
+	# the default template in about 35 % of frames and the vehicle avoids a wall.
+	oa_render_thesis_test(thesis92_card --detected true)
+	oa_render_thesis_test(thesis92_bars_wall_defaults --collision false --max-abs-dev 0.02)
+	set_tests_properties(sil_thesis92_card sil_thesis92_bars_wall_defaults
+			     PROPERTIES WILL_FAIL TRUE)
+endif()

@@ -16,6 +16,7 @@ extern "C" {
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <vector>
 
 using namespace oa::sil;
@@ -293,6 +294,7 @@ TEST(RenderIris, SettlesInAboutAQuarterSecond)
 			settled_at = t - 0.025; // time since the light changed
 		}
 	}
+	std::printf("    auto-iris within 5 %% of the target %.3f s after the change\n", settled_at);
 	EXPECT_GT(settled_at, 0.15);
 	EXPECT_LT(settled_at, 0.35);
 }
