@@ -186,7 +186,7 @@ void lcm_observer::on_fw_io(const oa_board_sil_io &io)
 {
 	if (io.kind == OA_BOARD_SIL_IO_TICK) {
 		finish();
-		io_ = oa::fw_io_t{};
+		io_ = fw_io_step{};
 		io_.utime = static_cast<int64_t>(io.now_us);
 		io_.step_count = next_step_++;
 		io_open_ = true;
@@ -194,12 +194,11 @@ void lcm_observer::on_fw_io(const oa_board_sil_io &io)
 	}
 	if (!io_open_) {
 		/* before the first tick: the firmware's initialisation */
-		io_ = oa::fw_io_t{};
+		io_ = fw_io_step{};
 		io_.step_count = -1;
 		io_open_ = true;
 	}
 	io_.records.push_back(to_msg(io));
-	io_.nrecords = static_cast<int32_t>(io_.records.size());
 }
 
 void lcm_observer::publish_scenario(const std::string &path, std::optional<uint64_t> seed)
@@ -224,17 +223,17 @@ void lcm_observer::publish_scenario(const std::string &path, std::optional<uint6
 	out_.publish(chan_event, e);
 }
 
-void lcm_observer::publish_fw_io(const oa::fw_io_t &io)
+void lcm_observer::publish_fw_io(const fw_io_step &io)
 {
-	out_.publish(chan_fw_io, io);
+	out_.publish(chan_fw_io, encode_fw_io(io));
 }
 
 void lcm_observer::finish()
 {
 	if (io_open_) {
-		out_.publish(chan_fw_io, io_);
+		out_.publish(chan_fw_io, encode_fw_io(io_));
 		io_open_ = false;
-		io_ = oa::fw_io_t{};
+		io_ = fw_io_step{};
 	}
 }
 

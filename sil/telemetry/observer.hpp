@@ -52,7 +52,7 @@ public:
 	// published as one OA_FW_IO message when the next TICK arrives (or on finish()).
 	void on_fw_io(const oa_board_sil_io &io) override;
 	// Publishes a whole OA_FW_IO message (tests and tools that build one themselves).
-	void publish_fw_io(const oa::fw_io_t &io);
+	void publish_fw_io(const fw_io_step &io);
 	// Publishes the run's scenario (the file's JSON, with "seed" set to seed when given) as
 	// OA_EVENT kind "scenario" at utime 0: what `oa-sil replay` configures the firmware from.
 	// Call before the run starts. Throws telemetry_error when the file cannot be read.
@@ -66,7 +66,7 @@ private:
 	observer_options opt_;
 	int32_t scans_ = 0;
 	int32_t frames_ = 0;
-	oa::fw_io_t io_{};   // the step being gathered
+	fw_io_step io_{};      // the step being gathered
 	bool io_open_ = false; // io_ holds records or a tick not yet published
 	int32_t next_step_ = 0;
 };

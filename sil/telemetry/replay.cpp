@@ -145,7 +145,7 @@ public:
 	}
 
 	// Loads the board with the step's inputs: frame-store lines, freeze state, serial bytes.
-	void begin(const oa::fw_io_t &step)
+	void begin(const fw_io_step &step)
 	{
 		step_ = &step;
 		next_ = 0;
@@ -259,7 +259,7 @@ private:
 	}
 
 	std::unique_ptr<oa_board_sil> board_;
-	const oa::fw_io_t *step_ = nullptr;
+	const fw_io_step *step_ = nullptr;
 	std::size_t next_ = 0;
 	std::optional<replay_difference> diff_;
 };
@@ -300,7 +300,7 @@ replay_result replay_log(const std::string &path, replay_target &fw)
 	bool any_io = false;
 	std::deque<oa::scan_t> logged_scans, fw_scans;
 	std::deque<oa::avoid_t> logged_avoids, fw_avoids;
-	const oa::fw_io_t no_init{0, -1, 0, {}};
+	const fw_io_step no_init{0, -1, {}};
 
 	auto finish = [&](std::optional<replay_difference> d) {
 		res.first_difference = d;
@@ -309,11 +309,12 @@ replay_result replay_log(const std::string &path, replay_target &fw)
 
 	while (auto ev = log.next()) {
 		if (ev->channel == chan_fw_io) {
-			oa::fw_io_t io;
-			if (!decode(ev->data, io)) {
+			oa::fw_io_t msg;
+			if (!decode(ev->data, msg)) {
 				throw telemetry_error("event " + std::to_string(ev->eventnum) + " of '" +
 						      path + "' on OA_FW_IO is not an oa.fw_io_t");
 			}
+			const fw_io_step io = decode_fw_io(msg);
 			any_io = true;
 			res.records += io.records.size();
 			if (io.step_count < 0) {

@@ -1,6 +1,7 @@
 // Telemetry sinks: live LCM, LCM event log, fan-out; and the log reader used by replay.
 #include "telemetry/telemetry.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
@@ -121,6 +122,138 @@ std::optional<log_event> log_reader::next()
 	out.data.assign(bytes, bytes + ev->datalen);
 	lcm_eventlog_free_event(ev);
 	return out;
+}
+
+namespace {
+
+void put16(std::vector<uint8_t> &b, int v)
+{
+	const int c = std::clamp(v, -32768, 65535);
+	b.push_back(static_cast<uint8_t>((c >> 8) & 0xFF));
+	b.push_back(static_cast<uint8_t>(c & 0xFF));
+}
+
+int16_t sat16(int32_t v)
+{
+	return static_cast<int16_t>(std::clamp<int32_t>(v, -32768, 32767));
+}
+
+} // namespace
+
+oa::fw_io_t encode_fw_io(const fw_io_step &step)
+{
+	oa::fw_io_t m{};
+	m.utime = step.utime;
+	m.step_count = step.step_count;
+	m.nrecords = static_cast<int32_t>(step.records.size());
+	auto &b = m.io;
+	for (const auto &r : step.records) {
+		b.push_back(static_cast<uint8_t>(((r.op & 0x0F) << 4) | (r.port & 0x03)));
+		switch (r.op) {
+		case oa::fw_io_record_t::OP_PIA_WRITE:
+		case oa::fw_io_record_t::OP_PIA_READ:
+			b.push_back(static_cast<uint8_t>(r.value));
+			break;
+		case oa::fw_io_record_t::OP_FS_FREEZE:
+			put16(b, sat16(r.result));
+			break;
+		case oa::fw_io_record_t::OP_FS_LINE:
+			put16(b, static_cast<uint16_t>(r.row));
+			put16(b, static_cast<uint16_t>(r.len));
+			put16(b, sat16(r.result));
+			if (r.result == 0) {
+				std::vector<uint8_t> px(r.data);
+				px.resize(static_cast<std::size_t>(std::max<int>(r.len, 0)));
+				b.insert(b.end(), px.begin(), px.end());
+			}
+			break;
+		case oa::fw_io_record_t::OP_SERIAL_RX:
+		case oa::fw_io_record_t::OP_SERIAL_TX:
+			b.push_back(static_cast<uint8_t>(r.value));
+			put16(b, sat16(r.result));
+			break;
+		default:
+			break;
+		}
+	}
+	m.nbytes = static_cast<int32_t>(b.size());
+	return m;
+}
+
+fw_io_step decode_fw_io(const oa::fw_io_t &msg)
+{
+	fw_io_step s;
+	s.utime = msg.utime;
+	s.step_count = msg.step_count;
+	const auto &b = msg.io;
+	std::size_t at = 0;
+	auto need = [&](std::size_t n) {
+		if (b.size() - at < n) {
+			throw telemetry_error("malformed OA_FW_IO message (step " +
+					      std::to_string(msg.step_count) + "): record cut short");
+		}
+	};
+	auto u8 = [&]() { return b[at++]; };
+	auto s16 = [&]() {
+		const auto v = static_cast<int16_t>(static_cast<uint16_t>((b[at] << 8) | b[at + 1]));
+		at += 2;
+		return v;
+	};
+	auto u16 = [&]() {
+		const auto v = static_cast<uint16_t>((b[at] << 8) | b[at + 1]);
+		at += 2;
+		return v;
+	};
+	while (at < b.size()) {
+		oa::fw_io_record_t r{};
+		const uint8_t h = u8();
+		r.op = static_cast<int8_t>(h >> 4);
+		r.port = static_cast<int8_t>(h & 0x03);
+		switch (r.op) {
+		case oa::fw_io_record_t::OP_PIA_WRITE:
+		case oa::fw_io_record_t::OP_PIA_READ:
+			need(1);
+			r.value = u8();
+			break;
+		case oa::fw_io_record_t::OP_FS_FREEZE:
+			need(2);
+			r.result = s16();
+			break;
+		case oa::fw_io_record_t::OP_FS_LINE:
+			need(6);
+			r.row = static_cast<int16_t>(u16());
+			r.len = static_cast<int16_t>(u16());
+			r.result = s16();
+			if (r.result == 0) {
+				need(static_cast<std::size_t>(static_cast<uint16_t>(r.len)));
+				r.data.assign(b.begin() + static_cast<std::ptrdiff_t>(at),
+					      b.begin() + static_cast<std::ptrdiff_t>(at) + static_cast<uint16_t>(r.len));
+				at += static_cast<uint16_t>(r.len);
+				r.ndata = r.len;
+			}
+			break;
+		case oa::fw_io_record_t::OP_FS_RELEASE:
+			break;
+		case oa::fw_io_record_t::OP_SERIAL_RX:
+		case oa::fw_io_record_t::OP_SERIAL_TX:
+			need(3);
+			r.value = u8();
+			r.result = s16();
+			break;
+		default:
+			throw telemetry_error("malformed OA_FW_IO message (step " +
+					      std::to_string(msg.step_count) + "): unknown record op " +
+					      std::to_string(r.op));
+		}
+		s.records.push_back(std::move(r));
+	}
+	if (static_cast<int32_t>(s.records.size()) != msg.nrecords) {
+		throw telemetry_error("malformed OA_FW_IO message (step " +
+				      std::to_string(msg.step_count) + "): " +
+				      std::to_string(s.records.size()) + " records, header says " +
+				      std::to_string(msg.nrecords));
+	}
+	return s;
 }
 
 } // namespace oa::telemetry

@@ -10,6 +10,9 @@
 #include <lcm/eventlog.h>
 #include <lcm/lcm-cpp.hpp>
 
+#include <oa/fw_io_record_t.hpp>
+#include <oa/fw_io_t.hpp>
+
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -145,5 +148,18 @@ template <typename Msg> bool decode(const std::vector<uint8_t> &data, Msg &msg)
 {
 	return msg.decode(data.data(), 0, static_cast<int>(data.size())) >= 0;
 }
+
+// One firmware step's HAL records, unpacked (OA_FW_IO carries them packed: fw_io_t.lcm).
+struct fw_io_step {
+	int64_t utime = 0;	 // now_us of the step
+	int32_t step_count = 0; // -1: initialisation
+	std::vector<oa::fw_io_record_t> records;
+};
+
+// Packs a step into its OA_FW_IO message. Results outside int16 are saturated (the board's
+// return codes are 0, small negative codes and serial bytes).
+oa::fw_io_t encode_fw_io(const fw_io_step &step);
+// Unpacks an OA_FW_IO message; throws telemetry_error for a malformed one.
+fw_io_step decode_fw_io(const oa::fw_io_t &msg);
 
 } // namespace oa::telemetry

@@ -25,24 +25,52 @@ def events(path):
             yield num, ts, f.read(clen), f.read(dlen)
 
 
+def tamper(io_bytes, what):
+    """Changes the first matching record of a packed OA_FW_IO record stream (layout in
+    sil/lcmtypes/fw_io_t.lcm); returns (new bytes, record number) or None."""
+    b = bytearray(io_bytes)
+    at, n = 0, 0
+    while at < len(b):
+        op, n = b[at] >> 4, n + 1
+        at += 1
+        if op in (0, 1):  # PIA write, read: value
+            if what == "pia_write" and op == 0:
+                b[at] ^= 1
+                return bytes(b), n
+            at += 1
+        elif op == 2:  # freeze: result
+            at += 2
+        elif op == 3:  # line: row, len, result, pixels when result is 0
+            length = (b[at + 2] << 8) | b[at + 3]
+            result = struct.unpack(">h", bytes(b[at + 4:at + 6]))[0]
+            at += 6
+            if result == 0:
+                if what == "line" and length > 0:
+                    b[at + length // 2] ^= 0x40
+                    return bytes(b), n
+                at += length
+        elif op == 4:  # release
+            pass
+        elif op in (5, 6):  # serial receive, send: value, result
+            at += 3
+        else:
+            raise ValueError("unknown record op %d" % op)
+    return None
+
+
 def main(src, dst, what):
     done = None
     with open(dst, "wb") as out:
         for num, ts, chan, data in events(src):
             if done is None and chan == b"OA_FW_IO":
                 io = oa.fw_io_t.decode(data)
-                for i, r in enumerate(io.records):
-                    if what == "pia_write" and r.op == r.OP_PIA_WRITE and io.step_count >= 0:
-                        r.value ^= 1
-                    elif what == "line" and r.op == r.OP_FS_LINE and r.ndata > 0:
-                        px = bytearray(r.data)
-                        px[r.ndata // 2] ^= 0x40
-                        r.data = bytes(px)
-                    else:
-                        continue
-                    done = "step %d (t=%.6f s) record %d" % (io.step_count, io.utime / 1e6, i + 1)
-                    data = io.encode()
-                    break
+                if what != "pia_write" or io.step_count >= 0:
+                    changed = tamper(io.io, what)
+                    if changed is not None:
+                        io.io = changed[0]
+                        data = io.encode()
+                        done = "step %d (t=%.6f s) record %d" % (io.step_count, io.utime / 1e6,
+                                                                 changed[1])
             out.write(HEADER.pack(0xEDA1DA01, num, ts, len(chan), len(data)) + chan + data)
     if done is None:
         print("tamper_log: no %s record in %s" % (what, src))

@@ -101,7 +101,7 @@ int main(int argc, char **argv)
 				obs.on_avoid(a);
 			}
 			{
-				oa::fw_io_t io{};
+				oa::telemetry::fw_io_step io;
 				io.utime = t;
 				io.step_count = step;
 				oa::fw_io_record_t r{};
@@ -109,7 +109,6 @@ int main(int argc, char **argv)
 				r.port = 1;
 				r.value = step & 0xFF;
 				io.records.push_back(r);
-				io.nrecords = 1;
 				obs.publish_fw_io(io);
 			}
 			if (frames && t % 25000 == 0) {

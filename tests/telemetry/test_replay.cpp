@@ -87,24 +87,23 @@ rec line(int row, std::vector<uint8_t> px)
 	return x;
 }
 
-oa::fw_io_t step(int32_t n, int64_t utime, std::vector<rec> rs)
+fw_io_step step(int32_t n, int64_t utime, std::vector<rec> rs)
 {
-	oa::fw_io_t io{};
+	fw_io_step io;
 	io.utime = utime;
 	io.step_count = n;
 	io.records = std::move(rs);
-	io.nrecords = static_cast<int32_t>(io.records.size());
 	return io;
 }
 
 struct toy_log {
-	oa::fw_io_t init = step(-1, 0, {r(rec::OP_PIA_WRITE, 3, 0x82)});
+	fw_io_step init = step(-1, 0, {r(rec::OP_PIA_WRITE, 3, 0x82)});
 	// step 0: port A reads 0x10 -> B 0x11; no frame yet; 'Q' arrives and is echoed
-	oa::fw_io_t s0 = step(0, 264, {r(rec::OP_PIA_READ, 0, 0x10), r(rec::OP_PIA_WRITE, 1, 0x11),
+	fw_io_step s0 = step(0, 264, {r(rec::OP_PIA_READ, 0, 0x10), r(rec::OP_PIA_WRITE, 1, 0x11),
 				       r(rec::OP_FS_FREEZE, 0, 0, -11), r(rec::OP_SERIAL_RX, 0, 'Q', 'Q'),
 				       r(rec::OP_SERIAL_TX, 0, 'Q', 0)});
 	// step 1: port A 0xFF -> B 0x00; a frame: line 246 = 9 8 7 6; no serial byte
-	oa::fw_io_t s1 = step(1, 528, {r(rec::OP_PIA_READ, 0, 0xFF), r(rec::OP_PIA_WRITE, 1, 0x00),
+	fw_io_step s1 = step(1, 528, {r(rec::OP_PIA_READ, 0, 0xFF), r(rec::OP_PIA_WRITE, 1, 0x00),
 				       r(rec::OP_FS_FREEZE), line(246, {9, 8, 7, 6}),
 				       r(rec::OP_FS_RELEASE), r(rec::OP_SERIAL_RX, 0, 0, -11)});
 	oa::scan_t scan{};
@@ -121,10 +120,10 @@ struct toy_log {
 	{
 		const std::string path = ::testing::TempDir() + "oa_replay_" + name + ".lcmlog";
 		log_sink log(path);
-		log.publish(chan_fw_io, init);
+		log.publish(chan_fw_io, encode_fw_io(init));
 		log.publish(chan_scan, scan); /* published during step 1, before its OA_FW_IO */
-		log.publish(chan_fw_io, s0);
-		log.publish(chan_fw_io, s1);
+		log.publish(chan_fw_io, encode_fw_io(s0));
+		log.publish(chan_fw_io, encode_fw_io(s1));
 		return path;
 	}
 };
@@ -169,7 +168,6 @@ TEST(Replay, AMissingHalCallIsADifference)
 {
 	toy_log t;
 	t.s0.records.push_back(r(rec::OP_SERIAL_RX, 0, 0, -11));
-	t.s0.nrecords = static_cast<int32_t>(t.s0.records.size());
 	toy_fw fw;
 	const auto res = replay_log(t.write("missing"), fw);
 	ASSERT_TRUE(res.first_difference);
@@ -194,7 +192,6 @@ TEST(Replay, ALoggedScanTheFirmwareNeverMadeIsADifference)
 	toy_log t;
 	t.s1.records[2].result = -11; /* no frame in step 1: the firmware makes no scan */
 	t.s1.records.erase(t.s1.records.begin() + 3, t.s1.records.begin() + 5);
-	t.s1.nrecords = static_cast<int32_t>(t.s1.records.size());
 	toy_fw fw;
 	const auto res = replay_log(t.write("noscan"), fw);
 	ASSERT_TRUE(res.first_difference);

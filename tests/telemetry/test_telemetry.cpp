@@ -250,13 +250,13 @@ TEST(TelemetryObserver, FramesArePublishedOnlyWhenAskedFor)
 }
 
 struct fw_io_sink final : sink {
-	std::vector<oa::fw_io_t> got;
+	std::vector<fw_io_step> got;
 	void publish_raw(const std::string &c, int64_t, const void *d, std::size_t n) override
 	{
 		ASSERT_EQ(c, chan_fw_io);
 		oa::fw_io_t m;
 		ASSERT_GE(m.decode(d, 0, static_cast<int>(n)), 0);
-		got.push_back(m);
+		got.push_back(decode_fw_io(m));
 		++count_;
 	}
 };
@@ -294,13 +294,13 @@ TEST(TelemetryObserver, TapRecordsAreGatheredPerStepWithInitBeforeTheFirstTick)
 	}
 	ASSERT_EQ(s.got.size(), 3u);
 	EXPECT_EQ(s.got[0].step_count, -1);
-	ASSERT_EQ(s.got[0].nrecords, 1);
+	ASSERT_EQ(s.got[0].records.size(), 1u);
 	EXPECT_EQ(s.got[0].records[0].op, +oa::fw_io_record_t::OP_PIA_WRITE);
 	EXPECT_EQ(s.got[0].records[0].port, 3);
 	EXPECT_EQ(s.got[0].records[0].value, 0x82);
 	EXPECT_EQ(s.got[1].step_count, 0);
 	EXPECT_EQ(s.got[1].utime, 264);
-	ASSERT_EQ(s.got[1].nrecords, 2);
+	ASSERT_EQ(s.got[1].records.size(), 2u);
 	EXPECT_EQ(s.got[1].records[0].op, +oa::fw_io_record_t::OP_FS_LINE);
 	EXPECT_EQ(s.got[1].records[0].row, 246);
 	EXPECT_EQ(s.got[1].records[0].data, (std::vector<uint8_t>{9, 8, 7, 6}));
@@ -308,7 +308,80 @@ TEST(TelemetryObserver, TapRecordsAreGatheredPerStepWithInitBeforeTheFirstTick)
 	EXPECT_EQ(s.got[1].records[1].result, -11);
 	EXPECT_EQ(s.got[2].step_count, 1);
 	EXPECT_EQ(s.got[2].utime, 528);
-	EXPECT_EQ(s.got[2].nrecords, 0);
+	EXPECT_EQ(s.got[2].records.size(), 0u);
+}
+
+oa::fw_io_record_t rec_of(int8_t op, int port, int value, int result)
+{
+	oa::fw_io_record_t r{};
+	r.op = op;
+	r.port = static_cast<int8_t>(port);
+	r.value = static_cast<int16_t>(value);
+	r.result = result;
+	return r;
+}
+
+TEST(TelemetryFwIo, PackedLayoutIsTheDocumentedOne)
+{
+	using R = oa::fw_io_record_t;
+	fw_io_step st;
+	st.utime = 5;
+	st.step_count = 2;
+	st.records.push_back(rec_of(R::OP_PIA_WRITE, 2, 0xFC, 0));
+	st.records.push_back(rec_of(R::OP_FS_FREEZE, 0, 0, -11));
+	oa::fw_io_record_t line = rec_of(R::OP_FS_LINE, 0, 0, 0);
+	line.row = 246;
+	line.len = 2;
+	line.ndata = 2;
+	line.data = {7, 9};
+	st.records.push_back(line);
+	oa::fw_io_record_t bad = rec_of(R::OP_FS_LINE, 0, 0, -5);
+	bad.row = 300;
+	bad.len = 256;
+	st.records.push_back(bad);
+	st.records.push_back(rec_of(R::OP_FS_RELEASE, 0, 0, 0));
+	st.records.push_back(rec_of(R::OP_SERIAL_RX, 0, 'Q', 'Q'));
+	st.records.push_back(rec_of(R::OP_SERIAL_TX, 0, 0x0D, -11));
+	const oa::fw_io_t m = encode_fw_io(st);
+	/* by hand from fw_io_t.lcm: header op << 4 | port, then the big-endian fields */
+	const std::vector<uint8_t> want = {0x02, 0xFC,			 /* PIA write C FC */
+					   0x20, 0xFF, 0xF5,			 /* freeze -11 */
+					   0x30, 0x00, 0xF6, 0x00, 0x02, 0x00, 0x00, 7, 9, /* line */
+					   0x30, 0x01, 0x2C, 0x01, 0x00, 0xFF, 0xFB, /* line -5 */
+					   0x40,				 /* release */
+					   0x50, 'Q', 0x00, 'Q',		 /* rx */
+					   0x60, 0x0D, 0xFF, 0xF5};		 /* tx -11 */
+	EXPECT_EQ(m.io, want);
+	EXPECT_EQ(m.nbytes, static_cast<int32_t>(want.size()));
+	EXPECT_EQ(m.nrecords, 7);
+	const fw_io_step back = decode_fw_io(m);
+	EXPECT_EQ(back.utime, 5);
+	EXPECT_EQ(back.step_count, 2);
+	ASSERT_EQ(back.records.size(), 7u);
+	for (std::size_t i = 0; i < 7; ++i) {
+		EXPECT_EQ(back.records[i].op, st.records[i].op) << i;
+		EXPECT_EQ(back.records[i].port, st.records[i].port) << i;
+		EXPECT_EQ(back.records[i].value, st.records[i].value) << i;
+		EXPECT_EQ(back.records[i].row, st.records[i].row) << i;
+		EXPECT_EQ(back.records[i].len, st.records[i].len) << i;
+		EXPECT_EQ(back.records[i].result, st.records[i].result) << i;
+		EXPECT_EQ(back.records[i].data, st.records[i].data) << i;
+	}
+}
+
+TEST(TelemetryFwIo, MalformedPackingIsAnError)
+{
+	oa::fw_io_t m{};
+	m.io = {0x30, 0x00, 0xF6, 0x00, 0x08, 0x00, 0x00, 1, 2}; /* a line of 8 with 2 pixels */
+	m.nbytes = static_cast<int32_t>(m.io.size());
+	m.nrecords = 1;
+	EXPECT_THROW(decode_fw_io(m), telemetry_error);
+	m.io = {0x70};
+	m.nbytes = 1;
+	EXPECT_THROW(decode_fw_io(m), telemetry_error);
+	m.io = {0x40, 0x40};
+	m.nbytes = 2;
+	EXPECT_THROW(decode_fw_io(m), telemetry_error); /* 2 records, header says 1 */
 }
 
 TEST(TelemetryObserver, TapOpCodesAreTheBoardKinds)
