@@ -171,6 +171,15 @@ static void vision_init_rejects_an_invalid_cfg_and_leaves_state(void)
 	OA_CHECK_EQ(v.scans, 1234);
 }
 
+static void vision_scan_rejects_a_cfg_made_invalid_after_init_without_io(void)
+{
+	setup();
+	OA_CHECK_EQ(oa_vision_init(&v, &cfg), 0);
+	cfg.rows_log2 = 200; /* the caller's cfg, edited after init */
+	OA_CHECK_EQ(oa_vision_scan(&v, &fs, &out), -OA_EINVAL);
+	OA_CHECK_EQ(fake.n, 0);
+}
+
 int main(void)
 {
 	static const struct oa_test_case cases[] = {
@@ -187,6 +196,8 @@ int main(void)
 	    {"vision_scan_single_row_at_the_top", vision_scan_single_row_at_the_top},
 	    {"vision_init_rejects_an_invalid_cfg_and_leaves_state",
 	     vision_init_rejects_an_invalid_cfg_and_leaves_state},
+	    {"vision_scan_rejects_a_cfg_made_invalid_after_init_without_io",
+	     vision_scan_rejects_a_cfg_made_invalid_after_init_without_io},
 	};
 	return oa_test_run("vision_scan", cases, OA_TEST_COUNT(cases));
 }

@@ -385,8 +385,14 @@ static int vision_read_letterbox(const struct oa_vision_cfg *cfg, const struct o
 int oa_vision_scan(struct oa_vision *v, const struct oa_framestore *fs,
 		   struct oa_vision_result *out)
 {
-	int err = fs->ops->freeze(fs->ctx);
+	/* The configuration is the caller's and may have changed since init: check it before
+	 * it sizes the reads. */
+	int err = oa_vision_cfg_check(v->cfg);
 
+	if (err != 0) {
+		return err;
+	}
+	err = fs->ops->freeze(fs->ctx);
 	if (err == -OA_EAGAIN) {
 		return err;
 	}

@@ -241,6 +241,8 @@ int oa_vision_set_template(struct oa_vision *v, const struct oa_vision_template 
  * @retval 0 a new frame was scanned.
  * @retval -OA_EAGAIN no new frame yet (the store was not frozen); call again later.
  * @retval -OA_EIO the frame store failed to freeze or to deliver a line.
+ * @retval -OA_EINVAL the configuration (changed since oa_vision_init()) is invalid; the frame
+ *         store is not touched.
  */
 int oa_vision_scan(struct oa_vision *v, const struct oa_framestore *fs,
 		   struct oa_vision_result *out);
