@@ -97,11 +97,16 @@ int run_command(const run_args &a)
 	std::unique_ptr<oa::telemetry::pty_serial_link> pty;
 	try {
 		sink = oa::telemetry::open_sinks(a.lcm, a.log);
-		if (a.serial_pty) {
-			pty = std::make_unique<oa::telemetry::pty_serial_link>();
-		}
 	} catch (const oa::telemetry::telemetry_error &e) {
-		throw usage_error(std::string(a.serial_pty && sink ? "--serial-pty: " : "") + e.what());
+		throw usage_error(std::string(a.log.empty() ? "--lcm" : a.lcm.empty() ? "--log" : "--lcm/--log") +
+				  ": " + e.what());
+	}
+	if (a.serial_pty) {
+		try {
+			pty = std::make_unique<oa::telemetry::pty_serial_link>();
+		} catch (const oa::telemetry::telemetry_error &e) {
+			throw usage_error(std::string("--serial-pty: ") + e.what());
+		}
 	}
 	if (sink) {
 		oa::telemetry::observer_options oo;

@@ -67,6 +67,10 @@ oa_sil_reject(bad_realtime "--realtime: .*0" run ${sil_dir}/no_obstacle.json --r
 	      --out ${out}/invalid/bad_realtime)
 oa_sil_reject(bad_out "--out .*: cannot create the directory" run ${sil_dir}/no_obstacle.json
 	      --out ${here}/sweep/quick_passes.json/x)
+oa_sil_reject(bad_log "--log: cannot write log file" run ${sil_dir}/no_obstacle.json
+	      --log ${here}/sweep/quick_passes.json/x.lcmlog --out ${out}/invalid/bad_log)
+oa_sil_reject(bad_serial "--serial: expected T_S:TEXT" run ${sil_dir}/no_obstacle.json
+	      --serial nocolon --out ${out}/invalid/bad_serial)
 oa_sil_reject(sweep_bad_file_before_any_run "invalid/bad_enum\\.json: camera" sweep
 	      ${here}/sweep ${here}/invalid/bad_enum.json --out ${out}/invalid/sweep_bad)
 oa_sil_reject(sweep_missing_path "no/such/dir: no such scenario file or directory" sweep
