@@ -250,7 +250,7 @@ int oa_vision_scan(struct oa_vision *v, const struct oa_framestore *fs,
 /**
  * @brief Average N consecutive lines column by column (the letterbox).
  *
- * `average[c] = (sum_{r<N} lines[r * 256 + c]) >> rows_log2`, summed in 32 bits (no
+ * `average[c] = (sum_{r<N} lines[r * 256 + c]) >> rows_log2`, summed in 16 bits (no
  * overflow: 256 * 255 < 2^16), truncated like the listing's shift.
  * @param[in]  lines     N = 2^rows_log2 lines of 256 pixels each, contiguous.
  * @param[in]  rows_log2 log2 N, 0..8.
