@@ -38,7 +38,7 @@ struct calibrate_options {
 	double distance_m = 1.0;
 	std::string material = "painted";
 	bool json = false;
-	bool show_dialogue = true;
+	bool hide_dialogue = false;
 };
 
 void bus_write(void *ctx, enum oa_pia_port port, std::uint8_t v)
@@ -180,7 +180,7 @@ int run_calibrate(const calibrate_options &co)
 		j["dialogue"] = printable(dialogue);
 		std::cout << j.dump(2) << "\n";
 	} else {
-		if (co.show_dialogue) {
+		if (!co.hide_dialogue) {
 			std::cout << printable(dialogue) << "\n";
 		}
 		std::cout << (result == 0 ? "learned" : "rejected (defaults kept)") << " template "
@@ -204,7 +204,7 @@ OA_SIL_COMMAND([](CLI::App &app) {
 			"Board distance ahead of the camera, m (default 1.0)");
 	sub->add_option("--material", co->material, "Board material (default painted)");
 	sub->add_flag("--json", co->json, "Print JSON (learned, template, dialogue)");
-	sub->add_flag("!--dialogue", co->show_dialogue, "Do not print the terminal dialogue");
+	sub->add_flag("--no-dialogue", co->hide_dialogue, "Do not print the terminal dialogue");
 	return oa::sil::command{sub, [co] {
 					try {
 						return run_calibrate(*co);
