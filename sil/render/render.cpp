@@ -417,6 +417,30 @@ void rendered_camera::write_mask(const std::string &path) const
 	}
 }
 
+int rendered_lit_letterbox_columns(const scene &s, const pose2d &pose, const optics &o,
+				   const render_params &p)
+{
+	unit_geometry g(o);
+	g.set_pose(pose);
+	const prepared_scene ps = prepare(s);
+	int columns = 0;
+	for (int u = 0; u < frame_width_px; ++u) {
+		for (int v = o.letterbox_row0; v < o.letterbox_row0 + o.letterbox_rows; ++v) {
+			const hit h = cast(ps, g.camera_ray(u + 0.5, v + 0.5), 1e-9, 1e9, true);
+			if (h.kind != hit_kind::side && h.kind != hit_kind::top) {
+				continue;
+			}
+			const vec3 to_p = g.projector_pos() - h.p;
+			if (g.projector_pixel(h.p, p.projector_width_px, p.projector_height_px) &&
+			    dot(h.n, to_p) > 0.0 && !occluded(ps, g.projector_pos(), h.p)) {
+				++columns;
+				break;
+			}
+		}
+	}
+	return columns;
+}
+
 std::unique_ptr<camera> make_rendered_camera(const optics &o, const render_params &p,
 					     std::uint64_t seed)
 {

@@ -102,6 +102,15 @@ private:
 	std::unique_ptr<impl> d_;
 };
 
+// Ground truth for the rendered camera's geometry: the number of image columns in which at
+// least one letterbox row (pixel centre ray) meets an obstacle or wall face that the projector
+// lights (inside its frustum, facing it, not shadowed). 0: no obstacle in the light. Uses the
+// same pinhole model, mask size and shadowing as the renderer, so "obstacle in the light" and
+// what the rendered camera can show agree frame for frame (the geometric camera's
+// lit_letterbox_columns uses its own, linear-angle model).
+int rendered_lit_letterbox_columns(const scene &s, const pose2d &pose, const optics &o,
+				   const render_params &p = {});
+
 // The factory the world calls when a scenario's "camera" is "rendered".
 std::unique_ptr<camera> make_rendered_camera(const optics &o, const render_params &p,
 					     std::uint64_t seed);

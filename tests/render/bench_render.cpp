@@ -4,7 +4,7 @@
 //   bench_render [FRAMES]
 #include "render/render.hpp"
 
-#include <chrono>
+#include <ctime>
 #include <cmath>
 #include <algorithm>
 #include <cstdio>
@@ -26,17 +26,18 @@ solid box(double x, double y, double l, double w, double h, const std::string &m
 	return b;
 }
 
+// CPU time of this process per frame, ms (less disturbed than wall time on a shared machine).
 double ms_per_frame(const scene &s, int rows_from, int rows_to, int frames)
 {
 	rendered_camera cam(optics{}, render_params{}, 1);
 	frame f;
-	const auto t0 = std::chrono::steady_clock::now();
+	const std::clock_t c0 = std::clock();
 	for (int k = 0; k < frames; ++k) {
 		// The vehicle creeps forward 2.5 mm a frame, as at 0.1 m/s.
 		cam.render(s, pose2d{k * 0.0025, 0.0, 0.0}, k * 0.025, rows_from, rows_to, f);
 	}
-	const auto t1 = std::chrono::steady_clock::now();
-	return std::chrono::duration<double, std::milli>(t1 - t0).count() / frames;
+	const std::clock_t c1 = std::clock();
+	return 1000.0 * static_cast<double>(c1 - c0) / CLOCKS_PER_SEC / frames;
 }
 
 } // namespace
@@ -62,7 +63,7 @@ int main(int argc, char **argv)
 	m.footprint_m = {{2.0, -0.3}, {2.3, -0.3}, {2.3, 0.3}, {2.0, 0.3}};
 	m.albedo = 0.95;
 	aisle.markings.push_back(m);
-	std::printf("render cost per frame, %d frames each (ms)\n", frames);
+	std::printf("render cost per frame, CPU ms, %d letterbox frames each\n", frames);
 	std::printf("%-28s %12s %12s\n", "scene", "letterbox", "full frame");
 	struct item {
 		const char *name;

@@ -363,3 +363,19 @@ TEST(RenderTextures, UniformBarsWallSeenByCameraShowsBars)
 	// 256 / 6.2 = 41 periods, 2 crossings each.
 	EXPECT_NEAR(crossings, 82, 12);
 }
+
+TEST(RenderTruth, LitColumnsAgreeWithWhatTheCameraCanShow)
+{
+	const optics o;
+	EXPECT_EQ(rendered_lit_letterbox_columns(scene{}, pose2d{}, o), 0); // bare floor
+	scene near;
+	near.solids.push_back(box_ahead(o, 1.0, 0.5, "painted"));
+	EXPECT_EQ(rendered_lit_letterbox_columns(near, pose2d{}, o), frame_width_px);
+	scene far;
+	far.solids.push_back(box_ahead(o, 1.8, 0.5, "painted")); // beyond the light
+	EXPECT_EQ(rendered_lit_letterbox_columns(far, pose2d{}, o), 0);
+	// A 0.1 m wide box at 1.0 m: 0.1 / (1.0 / 309 px) = 31 columns (hand computation).
+	scene narrow;
+	narrow.solids.push_back(box_ahead(o, 1.0, 0.5, "painted", 0.05));
+	EXPECT_NEAR(rendered_lit_letterbox_columns(narrow, pose2d{}, o), 31, 2);
+}
