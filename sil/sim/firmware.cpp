@@ -28,6 +28,10 @@ public:
 		// No operator sits at the terminal of a simulated run: start scanning at once
 		// (overrides.fw.boot_dialogue = 1 brings the learning-sequence offer back).
 		cfg_.boot_dialogue = false;
+		// The listing adds 28h counts to right turns to correct the 1992 vehicle's own
+		// asymmetry; the simulated vehicle is symmetric, so its board configuration has
+		// none (overrides.fw.turn_right_extra_counts = 40 brings the listing's back).
+		cfg_.motion.turn_right_extra_counts = 0;
 		// The aisle: the vehicle's centre may stray as far as the nearer edge of the band
 		// less half the vehicle's width.
 		const double half_band = std::min(sc.aisle_left_m, -sc.aisle_right_m) - 0.25;

@@ -36,6 +36,7 @@ constexpr std::int64_t tick_us = 1000;	     // firmware and physics
 constexpr std::int64_t frame_us = 25000;     // 40 frames/s
 constexpr std::int64_t trail_us = 20000;     // trail sample
 constexpr std::uint64_t clocks_per_tick = 2000; // 2 MHz
+constexpr std::uint32_t motor_chunk_clocks = 100; // one PWM period of the HCTL-1100
 // World wheel 0 is the left wheel; the listing's motor A (chip 0) drives the right wheel.
 constexpr unsigned chip_of_wheel[2] = {1, 0};
 constexpr std::int64_t settle_after_rejoin_us = 3'000'000;
@@ -144,6 +145,8 @@ run_result run_scenario(const scenario &sc, const run_options &opt)
 	}
 
 	hw::motor_board_params mbp;
+	// motors stepped once per PWM period (50 us): the duty averages exactly over it
+	mbp.chunk_clocks = motor_chunk_clocks;
 	mbp.motor.gear_ratio = vp.gear_ratio;
 	mbp.motor.encoder_lines = static_cast<int>(vp.encoder_counts_per_rev / 4.0 + 0.5);
 	hw::motor_board mb(mbp);
