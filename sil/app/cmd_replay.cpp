@@ -8,6 +8,7 @@
 #include "telemetry/observer.hpp"
 #include "telemetry/replay.hpp"
 
+#include <chrono>
 #include <iomanip>
 #include <iostream>
 #include <memory>
@@ -93,7 +94,11 @@ int replay_command(const std::string &log_path, const std::string &scenario_path
 	try {
 		const oa::sil::scenario sc = logged_scenario(log_path, scenario_path);
 		run_firmware fw(sc);
+		const auto wall_start = std::chrono::steady_clock::now(); /* to report speed only */
 		const auto res = oa::telemetry::replay_log(log_path, fw);
+		const double wall_s =
+			std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start)
+				.count();
 		if (res.first_difference) {
 			const auto &d = *res.first_difference;
 			std::cout << "replay: DIFFERENT at t=" << seconds(d.utime) << " s";
@@ -107,7 +112,8 @@ int replay_command(const std::string &log_path, const std::string &scenario_path
 		}
 		std::cout << "replay: identical: " << res.steps << " steps, " << res.records
 			  << " HAL records, " << res.scans << " scans, " << res.avoids
-			  << " avoidance states\n";
+			  << " avoidance states (" << std::fixed << std::setprecision(2) << wall_s
+			  << " s wall)\n";
 		return 0;
 	} catch (const oa::telemetry::telemetry_error &e) {
 		throw oa::sil::usage_error(e.what());

@@ -42,3 +42,10 @@ add_test(NAME telemetry_serial_pty_learning_dialogue_in_a_run
 		 ${Python3_EXECUTABLE} ${CMAKE_CURRENT_BINARY_DIR}/pty_run)
 set_tests_properties(telemetry_serial_pty_learning_dialogue_in_a_run PROPERTIES
 		     LABELS "sil;telemetry" TIMEOUT 300 RUN_SERIAL TRUE)
+
+# The same run flat out and paced at 4x real time: byte-identical logs.
+add_test(NAME telemetry_log_is_identical_at_any_pacing
+	 COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/pacing_test.sh $<TARGET_FILE:oa-sil>
+		 ${CMAKE_CURRENT_SOURCE_DIR}/spy_box.json ${CMAKE_CURRENT_BINARY_DIR}/pacing 4)
+set_tests_properties(telemetry_log_is_identical_at_any_pacing PROPERTIES
+		     LABELS "sil;telemetry" TIMEOUT 300)
