@@ -49,3 +49,12 @@ add_test(NAME telemetry_log_is_identical_at_any_pacing
 		 ${CMAKE_CURRENT_SOURCE_DIR}/spy_box.json ${CMAKE_CURRENT_BINARY_DIR}/pacing 4)
 set_tests_properties(telemetry_log_is_identical_at_any_pacing PROPERTIES
 		     LABELS "sil;telemetry" TIMEOUT 300)
+
+# Nothing received over LCM changes the run: a live run on a flooded udpm group logs exactly
+# what a run with no network logs.
+add_test(NAME telemetry_lcm_traffic_does_not_change_the_run
+	 COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/one_way_test.sh $<TARGET_FILE:oa-sil>
+		 ${CMAKE_CURRENT_SOURCE_DIR}/spy_box.json $<TARGET_FILE:oa_telemetry_demo>
+		 ${CMAKE_CURRENT_BINARY_DIR}/one_way)
+set_tests_properties(telemetry_lcm_traffic_does_not_change_the_run PROPERTIES
+		     LABELS "sil;telemetry" TIMEOUT 300 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
