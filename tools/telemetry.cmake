@@ -3,7 +3,8 @@
 # tests/telemetry/.
 set(oa_tel_tests ${PROJECT_SOURCE_DIR}/tests/telemetry)
 set(oa_tel_env OA_LCMTYPES_PYDIR=${OA_LCMTYPES_PYDIR} OA_LCMTYPES_JAR=${OA_LCMTYPES_JAR})
-set(oa_tel_decode_cp "OA_SPY_DECODE_CP=${OA_LCM_JAR}:${OA_LCMTYPES_JAR}:${OA_SPY_DECODE_DIR}")
+set(oa_tel_decode_cp
+    "OA_SPY_DECODE_CP=${OA_LCM_JAR}:/usr/share/java/jchart2d.jar:${OA_LCMTYPES_JAR}:${OA_SPY_DECODE_DIR}")
 
 add_test(NAME tools_oa_plot_reads_logs_plots_and_exports_csv
 	 COMMAND ${CMAKE_COMMAND} -E env ${oa_tel_env}
