@@ -8,6 +8,7 @@ Environment: OA_PLOT, OA_DEMO, OA_LCMTYPES_PYDIR.
 """
 import csv
 import io
+import json
 import os
 import subprocess
 import sys
@@ -65,6 +66,15 @@ class OaPlot(unittest.TestCase):
         self.assertEqual(s["rightmost_col"], "148")
         self.assertEqual(s["left"], "1")
         self.assertEqual(len([k for k in rows[0] if k.startswith("filtered_grey[")]), 256)
+
+    def test_csv_unpacks_fw_io_records(self):
+        r = run(self.log, "--csv", "OA_FW_IO")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        rows = list(csv.DictReader(io.StringIO(r.stdout)))
+        self.assertEqual(len(rows), 2001)
+        # the demo writes the step number's low byte to port B once a step
+        s = [x for x in rows if x["step_count"] == "259"][0]
+        self.assertEqual(json.loads(s["io"]), [{"op": "pia_write", "port": "B", "value": 3}])
 
     def test_csv_to_a_file(self):
         out = os.path.join(self.tmp.name, "ev.csv")
