@@ -193,6 +193,10 @@ void geometric_camera::render(const scene &s, const pose2d &pose, double /*t_s*/
 	if (rows_from > rows_to) {
 		return;
 	}
+	const int lb0 = o_.letterbox_row0;
+	const int lb1 = o_.letterbox_row0 + o_.letterbox_rows - 1;
+	const bool covers_letterbox = rows_from <= lb0 && rows_to >= lb1;
+	last_lit_columns_ = covers_letterbox ? 0 : -1;
 	const view v = make_view(s, pose, o_, rows_from, rows_to);
 	if (v.near.empty()) {
 		for (int row = rows_from; row <= rows_to; ++row) {
@@ -208,9 +212,15 @@ void geometric_camera::render(const scene &s, const pose2d &pose, double /*t_s*/
 	std::vector<double> ts;
 	for (int c = 0; c < frame_width_px; ++c) {
 		make_column(s, v, c, r, ts);
+		bool lit_in_letterbox = false;
 		for (int row = rows_from; row <= rows_to; ++row) {
 			const pixel_hit h = cast_row(s, v, r, slope[static_cast<size_t>(row - rows_from)]);
-			out.row(row)[c] = lit_solid(h) ? code_level(h.code_phase_px) : lv_.dark;
+			const bool lit = lit_solid(h);
+			out.row(row)[c] = lit ? code_level(h.code_phase_px) : lv_.dark;
+			lit_in_letterbox |= lit && row >= lb0 && row <= lb1;
+		}
+		if (covers_letterbox && lit_in_letterbox) {
+			++last_lit_columns_;
 		}
 	}
 }

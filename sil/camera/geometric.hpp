@@ -51,7 +51,12 @@ public:
 	// The code's intensity at phase p (0 <= p < code_period_px) on a lit obstacle.
 	std::uint8_t code_level(double phase_px) const;
 
+	// lit_letterbox_columns() of the view the last render() saw, as a by-product of it
+	// when it rendered at least the letterbox rows (else -1).
+	int last_lit_columns() const { return last_lit_columns_; }
+
 private:
+	int last_lit_columns_ = -1;
 	optics o_;
 	geometric_levels lv_;
 };

@@ -136,6 +136,7 @@ run_result run_scenario(const scenario &sc, const run_options &opt)
 
 	const optics optic;
 	std::unique_ptr<camera> cam = make_camera(sc, optic, seed);
+	const auto *geo = dynamic_cast<const geometric_camera *>(cam.get());
 
 	std::unique_ptr<world> w;
 	try {
@@ -217,7 +218,22 @@ run_result run_scenario(const scenario &sc, const run_options &opt)
 		// ---- frame and ground truth
 		if (t_us % frame_us == 0) {
 			const scene s = w->scene_now();
-			light_columns = lit_letterbox_columns(s, pose, optic);
+			const bool frozen = oa_board_sil_is_frozen(board.get());
+			if (!frozen) {
+				cam->render(s, pose, static_cast<double>(t_us) * 1e-6,
+					    optic.letterbox_row0,
+					    optic.letterbox_row0 + optic.letterbox_rows - 1, fr);
+			}
+			// the truth uses the geometry of the camera in use (the renderer's pinhole
+			// model and shadows, or the geometric camera's linear-angle model, which
+			// its render has just computed)
+			if (geo != nullptr && !frozen) {
+				light_columns = geo->last_lit_columns();
+			} else if (geo != nullptr) {
+				light_columns = lit_letterbox_columns(s, pose, optic);
+			} else {
+				light_columns = rendered_lit_letterbox_columns(s, pose, optic);
+			}
 			const bool now_in_light = light_columns > 0;
 			if (now_in_light && t_in_light < 0) {
 				t_in_light = t_us;
@@ -226,10 +242,7 @@ run_result run_scenario(const scenario &sc, const run_options &opt)
 				add_marker(marker_kind::first_seen, t_us, pose.x_m, pose.y_m);
 			}
 			in_light = now_in_light;
-			if (!oa_board_sil_is_frozen(board.get())) {
-				cam->render(s, pose, static_cast<double>(t_us) * 1e-6,
-					    optic.letterbox_row0,
-					    optic.letterbox_row0 + optic.letterbox_rows - 1, fr);
+			if (!frozen) {
 				oa_board_sil_capture(board.get(), fr.px.data());
 				if (opt.obs != nullptr) {
 					opt.obs->on_frame(t_us, fr);

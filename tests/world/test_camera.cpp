@@ -181,3 +181,16 @@ TEST(GeometricCamera, VehicleHeadingTurnsTheView)
 	p.heading_rad = 30.0 * 3.14159265358979 / 180.0;
 	EXPECT_EQ(lit_letterbox_columns(s, p, optics{}), 0);
 }
+
+TEST(GeometricCamera, RenderReportsTheSameLitColumnsAsTheTruthFunction)
+{
+	geometric_camera cam;
+	frame f;
+	for (double d : {0.7, 1.0, 1.3, 1.45}) {
+		const scene s = box_ahead(d, 0.3);
+		cam.render(s, {}, 0.0, 246, 253, f);
+		EXPECT_EQ(cam.last_lit_columns(), lit_letterbox_columns(s, {}, optics{})) << d;
+	}
+	cam.render(box_ahead(1.0), {}, 0.0, 0, 10, f);
+	EXPECT_EQ(cam.last_lit_columns(), -1);
+}
