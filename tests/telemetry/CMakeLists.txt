@@ -58,3 +58,10 @@ add_test(NAME telemetry_lcm_traffic_does_not_change_the_run
 		 ${CMAKE_CURRENT_BINARY_DIR}/one_way)
 set_tests_properties(telemetry_lcm_traffic_does_not_change_the_run PROPERTIES
 		     LABELS "sil;telemetry" TIMEOUT 300 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
+
+# Benchmark, not a test: cmake --build --preset release --target bench_telemetry
+add_custom_target(bench_telemetry
+	COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench_telemetry.sh $<TARGET_FILE:oa-sil>
+		${CMAKE_CURRENT_SOURCE_DIR}/replay_box.json ${CMAKE_CURRENT_BINARY_DIR}/bench
+	DEPENDS oa-sil USES_TERMINAL
+	COMMENT "telemetry benchmark: logging cost, log size, replay speed")
