@@ -12,6 +12,7 @@
 #include "command.hpp"
 #include "hw/motor_board.hpp"
 #include "render/render.hpp"
+#include "render/scenario_scene.hpp"
 #include "scenario/scenario.hpp"
 
 // C headers where a function shares its struct's name (oa_app_counts): fine in C, a -Wshadow
@@ -76,7 +77,8 @@ int run_calibrate(const calibrate_options &co)
 				  "painted gloss_white");
 	}
 	const oa::sil::scenario sc = oa::sil::load_scenario(co.scenario_path);
-	const oa::sil::optics o;
+	const oa::sil::optics o = oa::sil::scenario_optics(sc);
+	const oa::sil::render_params rp = oa::sil::scenario_render_params(sc);
 	const oa::sil::pose2d pose{sc.vehicle_x_m, sc.vehicle_y_m,
 				   sc.vehicle_heading_deg * 3.14159265358979323846 / 180.0};
 
@@ -115,7 +117,7 @@ int run_calibrate(const calibrate_options &co)
 		throw std::runtime_error("calibrate: the firmware did not initialise");
 	}
 
-	oa::sil::rendered_camera cam(o, oa::sil::render_params{}, sc.seed);
+	oa::sil::rendered_camera cam(o, rp, sc.seed);
 	oa::sil::frame fr;
 	std::string dialogue;
 	std::string since_key; // output since the last key we typed

@@ -59,17 +59,22 @@ std::string plot_path_for(const std::string &out)
 int run_render(const render_options &ro)
 {
 	using oa::sil::usage_error;
-	const oa::sil::optics o;
-	const oa::sil::render_params rp;
-	if (ro.report) {
-		std::cout << oa::sil::format_geometry_report(
-			oa::sil::compute_geometry_report(o, rp));
-		if (ro.scenario_path.empty()) {
-			return 0;
-		}
+	if (ro.report && ro.scenario_path.empty()) {
+		std::cout << oa::sil::format_geometry_report(oa::sil::compute_geometry_report(
+			oa::sil::optics{}, oa::sil::render_params{}));
+		return 0;
 	}
 	if (ro.scenario_path.empty()) {
 		throw usage_error("render: a SCENARIO.json is needed (or --report alone)");
+	}
+	const oa::sil::scenario sc = oa::sil::load_scenario(ro.scenario_path);
+	const oa::sil::optics o = oa::sil::scenario_optics(sc);
+	const oa::sil::render_params rp = oa::sil::scenario_render_params(sc);
+	if (ro.report) { // the scenario's optics (overrides.optics, overrides.render)
+		std::cout << oa::sil::format_geometry_report(oa::sil::compute_geometry_report(o, rp));
+		if (ro.out.empty()) {
+			return 0;
+		}
 	}
 	if (ro.out.empty()) {
 		throw usage_error("render: --out FRAME.png is needed");
@@ -77,7 +82,6 @@ int run_render(const render_options &ro)
 	if (!(ro.t_s >= 0.0) || !std::isfinite(ro.t_s)) {
 		throw usage_error("--t " + num(ro.t_s) + ": must be >= 0 seconds");
 	}
-	const oa::sil::scenario sc = oa::sil::load_scenario(ro.scenario_path);
 	if (ro.t_s > sc.duration_s) {
 		throw usage_error("--t " + num(ro.t_s) + ": beyond the scenario's duration_s " +
 				  num(sc.duration_s));

@@ -1,6 +1,9 @@
 #include "render/scenario_scene.hpp"
 
 #include <cmath>
+#include <functional>
+#include <sstream>
+#include <vector>
 
 namespace oa::sil {
 
@@ -31,6 +34,131 @@ scene scenario_scene(const scenario &sc, double t_s)
 		s.markings.push_back(std::move(fm));
 	}
 	return s;
+}
+
+namespace {
+
+// One settable field: its name, range (lo < v <= hi when lo_open, else lo <= v <= hi), whether
+// it must be an integer, and how to set it.
+template <class T> struct field {
+	const char *name;
+	double lo, hi;
+	bool lo_open;
+	bool integer;
+	std::function<void(T &, double)> set;
+};
+
+template <class T>
+void apply(T &target, const override_map &m, const std::vector<field<T>> &fields,
+	   const std::string &where)
+{
+	for (const auto &kv : m) {
+		const field<T> *f = nullptr;
+		for (const auto &c : fields) {
+			if (kv.first == c.name) {
+				f = &c;
+			}
+		}
+		std::ostringstream msg;
+		msg << where << "." << kv.first << ": ";
+		if (f == nullptr) {
+			msg << "unknown field (one of";
+			for (const auto &c : fields) {
+				msg << " " << c.name;
+			}
+			msg << ")";
+			throw scenario_error(msg.str());
+		}
+		const double v = kv.second;
+		const bool low_ok = f->lo_open ? v > f->lo : v >= f->lo;
+		if (!std::isfinite(v) || !low_ok || v > f->hi) {
+			msg << "must be " << (f->lo_open ? "> " : ">= ") << f->lo << " and <= " << f->hi
+			    << ", got " << v;
+			throw scenario_error(msg.str());
+		}
+		if (f->integer && v != std::floor(v)) {
+			msg << "must be an integer, got " << v;
+			throw scenario_error(msg.str());
+		}
+		f->set(target, v);
+	}
+}
+
+#define OA_FIELD(T, member, lo, hi, lo_open, integer)                                              \
+	field<T>                                                                                   \
+	{                                                                                          \
+		#member, lo, hi, lo_open, integer, [](T &t, double v) {                            \
+			t.member = static_cast<decltype(t.member)>(v);                             \
+		}                                                                                  \
+	}
+
+} // namespace
+
+optics scenario_optics(const scenario &sc)
+{
+	static const std::vector<field<optics>> fields = {
+		OA_FIELD(optics, mount_x_m, 0.0, 2.0, false, false),
+		OA_FIELD(optics, camera_z_m, 0.0, 2.0, true, false),
+		OA_FIELD(optics, camera_pitch_deg, -45.0, 45.0, false, false),
+		OA_FIELD(optics, camera_hfov_deg, 5.0, 120.0, true, false),
+		OA_FIELD(optics, camera_vfov_deg, 5.0, 120.0, true, false),
+		OA_FIELD(optics, projector_z_m, 0.0, 3.0, true, false),
+		OA_FIELD(optics, projector_pitch_deg, -89.0, 0.0, false, false),
+		OA_FIELD(optics, projector_vfov_deg, 1.0, 90.0, true, false),
+		OA_FIELD(optics, projector_hfov_deg, 5.0, 120.0, true, false),
+		OA_FIELD(optics, letterbox_row0, 0.0, 255.0, false, true),
+		OA_FIELD(optics, letterbox_rows, 1.0, 256.0, false, true),
+		OA_FIELD(optics, code_period_px, 2.0, 64.0, true, false),
+	};
+	optics o;
+	apply(o, sc.overrides_optics, fields, sc.source + ": overrides.optics");
+	if (o.letterbox_row0 + o.letterbox_rows > frame_height_px) {
+		throw scenario_error(sc.source + ": overrides.optics.letterbox_rows: rows " +
+				     std::to_string(o.letterbox_row0) + ".." +
+				     std::to_string(o.letterbox_row0 + o.letterbox_rows - 1) +
+				     " lie outside the frame's rows 0..255");
+	}
+	return o;
+}
+
+render_params scenario_render_params(const scenario &sc)
+{
+	using R = render_params;
+	static const std::vector<field<R>> fields = {
+		OA_FIELD(R, ambient, 0.0, 100.0, false, false),
+		OA_FIELD(R, projector_irradiance_1m, 0.0, 1000.0, false, false),
+		OA_FIELD(R, background_albedo, 0.0, 1.0, false, false),
+		OA_FIELD(R, projector_width_px, 16.0, 8192.0, false, true),
+		OA_FIELD(R, projector_height_px, 2.0, 4096.0, false, true),
+		OA_FIELD(R, mask_bar_frac, 0.0, 0.45, true, false),
+		OA_FIELD(R, mask_gap_frac, 0.0, 0.45, true, false),
+		OA_FIELD(R, mask_dark_transmission, 0.0, 1.0, false, false),
+		OA_FIELD(R, projector_blur_px, 0.0, 20.0, false, false),
+		OA_FIELD(R, period_reference_m, 0.1, 5.0, false, false),
+		OA_FIELD(R, supersample, 1.0, 8.0, false, true),
+		OA_FIELD(R, optics_blur_px, 0.0, 10.0, false, false),
+		OA_FIELD(R, noise_grey, 0.0, 50.0, false, false),
+		OA_FIELD(R, iris_target_grey, 0.0, 255.0, true, false),
+		OA_FIELD(R, iris_settle_s, 0.0, 10.0, true, false),
+		OA_FIELD(R, iris_gain_min, 0.0, 1e6, true, false),
+		OA_FIELD(R, iris_gain_max, 0.0, 1e6, true, false),
+		OA_FIELD(R, iris_start_settled, 0.0, 1.0, false, true),
+		OA_FIELD(R, iris_initial_gain, 0.0, 1e6, true, false),
+		OA_FIELD(R, bars_period_m, 0.001, 1.0, false, false),
+		OA_FIELD(R, bars_contrast, 0.0, 1.0, false, false),
+		OA_FIELD(R, text_height_m, 0.005, 1.0, false, false),
+	};
+	R p;
+	apply(p, sc.overrides_render, fields, sc.source + ": overrides.render");
+	if (p.iris_gain_max < p.iris_gain_min) {
+		throw scenario_error(sc.source +
+				     ": overrides.render.iris_gain_max: must be >= iris_gain_min");
+	}
+	if (2.0 * p.mask_bar_frac + p.mask_gap_frac >= 1.0) {
+		throw scenario_error(sc.source + ": overrides.render.mask_gap_frac: two bars and the gap must "
+				     "leave room for the wide gap (2 bar + gap < 1)");
+	}
+	return p;
 }
 
 pose2d host_drive_pose(const scenario &sc, double t_s)

@@ -4,12 +4,22 @@
 #pragma once
 
 #include "camera/camera.hpp"
+#include "render/render.hpp"
 #include "scenario/scenario.hpp"
 
 namespace oa::sil {
 
 // The scene of `sc` at t_s (obstacles follow their motion waypoints).
 scene scenario_scene(const scenario &sc, double t_s);
+
+// The scenario's optics: the defaults of sil/camera/camera.hpp with overrides.optics applied
+// by field name. Throws scenario_error naming "overrides.optics.<name>" for an unknown name, a
+// value out of its range or a non-integer where an integer is needed.
+optics scenario_optics(const scenario &sc);
+
+// The scenario's renderer settings: render_params defaults with overrides.render applied by
+// field name (errors as scenario_optics, naming "overrides.render.<name>").
+render_params scenario_render_params(const scenario &sc);
 
 // The vehicle's pose at t_s if the host drove it along its start heading at host.speed_m_s
 // (what happens until an obstacle is first detected): the pose oa-sil render uses without

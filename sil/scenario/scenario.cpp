@@ -282,6 +282,12 @@ scenario parse_scenario(const nlohmann::ordered_json &doc, const std::string &so
 		if (auto v = it->find("vehicle"); v != it->end()) {
 			sc.overrides_vehicle = to_overrides(*v);
 		}
+		if (auto v = it->find("optics"); v != it->end()) {
+			sc.overrides_optics = to_overrides(*v);
+		}
+		if (auto v = it->find("render"); v != it->end()) {
+			sc.overrides_render = to_overrides(*v);
+		}
 	}
 	if (auto it = doc.find("expect"); it != doc.end()) {
 		const auto &e = *it;

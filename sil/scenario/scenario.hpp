@@ -134,6 +134,8 @@ struct scenario {
 	std::vector<fault> faults; // always empty after parse_scenario (see struct fault)
 	override_map overrides_fw;
 	override_map overrides_vehicle;
+	override_map overrides_optics; // overrides.optics: struct optics fields (sil/render checks)
+	override_map overrides_render; // overrides.render: struct render_params fields
 	expectation expect;
 };
 

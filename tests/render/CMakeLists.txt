@@ -78,3 +78,18 @@ if(EXISTS ${check_run})
 	set_tests_properties(sil_thesis92_card sil_thesis92_bars_wall_defaults
 			     PROPERTIES WILL_FAIL TRUE)
 endif()
+
+# overrides.optics / overrides.render: applied by name, checked with the key's path.
+set(rs ${CMAKE_CURRENT_SOURCE_DIR}/scenarios)
+add_test(NAME render_report_uses_scenario_optics
+	 COMMAND oa-sil render ${rs}/pitch14.json --report)
+set_tests_properties(render_report_uses_scenario_optics PROPERTIES LABELS render
+	PASS_REGULAR_EXPRESSION "pitch \\+14.0 deg.*bare floor shows the code in the letterbox: YES")
+add_test(NAME render_rejects_unknown_optics_field
+	 COMMAND oa-sil render ${rs}/bad_optics.json --report)
+set_tests_properties(render_rejects_unknown_optics_field PROPERTIES LABELS render
+	PASS_REGULAR_EXPRESSION "^oa-sil: .*bad_optics.json: overrides.optics.camera_pitch: unknown field")
+add_test(NAME calibrate_rejects_non_integer_render_field
+	 COMMAND oa-sil calibrate ${rs}/bad_render.json)
+set_tests_properties(calibrate_rejects_non_integer_render_field PROPERTIES LABELS render
+	PASS_REGULAR_EXPRESSION "overrides.render.supersample: must be an integer, got 2.5")
