@@ -455,8 +455,25 @@ void write_trajectory_png(const scenario &sc, const run_result &r, const std::st
 
 	// markers
 	bool marker_seen[6] = {false, false, false, false, false, false};
+	// markers; one that would cover another is lifted above it with a leader line to its place
+	std::vector<cv::Point> drawn;
 	for (const auto &m : r.markers) {
-		draw_marker(img, m.kind, cv_.px(m.x_m, m.y_m));
+		const cv::Point at = cv_.px(m.x_m, m.y_m);
+		cv::Point p = at;
+		for (bool moved = true; moved;) {
+			moved = false;
+			for (const auto &q : drawn) {
+				if (std::abs(q.x - p.x) < 16 && std::abs(q.y - p.y) < 16) {
+					p.y -= 18;
+					moved = true;
+				}
+			}
+		}
+		if (p != at) {
+			cv::line(img, at, p, cv::Scalar(90, 90, 90), 1, cv::LINE_AA);
+		}
+		draw_marker(img, m.kind, p);
+		drawn.push_back(p);
 		marker_seen[static_cast<int>(m.kind)] = true;
 	}
 
