@@ -18,7 +18,8 @@ struct view {
 	const optics *o = nullptr;
 	double ox = 0.0, oy = 0.0;   // camera position, world
 	double heading = 0.0;
-	double tan_lo = 0.0, tan_hi = 0.0; // projector field: dz/d between these is lit
+	double cos_pitch = 0.0, sin_pitch = 0.0; // projector pitch (negative: down)
+	double tan_half_v = 0.0, tan_half_h = 0.0; // projector half fields
 	double max_range_m = far_m;	   // nothing beyond is seen by the rows in use
 	std::vector<size_t> near;	   // solids within max_range_m of the camera
 };
@@ -36,8 +37,10 @@ view make_view(const scene &s, const pose2d &pose, const optics &o, int rows_fro
 	v.heading = pose.heading_rad;
 	v.ox = pose.x_m + std::cos(pose.heading_rad) * o.mount_x_m;
 	v.oy = pose.y_m + std::sin(pose.heading_rad) * o.mount_x_m;
-	v.tan_lo = std::tan((o.projector_pitch_deg - 0.5 * o.projector_vfov_deg) * deg);
-	v.tan_hi = std::tan((o.projector_pitch_deg + 0.5 * o.projector_vfov_deg) * deg);
+	v.cos_pitch = std::cos(o.projector_pitch_deg * deg);
+	v.sin_pitch = std::sin(o.projector_pitch_deg * deg);
+	v.tan_half_v = std::tan(0.5 * o.projector_vfov_deg * deg);
+	v.tan_half_h = std::tan(0.5 * o.projector_hfov_deg * deg);
 	// the highest row in use decides how far the view reaches (if it looks down at all)
 	const double top_slope = row_slope(o, rows_from);
 	(void)rows_to;
@@ -66,6 +69,7 @@ view make_view(const scene &s, const pose2d &pose, const optics &o, int rows_fro
 struct column_ray {
 	double dx = 0.0, dy = 0.0; // unit direction, world
 	double az_rad = 0.0;	   // azimuth in the vehicle frame
+	double cos_az = 1.0, sin_az = 0.0;
 	// per near solid (same order as view::near): sorted (entry, exit) ranges along the ray
 	std::vector<std::vector<std::pair<double, double>>> inside;
 };
@@ -75,6 +79,8 @@ void make_column(const scene &s, const view &v, int col, column_ray &r,
 {
 	const optics &o = *v.o;
 	r.az_rad = (127.5 - col) * o.camera_hfov_deg / frame_width_px * deg;
+	r.cos_az = std::cos(r.az_rad);
+	r.sin_az = std::sin(r.az_rad);
 	r.dx = std::cos(v.heading + r.az_rad);
 	r.dy = std::sin(v.heading + r.az_rad);
 	r.inside.resize(v.near.size());
@@ -153,11 +159,17 @@ pixel_hit cast_row(const scene &s, const view &v, const column_ray &r, double sl
 	}
 	h.range_m = best;
 	h.z_m = z0 + slope * best;
-	// lit: the projector, above the camera, sees the point inside its field
-	const double g = (h.z_m - o.projector_z_m) / best; // tan of the projector's elevation
+	// lit: the point is inside the projector's frustum (a pinhole above the camera, pitched
+	// down: its field's edges are planes, so the lit band's far edge on the floor is a
+	// straight line across the view)
+	const double fx = best * r.cos_az; // forward of the projector, vehicle frame
+	const double fy = best * r.sin_az; // to the left
+	const double dz = h.z_m - o.projector_z_m;
+	const double depth = fx * v.cos_pitch + dz * v.sin_pitch;
+	const double vert = -fx * v.sin_pitch + dz * v.cos_pitch;
+	h.lit = depth > 0.0 && std::fabs(vert) <= depth * v.tan_half_v &&
+		std::fabs(fy) <= depth * v.tan_half_h;
 	const double az_deg = r.az_rad / deg;
-	h.lit = g >= v.tan_lo && g <= v.tan_hi &&
-		std::fabs(az_deg) <= 0.5 * o.projector_hfov_deg;
 	if (h.lit) {
 		const double u_px = az_deg * frame_width_px / o.camera_hfov_deg; // + to the left
 		const double p = o.code_period_px;

@@ -7,9 +7,10 @@
 // Geometry (vehicle frame, struct optics): camera at (mount_x_m, 0, camera_z_m) pitched up
 // camera_pitch_deg; row r looks at elevation pitch + (127.5 - r) * vfov / 256, column c at
 // azimuth (127.5 - c) * hfov / 256 (+ to the left), so 45 degrees over 256 px. The projector
-// stands vertically above the camera at projector_z_m, pitched projector_pitch_deg with
-// +/- projector_vfov_deg / 2 vertical and +/- projector_hfov_deg / 2 horizontal field; a point
-// is lit when the projector sees it inside that field. Because the projector is directly above
+// stands vertically above the camera at projector_z_m, a pinhole pitched projector_pitch_deg
+// with +/- projector_vfov_deg / 2 vertical and +/- projector_hfov_deg / 2 horizontal field; a
+// point is lit when it lies inside that frustum (whose edges are planes: the far edge of the
+// lit band on the floor is a straight line across the view). Because the projector is directly above
 // the camera, a point the camera sees on a face standing on the floor is never shadowed from
 // the projector by another such face, and the code's phase depends only on the azimuth: the
 // code stands at the same columns whatever the range (period code_period_px).

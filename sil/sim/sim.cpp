@@ -283,10 +283,12 @@ run_result run_scenario(const scenario &sc, const run_options &opt)
 		}
 		if (opt.obs != nullptr) {
 			scan_sample ss;
+			ss.utime = t_us;
 			if (fw->take_scan(ss)) {
 				opt.obs->on_scan(ss);
 			}
 			avoid_sample as;
+			as.utime = t_us;
 			if (fw->take_avoid(as)) {
 				opt.obs->on_avoid(as);
 			}
