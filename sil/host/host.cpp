@@ -91,7 +91,9 @@ std::string host_follower::step(std::int64_t now_us, bool host_has_bus, double p
 	switch (state_) {
 	case state::idle:
 		if (!host_has_bus) {
-			return ev;
+			// the unit took the drives before the host's first cycle
+			state_ = state::handed_over;
+			return "host_handed_over";
 		}
 		if (!offset) {
 			state_ = state::stranded;

@@ -295,7 +295,7 @@ run_result run_scenario(const scenario &sc, const run_options &opt)
 		}
 		// ---- who holds the drives (the HOST/8031 line)
 		const bool host_bus_now = mb.host_owns_bus();
-		if (host_had_bus && !host_bus_now && t_us > 0) {
+		if (host_had_bus && !host_bus_now) {
 			fw_holds = true;
 			if (t_taken_first < 0) {
 				t_taken_first = t_us;

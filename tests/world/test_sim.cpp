@@ -4,8 +4,12 @@
 
 #include <gtest/gtest.h>
 
+#include "host/host.hpp"
+
 #include <algorithm>
 #include <cmath>
+#include <tuple>
+#include <vector>
 
 using namespace oa::sil;
 
@@ -74,4 +78,101 @@ TEST(Sim, SameScenarioAndSeedGiveTheSameRunFlatOutAndPaced)
 	}
 	EXPECT_EQ(a.max_deviation_m, c.max_deviation_m);
 	EXPECT_GE(c.wall_time_s, 3.0 / 20.0 * 0.9);
+}
+
+namespace {
+
+// Records the host's register writes per chip and answers reads with a position.
+struct fake_bus : hctl_bus {
+	std::vector<std::tuple<int, int, int>> writes;
+	std::int32_t pos[2] = {0, 0};
+	void write(int chip, std::uint8_t addr, std::uint8_t value) override
+	{
+		writes.emplace_back(chip, addr, value);
+	}
+	std::uint8_t read(int chip, std::uint8_t addr) override
+	{
+		const auto p = static_cast<std::uint32_t>(pos[chip]);
+		switch (addr) {
+		case 0x14:
+			return static_cast<std::uint8_t>(p);
+		case 0x13:
+			return static_cast<std::uint8_t>(p >> 8);
+		case 0x12:
+			return static_cast<std::uint8_t>(p >> 16);
+		default:
+			return 0;
+		}
+	}
+};
+
+} // namespace
+
+TEST(Host, PickupSeesTheWireWithinTenCentimetresOnly)
+{
+	const host_follower h(host_params{});
+	EXPECT_TRUE(h.measure(0.0999).has_value());
+	EXPECT_TRUE(h.measure(-0.0999).has_value());
+	EXPECT_FALSE(h.measure(0.1001).has_value());
+	EXPECT_FALSE(h.measure(-0.1001).has_value());
+}
+
+TEST(Host, StartsBothChipsInProportionalVelocityWithTheThesisFilter)
+{
+	fake_bus bus;
+	host_follower h(host_params{});
+	EXPECT_EQ(h.step(0, true, 0.0, bus), "host_started");
+	// per chip: PC=01 (Init/Idle), T=20h, A=E5h, B=40h, K=05h, clear F0 F2 F3 F4 F5,
+	// set F3, velocity 0 (R23H, R24H), PC=03 (Control)
+	const std::vector<std::pair<int, int>> expect = {
+		{0x05, 0x01}, {0x0F, 0x20}, {0x20, 0xE5}, {0x21, 0x40}, {0x22, 0x05},
+		{0x00, 0x00}, {0x00, 0x02}, {0x00, 0x03}, {0x00, 0x04}, {0x00, 0x05},
+		{0x00, 0x0B}, {0x23, 0x00}, {0x24, 0x00}, {0x05, 0x03}};
+	ASSERT_EQ(bus.writes.size(), 2 * expect.size());
+	for (size_t i = 0; i < expect.size(); ++i) {
+		EXPECT_EQ(std::get<0>(bus.writes[i]), 0);
+		EXPECT_EQ(std::get<1>(bus.writes[i]), expect[i].first) << i;
+		EXPECT_EQ(std::get<2>(bus.writes[i]), expect[i].second) << i;
+		EXPECT_EQ(std::get<0>(bus.writes[expect.size() + i]), 1);
+	}
+	// a cycle later, on the wire: both wheels commanded forward at 0.1 m/s = 1.08
+	// counts/sample = 17.3 in 12.4 (plus the outer loop's first correction)
+	bus.writes.clear();
+	EXPECT_EQ(h.step(20000, true, 0.0, bus), "");
+	EXPECT_GT(h.command_q4()[0], 17);
+	EXPECT_EQ(h.command_q4()[0], h.command_q4()[1]);
+	// left of the wire: the right wheel (chip 0) slower than the left (chip 1)
+	bus.pos[0] = bus.pos[1] = 82;
+	h.step(40000, true, 0.05, bus);
+	EXPECT_LT(h.command_q4()[0], h.command_q4()[1]);
+}
+
+TEST(Host, StopsWhenGivenTheDrivesBackOffTheWire)
+{
+	fake_bus bus;
+	host_follower h(host_params{});
+	h.step(0, true, 0.0, bus);
+	EXPECT_EQ(h.step(20000, false, 0.0, bus), "host_handed_over");
+	bus.writes.clear();
+	EXPECT_EQ(h.step(40000, false, 0.3, bus), ""); // waits while the unit drives
+	EXPECT_TRUE(bus.writes.empty());
+	EXPECT_EQ(h.step(60000, true, 0.15, bus), "host_stranded");
+	EXPECT_EQ(h.current_state(), host_follower::state::stranded);
+	// both chips: velocity 0 and Init/Idle
+	ASSERT_FALSE(bus.writes.empty());
+	EXPECT_EQ(std::get<1>(bus.writes.back()), 0x05);
+	EXPECT_EQ(std::get<2>(bus.writes.back()), 0x01);
+	EXPECT_EQ(h.step(80000, true, 0.0, bus), ""); // stays stopped
+	EXPECT_EQ(h.current_state(), host_follower::state::stranded);
+}
+
+TEST(Host, ReacquiresWhenGivenTheDrivesBackNearTheWire)
+{
+	fake_bus bus;
+	host_follower h(host_params{});
+	h.step(0, true, 0.0, bus);
+	h.step(20000, false, 0.0, bus);
+	EXPECT_EQ(h.step(40000, true, 0.08, bus), "host_reacquired");
+	EXPECT_EQ(h.reacquired_us(), 40000);
+	EXPECT_EQ(h.current_state(), host_follower::state::following);
 }
