@@ -114,7 +114,7 @@ int main(int argc, char **argv)
 				put_record(out, t, nullptr);
 				steps++;
 			}
-			for (const auto &rec : io.records) {
+			for (const auto &rec : oa::telemetry::decode_fw_io(io).records) {
 				oa_vector_record r{};
 				r.kind = static_cast<uint8_t>(rec.op);
 				r.port = static_cast<uint8_t>(rec.port);
