@@ -192,6 +192,7 @@ run_result run_scenario(const scenario &sc, const run_options &opt)
 	bool decided = false;
 	size_t serial_next = 0, serial_pos = 0;
 	std::array<bool, 2> prev_profile{false, false};
+	std::array<std::int32_t, 2> last_motor_pos{0, 0};
 	fw_status st;
 
 	auto pickup_y = [&](const pose2d &p) {
@@ -385,6 +386,13 @@ run_result run_scenario(const scenario &sc, const run_options &opt)
 				ms.flags = c.flags();
 				ms.command_pos_counts = c.command_position();
 				ms.actual_pos_counts = c.actual_position();
+				// measured velocity over the sample period, counts per chip sample, 12.4
+				// (a position reset by the driver shows as one spike)
+				const double samples = static_cast<double>(opt.motor_period_us) * 2.0 /
+						       static_cast<double>(c.sample_period_clocks());
+				ms.velocity_counts_per_sample_q4 = static_cast<std::int32_t>(std::lround(
+					16.0 * (c.actual_position() - last_motor_pos[i]) / samples));
+				last_motor_pos[i] = c.actual_position();
 				ms.motor_command = c.motor_command();
 				ms.host_master = mb.host_owns_bus();
 				opt.obs->on_motor(ms);
