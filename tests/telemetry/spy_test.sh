@@ -52,6 +52,10 @@ xvfb-run -a -s "-screen 0 1024x700x24" bash -c '
 	rc=$?
 	sleep 1
 	import -window root "$out/spy.png" 2>"$out/import.log" || true
+	# double-click the first row: lcm-spy opens its decoded-field viewer of that channel
+	xdotool mousemove 80 27 click --repeat 2 --delay 80 1 2>/dev/null || true
+	sleep 1
+	import -window root "$out/spy_fields.png" 2>>"$out/import.log" || true
 	xdotool search --name "LCM Spy" >"$out/windows.txt" 2>/dev/null || true
 	kill -INT "$logger_pid" 2>/dev/null
 	kill "$spy_pid" 2>/dev/null
