@@ -1,5 +1,6 @@
 #include "pgm/pgm.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
@@ -153,8 +154,12 @@ frame read_pgm(const std::string &path)
 std::vector<std::uint8_t> encode_pgm(const frame &f)
 {
 	static const char header[] = "P5\n256 256\n255\n";
-	std::vector<std::uint8_t> out(header, header + sizeof(header) - 1);
-	out.insert(out.end(), f.px.begin(), f.px.end());
+	constexpr std::size_t header_len = sizeof(header) - 1;
+	// Sized once and filled in place (growing by insert trips a GCC 12 -O3 array-bounds
+	// false positive).
+	std::vector<std::uint8_t> out(header_len + f.px.size());
+	std::copy(header, header + header_len, out.begin());
+	std::copy(f.px.begin(), f.px.end(), out.begin() + static_cast<std::ptrdiff_t>(header_len));
 	return out;
 }
 
