@@ -95,14 +95,14 @@ std::unique_ptr<camera> make_camera(const scenario &sc, const optics &o, std::ui
 			     "' (geometric, rendered)");
 }
 
-// Whether any obstacle still lies ahead of the vehicle's front (so the run goes on after a
-// rejoin).
-bool obstacle_ahead(const scene &s, const pose2d &p, double front_m)
+// Whether any obstacle (not a wall: the scene lists the obstacles first) still lies ahead of
+// the vehicle's front, so the run goes on after a rejoin.
+bool obstacle_ahead(const scene &s, size_t obstacles, const pose2d &p, double front_m)
 {
 	const double c = std::cos(p.heading_rad);
 	const double sn = std::sin(p.heading_rad);
-	for (const solid &so : s.solids) {
-		for (const auto &q : so.footprint_m) {
+	for (size_t k = 0; k < obstacles && k < s.solids.size(); ++k) {
+		for (const auto &q : s.solids[k].footprint_m) {
 			const double ahead = (q[0] - p.x_m) * c + (q[1] - p.y_m) * sn;
 			if (ahead > -front_m) {
 				return true;
@@ -429,7 +429,7 @@ run_result run_scenario(const scenario &sc, const run_options &opt)
 		}
 		if (rejoined_once && !fw_holds && t_end_request < 0 &&
 		    host.current_state() == host_follower::state::following &&
-		    !obstacle_ahead(w->scene_now(), p2, 0.5 * vp.length_m)) {
+		    !obstacle_ahead(w->scene_now(), sc.obstacles.size(), p2, 0.5 * vp.length_m)) {
 			t_end_request = t_us + settle_after_rejoin_us;
 		}
 		if (t_end_request >= 0 && t_us >= t_end_request) {

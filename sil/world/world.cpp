@@ -270,7 +270,6 @@ world::world(const vehicle_params &vp, const scenario &sc, std::uint64_t seed,
 	bd.angle = static_cast<float>(sc.vehicle_heading_deg * deg);
 	bd.userData.pointer = tag_vehicle;
 	bd.allowSleep = false;
-	bd.bullet = true;
 	impl_->vehicle = b2w.CreateBody(&bd);
 	b2PolygonShape box;
 	box.SetAsBox(static_cast<float>(0.5 * vp.length_m), static_cast<float>(0.5 * vp.width_m));
