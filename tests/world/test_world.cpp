@@ -228,3 +228,49 @@ TEST(VehicleParams, UnknownOrOutOfRangeOverrideNamesTheKey)
 	set_vehicle_param(vp, "mass_kg", 100.0);
 	EXPECT_EQ(vp.mass_kg, 100.0);
 }
+
+TEST(World, SpeedDriveTurnsOnTheSpotByTheWheelArcs)
+{
+	const scenario sc = empty_scenario();
+	world w(vehicle_params{}, sc, 1);
+	// 656 counts per wheel at 0.5 rad/s: angle 656 / 10000 * 2 pi = 0.41218 rad each
+	const double wheel_rad = 656.0 / 10000.0 * 2.0 * pi;
+	const int steps = static_cast<int>(std::lround(wheel_rad / 0.5 * 1000.0));
+	for (int k = 0; k < steps; ++k) {
+		w.set_wheel_speed(0, -0.5);
+		w.set_wheel_speed(1, 0.5);
+		w.step();
+	}
+	const double arc_m = 0.5 * steps * 1e-3 * 0.5 * w.params().wheel_diameter_m;
+	EXPECT_NEAR(w.pose().heading_rad, 2.0 * arc_m / 0.367, 1e-5);
+	EXPECT_NEAR(w.pose().heading_rad * 180.0 / pi, 5.0, 0.01);
+	EXPECT_NEAR(w.pose().x_m, 0.0, 1e-5);
+	EXPECT_NEAR(w.wheel_angle_rad(1), steps * 1e-3 * 0.5, 1e-9);
+}
+
+TEST(World, SpeedDriveWithALargerRightWheelCurvesLeftAndSlipShortensTheTrip)
+{
+	const scenario sc = empty_scenario();
+	vehicle_params vp;
+	vp.wheel_diameter_ratio = 1.01;
+	world a(vp, sc, 1);
+	vehicle_params slippy;
+	slippy.slip_sigma = 0.05;
+	world b(slippy, sc, 3);
+	world c(vehicle_params{}, sc, 1);
+	for (int k = 0; k < 10000; ++k) {
+		for (world *w : {&a, &b, &c}) {
+			w->set_wheel_speed(0, 2.0);
+			w->set_wheel_speed(1, 2.0);
+			w->step();
+		}
+	}
+	// 20 rad at r = 38.86 mm: 0.7771 m; right wheel 1 % further
+	const double r = 0.5 * vp.wheel_diameter_m;
+	EXPECT_NEAR(c.pose().x_m, 20.0 * r, 1e-4);
+	EXPECT_NEAR(a.pose().heading_rad, 0.01 * 20.0 * r / vp.track_m, 1e-4);
+	EXPECT_GT(a.pose().y_m, 0.0);
+	// same encoder angle, different ground distance and heading
+	EXPECT_EQ(b.wheel_angle_rad(0), c.wheel_angle_rad(0));
+	EXPECT_GT(std::fabs(b.pose().x_m - c.pose().x_m) + std::fabs(b.pose().heading_rad), 1e-4);
+}
