@@ -22,26 +22,44 @@
  */
 struct oa_framestore_ops {
 	/**
-	 * Freeze the newest complete frame for reading.
+	 * @brief Freeze the newest complete frame for reading.
+	 * @param[in,out] ctx the board's frame store state (struct oa_framestore::ctx).
 	 * @return 0 when a frame newer than the last one released is frozen, -OA_EAGAIN when no
 	 *         new frame has been captured yet, -OA_EIO on a digitiser fault.
 	 */
 	int (*freeze)(void *ctx);
 	/**
-	 * Copy row @p row (0 = top) of the frozen frame, @p len pixels from column 0, to @p line.
+	 * @brief Copy row @p row (0 = top) of the frozen frame, @p len pixels from column 0, to
+	 *        @p line.
+	 * @param[in,out] ctx the board's frame store state (struct oa_framestore::ctx).
+	 * @param[in] row frame row, 0..255 (0 = top).
+	 * @param[out] line @p len pixels, 8-bit grey levels 0..255.
+	 * @param[in] len pixels to copy from column 0, at most 256.
 	 * @return 0, or -OA_EINVAL when the row or length is outside the frame, -OA_EIO when no
 	 *         frame is frozen.
 	 */
 	int (*read_line)(void *ctx, uint16_t row, uint8_t *line, uint16_t len);
-	/** Release the frozen frame; the digitiser captures again. */
+	/**
+	 * @brief Release the frozen frame; the digitiser captures again.
+	 * @param[in,out] ctx the board's frame store state (struct oa_framestore::ctx).
+	 */
 	void (*release)(void *ctx);
 };
 
 /** @brief Byte-wide serial port (the terminal line), non-blocking in both directions. */
 struct oa_serial_ops {
-	/** @return the next received byte (0..255), or -OA_EAGAIN when none is waiting. */
+	/**
+	 * @brief Take the next received byte, without waiting.
+	 * @param[in,out] ctx the board's serial state (struct oa_serial::ctx).
+	 * @return the next received byte (0..255), or -OA_EAGAIN when none is waiting.
+	 */
 	int (*getc)(void *ctx);
-	/** @return 0 when @p c was queued for sending, -OA_EAGAIN when the transmitter is full. */
+	/**
+	 * @brief Queue one byte for sending, without waiting.
+	 * @param[in,out] ctx the board's serial state (struct oa_serial::ctx).
+	 * @param[in] c the byte, 0..255.
+	 * @return 0 when @p c was queued for sending, -OA_EAGAIN when the transmitter is full.
+	 */
 	int (*putc)(void *ctx, uint8_t c);
 };
 

@@ -33,9 +33,19 @@ enum oa_pia_port {
 
 /** @brief Bus operations on an 8255 PIA. */
 struct oa_pia_ops {
-	/** Write @p value to @p port (a mode word or bit set/reset to OA_PIA_CONTROL). */
+	/**
+	 * @brief Write @p value to @p port (a mode word or bit set/reset to OA_PIA_CONTROL).
+	 * @param[in,out] ctx the board's PIA state (struct oa_pia::ctx).
+	 * @param[in] port the port or the control register.
+	 * @param[in] value the byte, 0..255.
+	 */
 	void (*write)(void *ctx, enum oa_pia_port port, uint8_t value);
-	/** Read @p port; an output port reads back its latch, as the 8255 does. */
+	/**
+	 * @brief Read @p port; an output port reads back its latch, as the 8255 does.
+	 * @param[in,out] ctx the board's PIA state (struct oa_pia::ctx).
+	 * @param[in] port port A, B or C.
+	 * @return the byte on (or latched for) the port, 0..255.
+	 */
 	uint8_t (*read)(void *ctx, enum oa_pia_port port);
 };
 
