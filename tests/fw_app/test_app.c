@@ -5,18 +5,14 @@
  * FAILED, the timeouts (with a clock that wraps), garbage on the line, and the table of
  * settable configuration fields.
  */
-#include "fake_pia.h"
-#include "fakes.h"
+#include "fake_board.h"
 #include "oa/app.h"
 #include "oa/err.h"
 #include "oa_test.h"
 
 /* HCTL-1100 registers (data sheet addresses), typed here from appendix 4/5 */
 #define R_PC	    0x05
-#define R_STATUS    0x07
-#define R_ACT_MSB   0x12
 #define R_ACT_MID   0x13
-#define R_ACT_LSB   0x14
 #define R_VEL_LSB   0x23
 #define R_VEL_MSB   0x24
 #define R_FINAL_LSB 0x29
@@ -40,14 +36,8 @@ static void setup(void)
 
 static void boot(void)
 {
-	struct oa_app_board b;
+	struct oa_app_board b = fake_board_reset(&pia, &ser, &fs);
 
-	fake_pia_reset(&pia);
-	fake_serial_reset(&ser);
-	fake_fs_reset(&fs);
-	b.pia = fake_pia_bind(&pia);
-	b.fs = fake_fs_bind(&fs);
-	b.serial = fake_serial_bind(&ser);
 	OA_CHECK_EQ(oa_app_init(&app, &cfg, &b), 0);
 }
 
@@ -96,17 +86,10 @@ static int32_t final_pos(int chip)
 	return (raw & 0x800000u) != 0u ? (int32_t)raw - 0x1000000 : (int32_t)raw;
 }
 
-/* The fake chips reach the final position: actual := final, profile flag clear. */
+/* The fake chips reach the final position (actual := final, profile flag clear), then a step. */
 static void finish_move(void)
 {
-	int chip;
-
-	for (chip = 0; chip < 2; chip++) {
-		pia.regs[chip][R_ACT_LSB] = pia.regs[chip][R_FINAL_LSB];
-		pia.regs[chip][R_ACT_MID] = pia.regs[chip][R_FINAL_MID];
-		pia.regs[chip][R_ACT_MSB] = pia.regs[chip][R_FINAL_MSB];
-		pia.regs[chip][R_STATUS] &= (uint8_t)~0x10u;
-	}
+	fake_board_finish_move(&pia);
 	step();
 }
 
@@ -807,9 +790,7 @@ static void app_init_rejects_bad_arguments(void)
 	struct oa_app_board b;
 
 	setup();
-	b.pia = fake_pia_bind(&pia);
-	b.fs = fake_fs_bind(&fs);
-	b.serial = fake_serial_bind(&ser);
+	b = fake_board_reset(&pia, &ser, &fs);
 	OA_CHECK_EQ(oa_app_init(NULL, &cfg, &b), -OA_EINVAL);
 	OA_CHECK_EQ(oa_app_init(&app, NULL, &b), -OA_EINVAL);
 	OA_CHECK_EQ(oa_app_init(&app, &cfg, NULL), -OA_EINVAL);

@@ -7,8 +7,7 @@
  * - after FAILED or a fault the host never gets the drives back without a 'C';
  * - every step returns 0, and (under the sanitizers on the host) nothing overflows.
  */
-#include "fake_pia.h"
-#include "fakes.h"
+#include "fake_board.h"
 #include "oa/app.h"
 #include "oa/err.h"
 #include "oa_test.h"
@@ -33,18 +32,6 @@ static bool host_has_drives(void)
 	return (pia.pc & FK_HOST) != 0u;
 }
 
-static void finish_move(void)
-{
-	int chip;
-
-	for (chip = 0; chip < 2; chip++) {
-		pia.regs[chip][0x14] = pia.regs[chip][0x29];
-		pia.regs[chip][0x13] = pia.regs[chip][0x2A];
-		pia.regs[chip][0x12] = pia.regs[chip][0x2B];
-		pia.regs[chip][0x07] &= (uint8_t)~0x10u;
-	}
-}
-
 static void app_soak_keeps_the_safety_rules(void)
 {
 	static const char keys[] = "QCRxQCC\r\n\x00\xff";
@@ -57,12 +44,7 @@ static void app_soak_keeps_the_safety_rules(void)
 	oa_app_cfg_default(&cfg);
 	cfg.move_timeout_us = 3000000u;
 	cfg.avoid.enough_advances = 6;
-	fake_pia_reset(&pia);
-	fake_serial_reset(&ser);
-	fake_fs_reset(&fs);
-	b.pia = fake_pia_bind(&pia);
-	b.fs = fake_fs_bind(&fs);
-	b.serial = fake_serial_bind(&ser);
+	b = fake_board_reset(&pia, &ser, &fs);
 	OA_CHECK_EQ(oa_app_init(&app, &cfg, &b), 0);
 	for (i = 0; i < STEPS; i++) {
 		enum oa_app_state st;
@@ -80,7 +62,7 @@ static void app_soak_keeps_the_safety_rules(void)
 			fs.view = rnd(2) == 0 ? VIEW_CLEAR : (enum fake_view)rnd(5);
 		}
 		if (rnd(6) == 0) {
-			finish_move();
+			fake_board_finish_move(&pia);
 		}
 		now += rnd(30000);
 		if (rnd(5000) == 0) {
