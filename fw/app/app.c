@@ -644,8 +644,11 @@ static void on_key(struct oa_app *app, uint8_t c, uint32_t now_us)
 	case OA_APP_STATE_MOVING:
 	case OA_APP_STATE_SETTLE:
 	case OA_APP_STATE_MOVE_POLL:
-	default:
 		return; /* ignored: garbage on the line does nothing */
+	default:
+		/* a state outside the enum (corrupt RAM): a safe stop, recorded */
+		fault(app, OA_APP_EVENT_FAULT_IO, -OA_EINVAL, now_us);
+		return;
 	}
 }
 

@@ -642,6 +642,29 @@ static void app_frame_store_error_is_a_fault(void)
 	OA_CHECK_EQ(oa_app_last_fault(&app), -OA_EIO);
 }
 
+static void app_corrupt_state_is_a_recorded_fault(void)
+{
+	/* with a key waiting (the key switch) and without one (the step switch) */
+	int with_key;
+
+	for (with_key = 0; with_key < 2; with_key++) {
+		setup();
+		boot_running();
+		app.state = (enum oa_app_state)77;
+		if (with_key) {
+			key('x');
+		} else {
+			step();
+		}
+		OA_CHECK_EQ(oa_app_get_state(&app), OA_APP_STATE_FAULT);
+		OA_CHECK_EQ(oa_app_last_event(&app, NULL), OA_APP_EVENT_FAULT_IO);
+		OA_CHECK_EQ(oa_app_last_fault(&app), -OA_EINVAL);
+		OA_CHECK_EQ(oa_app_counts(&app)->faults, 1);
+		OA_CHECK(!host_has_drives());
+		OA_CHECK(stopped_both());
+	}
+}
+
 static void app_telemetry_accessors_follow_the_avoidance(void)
 {
 	uint32_t seq0, seq1;
@@ -832,6 +855,7 @@ int main(void)
 		CASE(app_timeouts_survive_the_clock_wrap),
 		CASE(app_frame_store_silence_is_a_fault),
 		CASE(app_frame_store_error_is_a_fault),
+		CASE(app_corrupt_state_is_a_recorded_fault),
 		CASE(app_telemetry_accessors_follow_the_avoidance),
 		CASE(app_cfg_fields_set_and_get_by_name),
 		CASE(app_cfg_rejects_unknown_names_and_bad_values),
