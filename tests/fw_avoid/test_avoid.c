@@ -578,6 +578,16 @@ static void avoid_corrupt_phase_fails_loudly(void)
 	sm.entry = 200;
 	out = step(LEFT, true);
 	OA_CHECK_EQ(out.fail, OA_AVOID_FAIL_INTERNAL);
+	/* a pending move that is no move: nothing to account for, so it cannot be finished */
+	begin();
+	sm.pending = (enum oa_avoid_cmd)99;
+	out = step(LEFT, true);
+	OA_CHECK_EQ(out.cmd, OA_AVOID_CMD_FAILED);
+	OA_CHECK_EQ(out.fail, OA_AVOID_FAIL_INTERNAL);
+	begin();
+	sm.pending = OA_AVOID_CMD_WAIT;
+	out = step(LEFT, true);
+	OA_CHECK_EQ(out.fail, OA_AVOID_FAIL_INTERNAL);
 }
 
 static void avoid_names_phases_and_reasons(void)

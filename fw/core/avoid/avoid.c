@@ -238,10 +238,11 @@ static void turn(struct oa_avoid *sm, struct oa_avoid_out *out, bool toward)
 	set_cmd(sm, out, right ? OA_AVOID_CMD_TURN_RIGHT : OA_AVOID_CMD_TURN_LEFT);
 }
 
-/* Account for the move that has just finished. Returns false when dead reckoning failed. */
-static bool complete_move(struct oa_avoid *sm)
+/* Account for the move that has just finished: OA_AVOID_FAIL_NONE, OA_AVOID_FAIL_RANGE when
+ * dead reckoning failed, OA_AVOID_FAIL_INTERNAL when the pending command is no move. */
+static enum oa_avoid_fail complete_move(struct oa_avoid *sm)
 {
-	int rc = 0;
+	int rc;
 
 	switch (sm->pending) {
 	case OA_AVOID_CMD_TURN_LEFT:
@@ -255,10 +256,11 @@ static bool complete_move(struct oa_avoid *sm)
 		sm->howmanysofar++;
 		break;
 	default:
-		break;
+		/* corrupt state: no move was commanded, so none can have finished */
+		return OA_AVOID_FAIL_INTERNAL;
 	}
 	sm->pending = OA_AVOID_CMD_STOP;
-	return rc == 0;
+	return rc == 0 ? OA_AVOID_FAIL_NONE : OA_AVOID_FAIL_RANGE;
 }
 
 /* RECOVER, one pass of its WHILE loop: the desired heading and the turn (or, HOLD, none). */
@@ -440,12 +442,15 @@ int oa_avoid_step(struct oa_avoid *sm, const struct oa_avoid_in *in, struct oa_a
 		return 0;
 	}
 	if (sm->pending != OA_AVOID_CMD_STOP) {
+		enum oa_avoid_fail why;
+
 		if (!in->move_done) {
 			out->cmd = OA_AVOID_CMD_WAIT;
 			return 0;
 		}
-		if (!complete_move(sm)) {
-			fail(sm, out, OA_AVOID_FAIL_RANGE);
+		why = complete_move(sm);
+		if (why != OA_AVOID_FAIL_NONE) {
+			fail(sm, out, why);
 			return 0;
 		}
 	}
