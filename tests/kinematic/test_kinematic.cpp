@@ -42,6 +42,14 @@ void report(const std::string &name, const world &w, const outcome &r)
 		    r.final_nav.heading_steps);
 }
 
+// The run's trail as NAME.svg in the trails folder (titled TITLE, or NAME) and its summary line.
+void record(const world &w, const outcome &r, const std::string &name,
+	    const std::string &title = std::string())
+{
+	w.write_svg(trail_path(name), title.empty() ? name : title);
+	report(name, w, r);
+}
+
 // Back on the path: firmware says |deviation| < allowable and heading 0, and after each
 // avoidance the true pose agrees within the dead-reckoning error (sine table rounding, < 0.5 u
 // per advance). Each avoidance starts a new zero vector, so offsets of successive ones add.
@@ -85,8 +93,7 @@ TEST_P(fig_8_3_2, one_obstacle_is_avoided_and_path_rejoined)
 	w.verbose = getenv("OA_VERBOSE") != nullptr;
 	outcome r = w.run(cfg, 12.0);
 	std::string name = std::string("fig_8_3_2a_one_obstacle_") + policy_name(GetParam());
-	w.write_svg(trail_path(name), name);
-	report(name, w, r);
+	record(w, r, name);
 	EXPECT_EQ(r.avoidances, 1);
 	expect_rejoined(w, r, cfg);
 }
@@ -97,8 +104,7 @@ TEST_P(fig_8_3_2, obstacle_from_right_is_passed_on_the_left)
 	world w(geometry{}, {box(4.0, -0.2, 0.4, 0.4)});
 	outcome r = w.run(cfg, 12.0);
 	std::string name = std::string("fig_8_3_2a_from_right_") + policy_name(GetParam());
-	w.write_svg(trail_path(name), name);
-	report(name, w, r);
+	record(w, r, name);
 	EXPECT_EQ(r.avoidances, 1);
 	expect_rejoined(w, r, cfg);
 	ASSERT_FALSE(w.trail.empty());
@@ -115,8 +121,7 @@ TEST_P(fig_8_3_2, two_obstacles_are_avoided_and_path_rejoined)
 	world w(geometry{}, {box(4.0, 0.15, 0.4, 0.4), box(11.0, 0.2, 0.4, 0.4)});
 	outcome r = w.run(cfg, 18.0);
 	std::string name = std::string("fig_8_3_2b_two_obstacles_") + policy_name(GetParam());
-	w.write_svg(trail_path(name), name);
-	report(name, w, r);
+	record(w, r, name);
 	EXPECT_EQ(r.avoidances, 2);
 	expect_rejoined(w, r, cfg);
 }
@@ -128,8 +133,7 @@ TEST_P(fig_8_3_2, three_obstacles_are_avoided_and_path_rejoined)
 		{box(4.0, 0.15, 0.4, 0.4), box(11.0, 0.2, 0.4, 0.4), box(18.0, -0.15, 0.4, 0.4)});
 	outcome r = w.run(cfg, 26.0);
 	std::string name = std::string("fig_8_3_2c_three_obstacles_") + policy_name(GetParam());
-	w.write_svg(trail_path(name), name);
-	report(name, w, r);
+	record(w, r, name);
 	EXPECT_EQ(r.avoidances, 3);
 	expect_rejoined(w, r, cfg);
 }
@@ -143,8 +147,7 @@ TEST(kinematic, one_obstacle_with_the_listing_defaults_rejoins_the_path)
 	avoid_cfg cfg;
 	world w(geometry{}, {box(4.0, 0.15, 0.4, 0.4)});
 	outcome r = w.run(cfg, 14.0);
-	w.write_svg(trail_path("one_obstacle_listing_defaults"), "listing defaults (enough 36)");
-	report("one_obstacle_listing_defaults", w, r);
+	record(w, r, "one_obstacle_listing_defaults", "listing defaults (enough 36)");
 	EXPECT_EQ(r.avoidances, 1);
 	expect_rejoined(w, r, cfg);
 }
@@ -157,8 +160,7 @@ TEST(kinematic, gap_too_narrow_fails_during_advance)
 	world w(geometry{}, {box(4.0, 0.15, 0.4, 0.4), box(4.0, -0.9, 0.4, 0.5)});
 	outcome r = w.run(cfg, 12.0);
 	EXPECT_EQ(r.advances, 4);
-	w.write_svg(trail_path("gap_too_narrow"), "gap too narrow: FAILED DURING ADVANCE");
-	report("gap_too_narrow", w, r);
+	record(w, r, "gap_too_narrow", "gap too narrow: FAILED DURING ADVANCE");
 	EXPECT_EQ(r.end, OA_AVOID_CMD_FAILED);
 	EXPECT_EQ(r.fail, OA_AVOID_FAIL_ADVANCE_BLOCKED);
 	EXPECT_FALSE(oa_avoid_fail_is_turn(r.fail));
@@ -183,8 +185,7 @@ TEST(kinematic, obstacle_reappearing_on_the_turn_side_fails_during_turn)
 		wd.obstacles[0] = box(cx, cy, 0.15, 0.1); // across the pattern's right edge
 	};
 	outcome r = w.run(cfg, 12.0);
-	w.write_svg(trail_path("reappearing_obstacle"), "reappearing obstacle: FAILED DURING TURN");
-	report("reappearing_obstacle", w, r);
+	record(w, r, "reappearing_obstacle", "reappearing obstacle: FAILED DURING TURN");
 	EXPECT_EQ(r.end, OA_AVOID_CMD_FAILED);
 	EXPECT_EQ(r.fail, OA_AVOID_FAIL_TURN_BLOCKED);
 	EXPECT_TRUE(oa_avoid_fail_is_turn(r.fail));
@@ -210,8 +211,7 @@ TEST(kinematic, enveloping_obstacle_stops_at_the_90_degree_limit)
 	w.vehicle.x = cx - 0.2;
 	w.trail.assign(1, w.vehicle);
 	outcome r = w.run(cfg, 12.0);
-	w.write_svg(trail_path("enveloping_90_degree_limit"), "90 degree limit: FAILED DURING TURN");
-	report("enveloping_90_degree_limit", w, r);
+	record(w, r, "enveloping_90_degree_limit", "90 degree limit: FAILED DURING TURN");
 	EXPECT_EQ(r.end, OA_AVOID_CMD_FAILED);
 	EXPECT_EQ(r.fail, OA_AVOID_FAIL_TURN_LIMIT);
 	EXPECT_EQ(std::abs(r.final_nav.heading_steps), 18);
@@ -224,8 +224,7 @@ TEST(kinematic, aisle_limit_fails_during_advance)
 	cfg.aisle_limit_u = 1024; // 0.2 m
 	world w(geometry{}, {box(4.0, 0.15, 0.4, 0.4)});
 	outcome r = w.run(cfg, 12.0);
-	w.write_svg(trail_path("aisle_limit"), "aisle limit 0.2 m: FAILED DURING ADVANCE");
-	report("aisle_limit", w, r);
+	record(w, r, "aisle_limit", "aisle limit 0.2 m: FAILED DURING ADVANCE");
 	EXPECT_EQ(r.end, OA_AVOID_CMD_FAILED);
 	EXPECT_EQ(r.fail, OA_AVOID_FAIL_AISLE_LIMIT);
 	EXPECT_GT(std::abs(r.final_nav.deviation_u), 1024);
@@ -248,7 +247,6 @@ TEST(kinematic, hyperbola_table_also_rejoins_the_path)
 	cfg.table = OA_AVOID_TABLE_HYPERBOLA;
 	world w(geometry{}, {box(4.0, 0.15, 0.4, 0.4)});
 	outcome r = w.run(cfg, 12.0);
-	w.write_svg(trail_path("one_obstacle_hyperbola_table"), "hyperbola table");
-	report("one_obstacle_hyperbola_table", w, r);
+	record(w, r, "one_obstacle_hyperbola_table", "hyperbola table");
 	expect_rejoined(w, r, cfg);
 }
