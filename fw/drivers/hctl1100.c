@@ -126,13 +126,23 @@ static int32_t sext24(uint32_t raw)
 	return (int32_t)raw;
 }
 
-/* Writes three bytes of @p v, the MSB to @p r_msb first, then @p r_mid, then @p r_lsb. */
-static void write_24(struct oa_hctl *h, enum oa_hctl_motor m, uint8_t r_msb, uint8_t r_mid,
-		     uint8_t r_lsb, int32_t v)
+/* Writes a 24-bit position @p v, the MSB to @p r_msb first, then @p r_mid, then @p r_lsb;
+ * -OA_ERANGE (nothing written) when it does not fit 24 bits. */
+static int write_pos_24(struct oa_hctl *h, enum oa_hctl_motor m, uint8_t r_msb, uint8_t r_mid,
+			uint8_t r_lsb, int32_t v)
 {
+	int rc = check(h, m);
+
+	if (rc != 0) {
+		return rc;
+	}
+	if (!fits_24(v)) {
+		return -OA_ERANGE;
+	}
 	reg_write(h, m, r_msb, byte_of(v, 16));
 	reg_write(h, m, r_mid, byte_of(v, 8));
 	reg_write(h, m, r_lsb, byte_of(v, 0));
+	return 0;
 }
 
 int oa_hctl_init(struct oa_hctl *h, const struct oa_pia *pia, const struct oa_hctl_cfg *cfg)
@@ -358,54 +368,48 @@ int oa_hctl_configure_both(struct oa_hctl *h)
 
 int oa_hctl_write_command_position(struct oa_hctl *h, enum oa_hctl_motor m, int32_t pos_counts)
 {
+	return write_pos_24(h, m, HCTL_REG_CMD_POS_MSB, HCTL_REG_CMD_POS_MID, HCTL_REG_CMD_POS_LSB,
+			    pos_counts);
+}
+
+/* Reads a 24-bit position from r_msb, r_mid, r_lsb in that order, or from r_lsb first when
+ * lsb_first (a register whose LSB read latches the other two), and sign-extends it. */
+static int read_pos_24(struct oa_hctl *h, enum oa_hctl_motor m, uint8_t r_msb, uint8_t r_mid,
+		       uint8_t r_lsb, bool lsb_first, int32_t *pos_counts)
+{
+	uint32_t raw;
 	int rc = check(h, m);
 
 	if (rc != 0) {
 		return rc;
 	}
-	if (!fits_24(pos_counts)) {
-		return -OA_ERANGE;
+	if (pos_counts == NULL) {
+		return -OA_EINVAL;
 	}
-	write_24(h, m, HCTL_REG_CMD_POS_MSB, HCTL_REG_CMD_POS_MID, HCTL_REG_CMD_POS_LSB,
-		 pos_counts);
+	if (lsb_first) {
+		raw = (uint32_t)reg_read(h, m, r_lsb);
+		raw |= (uint32_t)reg_read(h, m, r_mid) << 8;
+		raw |= (uint32_t)reg_read(h, m, r_msb) << 16;
+	} else {
+		raw = (uint32_t)reg_read(h, m, r_msb) << 16;
+		raw |= (uint32_t)reg_read(h, m, r_mid) << 8;
+		raw |= (uint32_t)reg_read(h, m, r_lsb);
+	}
+	*pos_counts = sext24(raw);
 	return 0;
 }
 
 int oa_hctl_read_command_position(struct oa_hctl *h, enum oa_hctl_motor m, int32_t *pos_counts)
 {
-	uint32_t raw;
-	int rc = check(h, m);
-
-	if (rc != 0) {
-		return rc;
-	}
-	if (pos_counts == NULL) {
-		return -OA_EINVAL;
-	}
-	raw = (uint32_t)reg_read(h, m, HCTL_REG_CMD_POS_MSB) << 16;
-	raw |= (uint32_t)reg_read(h, m, HCTL_REG_CMD_POS_MID) << 8;
-	raw |= (uint32_t)reg_read(h, m, HCTL_REG_CMD_POS_LSB);
-	*pos_counts = sext24(raw);
-	return 0;
+	return read_pos_24(h, m, HCTL_REG_CMD_POS_MSB, HCTL_REG_CMD_POS_MID, HCTL_REG_CMD_POS_LSB,
+			   false, pos_counts);
 }
 
 int oa_hctl_read_actual_position(struct oa_hctl *h, enum oa_hctl_motor m, int32_t *pos_counts)
 {
-	uint32_t raw;
-	int rc = check(h, m);
-
-	if (rc != 0) {
-		return rc;
-	}
-	if (pos_counts == NULL) {
-		return -OA_EINVAL;
-	}
 	/* R14H first: reading it latches the three bytes, so they belong to one sample. */
-	raw = (uint32_t)reg_read(h, m, HCTL_REG_ACT_POS_LSB);
-	raw |= (uint32_t)reg_read(h, m, HCTL_REG_ACT_POS_MID) << 8;
-	raw |= (uint32_t)reg_read(h, m, HCTL_REG_ACT_POS_MSB) << 16;
-	*pos_counts = sext24(raw);
-	return 0;
+	return read_pos_24(h, m, HCTL_REG_ACT_POS_MSB, HCTL_REG_ACT_POS_MID, HCTL_REG_ACT_POS_LSB,
+			   true, pos_counts);
 }
 
 int oa_hctl_clear_actual_position(struct oa_hctl *h, enum oa_hctl_motor m)
@@ -415,16 +419,8 @@ int oa_hctl_clear_actual_position(struct oa_hctl *h, enum oa_hctl_motor m)
 
 int oa_hctl_preset_actual_position(struct oa_hctl *h, enum oa_hctl_motor m, int32_t pos_counts)
 {
-	int rc = check(h, m);
-
-	if (rc != 0) {
-		return rc;
-	}
-	if (!fits_24(pos_counts)) {
-		return -OA_ERANGE;
-	}
-	write_24(h, m, HCTL_REG_PRESET_MSB, HCTL_REG_PRESET_MID, HCTL_REG_PRESET_LSB, pos_counts);
-	return 0;
+	return write_pos_24(h, m, HCTL_REG_PRESET_MSB, HCTL_REG_PRESET_MID, HCTL_REG_PRESET_LSB,
+			    pos_counts);
 }
 
 int oa_hctl_set_velocity(struct oa_hctl *h, enum oa_hctl_motor m, int16_t vel_q12_4)
@@ -492,16 +488,8 @@ int oa_hctl_set_max_velocity(struct oa_hctl *h, enum oa_hctl_motor m, uint8_t ve
 
 int oa_hctl_write_final_position(struct oa_hctl *h, enum oa_hctl_motor m, int32_t pos_counts)
 {
-	int rc = check(h, m);
-
-	if (rc != 0) {
-		return rc;
-	}
-	if (!fits_24(pos_counts)) {
-		return -OA_ERANGE;
-	}
-	write_24(h, m, HCTL_REG_FINAL_MSB, HCTL_REG_FINAL_MID, HCTL_REG_FINAL_LSB, pos_counts);
-	return 0;
+	return write_pos_24(h, m, HCTL_REG_FINAL_MSB, HCTL_REG_FINAL_MID, HCTL_REG_FINAL_LSB,
+			    pos_counts);
 }
 
 int oa_hctl_start_position_control(struct oa_hctl *h, enum oa_hctl_motor m)
