@@ -18,7 +18,8 @@ def main():
     subprocess.run([sys.executable, gen, out], check=True)
     made = set(os.listdir(out))
     committed = {f for f in os.listdir(vdir) if f.endswith((".pgm", ".json"))}
-    problems = ["missing from the committed vectors: %s" % f for f in sorted(made - committed)]
+    problems = [] if made else ["the generator wrote no files"]
+    problems += ["missing from the committed vectors: %s" % f for f in sorted(made - committed)]
     problems += ["committed but no longer generated: %s" % f for f in sorted(committed - made)]
     for f in sorted(made & committed):
         if not filecmp.cmp(os.path.join(out, f), os.path.join(vdir, f), shallow=False):

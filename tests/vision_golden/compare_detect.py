@@ -4,7 +4,7 @@
     compare_detect.py OA_SIL VECTOR_DIR
 
 Every field must match; arrays are compared column by column and the first differing
-columns are named. Exit 0 when every vector agrees, 1 otherwise.
+columns are named. Exit 0 when every vector agrees (and there is at least one), 1 otherwise.
 """
 
 import json
@@ -44,7 +44,7 @@ def main():
     oa_sil, vdir = sys.argv[1], sys.argv[2]
     with open(os.path.join(vdir, "vectors.json")) as fp:
         vectors = json.load(fp)["vectors"]
-    failures = []
+    failures = [] if vectors else ["no vectors in the manifest: nothing was compared"]
     columns = 0
     for v in vectors:
         cmd = [oa_sil, "detect", os.path.join(vdir, v["frame"])] + v["args"]
