@@ -126,18 +126,6 @@ static bool stopped_both(void)
 	       wrote(1, R_VEL_MSB, 0);
 }
 
-/* Copy a string and, when nul, the 0 delimiter after it; returns the bytes written. */
-static size_t put(char *dst, const char *s, int nul)
-{
-	size_t n = strlen(s);
-
-	memcpy(dst, s, n);
-	if (nul) {
-		dst[n++] = '\0';
-	}
-	return n;
-}
-
 /* --- the boot dialogue ------------------------------------------------------------------ */
 
 static void app_reset_offers_the_learning_sequence(void)
@@ -209,53 +197,23 @@ static void app_learning_sequence_learns_and_reports_the_template(void)
 	for (i = 0; i < 8; i++) {
 		frame(VIEW_BOARD);
 	}
-	/* the template is what the vision unit learns from these frames (its own tests check
-	 * that); the app must install it and report it in the listing's format */
-	{
-		static uint8_t lines[8 * 256];
-		struct oa_vision_result r;
-		struct oa_vision_learn l;
-		struct oa_vision_template t;
-		uint8_t px[6];
-		char want[400];
-		size_t n = 0;
-		int k, row, c;
-
-		for (row = 0; row < 8; row++) {
-			for (c = 0; c < 256; c++) {
-				lines[row * 256 + c] = fake_view_px(VIEW_BOARD, (uint16_t)c);
-			}
-		}
-		oa_vision_learn_begin(&l);
-		for (k = 0; k < 8; k++) {
-			OA_CHECK_EQ(oa_vision_process_lines(&cfg.vision, &cfg.vision.tmpl, lines, &r), 0);
-			OA_CHECK_EQ(oa_vision_learn_add(&l, &cfg.vision, &r), 0);
-		}
-		OA_CHECK_EQ(oa_vision_learn_finish(&l, &t), 0);
-		px[0] = t.t1_min_px;
-		px[1] = t.t1_max_px;
-		px[2] = t.t2_min_px;
-		px[3] = t.t2_max_px;
-		px[4] = t.t3_min_px;
-		px[5] = t.t3_max_px;
-		n += put(want + n, "C\r\n\r\n Learned Feature Parameters Are:\r\n\r\n", 1);
-		for (k = 0; k < 6; k++) {
-			static const char *const label[6] = {
-				"\r\n T1min = ",	 "\r\n T1max = ", "\r\n\r\n T2min = ",
-				"\r\n T2max = ", "\r\n\r\n T3min = ", "\r\n T3max = "};
-			n += put(want + n, label[k], 1);
-			n += (size_t)sprintf(want + n, "$%02X ", px[k]);
-		}
-		n += put(want + n, "\r\n\r\n\r\n System is Now Running\r\n", 1);
-		n += put(want + n,
-			 "\r\n\r\n Press 'C' to continue, any other key will re-initialise the "
-			 "system\r\n\r\n",
-			 1);
-		fake_serial_expect(&ser, want, n, __func__);
-		OA_CHECK_EQ(app.vision.tmpl.t3_min_px, t.t3_min_px);
-		OA_CHECK_EQ(app.vision.tmpl.t1_max_px, t.t1_max_px);
-		OA_CHECK(t.t3_max_px != 24); /* not the default */
-	}
+	/* The board (period 16: bar 3, gap 3, bar 3, gap 7) learns T1 1..3, T2 3..3, T3 7..7 px:
+	 * the independent Python reference's learn() (tests/ref/vision_ref.py) on the same 8
+	 * frames with the default settings gives (1, 3, 3, 3, 7, 7). The app must install it and
+	 * report it in the listing's format. */
+	EXPECT_TX("C\r\n\r\n Learned Feature Parameters Are:\r\n\r\n\0"
+		  "\r\n T1min = \0$01 \r\n T1max = \0$03 "
+		  "\r\n\r\n T2min = \0$03 \r\n T2max = \0$03 "
+		  "\r\n\r\n T3min = \0$07 \r\n T3max = \0$07 "
+		  "\r\n\r\n\r\n System is Now Running\r\n\0"
+		  "\r\n\r\n Press 'C' to continue, any other key will re-initialise the "
+		  "system\r\n\r\n\0");
+	OA_CHECK_EQ(app.vision.tmpl.t1_min_px, 1);
+	OA_CHECK_EQ(app.vision.tmpl.t1_max_px, 3);
+	OA_CHECK_EQ(app.vision.tmpl.t2_min_px, 3);
+	OA_CHECK_EQ(app.vision.tmpl.t2_max_px, 3);
+	OA_CHECK_EQ(app.vision.tmpl.t3_min_px, 7);
+	OA_CHECK_EQ(app.vision.tmpl.t3_max_px, 7);
 	OA_CHECK_EQ(oa_app_last_event(&app, NULL), OA_APP_EVENT_LEARNED);
 }
 
