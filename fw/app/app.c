@@ -461,29 +461,8 @@ static void offer(struct oa_app *app, uint32_t now_us)
 	enter(app, OA_APP_STATE_OFFER, now_us);
 }
 
-/* The listing after 'C': take the drives, reset and configure the controllers, stop both
- * motors in proportional velocity mode, hand the drives to the host; then scan. */
-static void start_running(struct oa_app *app, uint32_t now_us)
-{
-	int rc = oa_hctl_take_drives(&app->hctl);
-
-	if (rc == 0) {
-		rc = oa_hctl_configure_both(&app->hctl);
-	}
-	if (rc == 0) {
-		rc = oa_hctl_stop(&app->hctl);
-	}
-	if (rc == 0) {
-		rc = oa_hctl_give_back_drives(&app->hctl);
-	}
-	if (rc != 0) {
-		fault(app, OA_APP_EVENT_FAULT_IO, rc, now_us);
-		return;
-	}
-	emit(app, OA_APP_EVENT_RUNNING);
-	enter(app, OA_APP_STATE_SCAN, now_us);
-}
-
+/* Stop both motors in proportional velocity mode, hand the drives to the host, report @p ev
+ * and scan; a controller error is a fault instead. */
 static void hand_back(struct oa_app *app, enum oa_app_event ev, uint32_t now_us)
 {
 	int rc = oa_hctl_stop(&app->hctl);
@@ -497,6 +476,22 @@ static void hand_back(struct oa_app *app, enum oa_app_event ev, uint32_t now_us)
 	}
 	emit(app, ev);
 	enter(app, OA_APP_STATE_SCAN, now_us);
+}
+
+/* The listing after 'C': take the drives, reset and configure the controllers, then hand
+ * back as above. */
+static void start_running(struct oa_app *app, uint32_t now_us)
+{
+	int rc = oa_hctl_take_drives(&app->hctl);
+
+	if (rc == 0) {
+		rc = oa_hctl_configure_both(&app->hctl);
+	}
+	if (rc != 0) {
+		fault(app, OA_APP_EVENT_FAULT_IO, rc, now_us);
+		return;
+	}
+	hand_back(app, OA_APP_EVENT_RUNNING, now_us);
 }
 
 /* TURN and ADVANCE as appendix 3: positions reset, relative trapezoidal moves. Motor A is the
