@@ -21,6 +21,17 @@ static void group(uint32_t a, uint32_t t1, uint32_t t2, uint32_t t3)
 	r.turning[a + t1 + t2 + t3] = OA_VISION_TURN_MIN;
 }
 
+/* The six values of a template, T1 min, max, T2 min, max, T3 min, max, in px. */
+#define CHECK_TEMPLATE(t, t1min, t1max, t2min, t2max, t3min, t3max)                                \
+	do {                                                                                       \
+		OA_CHECK_EQ((t).t1_min_px, t1min);                                                 \
+		OA_CHECK_EQ((t).t1_max_px, t1max);                                                 \
+		OA_CHECK_EQ((t).t2_min_px, t2min);                                                 \
+		OA_CHECK_EQ((t).t2_max_px, t2max);                                                 \
+		OA_CHECK_EQ((t).t3_min_px, t3min);                                                 \
+		OA_CHECK_EQ((t).t3_max_px, t3max);                                                 \
+	} while (0)
+
 static void setup(void)
 {
 	oa_vision_cfg_default(&cfg);
@@ -48,12 +59,7 @@ static void vision_learn_averages_eight_frames_of_min_and_max(void)
 		OA_CHECK_EQ(oa_vision_learn_add(&learn, &cfg, &r), 0);
 	}
 	OA_CHECK_EQ(oa_vision_learn_finish(&learn, &t), 0);
-	OA_CHECK_EQ(t.t1_min_px, 2);
-	OA_CHECK_EQ(t.t1_max_px, 3);
-	OA_CHECK_EQ(t.t2_min_px, 2);
-	OA_CHECK_EQ(t.t2_max_px, 3);
-	OA_CHECK_EQ(t.t3_min_px, 8);
-	OA_CHECK_EQ(t.t3_max_px, 9);
+	CHECK_TEMPLATE(t, 2, 3, 2, 3, 8, 9);
 }
 
 static void vision_learn_ignores_groups_out_of_phase_and_past_column_239(void)
@@ -73,12 +79,7 @@ static void vision_learn_ignores_groups_out_of_phase_and_past_column_239(void)
 		OA_CHECK_EQ(oa_vision_learn_add(&learn, &cfg, &r), 0);
 	}
 	OA_CHECK_EQ(oa_vision_learn_finish(&learn, &t), 0);
-	OA_CHECK_EQ(t.t1_min_px, 2);
-	OA_CHECK_EQ(t.t1_max_px, 3);
-	OA_CHECK_EQ(t.t2_min_px, 2);
-	OA_CHECK_EQ(t.t2_max_px, 3);
-	OA_CHECK_EQ(t.t3_min_px, 8);
-	OA_CHECK_EQ(t.t3_max_px, 15);
+	CHECK_TEMPLATE(t, 2, 3, 2, 3, 8, 15);
 }
 
 static void vision_learn_sums_do_not_wrap_past_255(void)
@@ -95,10 +96,7 @@ static void vision_learn_sums_do_not_wrap_past_255(void)
 		OA_CHECK_EQ(oa_vision_learn_add(&learn, &cfg, &r), 0);
 	}
 	OA_CHECK_EQ(oa_vision_learn_finish(&learn, &t), 0);
-	OA_CHECK_EQ(t.t1_min_px, 30);
-	OA_CHECK_EQ(t.t2_max_px, 35);
-	OA_CHECK_EQ(t.t3_min_px, 40);
-	OA_CHECK_EQ(t.t3_max_px, 40);
+	CHECK_TEMPLATE(t, 30, 30, 35, 35, 40, 40);
 }
 
 static void vision_learn_frame_without_a_group_is_rejected_and_template_kept(void)
