@@ -67,6 +67,21 @@ static void settings_invalid_template_is_not_packed(void)
 	OA_CHECK_EQ(oa_settings_pack(&bad, buf), -OA_EINVAL);
 }
 
+static void settings_record_with_a_good_crc_but_a_bad_template_is_rejected(void)
+{
+	uint8_t buf[OA_SETTINGS_SIZE];
+	struct oa_settings out = {{1, 1, 1, 1, 1, 1}};
+	uint16_t crc;
+
+	OA_CHECK_EQ(oa_settings_pack(&good, buf), 0);
+	buf[4] = 9; /* T1 min 9 above T1 max 5 */
+	crc = oa_settings_crc16(buf, OA_SETTINGS_SIZE - 2u);
+	buf[10] = (uint8_t)(crc >> 8);
+	buf[11] = (uint8_t)(crc & 0xFFu);
+	OA_CHECK_EQ(oa_settings_unpack(buf, sizeof(buf), &out), -OA_EBADMSG);
+	OA_CHECK_EQ(out.tmpl.t1_min_px, 1); /* never written on failure */
+}
+
 int main(void)
 {
 	static const struct oa_test_case cases[] = {
@@ -77,6 +92,8 @@ int main(void)
 		{"settings_erased_or_short_storage_is_rejected",
 		 settings_erased_or_short_storage_is_rejected},
 		{"settings_invalid_template_is_not_packed", settings_invalid_template_is_not_packed},
+		{"settings_record_with_a_good_crc_but_a_bad_template_is_rejected",
+		 settings_record_with_a_good_crc_but_a_bad_template_is_rejected},
 	};
 	return oa_test_run("settings", cases, OA_TEST_COUNT(cases));
 }
