@@ -25,19 +25,7 @@ public:
 	app_firmware(oa_board_sil *board, const scenario &sc)
 	{
 		oa_app_cfg_default(&cfg_);
-		// No operator sits at the terminal of a simulated run: start scanning at once
-		// (overrides.fw.boot_dialogue = 1 brings the learning-sequence offer back).
-		cfg_.boot_dialogue = false;
-		// The listing adds 28h counts to right turns to correct the 1992 vehicle's own
-		// asymmetry; the simulated vehicle is symmetric, so its board configuration has
-		// none (overrides.fw.turn_right_extra_counts = 40 brings the listing's back).
-		cfg_.motion.turn_right_extra_counts = 0;
-		// The aisle: the vehicle's centre may stray as far as the nearer edge of the band
-		// less half the vehicle's width.
-		const double half_band = std::min(sc.aisle_left_m, -sc.aisle_right_m) - 0.25;
-		const long limit_u = std::lround(std::max(0.0, half_band) / metres_per_u);
-		cfg_.avoid.aisle_limit_u = static_cast<uint16_t>(std::clamp(limit_u, 1L, 32000L));
-		for (const auto &kv : sc.overrides_fw) {
+		for (const auto &kv : firmware_overrides(sc)) {
 			set(kv.first, kv.second, sc.source);
 		}
 		if (oa_app_cfg_check(&cfg_) != 0) {
@@ -166,6 +154,25 @@ private:
 };
 
 } // namespace
+
+std::vector<std::pair<std::string, double>> firmware_overrides(const scenario &sc)
+{
+	std::vector<std::pair<std::string, double>> out;
+	// No operator sits at the terminal of a simulated run: start scanning at once
+	// (overrides.fw.boot_dialogue = 1 brings the learning-sequence offer back).
+	out.emplace_back("boot_dialogue", 0.0);
+	// The listing adds 28h counts to right turns to correct the 1992 vehicle's own
+	// asymmetry; the simulated vehicle is symmetric, so its board configuration has none
+	// (overrides.fw.turn_right_extra_counts = 40 brings the listing's back).
+	out.emplace_back("turn_right_extra_counts", 0.0);
+	// The aisle: the vehicle's centre may stray as far as the nearer edge of the band less
+	// half the vehicle's width.
+	const double half_band = std::min(sc.aisle_left_m, -sc.aisle_right_m) - 0.25;
+	const long limit_u = std::lround(std::max(0.0, half_band) / metres_per_u);
+	out.emplace_back("aisle_limit_u", static_cast<double>(std::clamp(limit_u, 1L, 32000L)));
+	out.insert(out.end(), sc.overrides_fw.begin(), sc.overrides_fw.end());
+	return out;
+}
 
 std::unique_ptr<firmware> make_firmware(oa_board_sil *board, const scenario &sc)
 {

@@ -12,6 +12,8 @@ extern "C" {
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace oa::sil {
 
@@ -41,6 +43,13 @@ public:
 	virtual bool take_scan(scan_sample &out) = 0;
 	virtual bool take_avoid(avoid_sample &out) = 0;
 };
+
+// The harness's firmware configuration for a scenario as oa_app_cfg_set() names and values,
+// to apply in order to oa_app_cfg_default(): boot_dialogue 0, turn_right_extra_counts 0 (the
+// simulated vehicle is symmetric), aisle_limit_u from "aisle", then overrides.fw in file
+// order. make_firmware() configures exactly this; a replay of a run's inputs (the target's
+// golden vectors) must configure the same.
+std::vector<std::pair<std::string, double>> firmware_overrides(const scenario &sc);
 
 // The firmware on the board, configured from the scenario (aisle limit from "aisle",
 // overrides.fw applied by name). Throws scenario_error naming "overrides.fw.<name>" for a
