@@ -70,6 +70,8 @@ int main(int argc, char **argv)
 				    std::min(sc.aisle_left_m, -sc.aisle_right_m) - 0.25;
 				const long limit_u = std::lround(std::max(0.0, half_band) / metres_per_u);
 				overrides.emplace_back("boot_dialogue", 0);
+				// the sil board's symmetric vehicle (firmware_overrides(), sil/sim)
+				overrides.emplace_back("turn_right_extra_counts", 0);
 				overrides.emplace_back("aisle_limit_u",
 						       static_cast<int32_t>(std::clamp(limit_u, 1L, 32000L)));
 				for (const auto &kv : sc.overrides_fw) {
