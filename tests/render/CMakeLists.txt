@@ -59,11 +59,8 @@ if(EXISTS ${check_run})
 				--host-reacquired true --max-final-dev 0.02)
 	oa_render_rendered_test(from_left --outcome rejoined --collision false --side right)
 	oa_render_rendered_test(from_right --outcome rejoined --collision false --side left)
-	# Expected failure, recorded: with the rendered camera the vehicle touches the second box
-	# of the gap during RECOVER (outcome collision) where the geometric stand-in halts with
-	# "cannot pass" (sil/README.md, "Structured-light renderer").
+	# narrow_gap's aisle (+/- 0.8 m) leaves no way round the pair: the unit halts
 	oa_render_rendered_test(narrow_gap --outcome halted_cannot_pass --collision false)
-	set_tests_properties(sil_rendered_narrow_gap PROPERTIES WILL_FAIL TRUE)
 	oa_render_rendered_test(wall_across --outcome halted_cannot_pass --collision false)
 	oa_render_rendered_test(default --outcome rejoined --collision false --host-reacquired true)
 
