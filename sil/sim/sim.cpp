@@ -18,6 +18,7 @@
 #include "host/host.hpp"
 #include "hw/motor_board.hpp"
 #include "render/render.hpp"
+#include "render/scenario_scene.hpp"
 #include "sim/firmware.hpp"
 #include "world/world.hpp"
 
@@ -89,7 +90,7 @@ std::unique_ptr<camera> make_camera(const scenario &sc, const optics &o, std::ui
 		return std::make_unique<geometric_camera>(o);
 	}
 	if (sc.camera == "rendered") {
-		return make_rendered_camera(o, render_params{}, seed);
+		return make_rendered_camera(o, scenario_render_params(sc), seed);
 	}
 	throw scenario_error(sc.source + ": camera: unknown camera '" + sc.camera +
 			     "' (geometric, rendered)");
@@ -134,7 +135,8 @@ run_result run_scenario(const scenario &sc, const run_options &opt)
 		throw scenario_error(sc.source + ": overrides.vehicle.width_m: must exceed track_m");
 	}
 
-	const optics optic;
+	// overrides.optics and overrides.render apply to the run as they do to oa-sil render.
+	const optics optic = scenario_optics(sc);
 	std::unique_ptr<camera> cam = make_camera(sc, optic, seed);
 	const auto *geo = dynamic_cast<const geometric_camera *>(cam.get());
 

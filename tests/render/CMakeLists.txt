@@ -94,3 +94,10 @@ add_test(NAME calibrate_rejects_non_integer_render_field
 	 COMMAND oa-sil calibrate ${rs}/bad_render.json)
 set_tests_properties(calibrate_rejects_non_integer_render_field PROPERTIES LABELS render
 	PASS_REGULAR_EXPRESSION "overrides.render.supersample: must be an integer, got 2.5")
+
+# oa-sil run applies the same overrides: an unknown optics field stops the run before it starts
+# (it used to be ignored by the simulation, which built its camera from the defaults).
+add_test(NAME run_rejects_unknown_optics_field
+	 COMMAND oa-sil run ${rs}/bad_optics.json --out ${CMAKE_CURRENT_BINARY_DIR}/bad_optics_run)
+set_tests_properties(run_rejects_unknown_optics_field PROPERTIES LABELS "render;sil"
+	PASS_REGULAR_EXPRESSION "^oa-sil: .*bad_optics.json: overrides.optics.camera_pitch: unknown field")
