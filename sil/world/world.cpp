@@ -97,18 +97,6 @@ double normal(std::mt19937_64 &rng)
 	return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * pi * u2);
 }
 
-const char *shape_name(shape_kind s)
-{
-	switch (s) {
-	case shape_kind::box:
-		return "box";
-	case shape_kind::cylinder:
-		return "cylinder";
-	case shape_kind::polygon:
-		return "polygon";
-	}
-	return "?";
-}
 
 } // namespace
 
@@ -228,7 +216,7 @@ struct world::impl : b2ContactListener {
 		} else {
 			r.obstacle = static_cast<int>(other - tag_obstacle);
 			r.detail = "obstacles[" + std::to_string(r.obstacle) + "] (" +
-				   shape_name(w.sc_.obstacles[static_cast<size_t>(r.obstacle)].shape) +
+				   to_string(w.sc_.obstacles[static_cast<size_t>(r.obstacle)].shape) +
 				   ")";
 		}
 		w.contacts_.push_back(r);
