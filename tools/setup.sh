@@ -23,6 +23,8 @@ PACKAGES=(
 	valgrind
 	# tools and Python references
 	python3 python3-matplotlib python3-numpy python3-jsonschema
+	# campaigns: Dask (LocalCluster or a scheduler address); headless checks of the HTML reports
+	python3-distributed chromium
 )
 
 missing=()
