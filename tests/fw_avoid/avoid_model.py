@@ -12,6 +12,7 @@ must agree.
 """
 import argparse
 import math
+import os
 import random
 import subprocess
 import sys
@@ -19,10 +20,22 @@ import sys
 SIN = [min(255, int(math.floor(256 * math.sin(math.radians(5 * k)) + 0.5))) for k in range(19)]
 
 
+def _listing_destheta():
+    """ltdestheta as transcribed from appendix 3 (tests/vectors/ltdestheta_appendix3.txt)."""
+    path = os.path.join(os.path.dirname(os.path.abspath(__file__)), os.pardir, "vectors",
+                        "ltdestheta_appendix3.txt")
+    with open(path) as f:
+        rows = [ln for ln in f.read().splitlines() if ln.strip() and not ln.startswith("#")]
+    return [int(v) for ln in rows for v in ln.split(",")]
+
+
+LTDESTHETA_DEG = _listing_destheta()
+
+
 def thesis_steps(u):
     hi, lo = u >> 8, u & 0xFF
     if hi == 0:
-        return 0 if lo == 0 else 1 if lo <= 151 else 2 if lo <= 167 else 3 if lo <= 247 else 4
+        return LTDESTHETA_DEG[lo] // 5
     return 4 if hi < 12 else 8
 
 

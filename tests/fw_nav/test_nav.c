@@ -107,8 +107,10 @@ static void lut_thesis_table_matches_listing_boundaries(void)
 	OA_CHECK_EQ(oa_lut_recovery_steps(t, 152), 2);
 	OA_CHECK_EQ(oa_lut_recovery_steps(t, 167), 2);
 	OA_CHECK_EQ(oa_lut_recovery_steps(t, 168), 3);
+	/* The listing's 15 degree rows hold nine bytes each: 168..255 are all 15 degrees. */
 	OA_CHECK_EQ(oa_lut_recovery_steps(t, 247), 3);
-	OA_CHECK_EQ(oa_lut_recovery_steps(t, 248), 4);
+	OA_CHECK_EQ(oa_lut_recovery_steps(t, 248), 3);
+	OA_CHECK_EQ(oa_lut_recovery_steps(t, 255), 3);
 	OA_CHECK_EQ(oa_lut_recovery_steps(t, 256), 4);
 	OA_CHECK_EQ(oa_lut_recovery_steps(t, 12 * 256 - 1), 4);
 	OA_CHECK_EQ(oa_lut_recovery_steps(t, 12 * 256), 8);

@@ -8,7 +8,7 @@ static const struct oa_lut_recovery_seg segs[] = {
 	{0, 0},
 	{151, 1},
 	{167, 2},
-	{247, 3},
+	{255, 3},
 	{3071, 4},
 	{32768, 8},
 };

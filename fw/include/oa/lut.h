@@ -42,10 +42,12 @@ struct oa_lut_recovery {
 /**
  * @brief The listing's table (appendix 3, `ltdestheta` and the code of RECOVER around it).
  *
- * 0 degrees at |deviation| 0, 5 degrees to 151 u, 10 to 167 u, 15 to 247 u, 20 degrees up to
- * 12 * 256 - 1 u (high byte below 12) and 40 degrees beyond. The listing's byte table ends at
- * entry 247; entries 248..255 (outside its table) are taken as 20 degrees like the code that
- * follows it.
+ * 0 degrees at |deviation| 0, 5 degrees to 151 u, 10 to 167 u, 15 to 255 u, 20 degrees up to
+ * 12 * 256 - 1 u (high byte below 12) and 40 degrees beyond. The listing's byte table has 19
+ * rows of eight 5s (the first starting with 0), two rows of eight 10s and ten rows of NINE 15s:
+ * 258 bytes, so every low byte 168..255 reads 15 degrees (its last two bytes are never read).
+ * An earlier transcription counted eight 15s a row and gave 248..255 u 20 degrees; the
+ * independent transcription in tests/vectors/ltdestheta_appendix3.txt is what the tests check.
  */
 extern const struct oa_lut_recovery oa_lut_recovery_thesis;
 
