@@ -652,7 +652,7 @@ static void on_key(struct oa_app *app, uint8_t c, uint32_t now_us)
 /* Scan a frame if one is ready: 1 scanned, 0 none yet, or a fault raised (-1). */
 static int try_scan(struct oa_app *app, uint32_t now_us)
 {
-	int rc = oa_vision_scan(&app->vision, &app->board.fs, &app->scan);
+	int rc = oa_framestore_scan(&app->vision, &app->board.fs, &app->scan);
 
 	if (rc == -OA_EAGAIN) {
 		if (elapsed(now_us, app->since_us, app->cfg->frame_timeout_us)) {

@@ -11,6 +11,7 @@
 #include <string.h>
 
 #include "oa/err.h"
+#include "oa/framestore.h"
 #include "oa/vision.h"
 
 #define CHECK(c)                                                                                   \
@@ -134,7 +135,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 
 	/* differential: streamed scan == in-memory pipeline */
 	CHECK(oa_vision_init(&v, &cfg) == 0);
-	CHECK(oa_vision_scan(&v, &fs, &b) == 0);
+	CHECK(oa_framestore_scan(&v, &fs, &b) == 0);
 	CHECK(store.frozen == 0);
 	CHECK(memcmp(a.average, b.average, sizeof(a.average)) == 0);
 	CHECK(memcmp(a.filtered, b.filtered, sizeof(a.filtered)) == 0);

@@ -1,6 +1,7 @@
-/* oa_vision_scan through a fake frame store: the freeze / read / release sequence, -EAGAIN
+/* oa_framestore_scan through a fake frame store: the freeze / read / release sequence, -EAGAIN
  * when no frame is new, errors, and that the streamed letterbox equals the plain mean. */
 #include "oa/err.h"
+#include "oa/framestore.h"
 #include "oa/vision.h"
 #include "oa_test.h"
 
@@ -84,7 +85,7 @@ static void vision_scan_returns_eagain_without_reading_when_no_new_frame(void)
 	setup();
 	fake.freeze_ret = -OA_EAGAIN;
 	OA_CHECK_EQ(oa_vision_init(&v, &cfg), 0);
-	OA_CHECK_EQ(oa_vision_scan(&v, &fs, &out), -OA_EAGAIN);
+	OA_CHECK_EQ(oa_framestore_scan(&v, &fs, &out), -OA_EAGAIN);
 	OA_CHECK_EQ(fake.n, 1);
 	OA_CHECK_EQ(fake.calls[0], CALL_FREEZE);
 	OA_CHECK_EQ(v.scans, 0);
@@ -96,7 +97,7 @@ static void vision_scan_freezes_reads_rows_246_to_253_then_releases(void)
 
 	setup();
 	OA_CHECK_EQ(oa_vision_init(&v, &cfg), 0);
-	OA_CHECK_EQ(oa_vision_scan(&v, &fs, &out), 0);
+	OA_CHECK_EQ(oa_framestore_scan(&v, &fs, &out), 0);
 	OA_CHECK_EQ(fake.n, 10);
 	OA_CHECK_EQ(fake.calls[0], CALL_FREEZE);
 	for (i = 0; i < 8u; i++) {
@@ -115,7 +116,7 @@ static void vision_scan_streamed_letterbox_equals_the_plain_mean(void)
 	cfg.row0 = 100;
 	cfg.rows_log2 = 5; /* 32 rows: sums up to 8160 need the high byte */
 	OA_CHECK_EQ(oa_vision_init(&v, &cfg), 0);
-	OA_CHECK_EQ(oa_vision_scan(&v, &fs, &out), 0);
+	OA_CHECK_EQ(oa_framestore_scan(&v, &fs, &out), 0);
 	for (c = 0; c < W; c++) {
 		uint32_t sum = 0;
 
@@ -132,7 +133,7 @@ static void vision_scan_releases_the_store_when_a_read_fails(void)
 	setup();
 	fake.read_fail_at = 3;
 	OA_CHECK_EQ(oa_vision_init(&v, &cfg), 0);
-	OA_CHECK_EQ(oa_vision_scan(&v, &fs, &out), -OA_EIO);
+	OA_CHECK_EQ(oa_framestore_scan(&v, &fs, &out), -OA_EIO);
 	OA_CHECK_EQ(fake.n, 6); /* freeze, 4 reads, release */
 	OA_CHECK_EQ(fake.calls[5], CALL_RELEASE);
 	OA_CHECK_EQ(v.scans, 0);
@@ -143,7 +144,7 @@ static void vision_scan_reports_a_freeze_fault_as_eio_without_release(void)
 	setup();
 	fake.freeze_ret = -OA_EIO;
 	OA_CHECK_EQ(oa_vision_init(&v, &cfg), 0);
-	OA_CHECK_EQ(oa_vision_scan(&v, &fs, &out), -OA_EIO);
+	OA_CHECK_EQ(oa_framestore_scan(&v, &fs, &out), -OA_EIO);
 	OA_CHECK_EQ(fake.n, 1);
 }
 
@@ -155,7 +156,7 @@ static void vision_scan_single_row_at_the_top(void)
 	cfg.row0 = 0;
 	cfg.rows_log2 = 0;
 	OA_CHECK_EQ(oa_vision_init(&v, &cfg), 0);
-	OA_CHECK_EQ(oa_vision_scan(&v, &fs, &out), 0);
+	OA_CHECK_EQ(oa_framestore_scan(&v, &fs, &out), 0);
 	OA_CHECK_EQ(fake.rows[1], 0);
 	for (c = 0; c < W; c++) {
 		OA_CHECK_EQ(out.average[c], fake_px(0, c));
@@ -176,7 +177,7 @@ static void vision_scan_rejects_a_cfg_made_invalid_after_init_without_io(void)
 	setup();
 	OA_CHECK_EQ(oa_vision_init(&v, &cfg), 0);
 	cfg.rows_log2 = 200; /* the caller's cfg, edited after init */
-	OA_CHECK_EQ(oa_vision_scan(&v, &fs, &out), -OA_EINVAL);
+	OA_CHECK_EQ(oa_framestore_scan(&v, &fs, &out), -OA_EINVAL);
 	OA_CHECK_EQ(fake.n, 0);
 }
 

@@ -37,7 +37,7 @@ set_tests_properties(target_fault_exits_with_code_120 PROPERTIES LABELS target T
 # One scan of the benchmark frame on the target, checked against the Python reference
 # (scan/scan_model.py wrote scan/scan_frame.h); tools/bench/scan_cost.sh counts its
 # instructions. The same sources run on x86-64 and, built by SDCC, on the 8031 (mcs51/).
-if(EXISTS ${PROJECT_SOURCE_DIR}/fw/include/oa/vision.h)
+if(EXISTS ${PROJECT_SOURCE_DIR}/fw/include/core/oa/vision.h)
 add_executable(target_scan scan/scan_main.c scan/scan_run.c)
 target_include_directories(target_scan PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/scan)
 target_link_libraries(target_scan PRIVATE oa_fw ${OA_TARGET_TEST_LIBS})
@@ -52,7 +52,7 @@ endif()
 # project with its own toolchain, mcs51/) and one scan run on uCsim s51 as an 8031. The test
 # prints the cycle count and the time at 12 MHz; it fails when the result differs from the
 # reference or the internal stack leaves the 8031's 128 bytes.
-if(EXISTS ${PROJECT_SOURCE_DIR}/fw/include/oa/vision.h)
+if(EXISTS ${PROJECT_SOURCE_DIR}/fw/include/core/oa/vision.h)
 	find_program(OA_SDCC sdcc REQUIRED)
 	find_program(OA_S51 s51 REQUIRED)
 	include(ExternalProject)
@@ -96,7 +96,7 @@ endif()
 # committed golden stream, and every output must be the recorded one. QEMU reads the vector
 # through semihosting from the test's working directory. The stack probe also checks that no
 # firmware step needs more than the 1 KiB stack the image reserves (ld/mps2_an386_fw.ld).
-if(EXISTS ${PROJECT_SOURCE_DIR}/fw/include/oa/app.h)
+if(EXISTS ${PROJECT_SOURCE_DIR}/fw/include/app/oa/app.h)
 	set(OA_REPLAY_DIR ${PROJECT_SOURCE_DIR}/tests/replay)
 	add_executable(target_replay ${OA_REPLAY_DIR}/replay.c ${OA_REPLAY_DIR}/oa_vector.c
 		       stack_probe_cortex_m.c)

@@ -4,6 +4,7 @@
 
 extern "C" {
 #include "oa/err.h"
+#include "oa/framestore.h"
 #include "oa/vision.h"
 #include "oa_board_sil.h"
 }
@@ -58,7 +59,7 @@ vision_run scan(const frame &f)
 	EXPECT_EQ(oa_vision_init(&v, &cfg), 0);
 	const oa_framestore fs = oa_board_sil_framestore(&board);
 	vision_run out;
-	out.rc = oa_vision_scan(&v, &fs, &out.r);
+	out.rc = oa_framestore_scan(&v, &fs, &out.r);
 	return out;
 }
 

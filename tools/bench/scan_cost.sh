@@ -3,7 +3,7 @@
 # Cortex-M4. A benchmark, not a test: it prints numbers (recorded in fw/README.md, "Cost per
 # scan") and fails only when a tool is missing or a result differs from the reference.
 #
-#   x86-64:     valgrind callgrind, instructions inside oa_vision_scan() (--toggle-collect),
+#   x86-64:     valgrind callgrind, instructions inside oa_framestore_scan() (--toggle-collect),
 #               over 10 scans, divided by 10; gcc -O3 (the release preset) and -Os.
 #   Cortex-M4:  QEMU mps2-an386 run one instruction per translation block (-singlestep) with
 #               every executed block logged (-d exec,nochain): the log's line count is the
@@ -27,14 +27,15 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
 src=("$root/tests/target/scan/scan_main.c" "$root/tests/target/scan/scan_run.c"
-     "$root/fw/core/vision/vision.c")
+     "$root/fw/core/vision/vision.c" "$root/fw/drivers/framestore.c")
 printf '%-34s %12s\n' "target (compiler flags)" "instr/scan"
 for opt in O3 Os; do
-	gcc -std=c99 -$opt -g -I"$root/fw/include" -I"$root/tests/target/scan" "${src[@]}" \
+	gcc -std=c99 -$opt -g -I"$root/fw/include/core" -I"$root/fw/include/drivers" \
+		-I"$root/tests/target/scan" "${src[@]}" \
 		-o "$work/scan_$opt"
 	"$work/scan_$opt" 1 | grep -q "matches the reference" || {
 		echo "scan_cost: x86-64 -$opt result differs from the reference" >&2; exit 1; }
-	total=$(valgrind --tool=callgrind --toggle-collect=oa_vision_scan \
+	total=$(valgrind --tool=callgrind --toggle-collect=oa_framestore_scan \
 		--callgrind-out-file="$work/cg.out" "$work/scan_$opt" 10 2>&1 |
 		sed -n 's/.*Collected : \([0-9]*\).*/\1/p')
 	printf '%-34s %12d\n' "x86-64 (gcc $(gcc -dumpversion) -$opt)" $((total / 10))

@@ -1,10 +1,16 @@
-# cmake -DNM=<nm> -DLIB=<archive> -P check_freestanding.cmake
-# Fails when the archive references a symbol that none of its own objects defines, except the
+# cmake -DNM=<nm> -DLIBS=<archive>[|<archive below>...] -P check_freestanding.cmake
+# Fails when the archives reference a symbol that none of their own objects defines, except the
 # memory helpers a freestanding C compiler may emit on its own (memcpy, memset, memmove, memcmp)
-# and the ARM EABI integer division helpers.
-execute_process(COMMAND ${NM} -g ${LIB} OUTPUT_VARIABLE out RESULT_VARIABLE rc)
+# and the ARM EABI integer division helpers. Given one firmware layer and the layers below it,
+# this also fails when the layer calls up into a layer that is not in the list.
+if(DEFINED LIB AND NOT DEFINED LIBS)
+	set(LIBS ${LIB})
+endif()
+string(REPLACE "|" ";" libs "${LIBS}")
+list(GET libs 0 LIB)
+execute_process(COMMAND ${NM} -g ${libs} OUTPUT_VARIABLE out RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)
-	message(FATAL_ERROR "nm failed on ${LIB}")
+	message(FATAL_ERROR "nm failed on ${libs}")
 endif()
 string(REPLACE "\n" ";" lines "${out}")
 set(defined "")
@@ -25,6 +31,6 @@ foreach(sym IN LISTS undefined)
 	endif()
 endforeach()
 if(bad)
-	message(FATAL_ERROR "firmware references symbols outside itself (float, heap, libc?): ${bad}")
+	message(FATAL_ERROR "${LIB} references symbols outside itself and the layers below it (float, heap, libc, an upper layer?): ${bad}")
 endif()
-message(STATUS "freestanding check: ${LIB} references nothing outside itself")
+message(STATUS "freestanding check: ${LIB} references nothing outside itself and the layers below it")

@@ -20,11 +20,12 @@ find_program(OA_SIZE NAMES arm-none-eabi-size HINTS ${oa_cross_bin} REQUIRED)
 
 # The firmware's own size, with no board or test code: one line per module object.
 add_custom_target(oa_fw_size ALL
-	COMMAND ${CMAKE_COMMAND} -E echo "oa_fw objects (arm-none-eabi-size -t):"
-	COMMAND ${OA_SIZE} -t $<TARGET_FILE:oa_fw>
-	DEPENDS oa_fw VERBATIM)
+	COMMAND ${CMAKE_COMMAND} -E echo "oa_fw objects (arm-none-eabi-size -t), core, drivers, app:"
+	COMMAND ${OA_SIZE} -t $<TARGET_FILE:oa_fw_core> $<TARGET_FILE:oa_fw_drivers>
+		$<TARGET_FILE:oa_fw_app>
+	DEPENDS oa_fw_core oa_fw_drivers oa_fw_app VERBATIM)
 
-if(EXISTS ${PROJECT_SOURCE_DIR}/fw/include/oa/app.h)
+if(EXISTS ${PROJECT_SOURCE_DIR}/fw/include/app/oa/app.h)
 	add_executable(oa_fw_mps2_an386 main.c board.c startup/vectors.c startup/reset_bare.c
 		       startup/semihost.c)
 	target_include_directories(oa_fw_mps2_an386 PRIVATE ${OA_BOARD_DIR} ${OA_BOARD_DIR}/startup)

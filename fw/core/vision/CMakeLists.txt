@@ -1,2 +1,3 @@
 # Vision pipeline: letterbox, low-pass, turning points, features, code map, calibration.
-target_sources(oa_fw PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/vision.c)
+# Pure computation on caller buffers; the frame-store reads are fw/drivers/framestore.c.
+target_sources(oa_fw_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/vision.c)

@@ -336,75 +336,55 @@ int oa_vision_process_lines(const struct oa_vision_cfg *cfg, const struct oa_vis
 }
 
 /*
- * Letterbox from the frame store, one line at a time. The column sums are 16 bits wide
- * (256 * 255 < 2^16): the low byte accumulates in out->average and the high byte in
- * out->filtered, while out->turning holds the line just read. Both are overwritten by the
- * later stages, so the scan needs no RAM beyond the result.
+ * Letterbox accumulation, one line at a time. The column sums are 16 bits wide
+ * (256 * 255 < 2^16): the low byte accumulates in acc->average and the high byte in
+ * acc->filtered, while the line being added may sit in acc->turning. All three are
+ * overwritten by the later stages, so a scan needs no RAM beyond the result.
  */
-static int vision_read_letterbox(const struct oa_vision_cfg *cfg, const struct oa_framestore *fs,
-				 struct oa_vision_result *out)
+void oa_vision_letterbox_begin(struct oa_vision_result *acc)
 {
-	uint8_t *lo = out->average;
-	uint8_t *hi = out->filtered;
-	const uint8_t *line = out->turning;
-	uint_fast16_t rows = (uint_fast16_t)(1u << cfg->rows_log2);
-	uint_fast16_t r;
 	uint_fast16_t c;
 
 	for (c = 0u; c < OA_VISION_WIDTH; c++) {
-		lo[c] = 0u;
-		hi[c] = 0u;
+		acc->average[c] = 0u;
+		acc->filtered[c] = 0u;
 	}
-	for (r = 0u; r < rows; r++) {
-		uint16_t row = (uint16_t)(cfg->row0 + r);
-		uint8_t *pl = lo;
-		uint8_t *ph = hi;
-		const uint8_t *px = line;
+}
 
-		if (fs->ops->read_line(fs->ctx, row, out->turning, (uint16_t)OA_VISION_WIDTH) !=
-		    0) {
-			return -OA_EIO;
-		}
-		for (c = 0u; c < OA_VISION_WIDTH; c++) {
-			/* byte add with carry into the high byte: cheap on 8-bit cores */
-			uint_fast16_t sum = (uint_fast16_t)*pl + *px++;
+void oa_vision_letterbox_add(struct oa_vision_result *acc, const uint8_t *line)
+{
+	uint8_t *pl = acc->average;
+	uint8_t *ph = acc->filtered;
+	const uint8_t *px = line;
+	uint_fast16_t c;
 
-			*pl++ = (uint8_t)(sum & 0xffu);
-			*ph = (uint8_t)(*ph + (sum >> 8));
-			ph++;
-		}
+	for (c = 0u; c < OA_VISION_WIDTH; c++) {
+		/* byte add with carry into the high byte: cheap on 8-bit cores */
+		uint_fast16_t sum = (uint_fast16_t)*pl + *px++;
+
+		*pl++ = (uint8_t)(sum & 0xffu);
+		*ph = (uint8_t)(*ph + (sum >> 8));
+		ph++;
 	}
+}
+
+void oa_vision_letterbox_end(struct oa_vision_result *acc, uint8_t rows_log2)
+{
+	uint8_t *lo = acc->average;
+	const uint8_t *hi = acc->filtered;
+	uint_fast16_t c;
+
 	for (c = 0u; c < OA_VISION_WIDTH; c++) {
 		uint_fast16_t sum = ((uint_fast16_t)hi[c] << 8) | lo[c];
 
-		lo[c] = (uint8_t)(sum >> cfg->rows_log2);
+		lo[c] = (uint8_t)(sum >> rows_log2);
 	}
-	return 0;
 }
 
-int oa_vision_scan(struct oa_vision *v, const struct oa_framestore *fs,
-		   struct oa_vision_result *out)
+int oa_vision_scan_finish(struct oa_vision *v, struct oa_vision_result *out)
 {
-	/* The configuration is the caller's and may have changed since init: check it before
-	 * it sizes the reads. */
-	int err = oa_vision_cfg_check(v->cfg);
+	int err = oa_vision_process(v->cfg, &v->tmpl, out);
 
-	if (err != 0) {
-		return err;
-	}
-	err = fs->ops->freeze(fs->ctx);
-	if (err == -OA_EAGAIN) {
-		return err;
-	}
-	if (err != 0) {
-		return -OA_EIO;
-	}
-	err = vision_read_letterbox(v->cfg, fs, out);
-	fs->ops->release(fs->ctx);
-	if (err != 0) {
-		return err;
-	}
-	err = oa_vision_process(v->cfg, &v->tmpl, out);
 	if (err != 0) {
 		return err;
 	}

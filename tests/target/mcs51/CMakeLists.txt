@@ -1,6 +1,6 @@
 # The firmware's vision core on the 8031 (SDCC + uCsim s51): a project of its own, configured
 # with tools/cmake/sdcc-mcs51.cmake by tests/target (ExternalProject), since one CMake build
-# has one C compiler. Builds scan51.ihx: one oa_vision_scan() of the benchmark frame.
+# has one C compiler. Builds scan51.ihx: one oa_framestore_scan() of the benchmark frame.
 cmake_minimum_required(VERSION 3.25)
 project(oa_mcs51 C)
 
@@ -19,8 +19,11 @@ list(TRANSFORM helpers PREPEND ${SDCC_LIB_SRC}/)
 list(TRANSFORM helpers APPEND .c)
 
 add_executable(scan51 scan51.c ${OA_ROOT}/tests/target/scan/scan_run.c
-	       ${OA_ROOT}/fw/core/vision/vision.c ${helpers})
-target_include_directories(scan51 PRIVATE ${OA_ROOT}/fw/include ${OA_ROOT}/tests/target/scan)
+	       ${OA_ROOT}/fw/core/vision/vision.c ${OA_ROOT}/fw/drivers/framestore.c ${helpers})
+# The firmware's per-layer include directories (fw/CMakeLists.txt).
+set(OA_FW_INCLUDES ${OA_ROOT}/fw/include/core ${OA_ROOT}/fw/include/drivers
+    ${OA_ROOT}/fw/include/app)
+target_include_directories(scan51 PRIVATE ${OA_FW_INCLUDES} ${OA_ROOT}/tests/target/scan)
 # Linked after our own objects, so only what they do not define comes from the library.
 target_link_options(scan51 PRIVATE -L${SDCC_LIB_SRC}/../large)
 
@@ -35,5 +38,5 @@ list(SORT fw_sources)
 # Not part of "all": a firmware change SDCC cannot compile must not break the target build;
 # tests/target builds it in a step that may fail, and the ctest reports what happened.
 add_executable(fw51_all EXCLUDE_FROM_ALL scan51.c ${OA_ROOT}/tests/target/scan/scan_run.c ${fw_sources} ${helpers})
-target_include_directories(fw51_all PRIVATE ${OA_ROOT}/fw/include ${OA_ROOT}/tests/target/scan)
+target_include_directories(fw51_all PRIVATE ${OA_FW_INCLUDES} ${OA_ROOT}/tests/target/scan)
 target_link_options(fw51_all PRIVATE -L${SDCC_LIB_SRC}/../large)

@@ -1,5 +1,5 @@
 /*
- * One scan on the 8031, under uCsim s51: the firmware's oa_vision_scan() of the benchmark
+ * One scan on the 8031, under uCsim s51: the firmware's oa_framestore_scan() of the benchmark
  * frame, built by SDCC 4.2 for the MCS-51. The frame's eight lines sit in code memory (the
  * EPROM), every variable in external RAM (--model-large); the 8031's 128 bytes of internal
  * RAM hold registers and the stack.

@@ -51,7 +51,7 @@ int scan_run_init(struct scan_run *s)
 
 int scan_run_once(struct scan_run *s)
 {
-	return oa_vision_scan(&s->vision, &s->fs, &s->result);
+	return oa_framestore_scan(&s->vision, &s->fs, &s->result);
 }
 
 static uint16_t scan_crc(uint16_t crc, const uint8_t *p, uint16_t n)

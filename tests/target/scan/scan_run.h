@@ -1,5 +1,5 @@
 /*
- * One scan of the benchmark frame (scan_frame.h) through the firmware's oa_vision_scan(), the
+ * One scan of the benchmark frame (scan_frame.h) through the firmware's oa_framestore_scan(), the
  * same C on every target: x86-64 (callgrind), Cortex-M4 (QEMU) and the 8031 (SDCC + uCsim).
  * The frame store is a test double that serves the frame's eight letterbox rows from a
  * const table, as the board's memory window would.
@@ -9,6 +9,7 @@
 
 #include <stdint.h>
 
+#include "oa/framestore.h"
 #include "oa/vision.h"
 
 /* Everything one scan needs, caller-owned (on the 8031 it lives in external RAM). */
@@ -24,7 +25,7 @@ struct scan_run {
 /* Default configuration, vision state and frame store; returns oa_vision_init()'s code. */
 int scan_run_init(struct scan_run *s);
 
-/* One oa_vision_scan() of the test frame into s->result; returns its code. */
+/* One oa_framestore_scan() of the test frame into s->result; returns its code. */
 int scan_run_once(struct scan_run *s);
 
 /* CRC-16/CCITT-FALSE of every output of the scan, in the layout scan_model.py hashes. */

@@ -38,6 +38,7 @@
 #include <stdint.h>
 
 #include "oa/avoid.h"
+#include "oa/framestore.h"
 #include "oa/hal.h"
 #include "oa/hctl1100.h"
 #include "oa/pia.h"

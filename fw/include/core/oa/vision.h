@@ -3,10 +3,11 @@
  * @brief Vision pipeline: letterbox average, recursive low-pass, turning points, code
  *        features T1-T3, template test, code map and calibration (thesis chapters 5, 6).
  *
- * Integer only, on caller-owned buffers. A scan reads the letterbox rows of the frame store
- * one line at a time through `struct oa_framestore_ops`, so no 256 x 256 frame is ever held
- * in RAM: the whole scan works in the 256-byte arrays of `struct oa_vision_result` (about
- * 0.9 KiB) and a few bytes of stack.
+ * Integer only, on caller-owned buffers, no I/O: the core computes on what its caller hands
+ * it. A scan of the frame store (oa_framestore_scan() in oa/framestore.h, a driver) reads the
+ * letterbox rows one line at a time and adds each with oa_vision_letterbox_add(), so no
+ * 256 x 256 frame is ever held in RAM: the whole scan works in the 256-byte arrays of
+ * `struct oa_vision_result` (about 0.9 KiB) and a few bytes of stack.
  *
  * Pipeline, per frame (all arrays are indexed by image column 0..255):
  * 1. letterbox: `average[c] = (sum of N rows from row0) >> log2(N)`, N a power of two;
@@ -25,8 +26,6 @@
 
 #include <stdbool.h>
 #include <stdint.h>
-
-#include "oa/hal.h"
 
 /** @brief Pixels per image line and lines per frame. */
 #define OA_VISION_WIDTH 256u
@@ -146,7 +145,7 @@ struct oa_vision_group {
 /**
  * @brief What one scan found. Caller-owned; every field is written by a successful scan.
  *
- * During oa_vision_scan() the `filtered` and `turning` arrays also serve as the letterbox's
+ * During oa_framestore_scan() the `filtered` and `turning` arrays also serve as the letterbox's
  * scratch (high bytes of the column sums, and the line buffer), so a scan needs no RAM beyond
  * this struct.
  */
@@ -230,22 +229,40 @@ int oa_vision_init(struct oa_vision *v, const struct oa_vision_cfg *cfg);
 int oa_vision_set_template(struct oa_vision *v, const struct oa_vision_template *tmpl);
 
 /**
- * @brief Scan one frame: freeze the store, read the letterbox rows, release, run the
- *        pipeline with the template in force.
+ * @brief Start a letterbox accumulation: clear the 16-bit column sums.
  *
- * Non-blocking: when no new frame is ready it returns at once. Reads exactly N lines. The
- * frame store is released on every path after a successful freeze.
- * @param[in,out] v   state (counts the scan).
- * @param[in]     fs  frame store to read.
- * @param[out]    out result; fully written on success, unspecified on error.
- * @retval 0 a new frame was scanned.
- * @retval -OA_EAGAIN no new frame yet (the store was not frozen); call again later.
- * @retval -OA_EIO the frame store failed to freeze or to deliver a line.
- * @retval -OA_EINVAL the configuration (changed since oa_vision_init()) is invalid; the frame
- *         store is not touched.
+ * The sums live in the result itself: low bytes in `acc->average`, high bytes in
+ * `acc->filtered`; `acc->turning` is free to hold the line being added. Sequence:
+ * oa_vision_letterbox_begin(), N times oa_vision_letterbox_add(), oa_vision_letterbox_end(),
+ * then oa_vision_scan_finish().
+ * @param[out] acc result used as the accumulator.
  */
-int oa_vision_scan(struct oa_vision *v, const struct oa_framestore *fs,
-		   struct oa_vision_result *out);
+void oa_vision_letterbox_begin(struct oa_vision_result *acc);
+
+/**
+ * @brief Add one line of 256 pixels to the letterbox column sums (byte add with carry).
+ * @param[in,out] acc  accumulator started by oa_vision_letterbox_begin().
+ * @param[in]     line 256 grey levels; may be `acc->turning`, the buffer a frame-store scan
+ *                     reads each line into (no other member of `acc` may hold it).
+ */
+void oa_vision_letterbox_add(struct oa_vision_result *acc, const uint8_t *line);
+
+/**
+ * @brief End a letterbox accumulation: `average[c] = sum[c] >> rows_log2`, truncated.
+ * @param[in,out] acc       accumulator holding the sums of 2^rows_log2 lines.
+ * @param[in]     rows_log2 log2 of the number of lines added, 0..8.
+ */
+void oa_vision_letterbox_end(struct oa_vision_result *acc, uint8_t rows_log2);
+
+/**
+ * @brief Run the pipeline after the letterbox on `out->average` with the configuration and
+ *        template in force, and count the scan.
+ * @param[in,out] v   state (counts the scan on success).
+ * @param[in,out] out result: `average` in, every other member out.
+ * @retval 0 done.
+ * @retval -OA_EINVAL the configuration is invalid.
+ */
+int oa_vision_scan_finish(struct oa_vision *v, struct oa_vision_result *out);
 
 /**
  * @brief Average N consecutive lines column by column (the letterbox).
@@ -338,7 +355,7 @@ void oa_vision_code_map(const struct oa_vision_cfg *cfg, struct oa_vision_result
 /**
  * @brief Run stages 2 to 5 on a letterbox average already in `r->average`.
  *
- * Pure: no I/O. Used by oa_vision_scan(), by `oa-sil detect` and by the tests.
+ * Pure: no I/O. Used by oa_vision_scan_finish(), by `oa-sil detect` and by the tests.
  * @param[in]     cfg  configuration (filter shift, grouping, contrast, code map).
  * @param[in]     tmpl template to test groups against.
  * @param[in,out] r    `average` in; every other field out.
@@ -368,7 +385,7 @@ int oa_vision_process_lines(const struct oa_vision_cfg *cfg, const struct oa_vis
 void oa_vision_learn_begin(struct oa_vision_learn *learn);
 
 /**
- * @brief Add one processed frame (a result of oa_vision_scan() or oa_vision_process()) to a
+ * @brief Add one processed frame (a result of oa_framestore_scan() or oa_vision_process()) to a
  *        calibration.
  * @param[in,out] learn calibration state.
  * @param[in]     cfg   configuration (grouping, contrast, learn_last_col).

@@ -1,3 +1,4 @@
+/* The table look-up (hand-written; the tables beside it are generated). */
 #include "oa/lut.h"
 
 uint8_t oa_lut_recovery_steps(const struct oa_lut_recovery *table, uint16_t dev_abs_u)
