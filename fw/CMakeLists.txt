@@ -44,7 +44,7 @@ if(CMAKE_CROSSCOMPILING)
 		endforeach()
 		add_custom_command(TARGET oa_fw_${layer} POST_BUILD
 			COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} "-DLIBS=${libs}"
-				-P ${PROJECT_SOURCE_DIR}/tools/cmake/check_freestanding.cmake
+				-P ${CMAKE_CURRENT_SOURCE_DIR}/../tools/cmake/check_freestanding.cmake
 			COMMENT "Checking that oa_fw_${layer} references no libc, float, heap or upper-layer symbol"
 			VERBATIM)
 	endforeach()

@@ -332,9 +332,19 @@ const struct oa_avoid *oa_app_avoid(const struct oa_app *app)
 	return &app->avoid;
 }
 
-const struct oa_app_counts *oa_app_counts(const struct oa_app *app)
+const struct oa_app_counts *oa_app_get_counts(const struct oa_app *app)
 {
 	return &app->counts;
+}
+
+const struct oa_vision_template *oa_app_template(const struct oa_app *app)
+{
+	return &app->vision.tmpl;
+}
+
+const struct oa_poll *oa_app_poll(const struct oa_app *app)
+{
+	return &app->poll;
 }
 
 enum oa_app_event oa_app_last_event(const struct oa_app *app, uint32_t *seq)

@@ -171,7 +171,7 @@ int run_calibrate(const calibrate_options &co)
 					 std::string(oa_app_state_name(oa_app_get_state(app.get()))) +
 					 ")");
 	}
-	const oa_vision_template &t = app->vision.tmpl;
+	const oa_vision_template &t = *oa_app_template(app.get());
 	if (co.json) {
 		nlohmann::json j;
 		j["learned"] = result == 0;

@@ -46,7 +46,7 @@ public:
 	{
 		fw_status s;
 		s.present = true;
-		const struct oa_app_counts *c = oa_app_counts(&app_);
+		const struct oa_app_counts *c = oa_app_get_counts(&app_);
 		s.turns = static_cast<int>(c->turns);
 		s.advances = static_cast<int>(c->advances);
 		s.scans = static_cast<int>(c->scans);
@@ -72,7 +72,7 @@ public:
 
 	bool take_scan(scan_sample &out) override
 	{
-		const struct oa_app_counts *c = oa_app_counts(&app_);
+		const struct oa_app_counts *c = oa_app_get_counts(&app_);
 		if (c->scans == last_scans_) {
 			return false;
 		}
@@ -86,8 +86,8 @@ public:
 		out.centre = r->centre;
 		out.right = r->right;
 		out.detected = r->detected;
-		out.poll_positive = app_.poll.positives;
-		out.poll_total = app_.poll.scans;
+		out.poll_positive = oa_app_poll(&app_)->positives;
+		out.poll_total = oa_app_poll(&app_)->scans;
 		return true;
 	}
 

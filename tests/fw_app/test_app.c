@@ -150,7 +150,7 @@ static void app_q_keeps_defaults_and_asks_for_c(void)
 		  "\r\n\r\n Press 'C' to continue, any other key will re-initialise the "
 		  "system\r\n\r\n\0");
 	OA_CHECK_EQ(oa_app_get_state(&app), OA_APP_STATE_PRESS_C);
-	OA_CHECK_EQ(app.vision.tmpl.t3_max_px, 24);
+	OA_CHECK_EQ(oa_app_template(&app)->t3_max_px, 24);
 }
 
 static void app_c_resets_controllers_and_hands_drives_to_host(void)
@@ -208,12 +208,12 @@ static void app_learning_sequence_learns_and_reports_the_template(void)
 		  "\r\n\r\n\r\n System is Now Running\r\n\0"
 		  "\r\n\r\n Press 'C' to continue, any other key will re-initialise the "
 		  "system\r\n\r\n\0");
-	OA_CHECK_EQ(app.vision.tmpl.t1_min_px, 1);
-	OA_CHECK_EQ(app.vision.tmpl.t1_max_px, 3);
-	OA_CHECK_EQ(app.vision.tmpl.t2_min_px, 3);
-	OA_CHECK_EQ(app.vision.tmpl.t2_max_px, 3);
-	OA_CHECK_EQ(app.vision.tmpl.t3_min_px, 7);
-	OA_CHECK_EQ(app.vision.tmpl.t3_max_px, 7);
+	OA_CHECK_EQ(oa_app_template(&app)->t1_min_px, 1);
+	OA_CHECK_EQ(oa_app_template(&app)->t1_max_px, 3);
+	OA_CHECK_EQ(oa_app_template(&app)->t2_min_px, 3);
+	OA_CHECK_EQ(oa_app_template(&app)->t2_max_px, 3);
+	OA_CHECK_EQ(oa_app_template(&app)->t3_min_px, 7);
+	OA_CHECK_EQ(oa_app_template(&app)->t3_max_px, 7);
 	OA_CHECK_EQ(oa_app_last_event(&app, NULL), OA_APP_EVENT_LEARNED);
 }
 
@@ -232,7 +232,7 @@ static void app_learning_on_a_blank_view_keeps_defaults(void)
 	EXPECT_TX("\r\n\r\nLearning Failed, System Now Using Defaults\r\n\0"
 		  "\r\n\r\n Press 'C' to continue, any other key will re-initialise the "
 		  "system\r\n\r\n\0");
-	OA_CHECK_EQ(app.vision.tmpl.t3_max_px, 24);
+	OA_CHECK_EQ(oa_app_template(&app)->t3_max_px, 24);
 	OA_CHECK_EQ(oa_app_last_event(&app, NULL), OA_APP_EVENT_LEARN_FAILED);
 }
 
@@ -315,7 +315,7 @@ static void app_clear_scans_leave_the_host_driving(void)
 	}
 	OA_CHECK(host_has_drives());
 	OA_CHECK_EQ(pia.n_tx, 0); /* not one motor-controller access */
-	OA_CHECK_EQ(oa_app_counts(&app)->scans, 5);
+	OA_CHECK_EQ(oa_app_get_counts(&app)->scans, 5);
 	OA_CHECK_EQ(fs.freezes, 5);
 	OA_CHECK_EQ(fs.releases, 5);
 }
@@ -347,12 +347,12 @@ static void poll_case(bool s1, bool s2)
 		OA_CHECK_EQ(oa_app_last_event(&app, NULL), OA_APP_EVENT_AVOIDING);
 		OA_CHECK(!host_has_drives());
 		OA_CHECK_EQ(oa_app_get_state(&app), OA_APP_STATE_MOVING);
-		OA_CHECK_EQ(oa_app_counts(&app)->avoidances, 1);
+		OA_CHECK_EQ(oa_app_get_counts(&app)->avoidances, 1);
 	} else {
 		OA_CHECK_EQ(oa_app_last_event(&app, NULL), OA_APP_EVENT_POLL_REJECTED);
 		OA_CHECK(host_has_drives());
 		OA_CHECK_EQ(oa_app_get_state(&app), OA_APP_STATE_SCAN);
-		OA_CHECK_EQ(oa_app_counts(&app)->polls_rejected, 1);
+		OA_CHECK_EQ(oa_app_get_counts(&app)->polls_rejected, 1);
 		OA_CHECK(!wrote_any(R_FINAL_LSB));
 	}
 }
@@ -449,10 +449,10 @@ static void app_move_waits_for_the_driver_to_report_finished(void)
 		fs.ready = true; /* frames keep coming; a moving unit does not scan */
 	}
 	OA_CHECK_EQ(oa_app_get_state(&app), OA_APP_STATE_MOVING);
-	OA_CHECK_EQ(oa_app_counts(&app)->scans, 3);
+	OA_CHECK_EQ(oa_app_get_counts(&app)->scans, 3);
 	fs.ready = false;
 	finish_move();
-	OA_CHECK_EQ(oa_app_counts(&app)->turns, 1);
+	OA_CHECK_EQ(oa_app_get_counts(&app)->turns, 1);
 }
 
 static void app_avoidance_done_stops_and_gives_drives_back(void)
@@ -477,8 +477,8 @@ static void app_avoidance_done_stops_and_gives_drives_back(void)
 	OA_CHECK(host_has_drives());
 	OA_CHECK(stopped_both());
 	OA_CHECK_EQ(oa_app_get_state(&app), OA_APP_STATE_SCAN);
-	OA_CHECK_EQ(oa_app_counts(&app)->turns, 2);
-	OA_CHECK_EQ(oa_app_counts(&app)->advances, 2);
+	OA_CHECK_EQ(oa_app_get_counts(&app)->turns, 2);
+	OA_CHECK_EQ(oa_app_get_counts(&app)->advances, 2);
 	/* the report: heading 0, 2 advances, deviation -22 = FFEAh, desired 5, error 10 */
 	EXPECT_TX("\f\r\nAGV STATUS REPORT\r\n\r\nTurns made so far: \0$00 "
 		  "\r\nAdvances made so far: \0$02 "
@@ -554,7 +554,7 @@ static void app_move_timeout_is_a_fault_that_keeps_drives(void)
 	OA_CHECK_EQ(oa_app_last_fault(&app), -OA_ETIMEDOUT);
 	OA_CHECK(!host_has_drives());
 	OA_CHECK(stopped_both());
-	OA_CHECK_EQ(oa_app_counts(&app)->faults, 1);
+	OA_CHECK_EQ(oa_app_get_counts(&app)->faults, 1);
 }
 
 static void app_timeouts_survive_the_clock_wrap(void)
@@ -617,7 +617,7 @@ static void app_corrupt_state_is_a_recorded_fault(void)
 		OA_CHECK_EQ(oa_app_get_state(&app), OA_APP_STATE_FAULT);
 		OA_CHECK_EQ(oa_app_last_event(&app, NULL), OA_APP_EVENT_FAULT_IO);
 		OA_CHECK_EQ(oa_app_last_fault(&app), -OA_EINVAL);
-		OA_CHECK_EQ(oa_app_counts(&app)->faults, 1);
+		OA_CHECK_EQ(oa_app_get_counts(&app)->faults, 1);
 		OA_CHECK(!host_has_drives());
 		OA_CHECK(stopped_both());
 	}
@@ -727,16 +727,16 @@ static void app_learned_template_survives_a_power_cycle(void)
 	OA_CHECK_EQ(oa_app_last_event(&app, NULL), OA_APP_EVENT_LEARNED);
 	OA_CHECK_EQ(oa_app_save_settings(&app, rec), 0);
 	boot(); /* power cycle: defaults again */
-	OA_CHECK_EQ(app.vision.tmpl.t3_max_px, 24);
+	OA_CHECK_EQ(oa_app_template(&app)->t3_max_px, 24);
 	OA_CHECK_EQ(oa_app_load_settings(&app, rec, sizeof(rec)), 0);
-	OA_CHECK(app.vision.tmpl.t3_max_px != 24);
+	OA_CHECK(oa_app_template(&app)->t3_max_px != 24);
 	/* the boot dialogue's 'Q' means "System Now Using Defaults": the stored one goes */
 	key('Q');
-	OA_CHECK_EQ(app.vision.tmpl.t3_max_px, 24);
+	OA_CHECK_EQ(oa_app_template(&app)->t3_max_px, 24);
 	rec[5] ^= 0x01u; /* corrupted storage: defaults stay */
 	boot();
 	OA_CHECK_EQ(oa_app_load_settings(&app, rec, sizeof(rec)), -OA_EBADMSG);
-	OA_CHECK_EQ(app.vision.tmpl.t3_max_px, 24);
+	OA_CHECK_EQ(oa_app_template(&app)->t3_max_px, 24);
 }
 
 static void app_hand_over_order_on_the_pia(void)

@@ -98,16 +98,16 @@ static void app_soak_keeps_the_safety_rules(void)
 	OA_CHECK_EQ(bad_halt, 0);
 	OA_CHECK_EQ(fake_pia_violations(&pia), 0);
 	/* the run did exercise the machine */
-	OA_CHECK(oa_app_counts(&app)->avoidances > 10u);
-	OA_CHECK(oa_app_counts(&app)->turns > 10u);
-	OA_CHECK(oa_app_counts(&app)->advances > 10u);
+	OA_CHECK(oa_app_get_counts(&app)->avoidances > 10u);
+	OA_CHECK(oa_app_get_counts(&app)->turns > 10u);
+	OA_CHECK(oa_app_get_counts(&app)->advances > 10u);
 	OA_CHECK(events > 50u);
 	printf("soak: %u scans, %u avoidances, %u turns, %u advances, %u rejected polls, "
 	       "%u faults, %u events\n",
-	       (unsigned)oa_app_counts(&app)->scans, (unsigned)oa_app_counts(&app)->avoidances,
-	       (unsigned)oa_app_counts(&app)->turns, (unsigned)oa_app_counts(&app)->advances,
-	       (unsigned)oa_app_counts(&app)->polls_rejected,
-	       (unsigned)oa_app_counts(&app)->faults, (unsigned)events);
+	       (unsigned)oa_app_get_counts(&app)->scans, (unsigned)oa_app_get_counts(&app)->avoidances,
+	       (unsigned)oa_app_get_counts(&app)->turns, (unsigned)oa_app_get_counts(&app)->advances,
+	       (unsigned)oa_app_get_counts(&app)->polls_rejected,
+	       (unsigned)oa_app_get_counts(&app)->faults, (unsigned)events);
 }
 
 int main(void)

@@ -3,7 +3,8 @@
 # library and builds that library. A core file including a driver or app header, and a driver
 # including an app header, must fail to compile on the missing header; the controls (a file
 # including headers of its own layer and the layers below) must build, so the failing cases
-# cannot pass because the probe project itself is broken.
+# cannot pass because the probe project itself is broken. The cortex-m4 build runs the same
+# cases with its cross toolchain (the probe gets CMAKE_TOOLCHAIN_FILE).
 set(oa_layer_cases
     # name|layer|probe source|expect
     "core_includes_driver_header_fails|core|core_includes_driver.c|fail"
@@ -23,6 +24,7 @@ foreach(c IN LISTS oa_layer_cases)
 			 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/${name} -DLAYER=${layer}
 			 -DSRC=${CMAKE_CURRENT_SOURCE_DIR}/probe/${src} -DEXPECT=${expect}
 			 -DGENERATOR=${CMAKE_GENERATOR} -DCC=${CMAKE_C_COMPILER}
+			 -DTOOLCHAIN=${CMAKE_TOOLCHAIN_FILE}
 			 -P ${CMAKE_CURRENT_SOURCE_DIR}/run_probe.cmake)
 	set_tests_properties(fw_layers_${name} PROPERTIES LABELS "unit;layers" TIMEOUT 120)
 endforeach()

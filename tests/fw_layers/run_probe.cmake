@@ -1,12 +1,16 @@
 # cmake -DROOT=<repo> -DWORK=<dir> -DLAYER=core|drivers|app -DSRC=<probe.c> -DEXPECT=fail|pass
-#       -DGENERATOR=<generator> -DCC=<C compiler> -P run_probe.cmake
+#       -DGENERATOR=<generator> -DCC=<C compiler> [-DTOOLCHAIN=<toolchain file>] -P run_probe.cmake
 # Configures probe/ (the real fw/ tree plus SRC in layer LAYER) and builds oa_fw_<LAYER>.
 # EXPECT=pass: configure and build must succeed. EXPECT=fail: configure must succeed and the
 # build must fail on the header the probe names in its "probe-expects:" line (not found), so
 # a build broken for any other reason does not count as the layering holding.
 get_filename_component(probe_dir ${CMAKE_CURRENT_LIST_DIR}/probe ABSOLUTE)
 file(REMOVE_RECURSE ${WORK})
-execute_process(COMMAND ${CMAKE_COMMAND} -S ${probe_dir} -B ${WORK} -G ${GENERATOR}
+set(toolchain "")
+if(TOOLCHAIN)
+	set(toolchain --toolchain ${TOOLCHAIN})
+endif()
+execute_process(COMMAND ${CMAKE_COMMAND} -S ${probe_dir} -B ${WORK} -G ${GENERATOR} ${toolchain}
 			-DCMAKE_C_COMPILER=${CC} -DOA_ROOT=${ROOT} -DPROBE_LAYER=${LAYER}
 			-DPROBE_SRC=${SRC} -DOA_WERROR=ON
 		RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE out)

@@ -148,11 +148,11 @@ int main(int argc, char **argv)
 	for (; now <= max_us; now += step_us) {
 		if (now >= next_frame_us) {
 			next_frame_us += frame_us;
-			if (!detected && oa_app_counts(&app)->detections > 0) {
+			if (!detected && oa_app_get_counts(&app)->detections > 0) {
 				detected = true;
-				turns_at_detection = oa_app_counts(&app)->turns;
+				turns_at_detection = oa_app_get_counts(&app)->turns;
 			}
-			if (detected && oa_app_counts(&app)->turns >= turns_at_detection + 3) {
+			if (detected && oa_app_get_counts(&app)->turns >= turns_at_detection + 3) {
 				cleared = true;
 			}
 			const bool obstacle = now >= 1000000u && !cleared;
@@ -187,7 +187,7 @@ int main(int argc, char **argv)
 		std::cerr << argv[1] << ": cannot write\n";
 		return 2;
 	}
-	const auto *c = oa_app_counts(&app);
+	const auto *c = oa_app_get_counts(&app);
 	std::cout << "recorded " << rec.records << " records, " << rec.bytes.size() << " bytes, "
 		  << now / 1000u << " ms; scans " << c->scans << " detections " << c->detections
 		  << " turns " << c->turns << " advances " << c->advances << " faults " << c->faults

@@ -351,10 +351,10 @@ int main(int argc, char **argv)
 		replay_stack_paint();
 		(void)oa_app_step(&app, rp.step_us);
 		stack_max = replay_stack_used() > stack_max ? replay_stack_used() : stack_max;
-		if (oa_app_counts(&app)->scans != scans) {
+		if (oa_app_get_counts(&app)->scans != scans) {
 			const struct oa_vision_result *r = oa_app_last_scan(&app);
 
-			scans = oa_app_counts(&app)->scans;
+			scans = oa_app_get_counts(&app)->scans;
 			snprintf(tok, sizeof(tok), "S%d%d%d:%u:%u:%u", r->left, r->centre, r->right,
 				 (unsigned)r->code_count, (unsigned)r->leftmost_col,
 				 (unsigned)r->rightmost_col);

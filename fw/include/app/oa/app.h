@@ -47,6 +47,10 @@
 #include "oa/terminal.h"
 #include "oa/vision.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /** @brief Motion primitives in encoder counts (appendix 3's constants). */
 struct oa_motion_cfg {
 	int32_t turn_counts;		 /**< TURN: each wheel, counts; listing 290h, 1..65535 */
@@ -122,7 +126,10 @@ struct oa_app_counts {
 };
 
 /** @brief Supervisor state, owned by the caller (2128 bytes on the Cortex-M4, 1 KiB of it the
- *         terminal queue). Read through the accessors. */
+ *         terminal queue). Read only through the accessors (oa_app_get_state(),
+ *         oa_app_last_scan(), oa_app_avoid(), oa_app_get_counts(), oa_app_template(),
+ *         oa_app_poll(), oa_app_last_event(), oa_app_last_fault(), oa_app_has_drives());
+ *         its members are the firmware's own. */
 struct oa_app {
 	const struct oa_app_cfg *cfg;	 /**< configuration, not copied */
 	struct oa_app_board board;	 /**< copied at init */
@@ -265,7 +272,21 @@ const struct oa_avoid *oa_app_avoid(const struct oa_app *app);
  * @param[in] app the state.
  * @return the counters, owned by @p app.
  */
-const struct oa_app_counts *oa_app_counts(const struct oa_app *app);
+const struct oa_app_counts *oa_app_get_counts(const struct oa_app *app);
+
+/**
+ * @brief The vision template in force (the configuration's, a learned or a loaded one).
+ * @param[in] app the state.
+ * @return the template, owned by @p app.
+ */
+const struct oa_vision_template *oa_app_template(const struct oa_app *app);
+
+/**
+ * @brief The majority poll: scans taken and positives of the poll running or last run.
+ * @param[in] app the state.
+ * @return the poll, owned by @p app.
+ */
+const struct oa_poll *oa_app_poll(const struct oa_app *app);
 
 /**
  * @brief The newest event.
@@ -322,5 +343,9 @@ int oa_app_save_settings(const struct oa_app *app, uint8_t buf[OA_SETTINGS_SIZE]
  * @return true while the avoidance owns the motor-controller board.
  */
 bool oa_app_has_drives(const struct oa_app *app);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* OA_APP_H */

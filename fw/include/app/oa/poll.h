@@ -16,6 +16,10 @@
 
 #include "oa/avoid.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /** @brief Number of scans of a full poll. */
 #define OA_POLL_SCANS 3u
 
@@ -70,5 +74,9 @@ enum oa_poll_result oa_poll_add(struct oa_poll *poll, const struct oa_poll_cfg *
  * @return the flags (all false before any positive scan); owned by @p poll.
  */
 const struct oa_avoid_scan *oa_poll_scan(const struct oa_poll *poll);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* OA_POLL_H */

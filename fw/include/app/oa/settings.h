@@ -19,6 +19,10 @@
 
 #include "oa/vision.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /** @brief Size of a packed settings record, bytes. */
 #define OA_SETTINGS_SIZE 12u
 
@@ -58,5 +62,9 @@ int oa_settings_pack(const struct oa_settings *s, uint8_t buf[OA_SETTINGS_SIZE])
  * @retval -OA_EINVAL a NULL argument.
  */
 int oa_settings_unpack(const uint8_t *buf, size_t len, struct oa_settings *s);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* OA_SETTINGS_H */

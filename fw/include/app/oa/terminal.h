@@ -20,6 +20,10 @@
 
 #include "oa/hal.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /** @brief Size of the transmit queue, bytes (an AGV STATUS REPORT is about 300). */
 #define OA_TERM_TX_SIZE 1024u
 
@@ -157,5 +161,9 @@ uint16_t oa_term_flush(struct oa_terminal *t);
  * @return the byte (0..255), or -OA_EAGAIN when none is waiting.
  */
 int oa_term_getc(struct oa_terminal *t);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* OA_TERMINAL_H */

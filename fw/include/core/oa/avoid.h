@@ -31,6 +31,10 @@
 
 #include "oa/nav.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /** @brief The side to pass an obstacle on (the listing's `lor`, the Pascal `leftorright`). */
 enum oa_side {
 	OA_SIDE_LEFT = -1, /**< pass on the left: turn anticlockwise, heading grows */
@@ -239,5 +243,9 @@ const char *oa_avoid_fail_name(enum oa_avoid_fail fail);
  * @return a constant lower-case name ("idle", "turn", ...); "unknown" for another value.
  */
 const char *oa_avoid_phase_name(enum oa_avoid_phase phase);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* OA_AVOID_H */

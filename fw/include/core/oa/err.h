@@ -8,6 +8,10 @@
 #ifndef OA_ERR_H
 #define OA_ERR_H
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /** @brief An argument or configuration value is out of its documented range. */
 #define OA_EINVAL 22
 /** @brief The hardware did not answer as expected. */
@@ -32,5 +36,9 @@
  *         value that is not one of the codes above. Never NULL.
  */
 const char *oa_strerror(int err);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* OA_ERR_H */

@@ -11,6 +11,10 @@
 
 #include <stdint.h>
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /** @brief Number of entries of the sine table: headings 0, 5, ..., 90 degrees. */
 #define OA_LUT_SIN_N 19u
 
@@ -66,5 +70,9 @@ extern const struct oa_lut_recovery oa_lut_recovery_hyperbola;
  * @return desired |heading| in 5 degree steps; the last segment's value beyond the table.
  */
 uint8_t oa_lut_recovery_steps(const struct oa_lut_recovery *table, uint16_t dev_abs_u);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* OA_LUT_H */

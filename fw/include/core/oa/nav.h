@@ -16,6 +16,10 @@
 #include <stdbool.h>
 #include <stdint.h>
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /** @brief Largest |heading| the sine table covers: 18 steps = 90 degrees. */
 #define OA_NAV_MAX_HEADING_STEPS 18
 
@@ -60,5 +64,9 @@ int oa_nav_advance(struct oa_nav *nav);
  * @return the signed gain in u (-255..255); 0 for a heading outside -18..18.
  */
 int16_t oa_nav_advance_gain_u(int16_t heading_steps);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* OA_NAV_H */

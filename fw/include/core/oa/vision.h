@@ -27,6 +27,10 @@
 #include <stdbool.h>
 #include <stdint.h>
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /** @brief Pixels per image line and lines per frame. */
 #define OA_VISION_WIDTH 256u
 /** @brief Lines per frame (rows 0..255, row 0 at the top). */
@@ -408,5 +412,9 @@ int oa_vision_learn_add(struct oa_vision_learn *learn, const struct oa_vision_cf
  *         averaged min above its max.
  */
 int oa_vision_learn_finish(const struct oa_vision_learn *learn, struct oa_vision_template *tmpl);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* OA_VISION_H */

@@ -14,6 +14,10 @@
 
 #include "oa/pia.h" /* struct oa_pia_ops, enum oa_pia_port, struct oa_pia */
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /**
  * @brief Frame store operations (the video digitiser's 256 x 256 x 8-bit memory).
  *
@@ -74,5 +78,9 @@ struct oa_serial {
 	const struct oa_serial_ops *ops; /**< operations, owned by the board */
 	void *ctx;			 /**< board or emulator state passed to each op */
 };
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* OA_HAL_H */
