@@ -1,7 +1,8 @@
 /*
  * The supervisor (listing: `initial`, `learnseq`, `aroundag`, the scan loop `oa#1`,
- * `triplescan`, `obstav` with its entry and exit code, `turnleft`, `turnright`,
- * `straightmove`), as one non-blocking state machine. See oa/app.h for the sequence.
+ * `triplescan`, `obstav` with its entry and exit code), as one non-blocking state machine.
+ * See oa/app.h for the sequence. The moves `turnleft`, `turnright`, `straightmove` are
+ * motion.c; the configuration and its by-name registry are app_cfg.c.
  */
 #include "oa/app.h"
 
@@ -10,242 +11,6 @@
 #include "oa/err.h"
 
 #define MAX_KEYS_PER_STEP 16
-
-/* --- configuration --------------------------------------------------------------------- */
-
-void oa_app_cfg_default(struct oa_app_cfg *cfg)
-{
-	static const struct oa_hctl_cfg hctl = OA_HCTL_CFG_LISTING;
-
-	memset(cfg, 0, sizeof(*cfg));
-	oa_vision_cfg_default(&cfg->vision);
-	oa_avoid_cfg_default(&cfg->avoid);
-	cfg->hctl = hctl;
-	cfg->motion.turn_counts = 0x290;
-	cfg->motion.turn_right_extra_counts = 0x28;
-	cfg->motion.turn_left_extra_counts = 0;
-	cfg->motion.advance_counts = 0x800;
-	oa_poll_cfg_default(&cfg->poll);
-	cfg->move_timeout_us = 10000000u;
-	cfg->frame_timeout_us = 1000000u;
-	cfg->settle_frames = 1u;
-	cfg->boot_dialogue = true;
-	cfg->nul_delimiter = true;
-}
-
-static bool in_range(int32_t v, int32_t lo, int32_t hi)
-{
-	return v >= lo && v <= hi;
-}
-
-int oa_app_cfg_check(const struct oa_app_cfg *cfg)
-{
-	const struct oa_motion_cfg *m;
-
-	if (cfg == NULL || oa_vision_cfg_check(&cfg->vision) != 0 ||
-	    oa_avoid_cfg_check(&cfg->avoid) != 0) {
-		return -OA_EINVAL;
-	}
-	m = &cfg->motion;
-	if (!in_range(m->turn_counts, 1, 65535) || !in_range(m->advance_counts, 1, 1000000) ||
-	    !in_range(m->turn_right_extra_counts, -4096, 4096) ||
-	    !in_range(m->turn_left_extra_counts, -4096, 4096) ||
-	    m->turn_counts + m->turn_right_extra_counts < 1 ||
-	    m->turn_counts + m->turn_left_extra_counts < 1) {
-		return -OA_EINVAL;
-	}
-	if (cfg->hctl.accel_q8_8 > 0x7FFFu || cfg->hctl.max_vel_counts > 0x7Fu ||
-	    cfg->hctl.tolerance_counts == 0u || (cfg->hctl.status & 0xF8u) != 0u) {
-		return -OA_EINVAL;
-	}
-	if (cfg->move_timeout_us < 1u || cfg->move_timeout_us > 0x7FFFFFFFu ||
-	    cfg->frame_timeout_us < 1u || cfg->frame_timeout_us > 0x7FFFFFFFu ||
-	    cfg->settle_frames > 10u) {
-		return -OA_EINVAL;
-	}
-	return 0;
-}
-
-#define FIELD(nm, member, ty, lo, hi, d)                                                           \
-	{                                                                                          \
-		nm, (uint16_t)offsetof(struct oa_app_cfg, member),                                 \
-		    (uint8_t)sizeof(((struct oa_app_cfg *)0)->member), ty, lo, hi, d               \
-	}
-#define U OA_APP_FIELD_UINT
-#define I OA_APP_FIELD_INT
-#define B OA_APP_FIELD_BOOL
-
-static const struct oa_app_cfg_field fields[] = {
-    FIELD("enough_advances", avoid.enough_advances, U, 1, 1000,
-	  "ADVANCEAGV: advances that pass an obstacle (listing 36)"),
-    FIELD("aisle_limit_u", avoid.aisle_limit_u, U, 1, 32000,
-	  "largest |deviation| while advancing, u = 50/256 mm (listing 4095)"),
-    FIELD("allowable_u", avoid.allowable_u, U, 1, 32000,
-	  "RECOVER ends below this |deviation|, u (listing 80)"),
-    FIELD("max_turn_steps", avoid.max_turn_steps, U, 1, 18,
-	  "TURNAGV limit on |heading|, 5 degree steps (18 = 90 degrees)"),
-    FIELD("margin_turns", avoid.margin_turns, U, 0, 18, "turns after the view clears (2)"),
-    FIELD("pass_check_advances", avoid.pass_check_advances, U, 0, 255,
-	  "advances before an opposite-side obstacle means cannot pass (4)"),
-    FIELD("apriori_side", avoid.apriori_side, I, -1, 1,
-	  "side for centre or full-view obstacles: -1 left, 1 right"),
-    FIELD("recovery_policy", avoid.policy, I, 0, 1, "RECOVER at err 0: 0 THESIS turns, 1 HOLD"),
-    FIELD("recovery_table", avoid.table, I, 0, 1, "0 the listing's table, 1 the hyperbola"),
-    FIELD("turn_counts", motion.turn_counts, I, 1, 65535, "TURN per wheel, counts (656)"),
-    FIELD("turn_right_extra_counts", motion.turn_right_extra_counts, I, -4096, 4096,
-	  "added to a right turn, counts (40)"),
-    FIELD("turn_left_extra_counts", motion.turn_left_extra_counts, I, -4096, 4096,
-	  "added to a left turn, counts (0)"),
-    FIELD("advance_counts", motion.advance_counts, I, 1, 1000000,
-	  "ADVANCE per wheel, counts (2048 = 50 mm)"),
-    FIELD("poll_early_exit", poll.early_exit, B, 0, 1, "decide the poll once 2 scans agree"),
-    FIELD("move_timeout_us", move_timeout_us, U, 1, 0x7FFFFFFF,
-	  "a move slower than this is a fault, us"),
-    FIELD("frame_timeout_us", frame_timeout_us, U, 1, 0x7FFFFFFF,
-	  "no frame for this long while scanning is a fault, us"),
-    FIELD("settle_frames", settle_frames, U, 0, 10, "frames skipped after a move"),
-    FIELD("boot_dialogue", boot_dialogue, B, 0, 1, "learning-sequence offer at reset"),
-    FIELD("nul_delimiter", nul_delimiter, B, 0, 1, "0 byte after each message (listing)"),
-    FIELD("vision_row0", vision.row0, U, 0, 255, "first letterbox row (246)"),
-    FIELD("vision_rows_log2", vision.rows_log2, U, 0, 8, "log2 of letterbox rows (3)"),
-    FIELD("vision_filter_shift", vision.filter_shift, U, 0, 8, "low-pass shift (2)"),
-    FIELD("vision_min_contrast_grey", vision.min_contrast_grey, U, 0, 255,
-	  "least group contrast, grey levels (0 = off)"),
-    FIELD("vision_left_col", vision.left_col, U, 0, 255, "from-left threshold column (85)"),
-    FIELD("vision_right_col", vision.right_col, U, 0, 255, "from-right threshold column (170)"),
-    FIELD("vision_centre_side", vision.centre_side, I, 0, 2,
-	  "mid view also sets: 0 left, 1 right, 2 neither"),
-    FIELD("vision_learn_last_col", vision.learn_last_col, U, 0, 255,
-	  "calibration uses groups up to this column (239)"),
-    FIELD("t1_min_px", vision.tmpl.t1_min_px, U, 0, 255, "default template T1 min, px (2)"),
-    FIELD("t1_max_px", vision.tmpl.t1_max_px, U, 0, 255, "default template T1 max, px (6)"),
-    FIELD("t2_min_px", vision.tmpl.t2_min_px, U, 0, 255, "default template T2 min, px (2)"),
-    FIELD("t2_max_px", vision.tmpl.t2_max_px, U, 0, 255, "default template T2 max, px (6)"),
-    FIELD("t3_min_px", vision.tmpl.t3_min_px, U, 0, 255, "default template T3 min, px (4)"),
-    FIELD("t3_max_px", vision.tmpl.t3_max_px, U, 0, 255, "default template T3 max, px (24)"),
-    FIELD("hctl_gain_k", hctl.gain_k, U, 0, 255, "filter gain K (5)"),
-    FIELD("hctl_zero_a", hctl.zero_a, U, 0, 255, "filter zero A (229)"),
-    FIELD("hctl_pole_b", hctl.pole_b, U, 0, 255, "filter pole B (64)"),
-    FIELD("hctl_sample_timer", hctl.sample_timer, U, 0, 255, "sample timer T (32)"),
-    FIELD("hctl_pwm_init", hctl.pwm_init, U, 0, 255, "PWM after reset (100)"),
-    FIELD("hctl_accel_q8_8", hctl.accel_q8_8, U, 0, 0x7FFF, "trapezoid acceleration, 8.8 (1)"),
-    FIELD("hctl_max_vel_counts", hctl.max_vel_counts, U, 0, 0x7F,
-	  "trapezoid maximum velocity, counts/sample (1)"),
-    FIELD("hctl_tolerance_counts", hctl.tolerance_counts, U, 1, 65535,
-	  "move finished within this many counts (64)"),
-};
-
-#undef U
-#undef I
-#undef B
-
-const struct oa_app_cfg_field *oa_app_cfg_fields(size_t *count)
-{
-	*count = sizeof(fields) / sizeof(fields[0]);
-	return fields;
-}
-
-static bool name_eq(const char *a, const char *b)
-{
-	while (*a != '\0' && *a == *b) {
-		a++;
-		b++;
-	}
-	return *a == *b;
-}
-
-static const struct oa_app_cfg_field *find_field(const char *name)
-{
-	size_t i;
-
-	for (i = 0; i < sizeof(fields) / sizeof(fields[0]); i++) {
-		if (name_eq(fields[i].name, name)) {
-			return &fields[i];
-		}
-	}
-	return NULL;
-}
-
-static int32_t field_read(const struct oa_app_cfg *cfg, const struct oa_app_cfg_field *f)
-{
-	const uint8_t *p = (const uint8_t *)cfg + f->offset;
-
-	if (f->size == 1u) {
-		uint8_t v;
-		memcpy(&v, p, 1);
-		return f->type == OA_APP_FIELD_INT ? (int32_t)(int8_t)v : (int32_t)v;
-	}
-	if (f->size == 2u) {
-		uint16_t v;
-		memcpy(&v, p, 2);
-		return f->type == OA_APP_FIELD_INT ? (int32_t)(int16_t)v : (int32_t)v;
-	}
-	{
-		uint32_t v;
-		memcpy(&v, p, 4);
-		return (int32_t)v;
-	}
-}
-
-static void field_write(struct oa_app_cfg *cfg, const struct oa_app_cfg_field *f, int32_t value)
-{
-	uint8_t *p = (uint8_t *)cfg + f->offset;
-
-	if (f->type == OA_APP_FIELD_BOOL) {
-		bool b = value != 0;
-		memcpy(p, &b, sizeof(b));
-	} else if (f->size == 1u) {
-		uint8_t v = (uint8_t)((uint32_t)value & 0xFFu);
-		memcpy(p, &v, 1);
-	} else if (f->size == 2u) {
-		uint16_t v = (uint16_t)((uint32_t)value & 0xFFFFu);
-		memcpy(p, &v, 2);
-	} else {
-		uint32_t v = (uint32_t)value;
-		memcpy(p, &v, 4);
-	}
-}
-
-int oa_app_cfg_set(struct oa_app_cfg *cfg, const char *name, int32_t value)
-{
-	const struct oa_app_cfg_field *f;
-	int32_t old;
-
-	if (cfg == NULL || name == NULL) {
-		return -OA_EINVAL;
-	}
-	f = find_field(name);
-	if (f == NULL) {
-		return -OA_EINVAL;
-	}
-	if (value < f->min || value > f->max) {
-		return -OA_ERANGE;
-	}
-	old = field_read(cfg, f);
-	field_write(cfg, f, value);
-	if (oa_app_cfg_check(cfg) != 0) {
-		/* in range for the field but not valid with the rest (an enum hole, a template
-		 * min above its max, a letterbox off the frame): refuse, as out of range */
-		field_write(cfg, f, old);
-		return -OA_ERANGE;
-	}
-	return 0;
-}
-
-int oa_app_cfg_get(const struct oa_app_cfg *cfg, const char *name, int32_t *value)
-{
-	const struct oa_app_cfg_field *f;
-
-	if (cfg == NULL || name == NULL || value == NULL) {
-		return -OA_EINVAL;
-	}
-	f = find_field(name);
-	if (f == NULL) {
-		return -OA_EINVAL;
-	}
-	*value = field_read(cfg, f);
-	return 0;
-}
 
 /* --- names ------------------------------------------------------------------------------ */
 
@@ -504,27 +269,6 @@ static void start_running(struct oa_app *app, uint32_t now_us)
 	hand_back(app, OA_APP_EVENT_RUNNING, now_us);
 }
 
-/* TURN and ADVANCE as appendix 3: positions reset, relative trapezoidal moves. Motor A is the
- * right wheel, B the left; a right turn drives the right wheel back and the left forward. */
-static int start_move(struct oa_app *app, enum oa_avoid_cmd cmd)
-{
-	const struct oa_motion_cfg *m = &app->cfg->motion;
-	int32_t c;
-
-	switch (cmd) {
-	case OA_AVOID_CMD_TURN_RIGHT:
-		c = m->turn_counts + m->turn_right_extra_counts;
-		return oa_hctl_move_trapezoid(&app->hctl, -c, c);
-	case OA_AVOID_CMD_TURN_LEFT:
-		c = m->turn_counts + m->turn_left_extra_counts;
-		return oa_hctl_move_trapezoid(&app->hctl, c, -c);
-	case OA_AVOID_CMD_ADVANCE:
-		return oa_hctl_move_trapezoid(&app->hctl, m->advance_counts, m->advance_counts);
-	default:
-		return -OA_EINVAL;
-	}
-}
-
 static void announce_phase(struct oa_app *app)
 {
 	enum oa_avoid_phase ph = app->avoid.phase;
@@ -558,7 +302,7 @@ static void decide(struct oa_app *app, const struct oa_avoid_scan *scan, uint32_
 	case OA_AVOID_CMD_TURN_LEFT:
 	case OA_AVOID_CMD_TURN_RIGHT:
 	case OA_AVOID_CMD_ADVANCE:
-		rc = start_move(app, out.cmd);
+		rc = oa_motion_start(&app->hctl, &app->cfg->motion, out.cmd);
 		if (rc != 0) {
 			fault(app, OA_APP_EVENT_FAULT_IO, rc, now_us);
 			return;

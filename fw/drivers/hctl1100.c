@@ -145,16 +145,22 @@ static int write_pos_24(struct oa_hctl *h, enum oa_hctl_motor m, uint8_t r_msb, 
 	return 0;
 }
 
+int oa_hctl_cfg_check(const struct oa_hctl_cfg *cfg)
+{
+	if (cfg == NULL || cfg->accel_q8_8 > OA_HCTL_ACCEL_Q8_8_MAX ||
+	    cfg->max_vel_counts > OA_HCTL_MAX_VEL_COUNTS_MAX ||
+	    (cfg->status & OA_HCTL_STATUS_READ_ONLY_MASK) != 0u || cfg->tolerance_counts == 0u) {
+		return -OA_EINVAL;
+	}
+	return 0;
+}
+
 int oa_hctl_init(struct oa_hctl *h, const struct oa_pia *pia, const struct oa_hctl_cfg *cfg)
 {
 	int rc;
 
 	if (h == NULL || pia == NULL || pia->ops == NULL || pia->ops->write == NULL ||
-	    pia->ops->read == NULL || cfg == NULL) {
-		return -OA_EINVAL;
-	}
-	if (cfg->accel_q8_8 > 0x7FFFu || cfg->max_vel_counts > 0x7Fu ||
-	    (cfg->status & 0xF8u) != 0u || cfg->tolerance_counts == 0u) {
+	    pia->ops->read == NULL || oa_hctl_cfg_check(cfg) != 0) {
 		return -OA_EINVAL;
 	}
 	h->pia = *pia;
@@ -285,7 +291,7 @@ int oa_hctl_read_flags(struct oa_hctl *h, enum oa_hctl_motor m, uint8_t *flags)
 
 int oa_hctl_write_status(struct oa_hctl *h, enum oa_hctl_motor m, uint8_t status)
 {
-	if ((status & 0xF8u) != 0u) {
+	if ((status & OA_HCTL_STATUS_READ_ONLY_MASK) != 0u) {
 		return -OA_EINVAL;
 	}
 	return oa_hctl_write_reg(h, m, HCTL_REG_STATUS, status);
@@ -464,7 +470,7 @@ int oa_hctl_set_acceleration(struct oa_hctl *h, enum oa_hctl_motor m, uint16_t a
 	if (rc != 0) {
 		return rc;
 	}
-	if (accel_q8_8 > 0x7FFFu) {
+	if (accel_q8_8 > OA_HCTL_ACCEL_Q8_8_MAX) {
 		return -OA_EINVAL;
 	}
 	reg_write(h, m, HCTL_REG_ACCEL_MSB, (uint8_t)(accel_q8_8 >> 8));
@@ -479,7 +485,7 @@ int oa_hctl_set_max_velocity(struct oa_hctl *h, enum oa_hctl_motor m, uint8_t ve
 	if (rc != 0) {
 		return rc;
 	}
-	if (vel_counts > 0x7Fu) {
+	if (vel_counts > OA_HCTL_MAX_VEL_COUNTS_MAX) {
 		return -OA_EINVAL;
 	}
 	reg_write(h, m, HCTL_REG_MAX_VEL, vel_counts);
@@ -536,7 +542,7 @@ int oa_hctl_start_integral_velocity(struct oa_hctl *h, enum oa_hctl_motor m, uin
 	int32_t here = 0;
 	int rc = check(h, m);
 
-	if (rc == 0 && accel_q8_8 > 0x7FFFu) {
+	if (rc == 0 && accel_q8_8 > OA_HCTL_ACCEL_Q8_8_MAX) {
 		rc = -OA_EINVAL;
 	}
 	if (rc == 0) {
@@ -673,7 +679,7 @@ int oa_hctl_set_commutator(struct oa_hctl *h, enum oa_hctl_motor m,
 	if (rc != 0) {
 		return rc;
 	}
-	if (c == NULL || c->ring > 0x7Fu) {
+	if (c == NULL || c->ring > OA_HCTL_COMMUT_RING_MAX) {
 		return -OA_EINVAL;
 	}
 	reg_write(h, m, HCTL_REG_COMMUT_RING, c->ring);

@@ -74,13 +74,13 @@ int oa_avoid_cfg_check(const struct oa_avoid_cfg *cfg)
 	if (cfg == NULL) {
 		return -OA_EINVAL;
 	}
-	if (cfg->enough_advances < 1u || cfg->enough_advances > 1000u) {
+	if (cfg->enough_advances < 1u || cfg->enough_advances > OA_AVOID_ENOUGH_ADVANCES_MAX) {
 		return -OA_EINVAL;
 	}
-	if (cfg->aisle_limit_u < 1u || cfg->aisle_limit_u > 32000u) {
+	if (cfg->aisle_limit_u < 1u || cfg->aisle_limit_u > OA_AVOID_LIMIT_U_MAX) {
 		return -OA_EINVAL;
 	}
-	if (cfg->allowable_u < 1u || cfg->allowable_u > 32000u) {
+	if (cfg->allowable_u < 1u || cfg->allowable_u > OA_AVOID_LIMIT_U_MAX) {
 		return -OA_EINVAL;
 	}
 	if (cfg->max_turn_steps < 1u || cfg->max_turn_steps > OA_NAV_MAX_HEADING_STEPS) {

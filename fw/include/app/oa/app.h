@@ -41,6 +41,7 @@
 #include "oa/framestore.h"
 #include "oa/hal.h"
 #include "oa/hctl1100.h"
+#include "oa/motion.h"
 #include "oa/pia.h"
 #include "oa/poll.h"
 #include "oa/settings.h"
@@ -51,13 +52,10 @@
 extern "C" {
 #endif
 
-/** @brief Motion primitives in encoder counts (appendix 3's constants). */
-struct oa_motion_cfg {
-	int32_t turn_counts;		 /**< TURN: each wheel, counts; listing 290h, 1..65535 */
-	int32_t turn_right_extra_counts; /**< added to both wheels on a right turn; listing 28h */
-	int32_t turn_left_extra_counts;	 /**< added to both wheels on a left turn; listing 0 */
-	int32_t advance_counts;		 /**< ADVANCE: both wheels, counts; listing 800h */
-};
+/** @brief Largest oa_app_cfg::move_timeout_us and oa_app_cfg::frame_timeout_us (least: 1). */
+#define OA_APP_TIMEOUT_US_MAX 0x7FFFFFFFu
+/** @brief Largest oa_app_cfg::settle_frames. */
+#define OA_APP_SETTLE_FRAMES_MAX 10u
 
 /** @brief Everything the firmware is configured with; const, owned by the board. */
 struct oa_app_cfg {

@@ -89,8 +89,14 @@ enum oa_avoid_fail {
 	OA_AVOID_FAIL_INTERNAL = 6,	   /**< corrupt state (a loud default, never expected) */
 };
 
+/** @brief Largest oa_avoid_cfg::enough_advances (least: 1). */
+#define OA_AVOID_ENOUGH_ADVANCES_MAX 1000u
+/** @brief Largest oa_avoid_cfg::aisle_limit_u and oa_avoid_cfg::allowable_u, u (least: 1). */
+#define OA_AVOID_LIMIT_U_MAX 32000u
+
 /**
- * @brief Configuration; defaults (oa_avoid_cfg_default()) are the listing's.
+ * @brief Configuration; defaults (oa_avoid_cfg_default()) are the listing's; ranges are
+ *        checked by oa_avoid_cfg_check() only.
  *
  * Listing constants as read from the scanned appendix 3: `enough` 24h, `allowable` 50h,
  * `maxdeverror` 0FFFh. The Pascal model uses 15, 2 and 60 in its own screen units.

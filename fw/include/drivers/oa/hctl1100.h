@@ -96,6 +96,15 @@ enum oa_hctl_flag {
 /** @brief Status register R07H: LIMIT flag, 0 = LIMIT triggered (read only). */
 #define OA_HCTL_STATUS_LIMIT_N 0x80u
 
+/** @brief Largest trapezoid acceleration (R27H:R26H, 8.8): the chip takes 00h..7Fh whole. */
+#define OA_HCTL_ACCEL_Q8_8_MAX 0x7FFFu
+/** @brief Largest trapezoid maximum velocity (R28H), counts per sample period. */
+#define OA_HCTL_MAX_VEL_COUNTS_MAX 0x7Fu
+/** @brief Status register R07H bits 7-3: read only, must be 0 in a value written. */
+#define OA_HCTL_STATUS_READ_ONLY_MASK 0xF8u
+/** @brief Largest commutator ring value (R18H). */
+#define OA_HCTL_COMMUT_RING_MAX 0x7Fu
+
 /**
  * @brief Board configuration of both controllers (const, defined by the board).
  *
@@ -146,6 +155,17 @@ struct oa_hctl {
  *         maximum velocity above 7Fh, status with bits 7-3 set, tolerance 0).
  */
 int oa_hctl_init(struct oa_hctl *h, const struct oa_pia *pia, const struct oa_hctl_cfg *cfg);
+
+/**
+ * @brief Check a configuration: the one place its ranges are tested (oa_hctl_init() and the
+ *        supervisor's configuration check call it).
+ * @param[in] cfg configuration.
+ * @retval 0 valid.
+ * @retval -OA_EINVAL NULL, acceleration above #OA_HCTL_ACCEL_Q8_8_MAX, maximum velocity above
+ *         #OA_HCTL_MAX_VEL_COUNTS_MAX, status with a bit of #OA_HCTL_STATUS_READ_ONLY_MASK set,
+ *         or tolerance 0.
+ */
+int oa_hctl_cfg_check(const struct oa_hctl_cfg *cfg);
 
 /**
  * @brief Take the drives from the host: HOST/8031 low (the listing's `obstavop`).
