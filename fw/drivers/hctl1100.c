@@ -29,9 +29,11 @@ static uint8_t oe_bit(enum oa_hctl_motor m)
 	return m == OA_HCTL_MOTOR_A ? PC_BIT(OA_HCTL_PC_OEA) : PC_BIT(OA_HCTL_PC_OEB);
 }
 
+/* Port access goes through the PIA layer's checked calls; they cannot fail here, since
+ * oa_hctl_init() checked the PIA and every port below is a data port. */
 static void pc_write(struct oa_hctl *h)
 {
-	h->pia.ops->write(h->pia.ctx, OA_PIA_PORT_C, h->port_c);
+	(void)oa_pia_write(&h->pia, OA_PIA_PORT_C, h->port_c);
 }
 
 static void pc_clr(struct oa_hctl *h, uint8_t mask)
@@ -62,7 +64,7 @@ static void bus_address(struct oa_hctl *h, uint8_t reg)
 {
 	h->port_c = (uint8_t)(PC_IDLE & (uint8_t)~PC_BIT(OA_HCTL_PC_HOST8031));
 	pc_write(h);
-	h->pia.ops->write(h->pia.ctx, OA_PIA_PORT_B, reg);
+	(void)oa_pia_write(&h->pia, OA_PIA_PORT_B, reg);
 	pc_clr(h, PC_BIT(OA_HCTL_PC_ALE));
 	pc_set(h, PC_BIT(OA_HCTL_PC_ALE));
 }
@@ -71,7 +73,7 @@ static void bus_address(struct oa_hctl *h, uint8_t reg)
 static void bus_write(struct oa_hctl *h, enum oa_hctl_motor m, uint8_t value)
 {
 	pc_set(h, PC_BIT(OA_HCTL_PC_RW));
-	h->pia.ops->write(h->pia.ctx, OA_PIA_PORT_B, value);
+	(void)oa_pia_write(&h->pia, OA_PIA_PORT_B, value);
 	pc_clr(h, cs_bit(m));
 	pc_clr(h, PC_BIT(OA_HCTL_PC_RW));
 	pc_set(h, cs_bit(m));
@@ -81,7 +83,7 @@ static void bus_write(struct oa_hctl *h, enum oa_hctl_motor m, uint8_t value)
 /* readmc: buffers to read, CS pulse with R/W high, R/W low, OE low, port A, OE high. */
 static uint8_t bus_read(struct oa_hctl *h, enum oa_hctl_motor m)
 {
-	uint8_t v;
+	uint8_t v = 0u;
 
 	pc_clr(h, PC_BIT(OA_HCTL_PC_DDRWR));
 	pc_clr(h, cs_bit(m));
@@ -89,7 +91,7 @@ static uint8_t bus_read(struct oa_hctl *h, enum oa_hctl_motor m)
 	pc_set(h, cs_bit(m));
 	pc_clr(h, PC_BIT(OA_HCTL_PC_RW));
 	pc_clr(h, oe_bit(m));
-	v = h->pia.ops->read(h->pia.ctx, OA_PIA_PORT_A);
+	(void)oa_pia_read(&h->pia, OA_PIA_PORT_A, &v);
 	pc_set(h, oe_bit(m));
 	return v;
 }

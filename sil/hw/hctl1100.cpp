@@ -9,6 +9,44 @@ namespace {
 
 constexpr std::size_t max_events = 1000;
 
+// Register addresses (the data sheet's R00H..R3CH), named as the firmware driver's private
+// header names them; the emulator keeps its own copy so that it stays an independent model.
+constexpr std::uint8_t HCTL_REG_FLAG = 0x00;
+constexpr std::uint8_t HCTL_REG_PC = 0x05;
+constexpr std::uint8_t HCTL_REG_STATUS = 0x07;
+constexpr std::uint8_t HCTL_REG_MOTOR_CMD = 0x08;
+constexpr std::uint8_t HCTL_REG_PWM = 0x09;
+constexpr std::uint8_t HCTL_REG_CMD_POS_MSB = 0x0C;
+constexpr std::uint8_t HCTL_REG_CMD_POS_MID = 0x0D;
+constexpr std::uint8_t HCTL_REG_CMD_POS_LSB = 0x0E;
+constexpr std::uint8_t HCTL_REG_SAMPLE_TIMER = 0x0F;
+constexpr std::uint8_t HCTL_REG_ACT_POS_MSB = 0x12;
+constexpr std::uint8_t HCTL_REG_ACT_POS_MID = 0x13;
+constexpr std::uint8_t HCTL_REG_ACT_POS_LSB = 0x14;
+constexpr std::uint8_t HCTL_REG_PRESET_MSB = 0x15;
+constexpr std::uint8_t HCTL_REG_PRESET_MID = 0x16;
+constexpr std::uint8_t HCTL_REG_PRESET_LSB = 0x17;
+constexpr std::uint8_t HCTL_REG_COMMUT_RING = 0x18;
+constexpr std::uint8_t HCTL_REG_COMMUT_VTIM = 0x19;
+constexpr std::uint8_t HCTL_REG_COMMUT_X = 0x1A;
+constexpr std::uint8_t HCTL_REG_COMMUT_Y = 0x1B;
+constexpr std::uint8_t HCTL_REG_COMMUT_OFS = 0x1C;
+constexpr std::uint8_t HCTL_REG_COMMUT_MAXAD = 0x1F;
+constexpr std::uint8_t HCTL_REG_FILTER_A = 0x20;
+constexpr std::uint8_t HCTL_REG_FILTER_B = 0x21;
+constexpr std::uint8_t HCTL_REG_FILTER_K = 0x22;
+constexpr std::uint8_t HCTL_REG_CMD_VEL_LSB = 0x23;
+constexpr std::uint8_t HCTL_REG_CMD_VEL_MSB = 0x24;
+constexpr std::uint8_t HCTL_REG_ACCEL_LSB = 0x26;
+constexpr std::uint8_t HCTL_REG_ACCEL_MSB = 0x27;
+constexpr std::uint8_t HCTL_REG_MAX_VEL = 0x28;
+constexpr std::uint8_t HCTL_REG_FINAL_LSB = 0x29;
+constexpr std::uint8_t HCTL_REG_FINAL_MID = 0x2A;
+constexpr std::uint8_t HCTL_REG_FINAL_MSB = 0x2B;
+constexpr std::uint8_t HCTL_REG_ACT_VEL_LSB = 0x34;
+constexpr std::uint8_t HCTL_REG_ACT_VEL_MSB = 0x35;
+constexpr std::uint8_t HCTL_REG_INT_VEL = 0x3C;
+
 std::int32_t wrap24(std::int64_t v)
 {
 	const std::int64_t m = std::int64_t{1} << 24;
@@ -50,12 +88,30 @@ int quad_pos(bool a, bool b)
 bool plain_rw(std::uint8_t addr)
 {
 	switch (addr) {
-	case 0x18: case 0x19: case 0x1A: case 0x1B: case 0x1C: case 0x1F: // commutator
-	case 0x20: case 0x21: case 0x22:				  // filter A, B, K
-	case 0x23: case 0x24:						  // command velocity
-	case 0x26: case 0x27: case 0x28:				  // accel, max velocity
-	case 0x29: case 0x2A: case 0x2B:				  // final position
-	case 0x3C:							  // integral velocity
+	// commutator
+	case HCTL_REG_COMMUT_RING:
+	case HCTL_REG_COMMUT_VTIM:
+	case HCTL_REG_COMMUT_X:
+	case HCTL_REG_COMMUT_Y:
+	case HCTL_REG_COMMUT_OFS:
+	case HCTL_REG_COMMUT_MAXAD:
+	// filter A, B, K
+	case HCTL_REG_FILTER_A:
+	case HCTL_REG_FILTER_B:
+	case HCTL_REG_FILTER_K:
+	// command velocity
+	case HCTL_REG_CMD_VEL_LSB:
+	case HCTL_REG_CMD_VEL_MSB:
+	// accel, max velocity
+	case HCTL_REG_ACCEL_LSB:
+	case HCTL_REG_ACCEL_MSB:
+	case HCTL_REG_MAX_VEL:
+	// final position
+	case HCTL_REG_FINAL_LSB:
+	case HCTL_REG_FINAL_MID:
+	case HCTL_REG_FINAL_MSB:
+	// integral velocity
+	case HCTL_REG_INT_VEL:
 		return true;
 	default:
 		return false;
@@ -91,9 +147,9 @@ void hctl1100::illegal(const std::string &what)
 void hctl1100::load_reset_values()
 {
 	sample_timer_ = params_.reset_sample_timer;
-	regs_[0x20] = params_.reset_zero_a;
-	regs_[0x21] = params_.reset_pole_b;
-	regs_[0x22] = params_.reset_gain_k;
+	regs_[HCTL_REG_FILTER_A] = params_.reset_zero_a;
+	regs_[HCTL_REG_FILTER_B] = params_.reset_pole_b;
+	regs_[HCTL_REG_FILTER_K] = params_.reset_gain_k;
 	flags_ = 0;
 	status_low_ = 0;
 	mc_ = 0;
@@ -177,7 +233,7 @@ std::uint8_t hctl1100::bus_read(std::uint8_t addr)
 void hctl1100::write_reg(std::uint8_t addr, std::uint8_t v)
 {
 	switch (addr) {
-	case 0x00: {
+	case HCTL_REG_FLAG: {
 		const unsigned n = v & 7u;
 		const bool set = (v & 0x08u) != 0;
 		if (n == 1) {
@@ -198,7 +254,7 @@ void hctl1100::write_reg(std::uint8_t addr, std::uint8_t v)
 			     : static_cast<std::uint8_t>(flags_ & ~bit);
 		return;
 	}
-	case 0x05:
+	case HCTL_REG_PC:
 		switch (v) {
 		case 0x00:
 			log("R05H = 00h: software reset");
@@ -231,28 +287,28 @@ void hctl1100::write_reg(std::uint8_t addr, std::uint8_t v)
 			illegal("R05H = " + hex(v) + " is not a program-counter value; ignored");
 			return;
 		}
-	case 0x07:
+	case HCTL_REG_STATUS:
 		if (v & 0x08u) {
 			illegal("R07H: bit 3 must be written 0");
 		}
 		status_low_ = static_cast<std::uint8_t>(v & 0x07u);
 		return;
-	case 0x08:
+	case HCTL_REG_MOTOR_CMD:
 		if (state_ == state::control || state_ == state::align) {
 			illegal("R08H written outside Init/Idle; the controller overwrites it");
 		}
 		mc_ = static_cast<std::int32_t>(v) - 0x80;
 		return;
-	case 0x09:
+	case HCTL_REG_PWM:
 		pwm_cmd_ = static_cast<std::int8_t>(v);
 		return;
-	case 0x0C:
+	case HCTL_REG_CMD_POS_MSB:
 		cmd_stage_[0] = v;
 		return;
-	case 0x0D:
+	case HCTL_REG_CMD_POS_MID:
 		cmd_stage_[1] = v;
 		return;
-	case 0x0E: {
+	case HCTL_REG_CMD_POS_LSB: {
 		if (f0() && state_ == state::control) {
 			illegal("R0EH: command position written while the profile flag is high");
 		}
@@ -263,27 +319,27 @@ void hctl1100::write_reg(std::uint8_t addr, std::uint8_t v)
 		}
 		return;
 	}
-	case 0x0F:
+	case HCTL_REG_SAMPLE_TIMER:
 		sample_timer_ = v;
 		return;
-	case 0x12:
-	case 0x14:
-	case 0x34:
-	case 0x35:
+	case HCTL_REG_ACT_POS_MSB:
+	case HCTL_REG_ACT_POS_LSB:
+	case HCTL_REG_ACT_VEL_LSB:
+	case HCTL_REG_ACT_VEL_MSB:
 		illegal("R" + hex(addr) + " is read-only; write ignored");
 		return;
-	case 0x13:
+	case HCTL_REG_ACT_POS_MID:
 		// Any value written to R13H clears the actual position, in any mode.
 		actual_prev_ = wrap24(std::int64_t{actual_prev_} - actual_);
 		actual_ = 0;
 		return;
-	case 0x15:
+	case HCTL_REG_PRESET_MSB:
 		preset_stage_[0] = v;
 		return;
-	case 0x16:
+	case HCTL_REG_PRESET_MID:
 		preset_stage_[1] = v;
 		return;
-	case 0x17:
+	case HCTL_REG_PRESET_LSB:
 		if (state_ != state::init_idle) {
 			illegal("R17H: preset outside Init/Idle; ignored");
 			return;
@@ -291,14 +347,14 @@ void hctl1100::write_reg(std::uint8_t addr, std::uint8_t v)
 		actual_ = sext24(preset_stage_[0], preset_stage_[1], v);
 		actual_prev_ = actual_;
 		return;
-	case 0x27:
-	case 0x28:
+	case HCTL_REG_ACCEL_MSB:
+	case HCTL_REG_MAX_VEL:
 		if (v & 0x80u) {
 			illegal("R" + hex(addr) + ": above 7Fh; bit 7 dropped");
 		}
 		regs_[addr] = static_cast<std::uint8_t>(v & 0x7Fu);
 		return;
-	case 0x3C: {
+	case HCTL_REG_INT_VEL: {
 		const std::int32_t nv = static_cast<std::int8_t>(v);
 		if (std::abs(nv - int_vel_prev_cmd_) > 127) {
 			illegal("R3CH: step from " + std::to_string(int_vel_prev_cmd_) + " to " +
@@ -324,13 +380,13 @@ void hctl1100::write_reg(std::uint8_t addr, std::uint8_t v)
 std::uint8_t hctl1100::read_reg(std::uint8_t addr)
 {
 	switch (addr) {
-	case 0x00:
+	case HCTL_REG_FLAG:
 		return params_.flag_register_readable ? static_cast<std::uint8_t>(flags_ & 0x3Fu)
 						      : params_.unreadable_value;
-	case 0x05:
+	case HCTL_REG_PC:
 		return params_.program_counter_readable ? static_cast<std::uint8_t>(state_)
 							: params_.unreadable_value;
-	case 0x07: {
+	case HCTL_REG_STATUS: {
 		unsigned s = status_low_;
 		s |= f0() ? 0x10u : 0u;
 		s |= state_ == state::init_idle ? 0x20u : 0u;
@@ -338,34 +394,34 @@ std::uint8_t hctl1100::read_reg(std::uint8_t addr)
 		s |= limit_pin_ ? 0x80u : 0u;
 		return static_cast<std::uint8_t>(s);
 	}
-	case 0x08:
+	case HCTL_REG_MOTOR_CMD:
 		return motor_command_port();
-	case 0x09:
+	case HCTL_REG_PWM:
 		return static_cast<std::uint8_t>(pwm_cmd_ & 0xFF);
-	case 0x0C:
+	case HCTL_REG_CMD_POS_MSB:
 		return byte_of(cmd_pos_, 16);
-	case 0x0D:
+	case HCTL_REG_CMD_POS_MID:
 		return byte_of(cmd_pos_, 8);
-	case 0x0E:
+	case HCTL_REG_CMD_POS_LSB:
 		return byte_of(cmd_pos_, 0);
-	case 0x0F:
+	case HCTL_REG_SAMPLE_TIMER:
 		return sample_timer_;
-	case 0x12:
+	case HCTL_REG_ACT_POS_MSB:
 		return act_latch_[0];
-	case 0x13:
+	case HCTL_REG_ACT_POS_MID:
 		return act_latch_[1];
-	case 0x14:
+	case HCTL_REG_ACT_POS_LSB:
 		// Reading the LSB latches the three bytes, so that R13H and R12H belong to it.
 		act_latch_[0] = byte_of(actual_, 16);
 		act_latch_[1] = byte_of(actual_, 8);
 		return byte_of(actual_, 0);
-	case 0x34:
+	case HCTL_REG_ACT_VEL_LSB:
 		return static_cast<std::uint8_t>(actual_vel_ & 0xFF);
-	case 0x35:
+	case HCTL_REG_ACT_VEL_MSB:
 		return static_cast<std::uint8_t>((actual_vel_ >> 8) & 0xFF);
-	case 0x15:
-	case 0x16:
-	case 0x17:
+	case HCTL_REG_PRESET_MSB:
+	case HCTL_REG_PRESET_MID:
+	case HCTL_REG_PRESET_LSB:
 		illegal("R" + hex(addr) + " is write-only; read returns " +
 			hex(params_.unreadable_value));
 		return params_.unreadable_value;
@@ -542,9 +598,9 @@ void hctl1100::set_mc(std::int64_t mc)
 void hctl1100::run_filter(std::int32_t x)
 {
 	// MC(n) = (K/4) X(n) - (A/256)(K/4) X(n-1) - (B/256) MC(n-1), scaled by 1024.
-	const std::int64_t k = regs_[0x22];
-	const std::int64_t a = regs_[0x20];
-	const std::int64_t b = regs_[0x21];
+	const std::int64_t k = regs_[HCTL_REG_FILTER_K];
+	const std::int64_t a = regs_[HCTL_REG_FILTER_A];
+	const std::int64_t b = regs_[HCTL_REG_FILTER_B];
 	const std::int64_t num = k * (256 * std::int64_t{x} - a * x_prev_) - 4 * b * mc_prev_;
 	const std::int64_t mc = round_div(num, 1024);
 	x_prev_ = x;
@@ -557,9 +613,12 @@ void hctl1100::run_filter(std::int32_t x)
 void hctl1100::profile_step()
 {
 	const std::int64_t final_q8 =
-		std::int64_t{sext24(regs_[0x2B], regs_[0x2A], regs_[0x29])} * 256;
-	const std::int64_t acc = (std::int64_t{regs_[0x27]} << 8) | regs_[0x26];
-	const std::int64_t vmax = std::int64_t{regs_[0x28] & 0x7F} << 8;
+		std::int64_t{sext24(regs_[HCTL_REG_FINAL_MSB], regs_[HCTL_REG_FINAL_MID],
+				    regs_[HCTL_REG_FINAL_LSB])} *
+		256;
+	const std::int64_t acc =
+		(std::int64_t{regs_[HCTL_REG_ACCEL_MSB]} << 8) | regs_[HCTL_REG_ACCEL_LSB];
+	const std::int64_t vmax = std::int64_t{regs_[HCTL_REG_MAX_VEL] & 0x7F} << 8;
 	const std::int64_t dist = final_q8 - prof_pos_q8_;
 	const std::int64_t rem = dist < 0 ? -dist : dist;
 	if (rem != 0 && acc > 0) {
@@ -586,8 +645,9 @@ void hctl1100::profile_step()
 
 void hctl1100::integral_step()
 {
-	const std::int64_t target = std::int64_t{static_cast<std::int8_t>(regs_[0x3C])} * 256;
-	const std::int64_t acc = (std::int64_t{regs_[0x27]} << 8) | regs_[0x26];
+	const std::int64_t target = std::int64_t{static_cast<std::int8_t>(regs_[HCTL_REG_INT_VEL])} * 256;
+	const std::int64_t acc =
+		(std::int64_t{regs_[HCTL_REG_ACCEL_MSB]} << 8) | regs_[HCTL_REG_ACCEL_LSB];
 	if (prof_vel_q8_ < target) {
 		prof_vel_q8_ = std::min(prof_vel_q8_ + acc, target);
 	} else if (prof_vel_q8_ > target) {
@@ -636,8 +696,9 @@ void hctl1100::do_sample()
 			break;
 		case mode::prop_velocity: {
 			actual_vel_ = static_cast<std::int16_t>(std::clamp<std::int32_t>(diff, -32768, 32767));
-			const std::int64_t cmd = static_cast<std::int16_t>((regs_[0x24] << 8) | regs_[0x23]);
-			const std::int64_t k = regs_[0x22];
+			const std::int64_t cmd = static_cast<std::int16_t>(
+				(regs_[HCTL_REG_CMD_VEL_MSB] << 8) | regs_[HCTL_REG_CMD_VEL_LSB]);
+			const std::int64_t k = regs_[HCTL_REG_FILTER_K];
 			if (params_.prop_velocity_uses_fraction) {
 				set_mc(round_div(k * (cmd - 16 * std::int64_t{actual_vel_}), 64));
 			} else {
