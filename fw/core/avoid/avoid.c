@@ -13,9 +13,15 @@
  *     IF NOT detected AND passedyet THEN RECOVER (abandoned on a new obstacle)
  *   UNTIL (NOT detected AND passedyet) OR NOT canpass
  *
- * decide() runs from one state to the next until it has a move to command; every path in it
- * either commands a move, finishes, or goes back to the REPEAT with an obstacle in view (which
- * commands a turn), so it ends within a few iterations.
+ * One state variable, sm->entry (enum entry below), says where the next decision resumes; the
+ * published sm->phase is derived from it (phase_of()) at the end of every step. decide()
+ * dispatches on it to one helper per thesis routine (figure 8.2.2.1 and its neighbours):
+ * left_or_right() (the REPEAT's LeftOrRight and TURNAGV's first turn), turnagv() (TESTTURN,
+ * the further turns and the margin turns), advanceagv() and recover(). Each helper either
+ * decides (commands a move, finishes or fails: it returns true) or moves the state on and
+ * returns false, and decide() runs the next helper; every path either commands a move,
+ * finishes, or goes back to the REPEAT with an obstacle in view (which commands a turn), so
+ * it ends within a few iterations.
  */
 #include "oa/avoid.h"
 
@@ -26,7 +32,8 @@
 
 #define TURN_STEP_DEG 5
 
-/* Internal position inside a phase: where the next decision resumes. */
+/* The machine's one state variable (struct oa_avoid::entry): where the next decision
+ * resumes. */
 enum entry {
 	ENTRY_REPEAT,	    /* top of the REPEAT: LeftOrRight then TURNAGV */
 	ENTRY_TURN_DONE,    /* a TURNAGV turn has finished: TESTTURN */
@@ -35,7 +42,44 @@ enum entry {
 	ENTRY_ADVANCE_DONE, /* an ADVANCEAGV advance has finished */
 	ENTRY_ADVANCE_LOOP, /* ADVANCEAGV's WHILE test */
 	ENTRY_RECOVER,	    /* RECOVER's WHILE test */
+	ENTRY_IDLE,	    /* initialised, not started */
+	ENTRY_DONE,	    /* back on the path */
+	ENTRY_FAILED,	    /* cannot pass; sm->fail says why */
 };
+
+/* What phase_of() returns for a corrupt state: no phase. */
+#define PHASE_INVALID ((enum oa_avoid_phase)0xFF)
+
+static enum oa_avoid_phase phase_of(uint8_t entry)
+{
+	switch ((enum entry)entry) {
+	case ENTRY_REPEAT:
+	case ENTRY_TURN_DONE:
+		return OA_AVOID_PHASE_TURN;
+	case ENTRY_MARGIN:
+		return OA_AVOID_PHASE_MARGIN;
+	case ENTRY_ADVANCE_INIT:
+	case ENTRY_ADVANCE_DONE:
+	case ENTRY_ADVANCE_LOOP:
+		return OA_AVOID_PHASE_ADVANCE;
+	case ENTRY_RECOVER:
+		return OA_AVOID_PHASE_RECOVER;
+	case ENTRY_IDLE:
+		return OA_AVOID_PHASE_IDLE;
+	case ENTRY_DONE:
+		return OA_AVOID_PHASE_DONE;
+	case ENTRY_FAILED:
+		return OA_AVOID_PHASE_FAILED;
+	default:
+		return PHASE_INVALID;
+	}
+}
+
+static void go(struct oa_avoid *sm, enum entry next)
+{
+	sm->entry = (uint8_t)next;
+	sm->phase = phase_of(sm->entry);
+}
 
 static bool from_left(const struct oa_avoid_scan *s)
 {
@@ -180,15 +224,14 @@ int oa_avoid_init(struct oa_avoid *sm, const struct oa_avoid_cfg *cfg)
 	}
 	sm->cfg = cfg;
 	oa_avoid_start(sm);
-	sm->phase = OA_AVOID_PHASE_IDLE;
+	go(sm, ENTRY_IDLE);
 	return 0;
 }
 
 void oa_avoid_start(struct oa_avoid *sm)
 {
 	oa_nav_reset(&sm->nav);
-	sm->phase = OA_AVOID_PHASE_TURN;
-	sm->entry = (uint8_t)ENTRY_REPEAT;
+	go(sm, ENTRY_REPEAT);
 	sm->side = sm->cfg->apriori_side;
 	sm->pending = OA_AVOID_CMD_STOP;
 	sm->fail = OA_AVOID_FAIL_NONE;
@@ -224,7 +267,7 @@ static void fail(struct oa_avoid *sm, struct oa_avoid_out *out, enum oa_avoid_fa
 {
 	sm->canpass = false;
 	sm->fail = why;
-	sm->phase = OA_AVOID_PHASE_FAILED;
+	go(sm, ENTRY_FAILED);
 	sm->pending = OA_AVOID_CMD_STOP;
 	out->cmd = OA_AVOID_CMD_FAILED;
 	out->fail = why;
@@ -290,124 +333,200 @@ static void recover_step(struct oa_avoid *sm, struct oa_avoid_out *out)
 	}
 }
 
+/* --- predicates ------------------------------------------------------------------------- */
+
+/* OBSTDETECTED: a code anywhere in the view. */
+static bool obstacle_in_view(const struct oa_avoid *sm)
+{
+	return sm->scan.detected;
+}
+
+/* TESTTURN's 90 degree limit: |heading| has reached max_turn_steps. */
+static bool at_turn_limit(const struct oa_avoid *sm)
+{
+	return abs16(sm->nav.heading_steps) >= (int16_t)sm->cfg->max_turn_steps;
+}
+
+/* ADVANCEAGV: enough advances to have passed the obstacle. */
+static bool passed_enough(const struct oa_avoid *sm)
+{
+	return sm->howmanysofar >= sm->cfg->enough_advances;
+}
+
+/* ADVANCEAGV: the deviation has left the aisle. */
+static bool outside_aisle(const struct oa_avoid *sm)
+{
+	return abs16(sm->nav.deviation_u) > (int16_t)sm->cfg->aisle_limit_u;
+}
+
+/* ADVANCEAGV: an obstacle on the side being passed on, after pass_check_advances advances:
+ * cannot pass. */
+static bool blocked_on_passing_side(const struct oa_avoid *sm)
+{
+	const struct oa_avoid_scan *scan = &sm->scan;
+
+	return scan->detected && !sm->passedyet &&
+	       sm->howmanysofar >= sm->cfg->pass_check_advances &&
+	       ((sm->side == OA_SIDE_LEFT && from_left(scan)) ||
+		(sm->side == OA_SIDE_RIGHT && from_right(scan)));
+}
+
+/* RECOVER's exit: within allowable of the path and heading along it. */
+static bool back_on_path(const struct oa_avoid *sm)
+{
+	return abs16(sm->nav.deviation_u) < (int16_t)sm->cfg->allowable_u &&
+	       sm->nav.heading_steps == 0;
+}
+
+/* --- one helper per thesis routine: true when it decided, false to go on ------------------- */
+
+/* Top of the REPEAT: lor := LeftOrRight, then TURNAGV's first turn (or, with a clear view at
+ * the very start, straight to its margin turns). */
+static bool left_or_right(struct oa_avoid *sm, struct oa_avoid_out *out)
+{
+	sm->side = oa_avoid_left_or_right(sm->cfg, &sm->scan);
+	if (!obstacle_in_view(sm)) {
+		/* only reached at the very start with a clear view: TURNAGV makes its margin
+		 * turns and ADVANCEAGV goes on from there */
+		sm->margin_left = sm->cfg->margin_turns;
+		go(sm, ENTRY_MARGIN);
+		return false;
+	}
+	if (at_turn_limit(sm)) {
+		fail(sm, out, OA_AVOID_FAIL_TURN_LIMIT);
+		return true;
+	}
+	go(sm, ENTRY_TURN_DONE);
+	turn(sm, out, true);
+	return true;
+}
+
+/* TURNAGV after a turn: canpass := TESTTURN; WHILE detected turn again; then the margin
+ * turns, which stop at the turn limit rather than fail (the view is clear). */
+static bool turnagv(struct oa_avoid *sm, struct oa_avoid_out *out)
+{
+	if ((enum entry)sm->entry == ENTRY_TURN_DONE) {
+		if (!oa_avoid_test_turn(&sm->scan, sm->side)) {
+			fail(sm, out, OA_AVOID_FAIL_TURN_BLOCKED);
+			return true;
+		}
+		if (obstacle_in_view(sm)) {
+			if (at_turn_limit(sm)) {
+				fail(sm, out, OA_AVOID_FAIL_TURN_LIMIT);
+				return true;
+			}
+			turn(sm, out, true);
+			return true;
+		}
+		sm->margin_left = sm->cfg->margin_turns;
+		go(sm, ENTRY_MARGIN);
+	}
+	if (sm->margin_left > 0u && !at_turn_limit(sm)) {
+		sm->margin_left--;
+		turn(sm, out, true);
+		return true;
+	}
+	sm->passedyet = false;
+	go(sm, ENTRY_ADVANCE_INIT);
+	return false;
+}
+
+/* ADVANCEAGV: WHILE NOT detected AND NOT passedyet AND canpass DO advance; then the
+ * opposite-side check; a clear view goes on to RECOVER, an obstacle back to the REPEAT. */
+static bool advanceagv(struct oa_avoid *sm, struct oa_avoid_out *out)
+{
+	switch ((enum entry)sm->entry) {
+	case ENTRY_ADVANCE_INIT:
+		sm->canpass = true;
+		sm->howmanysofar = 0;
+		sm->passedyet = false;
+		break;
+	case ENTRY_ADVANCE_DONE:
+		sm->passedyet = passed_enough(sm);
+		if (outside_aisle(sm)) {
+			fail(sm, out, OA_AVOID_FAIL_AISLE_LIMIT);
+			return true;
+		}
+		break;
+	default:
+		break;
+	}
+	go(sm, ENTRY_ADVANCE_LOOP);
+	if (!obstacle_in_view(sm) && !sm->passedyet) {
+		go(sm, ENTRY_ADVANCE_DONE);
+		set_cmd(sm, out, OA_AVOID_CMD_ADVANCE);
+		return true;
+	}
+	if (blocked_on_passing_side(sm)) {
+		fail(sm, out, OA_AVOID_FAIL_ADVANCE_BLOCKED);
+		return true;
+	}
+	if (!obstacle_in_view(sm)) {
+		/* passed: RECOVER */
+		sm->recover_turned = false;
+		go(sm, ENTRY_RECOVER);
+		return false;
+	}
+	/* an obstacle from the same side or the centre: start again */
+	sm->restarts++;
+	go(sm, ENTRY_REPEAT);
+	return false;
+}
+
+/* RECOVER: WHILE not back on the path DO turn towards the desired heading, advance;
+ * abandoned for the REPEAT on a new obstacle. */
+static bool recover(struct oa_avoid *sm, struct oa_avoid_out *out)
+{
+	if (obstacle_in_view(sm)) {
+		/* a new obstacle abandons RECOVER (also right after its turn, before advancing
+		 * into what the turn revealed) */
+		sm->restarts++;
+		go(sm, ENTRY_REPEAT);
+		return false;
+	}
+	if (sm->recover_turned) {
+		sm->recover_turned = false;
+		set_cmd(sm, out, OA_AVOID_CMD_ADVANCE);
+		return true;
+	}
+	if (back_on_path(sm)) {
+		go(sm, ENTRY_DONE);
+		out->cmd = OA_AVOID_CMD_DONE;
+		out->fail = OA_AVOID_FAIL_NONE;
+		return true;
+	}
+	recover_step(sm, out);
+	return true;
+}
+
 static int decide(struct oa_avoid *sm, struct oa_avoid_out *out)
 {
-	const struct oa_avoid_cfg *cfg = sm->cfg;
-	const struct oa_avoid_scan *scan = &sm->scan;
 	int guard;
 
 	for (guard = 0; guard < 16; guard++) {
+		bool decided;
+
 		switch ((enum entry)sm->entry) {
 		case ENTRY_REPEAT:
-			sm->side = oa_avoid_left_or_right(cfg, scan);
-			sm->phase = OA_AVOID_PHASE_TURN;
-			if (!scan->detected) {
-				/* only reached at the very start with a clear view: TURNAGV
-				 * makes its margin turns and ADVANCEAGV goes on from there */
-				sm->margin_left = cfg->margin_turns;
-				sm->entry = (uint8_t)ENTRY_MARGIN;
-				break;
-			}
-			if (abs16(sm->nav.heading_steps) >= (int16_t)cfg->max_turn_steps) {
-				fail(sm, out, OA_AVOID_FAIL_TURN_LIMIT);
-				return 0;
-			}
-			sm->entry = (uint8_t)ENTRY_TURN_DONE;
-			turn(sm, out, true);
-			return 0;
-		case ENTRY_TURN_DONE:
-			if (!oa_avoid_test_turn(scan, sm->side)) {
-				fail(sm, out, OA_AVOID_FAIL_TURN_BLOCKED);
-				return 0;
-			}
-			if (scan->detected) {
-				if (abs16(sm->nav.heading_steps) >= (int16_t)cfg->max_turn_steps) {
-					fail(sm, out, OA_AVOID_FAIL_TURN_LIMIT);
-					return 0;
-				}
-				turn(sm, out, true);
-				return 0;
-			}
-			sm->margin_left = cfg->margin_turns;
-			sm->entry = (uint8_t)ENTRY_MARGIN;
+			decided = left_or_right(sm, out);
 			break;
+		case ENTRY_TURN_DONE:
 		case ENTRY_MARGIN:
-			sm->phase = OA_AVOID_PHASE_MARGIN;
-			/* margin turns stop at the turn limit rather than fail: the view is clear
-			 */
-			if (sm->margin_left > 0u &&
-			    abs16(sm->nav.heading_steps) < (int16_t)cfg->max_turn_steps) {
-				sm->margin_left--;
-				turn(sm, out, true);
-				return 0;
-			}
-			sm->passedyet = false;
-			sm->entry = (uint8_t)ENTRY_ADVANCE_INIT;
+			decided = turnagv(sm, out);
 			break;
 		case ENTRY_ADVANCE_INIT:
-			sm->phase = OA_AVOID_PHASE_ADVANCE;
-			sm->canpass = true;
-			sm->howmanysofar = 0;
-			sm->passedyet = false;
-			sm->entry = (uint8_t)ENTRY_ADVANCE_LOOP;
-			break;
 		case ENTRY_ADVANCE_DONE:
-			sm->passedyet = sm->howmanysofar >= cfg->enough_advances;
-			if (abs16(sm->nav.deviation_u) > (int16_t)cfg->aisle_limit_u) {
-				fail(sm, out, OA_AVOID_FAIL_AISLE_LIMIT);
-				return 0;
-			}
-			sm->entry = (uint8_t)ENTRY_ADVANCE_LOOP;
-			break;
 		case ENTRY_ADVANCE_LOOP:
-			if (!scan->detected && !sm->passedyet) {
-				sm->entry = (uint8_t)ENTRY_ADVANCE_DONE;
-				set_cmd(sm, out, OA_AVOID_CMD_ADVANCE);
-				return 0;
-			}
-			if (scan->detected && !sm->passedyet &&
-			    sm->howmanysofar >= cfg->pass_check_advances &&
-			    ((sm->side == OA_SIDE_LEFT && from_left(scan)) ||
-			     (sm->side == OA_SIDE_RIGHT && from_right(scan)))) {
-				fail(sm, out, OA_AVOID_FAIL_ADVANCE_BLOCKED);
-				return 0;
-			}
-			if (!scan->detected) {
-				/* passed: RECOVER */
-				sm->phase = OA_AVOID_PHASE_RECOVER;
-				sm->recover_turned = false;
-				sm->entry = (uint8_t)ENTRY_RECOVER;
-				break;
-			}
-			/* an obstacle from the same side or the centre: start again */
-			sm->restarts++;
-			sm->entry = (uint8_t)ENTRY_REPEAT;
+			decided = advanceagv(sm, out);
 			break;
 		case ENTRY_RECOVER:
-			sm->phase = OA_AVOID_PHASE_RECOVER;
-			if (scan->detected) {
-				/* a new obstacle abandons RECOVER (also right after its turn,
-				 * before advancing into what the turn revealed) */
-				sm->restarts++;
-				sm->entry = (uint8_t)ENTRY_REPEAT;
-				break;
-			}
-			if (sm->recover_turned) {
-				sm->recover_turned = false;
-				set_cmd(sm, out, OA_AVOID_CMD_ADVANCE);
-				return 0;
-			}
-			if (abs16(sm->nav.deviation_u) < (int16_t)cfg->allowable_u &&
-			    sm->nav.heading_steps == 0) {
-				sm->phase = OA_AVOID_PHASE_DONE;
-				out->cmd = OA_AVOID_CMD_DONE;
-				out->fail = OA_AVOID_FAIL_NONE;
-				return 0;
-			}
-			recover_step(sm, out);
-			return 0;
+			decided = recover(sm, out);
+			break;
 		default:
 			fail(sm, out, OA_AVOID_FAIL_INTERNAL);
+			return 0;
+		}
+		if (decided) {
 			return 0;
 		}
 	}
@@ -421,25 +540,24 @@ int oa_avoid_step(struct oa_avoid *sm, const struct oa_avoid_in *in, struct oa_a
 		return -OA_EINVAL;
 	}
 	out->fail = OA_AVOID_FAIL_NONE;
-	switch (sm->phase) {
-	case OA_AVOID_PHASE_IDLE:
+	if (sm->phase != phase_of(sm->entry)) {
+		/* a corrupt state, or a published phase overwritten */
+		fail(sm, out, OA_AVOID_FAIL_INTERNAL);
+		return 0;
+	}
+	switch ((enum entry)sm->entry) {
+	case ENTRY_IDLE:
 		out->cmd = OA_AVOID_CMD_STOP;
 		return 0;
-	case OA_AVOID_PHASE_DONE:
+	case ENTRY_DONE:
 		out->cmd = OA_AVOID_CMD_DONE;
 		return 0;
-	case OA_AVOID_PHASE_FAILED:
+	case ENTRY_FAILED:
 		out->cmd = OA_AVOID_CMD_FAILED;
 		out->fail = sm->fail;
 		return 0;
-	case OA_AVOID_PHASE_TURN:
-	case OA_AVOID_PHASE_MARGIN:
-	case OA_AVOID_PHASE_ADVANCE:
-	case OA_AVOID_PHASE_RECOVER:
-		break;
 	default:
-		fail(sm, out, OA_AVOID_FAIL_INTERNAL);
-		return 0;
+		break;
 	}
 	if (sm->pending != OA_AVOID_CMD_STOP) {
 		enum oa_avoid_fail why;

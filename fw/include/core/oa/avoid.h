@@ -141,8 +141,8 @@ struct oa_avoid_out {
 struct oa_avoid {
 	const struct oa_avoid_cfg *cfg; /**< configuration, owned by the caller, not copied */
 	struct oa_nav nav;		/**< heading (`turnslog`) and deviation (`deverror`) */
-	enum oa_avoid_phase phase;	/**< current phase */
-	uint8_t entry;			/**< private: where the next decision resumes */
+	enum oa_avoid_phase phase;	/**< current phase, published from `entry`; read only */
+	uint8_t entry;			/**< private: the one state variable (phase is derived) */
 	enum oa_side side;		/**< side being passed on (`lor`) */
 	enum oa_avoid_cmd pending;	/**< move commanded and not yet reported finished */
 	enum oa_avoid_fail fail;	/**< failure reason, ::OA_AVOID_FAIL_NONE until failed */
