@@ -6,7 +6,7 @@
   gen_luts.py --verify fw/core/lut         parse the committed C and recompute every entry in
                                            double precision, independently of the generator
 
-Tables (see fw/include/oa/lut.h):
+Tables (see fw/include/core/oa/lut.h):
   sin.c                 oa_lut_sin_x256[k] = round(256 sin(5k deg)), k = 0..18, clipped to 255
   recovery_thesis.c     the listing's desired-heading table (thesis appendix 3)
   recovery_hyperbola.c  desired heading atan(y^2 / c) of the approach path y = c / x,
