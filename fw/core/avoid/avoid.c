@@ -13,8 +13,8 @@
  *     IF NOT detected AND passedyet THEN RECOVER (abandoned on a new obstacle)
  *   UNTIL (NOT detected AND passedyet) OR NOT canpass
  *
- * One state variable, sm->entry (enum entry below), says where the next decision resumes; the
- * published sm->phase is derived from it (phase_of()) at the end of every step. decide()
+ * One state variable, sm->entry (enum entry below), says where the next decision resumes; go()
+ * is the one place it changes and publishes sm->phase = phase_of(sm->entry). decide()
  * dispatches on it to one helper per thesis routine (figure 8.2.2.1 and its neighbours):
  * left_or_right() (the REPEAT's LeftOrRight and TURNAGV's first turn), turnagv() (TESTTURN,
  * the further turns and the margin turns), advanceagv() and recover(). Each helper either

@@ -8,9 +8,7 @@
 
 #include "oa/err.h"
 
-#define VISION_MAX_ROWS_LOG2	8u
-#define VISION_MAX_FILTER_SHIFT 8u
-#define VISION_LAST_COL		(OA_VISION_WIDTH - 1u)
+#define VISION_LAST_COL (OA_VISION_WIDTH - 1u)
 
 void oa_vision_cfg_default(struct oa_vision_cfg *cfg)
 {
@@ -44,7 +42,8 @@ int oa_vision_template_check(const struct oa_vision_template *tmpl)
 
 int oa_vision_cfg_check(const struct oa_vision_cfg *cfg)
 {
-	if (cfg->rows_log2 > VISION_MAX_ROWS_LOG2 || cfg->filter_shift > VISION_MAX_FILTER_SHIFT) {
+	if (cfg->rows_log2 > OA_VISION_ROWS_LOG2_MAX ||
+	    cfg->filter_shift > OA_VISION_FILTER_SHIFT_MAX) {
 		return -OA_EINVAL;
 	}
 	if ((uint32_t)cfg->row0 + (1u << cfg->rows_log2) > OA_VISION_HEIGHT) {
@@ -93,7 +92,7 @@ int oa_vision_average(const uint8_t *lines, uint8_t rows_log2, uint8_t average[O
 	uint_fast16_t rows;
 	uint_fast16_t c;
 
-	if (rows_log2 > VISION_MAX_ROWS_LOG2) {
+	if (rows_log2 > OA_VISION_ROWS_LOG2_MAX) {
 		return -OA_EINVAL;
 	}
 	rows = (uint_fast16_t)(1u << rows_log2);
@@ -115,7 +114,7 @@ int oa_vision_lowpass(const uint8_t x[OA_VISION_WIDTH], uint8_t shift, uint8_t y
 	uint_fast16_t prev = 0u; /* y[-1] = 0 */
 	uint_fast16_t c;
 
-	if (shift > VISION_MAX_FILTER_SHIFT) {
+	if (shift > OA_VISION_FILTER_SHIFT_MAX) {
 		return -OA_EINVAL;
 	}
 	for (c = 0u; c < OA_VISION_WIDTH; c++) {

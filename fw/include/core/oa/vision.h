@@ -51,6 +51,10 @@ extern "C" {
 #define OA_VISION_ROW0_DEFAULT 246u
 /** @brief Default log2 of the number of letterbox rows (8 rows). */
 #define OA_VISION_ROWS_LOG2_DEFAULT 3u
+/** @brief Largest log2 of the letterbox row count (256 rows); checked by oa_vision_cfg_check(). */
+#define OA_VISION_ROWS_LOG2_MAX 8u
+/** @brief Largest low-pass shift k (a larger one could overflow the 16-bit accumulator). */
+#define OA_VISION_FILTER_SHIFT_MAX 8u
 /** @brief Default low-pass shift k: `y = (x + 3y) >> 2`. */
 #define OA_VISION_FILTER_SHIFT_DEFAULT 2u
 /** @brief Default left threshold: leftmost code column below 85 (55h) -> from the left. */
