@@ -196,7 +196,7 @@ static void report(struct oa_app *app)
 	r.from_left = app->scan.left;
 	r.from_centre = app->scan.centre;
 	r.from_right = app->scan.right;
-	oa_term_report(&app->term, &r);
+	oa_term_send_report(&app->term, &r);
 }
 
 static void enter(struct oa_app *app, enum oa_app_state state, uint32_t now_us)

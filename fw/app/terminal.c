@@ -119,7 +119,7 @@ static uint8_t low_byte(int32_t v)
 	return (uint8_t)((uint32_t)v & 0xFFu);
 }
 
-void oa_term_report(struct oa_terminal *t, const struct oa_term_report *r)
+void oa_term_send_report(struct oa_terminal *t, const struct oa_term_report *r)
 {
 	oa_term_message(t, OA_TERM_MSG_REPORT_TITLE);
 	oa_term_hex(t, low_byte(r->turnslog));

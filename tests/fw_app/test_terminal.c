@@ -75,7 +75,7 @@ static void term_status_report_is_the_listings_sequence(void)
 	struct oa_term_report r = {-5, 36, -432, 15, -10, true, false, true, true, false, false};
 
 	setup(true);
-	oa_term_report(&term, &r);
+	oa_term_send_report(&term, &r);
 	(void)oa_term_flush(&term);
 	/* turnslog -5 = FBh; 36 = 24h; -432 = FE50h; 15 = 0Fh; -10 = F6h */
 	EXPECT("\f\r\nAGV STATUS REPORT\r\n\r\nTurns made so far: \0$FB "

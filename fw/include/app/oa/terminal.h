@@ -139,7 +139,7 @@ void oa_term_bool(struct oa_terminal *t, bool value);
  * @param[in,out] t the terminal.
  * @param[in] r the values, in the listing's order.
  */
-void oa_term_report(struct oa_terminal *t, const struct oa_term_report *r);
+void oa_term_send_report(struct oa_terminal *t, const struct oa_term_report *r);
 
 /**
  * @brief Queue the learned feature parameters (m4, m4a..m4f with the values, m5).
