@@ -29,9 +29,11 @@ static uint8_t oe_bit(enum oa_hctl_motor m)
 	return m == OA_HCTL_MOTOR_A ? PC_BIT(OA_HCTL_PC_OEA) : PC_BIT(OA_HCTL_PC_OEB);
 }
 
+/* Port access goes through the PIA layer's checked calls; they cannot fail here, since
+ * oa_hctl_init() checked the PIA and every port below is a data port. */
 static void pc_write(struct oa_hctl *h)
 {
-	h->pia.ops->write(h->pia.ctx, OA_PIA_PORT_C, h->port_c);
+	(void)oa_pia_write(&h->pia, OA_PIA_PORT_C, h->port_c);
 }
 
 static void pc_clr(struct oa_hctl *h, uint8_t mask)
@@ -62,7 +64,7 @@ static void bus_address(struct oa_hctl *h, uint8_t reg)
 {
 	h->port_c = (uint8_t)(PC_IDLE & (uint8_t)~PC_BIT(OA_HCTL_PC_HOST8031));
 	pc_write(h);
-	h->pia.ops->write(h->pia.ctx, OA_PIA_PORT_B, reg);
+	(void)oa_pia_write(&h->pia, OA_PIA_PORT_B, reg);
 	pc_clr(h, PC_BIT(OA_HCTL_PC_ALE));
 	pc_set(h, PC_BIT(OA_HCTL_PC_ALE));
 }
@@ -71,7 +73,7 @@ static void bus_address(struct oa_hctl *h, uint8_t reg)
 static void bus_write(struct oa_hctl *h, enum oa_hctl_motor m, uint8_t value)
 {
 	pc_set(h, PC_BIT(OA_HCTL_PC_RW));
-	h->pia.ops->write(h->pia.ctx, OA_PIA_PORT_B, value);
+	(void)oa_pia_write(&h->pia, OA_PIA_PORT_B, value);
 	pc_clr(h, cs_bit(m));
 	pc_clr(h, PC_BIT(OA_HCTL_PC_RW));
 	pc_set(h, cs_bit(m));
@@ -81,7 +83,7 @@ static void bus_write(struct oa_hctl *h, enum oa_hctl_motor m, uint8_t value)
 /* readmc: buffers to read, CS pulse with R/W high, R/W low, OE low, port A, OE high. */
 static uint8_t bus_read(struct oa_hctl *h, enum oa_hctl_motor m)
 {
-	uint8_t v;
+	uint8_t v = 0u;
 
 	pc_clr(h, PC_BIT(OA_HCTL_PC_DDRWR));
 	pc_clr(h, cs_bit(m));
@@ -89,7 +91,7 @@ static uint8_t bus_read(struct oa_hctl *h, enum oa_hctl_motor m)
 	pc_set(h, cs_bit(m));
 	pc_clr(h, PC_BIT(OA_HCTL_PC_RW));
 	pc_clr(h, oe_bit(m));
-	v = h->pia.ops->read(h->pia.ctx, OA_PIA_PORT_A);
+	(void)oa_pia_read(&h->pia, OA_PIA_PORT_A, &v);
 	pc_set(h, oe_bit(m));
 	return v;
 }
@@ -145,16 +147,22 @@ static int write_pos_24(struct oa_hctl *h, enum oa_hctl_motor m, uint8_t r_msb, 
 	return 0;
 }
 
+int oa_hctl_cfg_check(const struct oa_hctl_cfg *cfg)
+{
+	if (cfg == NULL || cfg->accel_q8_8 > OA_HCTL_ACCEL_Q8_8_MAX ||
+	    cfg->max_vel_counts > OA_HCTL_MAX_VEL_COUNTS_MAX ||
+	    (cfg->status & OA_HCTL_STATUS_READ_ONLY_MASK) != 0u || cfg->tolerance_counts == 0u) {
+		return -OA_EINVAL;
+	}
+	return 0;
+}
+
 int oa_hctl_init(struct oa_hctl *h, const struct oa_pia *pia, const struct oa_hctl_cfg *cfg)
 {
 	int rc;
 
 	if (h == NULL || pia == NULL || pia->ops == NULL || pia->ops->write == NULL ||
-	    pia->ops->read == NULL || cfg == NULL) {
-		return -OA_EINVAL;
-	}
-	if (cfg->accel_q8_8 > 0x7FFFu || cfg->max_vel_counts > 0x7Fu ||
-	    (cfg->status & 0xF8u) != 0u || cfg->tolerance_counts == 0u) {
+	    pia->ops->read == NULL || oa_hctl_cfg_check(cfg) != 0) {
 		return -OA_EINVAL;
 	}
 	h->pia = *pia;
@@ -285,7 +293,7 @@ int oa_hctl_read_flags(struct oa_hctl *h, enum oa_hctl_motor m, uint8_t *flags)
 
 int oa_hctl_write_status(struct oa_hctl *h, enum oa_hctl_motor m, uint8_t status)
 {
-	if ((status & 0xF8u) != 0u) {
+	if ((status & OA_HCTL_STATUS_READ_ONLY_MASK) != 0u) {
 		return -OA_EINVAL;
 	}
 	return oa_hctl_write_reg(h, m, HCTL_REG_STATUS, status);
@@ -464,7 +472,7 @@ int oa_hctl_set_acceleration(struct oa_hctl *h, enum oa_hctl_motor m, uint16_t a
 	if (rc != 0) {
 		return rc;
 	}
-	if (accel_q8_8 > 0x7FFFu) {
+	if (accel_q8_8 > OA_HCTL_ACCEL_Q8_8_MAX) {
 		return -OA_EINVAL;
 	}
 	reg_write(h, m, HCTL_REG_ACCEL_MSB, (uint8_t)(accel_q8_8 >> 8));
@@ -479,7 +487,7 @@ int oa_hctl_set_max_velocity(struct oa_hctl *h, enum oa_hctl_motor m, uint8_t ve
 	if (rc != 0) {
 		return rc;
 	}
-	if (vel_counts > 0x7Fu) {
+	if (vel_counts > OA_HCTL_MAX_VEL_COUNTS_MAX) {
 		return -OA_EINVAL;
 	}
 	reg_write(h, m, HCTL_REG_MAX_VEL, vel_counts);
@@ -536,7 +544,7 @@ int oa_hctl_start_integral_velocity(struct oa_hctl *h, enum oa_hctl_motor m, uin
 	int32_t here = 0;
 	int rc = check(h, m);
 
-	if (rc == 0 && accel_q8_8 > 0x7FFFu) {
+	if (rc == 0 && accel_q8_8 > OA_HCTL_ACCEL_Q8_8_MAX) {
 		rc = -OA_EINVAL;
 	}
 	if (rc == 0) {
@@ -673,7 +681,7 @@ int oa_hctl_set_commutator(struct oa_hctl *h, enum oa_hctl_motor m,
 	if (rc != 0) {
 		return rc;
 	}
-	if (c == NULL || c->ring > 0x7Fu) {
+	if (c == NULL || c->ring > OA_HCTL_COMMUT_RING_MAX) {
 		return -OA_EINVAL;
 	}
 	reg_write(h, m, HCTL_REG_COMMUT_RING, c->ring);

@@ -31,6 +31,10 @@
 
 #include "oa/nav.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /** @brief The side to pass an obstacle on (the listing's `lor`, the Pascal `leftorright`). */
 enum oa_side {
 	OA_SIDE_LEFT = -1, /**< pass on the left: turn anticlockwise, heading grows */
@@ -85,8 +89,14 @@ enum oa_avoid_fail {
 	OA_AVOID_FAIL_INTERNAL = 6,	   /**< corrupt state (a loud default, never expected) */
 };
 
+/** @brief Largest oa_avoid_cfg::enough_advances (least: 1). */
+#define OA_AVOID_ENOUGH_ADVANCES_MAX 1000u
+/** @brief Largest oa_avoid_cfg::aisle_limit_u and oa_avoid_cfg::allowable_u, u (least: 1). */
+#define OA_AVOID_LIMIT_U_MAX 32000u
+
 /**
- * @brief Configuration; defaults (oa_avoid_cfg_default()) are the listing's.
+ * @brief Configuration; defaults (oa_avoid_cfg_default()) are the listing's; ranges are
+ *        checked by oa_avoid_cfg_check() only.
  *
  * Listing constants as read from the scanned appendix 3: `enough` 24h, `allowable` 50h,
  * `maxdeverror` 0FFFh. The Pascal model uses 15, 2 and 60 in its own screen units.
@@ -131,8 +141,8 @@ struct oa_avoid_out {
 struct oa_avoid {
 	const struct oa_avoid_cfg *cfg; /**< configuration, owned by the caller, not copied */
 	struct oa_nav nav;		/**< heading (`turnslog`) and deviation (`deverror`) */
-	enum oa_avoid_phase phase;	/**< current phase */
-	uint8_t entry;			/**< private: where the next decision resumes */
+	enum oa_avoid_phase phase;	/**< current phase, published from `entry`; read only */
+	uint8_t entry;			/**< private: the one state variable (phase is derived) */
 	enum oa_side side;		/**< side being passed on (`lor`) */
 	enum oa_avoid_cmd pending;	/**< move commanded and not yet reported finished */
 	enum oa_avoid_fail fail;	/**< failure reason, ::OA_AVOID_FAIL_NONE until failed */
@@ -239,5 +249,9 @@ const char *oa_avoid_fail_name(enum oa_avoid_fail fail);
  * @return a constant lower-case name ("idle", "turn", ...); "unknown" for another value.
  */
 const char *oa_avoid_phase_name(enum oa_avoid_phase phase);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* OA_AVOID_H */
