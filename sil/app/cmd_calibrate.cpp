@@ -10,6 +10,7 @@
 // the view, of --material (default painted). Everything runs in simulated time: 1 ms firmware
 // ticks, a frame every 25 ms, the motor board clocked at 2 MHz.
 #include "command.hpp"
+#include "common/units.hpp"
 #include "hw/motor_board.hpp"
 #include "render/render.hpp"
 #include "render/scenario_scene.hpp"
@@ -80,7 +81,7 @@ int run_calibrate(const calibrate_options &co)
 	const oa::sil::optics o = oa::sil::scenario_optics(sc);
 	const oa::sil::render_params rp = oa::sil::scenario_render_params(sc);
 	const oa::sil::pose2d pose{sc.vehicle_x_m, sc.vehicle_y_m,
-				   sc.vehicle_heading_deg * 3.14159265358979323846 / 180.0};
+				   oa::sil::units::deg_to_rad(sc.vehicle_heading_deg)};
 
 	// The plain board square to the view.
 	oa::sil::scene board;

@@ -6,6 +6,7 @@
 // (start pose, along its heading at host.speed_m_s) unless --pose says otherwise; the
 // auto-iris starts settled on that view.
 #include "command.hpp"
+#include "common/units.hpp"
 #include "render/plot.hpp"
 #include "render/render.hpp"
 #include "render/report.hpp"
@@ -92,7 +93,7 @@ int run_render(const render_options &ro)
 			throw usage_error("--pose needs X_M,Y_M,HEADING_DEG, got " +
 					  std::to_string(ro.pose.size()) + " values");
 		}
-		pose = {ro.pose[0], ro.pose[1], ro.pose[2] * 3.14159265358979323846 / 180.0};
+		pose = {ro.pose[0], ro.pose[1], oa::sil::units::deg_to_rad(ro.pose[2])};
 	}
 	const std::uint64_t seed = ro.seed >= 0 ? static_cast<std::uint64_t>(ro.seed) : sc.seed;
 	oa::sil::rendered_camera cam(o, rp, seed);

@@ -2,6 +2,8 @@
 // file-scope OA_SIL_COMMAND(...) so main.cpp needs no edit when a command is added.
 #pragma once
 
+#include "common/error.hpp"
+
 #include <CLI/CLI.hpp>
 
 #include <functional>
@@ -11,11 +13,7 @@
 
 namespace oa::sil {
 
-// Thrown for bad input (a file that cannot be read, a value out of range): main prints
-// "oa-sil: <message>" and exits 2.
-struct usage_error : std::runtime_error {
-	using std::runtime_error::runtime_error;
-};
+// Bad input throws usage_error (common/error.hpp): main prints "oa-sil: <message>", exits 2.
 
 // A registered command: its subcommand (owned by the app) and what runs it after parsing,
 // returning the process exit code.

@@ -1,4 +1,5 @@
 #include "camera/geometric.hpp"
+#include "common/units.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -9,7 +10,7 @@ namespace oa::sil {
 
 namespace {
 
-constexpr double pi = 3.14159265358979323846;
+using units::pi;
 constexpr double deg = pi / 180.0;
 constexpr double far_m = 50.0; // nothing beyond is seen
 

@@ -1,6 +1,7 @@
 # Emulators of the motor board: 8255 PIA, HCTL-1100, HOST/8031 mux, DC motor drives.
 # Written from the shared HCTL-1100/8255 reference; no firmware code inside.
 add_library(sil_hw STATIC pia8255.cpp hctl1100.cpp motor.cpp motor_board.cpp)
+target_link_libraries(sil_hw PUBLIC sil_common)
 oa_sil_library(sil_hw)
 
 # Benchmark (not a test): the step response and move durations of the listing's tuning.

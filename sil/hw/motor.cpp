@@ -1,4 +1,5 @@
 #include "hw/motor.hpp"
+#include "common/units.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +7,7 @@
 namespace oa::sil::hw {
 
 namespace {
-constexpr double two_pi = 6.283185307179586476925286766559;
+using units::two_pi;
 }
 
 dc_motor::dc_motor(const dc_motor_params &p) : params_(p)

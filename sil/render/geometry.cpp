@@ -1,4 +1,5 @@
 #include "render/geometry.hpp"
+#include "common/units.hpp"
 
 #include <algorithm>
 #include <limits>
@@ -7,7 +8,7 @@ namespace oa::sil::render_geom {
 
 namespace {
 
-constexpr double deg = 3.14159265358979323846 / 180.0;
+constexpr double deg = units::pi / 180.0;
 
 // Signed area (positive for counter-clockwise).
 double signed_area(const std::vector<std::array<double, 2>> &poly)

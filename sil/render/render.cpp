@@ -1,6 +1,7 @@
 // The structured-light renderer: see render.hpp for the model and sil/README.md for its
 // parameters and the numbers it gives.
 #include "render/render.hpp"
+#include "common/units.hpp"
 
 #include "render/geometry.hpp"
 
@@ -111,7 +112,7 @@ double code_mask_period_px(const optics &o, const render_params &p)
 		// The reference face is not lit at the letterbox: fall back to the ratio of the
 		// focal lengths, still a well-defined mask.
 		per_cam_px = (0.5 * p.projector_width_px /
-			      std::tan(0.5 * o.projector_hfov_deg * 3.14159265358979 / 180.0)) /
+			      std::tan(0.5 * o.projector_hfov_deg * units::pi / 180.0)) /
 			     g.fx();
 	}
 	return o.code_period_px * per_cam_px;

@@ -1,4 +1,5 @@
 #include "render/report.hpp"
+#include "common/units.hpp"
 
 #include "render/geometry.hpp"
 
@@ -14,7 +15,7 @@ using namespace render_geom;
 
 namespace {
 
-constexpr double rad_to_deg = 180.0 / 3.14159265358979323846;
+constexpr double rad_to_deg = 180.0 / units::pi;
 
 struct face_probe {
 	bool lit = false; // the ray meets the face above the floor, where the projector lights it

@@ -1,4 +1,5 @@
 #include "render/scenario_scene.hpp"
+#include "common/units.hpp"
 
 #include <cmath>
 #include <functional>
@@ -163,7 +164,7 @@ render_params scenario_render_params(const scenario &sc)
 
 pose2d host_drive_pose(const scenario &sc, double t_s)
 {
-	const double h = sc.vehicle_heading_deg * 3.14159265358979323846 / 180.0;
+	const double h = units::deg_to_rad(sc.vehicle_heading_deg);
 	const double d = sc.host_speed_m_s * t_s;
 	return {sc.vehicle_x_m + d * std::cos(h), sc.vehicle_y_m + d * std::sin(h), h};
 }

@@ -1,6 +1,7 @@
 // trajectory.png with OpenCV: world metres to pixels with x to the right and y (left of the
 // guide path) up, as a plan of the aisle is read.
 #include "report/trajectory.hpp"
+#include "common/units.hpp"
 #include "report/summary.hpp"
 
 #include <opencv2/core.hpp>
@@ -17,7 +18,7 @@ namespace {
 
 constexpr int shift_bits = 4; // sub-pixel precision of the drawing calls
 constexpr double sub = 1 << shift_bits;
-constexpr double pi = 3.14159265358979323846;
+using units::pi;
 const int font = cv::FONT_HERSHEY_SIMPLEX;
 
 const cv::Scalar ink(40, 40, 40);

@@ -1,6 +1,7 @@
 // Scenario files: JSON text -> schema check (schema.json) -> struct scenario, with the checks a
 // schema cannot express (motion times increasing, convex polygons, start inside the aisle).
 #include "scenario/scenario.hpp"
+#include "common/units.hpp"
 #include "scenario/schema_validator.hpp"
 
 #include <algorithm>
@@ -15,7 +16,7 @@ extern const char *const scenario_schema_text; // schema_text.cpp, generated fro
 namespace {
 
 using ojson = nlohmann::ordered_json;
-constexpr double pi = 3.14159265358979323846;
+using units::pi;
 
 [[noreturn]] void fail(const std::string &source, const std::string &msg)
 {

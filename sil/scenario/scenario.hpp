@@ -10,7 +10,7 @@
 // file and here (the simulation converts); heading anticlockwise positive.
 #pragma once
 
-#include "app/command.hpp"
+#include "common/error.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -23,12 +23,7 @@
 
 namespace oa::sil {
 
-// Bad scenario input: a file that cannot be read, malformed JSON, a schema violation, a fault
-// kind not supported yet, or an override name the simulation does not know. The message names
-// the file and the JSON path; oa-sil maps it to exit code 2.
-struct scenario_error : usage_error {
-	using usage_error::usage_error;
-};
+// Bad scenario input throws scenario_error (common/error.hpp), naming the file and JSON path.
 
 using point2 = std::array<double, 2>; // {x_m, y_m}
 

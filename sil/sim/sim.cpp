@@ -15,6 +15,7 @@
 #include "sim/sim.hpp"
 
 #include "camera/geometric.hpp"
+#include "common/units.hpp"
 #include "host/host.hpp"
 #include "hw/motor_board.hpp"
 #include "render/render.hpp"
@@ -164,7 +165,7 @@ run_result run_scenario(const scenario &sc, const run_options &opt)
 	host_params hp;
 	hp.speed_m_s = sc.host_speed_m_s;
 	hp.track_m = vp.track_m;
-	hp.counts_per_m = vp.counts_per_wheel_rev() / (3.14159265358979323846 * vp.wheel_diameter_m);
+	hp.counts_per_m = vp.counts_per_wheel_rev() / (units::pi * vp.wheel_diameter_m);
 	host_follower host(hp);
 	const double pickup_ahead_m = hp.pickup_x_m;
 

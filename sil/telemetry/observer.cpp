@@ -1,5 +1,6 @@
 // Sample -> LCM message conversions and the telemetry observer.
 #include "telemetry/observer.hpp"
+#include "common/units.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -12,7 +13,7 @@ namespace oa::telemetry {
 
 namespace {
 
-constexpr double rad_to_deg = 180.0 / 3.14159265358979323846;
+constexpr double rad_to_deg = 180.0 / oa::sil::units::pi;
 
 int16_t to_i16(int v)
 {

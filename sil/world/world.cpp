@@ -1,4 +1,5 @@
 #include "world/world.hpp"
+#include "common/units.hpp"
 
 #include <box2d/box2d.h>
 
@@ -11,7 +12,7 @@ namespace oa::sil {
 
 namespace {
 
-constexpr double pi = 3.14159265358979323846;
+using units::pi;
 constexpr double deg = pi / 180.0;
 constexpr int cylinder_sides = 32;
 constexpr std::uintptr_t tag_vehicle = 1;

@@ -2,6 +2,7 @@
 // renders every 25 ms) and the whole frame (oa-sil render), for a few scenes. Prints numbers;
 // the figures are reported in sil/README.md ("Structured-light renderer").
 //   bench_render [FRAMES]
+#include "common/units.hpp"
 #include "render/render.hpp"
 
 #include <ctime>
@@ -53,7 +54,7 @@ int main(int argc, char **argv)
 	aisle.solids.push_back(box(0.0, -1.55, 20.0, 0.1, 2.0, "painted", "text"));
 	solid cyl;
 	for (int i = 0; i < 32; ++i) {
-		const double a = 2.0 * 3.14159265358979 * i / 32.0;
+		const double a = oa::sil::units::two_pi * i / 32.0;
 		cyl.footprint_m.push_back({3.0 + 0.15 * std::cos(a), -0.3 + 0.15 * std::sin(a)});
 	}
 	cyl.height_m = 0.9;

@@ -4,6 +4,7 @@
 // Golden values are hand computations from the default optics (sil/camera/camera.hpp), written
 // out next to each check; the measured code period comes from the firmware's turning points,
 // not from the renderer's own mask arithmetic.
+#include "common/units.hpp"
 #include "render/geometry.hpp"
 #include "render/render.hpp"
 #include "render/report.hpp"
@@ -23,7 +24,7 @@ using namespace oa::sil;
 
 namespace {
 
-constexpr double pi = 3.14159265358979323846;
+using oa::sil::units::pi;
 
 // A box in front of the unit (vehicle at the origin heading +x): its near face `dist_m` ahead
 // of the camera, `half_width_m` either side of the centre line.

@@ -2,6 +2,7 @@
 // telemetry observer and sinks, so the lcm-spy and oa-plot tests do not need a whole run.
 // The vehicle drives along x at 0.1 m/s, swerves left round a box and back (a sine bump), the
 // scans show a code block moving across the view, the motors count up. Not a simulation.
+#include "common/units.hpp"
 #include "telemetry/observer.hpp"
 
 #include <CLI/CLI.hpp>
@@ -40,11 +41,11 @@ int main(int argc, char **argv)
 		int32_t step = 0;
 		for (int64_t t = 0; t <= end_us; t += 5000, ++step) {
 			const double ts = static_cast<double>(t) * 1e-6;
-			const double bump = (ts > 2.0 && ts < 8.0) ? 0.4 * std::sin((ts - 2.0) * M_PI / 6.0) : 0.0;
+			const double bump = (ts > 2.0 && ts < 8.0) ? 0.4 * std::sin((ts - 2.0) * oa::sil::units::pi / 6.0) : 0.0;
 			if (t % 20000 == 0) {
 				oa::sil::truth_sample s;
 				s.utime = t;
-				s.pose = {0.1 * ts, bump, bump > 0 ? 0.3 * std::cos((ts - 2.0) * M_PI / 6.0) : 0.0};
+				s.pose = {0.1 * ts, bump, bump > 0 ? 0.3 * std::cos((ts - 2.0) * oa::sil::units::pi / 6.0) : 0.0};
 				s.speed_m_s = 0.1;
 				s.wheel_speed_m_s = {0.1 - 0.02 * bump, 0.1 + 0.02 * bump};
 				s.obstacle_in_light = ts > 1.5 && ts < 3.0;

@@ -1,4 +1,5 @@
 // Telemetry sinks, the log reader and the sample -> message conversions.
+#include "common/units.hpp"
 #include "telemetry/observer.hpp"
 #include "telemetry/serial_pty.hpp"
 #include "telemetry/telemetry.hpp"
@@ -198,9 +199,9 @@ TEST(TelemetryConvert, ScanCodesAreSortedWithLeftmostAndRightmost)
 TEST(TelemetryConvert, TruthHeadingsAreDegreesAnticlockwise)
 {
 	oa::sil::truth_sample s;
-	s.pose = {1.5, -0.25, 3.14159265358979323846 / 2};
-	s.yaw_rate_rad_s = -3.14159265358979323846;
-	s.obstacle_poses = {{3.0, 0.05, 3.14159265358979323846 / 4}};
+	s.pose = {1.5, -0.25, oa::sil::units::pi / 2};
+	s.yaw_rate_rad_s = -oa::sil::units::pi;
+	s.obstacle_poses = {{3.0, 0.05, oa::sil::units::pi / 4}};
 	const auto m = to_msg(s);
 	EXPECT_DOUBLE_EQ(m.x_m, 1.5);
 	EXPECT_DOUBLE_EQ(m.y_m, -0.25);

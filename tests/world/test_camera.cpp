@@ -1,5 +1,6 @@
 // The geometric camera, checked against DESIGN.md section 4's geometry and against the
 // firmware's own vision pipeline (fw/core/vision) reading the frame through the sil board.
+#include "common/units.hpp"
 #include "camera/geometric.hpp"
 
 extern "C" {
@@ -178,7 +179,7 @@ TEST(GeometricCamera, VehicleHeadingTurnsTheView)
 	// degree half field
 	const scene s = box_ahead(1.0, 0.2);
 	pose2d p;
-	p.heading_rad = 30.0 * 3.14159265358979 / 180.0;
+	p.heading_rad = oa::sil::units::deg_to_rad(30.0);
 	EXPECT_EQ(lit_letterbox_columns(s, p, optics{}), 0);
 }
 

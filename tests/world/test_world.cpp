@@ -1,5 +1,6 @@
 // The Box2D world and vehicle: straight running, the TURN constant, slip and mismatch,
 // moving obstacles, contacts. Golden values are hand computed from DESIGN.md section 4.
+#include "common/units.hpp"
 #include "world/world.hpp"
 
 #include <gtest/gtest.h>
@@ -11,7 +12,7 @@ using namespace oa::sil;
 
 namespace {
 
-constexpr double pi = 3.14159265358979323846;
+using oa::sil::units::pi;
 
 double counts(const world &w, int i)
 {

@@ -1,0 +1,234 @@
+// The referee (sil/sim/referee.hpp): outcome, events and metrics of a run from its samples.
+#include "sim/referee.hpp"
+
+#include "world/world.hpp"
+
+#include <cmath>
+#include <sstream>
+
+namespace oa::sil {
+
+namespace {
+
+constexpr std::int64_t settle_after_rejoin_us = 3'000'000;
+constexpr std::int64_t halt_confirm_us = 2'000'000;
+
+std::string fmt(double v, int prec = 3)
+{
+	std::ostringstream s;
+	s.setf(std::ios::fixed);
+	s.precision(prec);
+	s << v;
+	return s.str();
+}
+
+} // namespace
+
+referee::referee(const world &w, std::size_t obstacles, double front_m, double host_range_m,
+		 observer *obs)
+	: w_(w), obstacles_(obstacles), front_m_(front_m), host_range_m_(host_range_m), obs_(obs)
+{
+}
+
+void referee::emit(std::int64_t t_us, const std::string &kind, const std::string &detail)
+{
+	res_.events.push_back({static_cast<double>(t_us) * 1e-6, kind, detail});
+	if (obs_ != nullptr) {
+		obs_->on_event({t_us, kind, detail});
+	}
+}
+
+void referee::add_marker(marker_kind k, std::int64_t t_us, double x, double y)
+{
+	res_.markers.push_back({k, static_cast<double>(t_us) * 1e-6, x, y});
+}
+
+drive_phase referee::phase_now() const
+{
+	if (!fw_holds_) {
+		return stranded_ ? drive_phase::stopped : drive_phase::host;
+	}
+	if (st_.halted_cannot_pass || st_.halted_fault) {
+		return drive_phase::stopped;
+	}
+	if (st_.recovering) {
+		return drive_phase::recovering;
+	}
+	if (st_.poll_active) {
+		return drive_phase::polling;
+	}
+	return drive_phase::avoiding;
+}
+
+// Whether any obstacle (not a wall: the scene lists the obstacles first) still lies ahead of
+// the vehicle's front, so the run goes on after a rejoin.
+bool referee::obstacle_ahead(const pose2d &p) const
+{
+	const scene s = w_.scene_now();
+	const double c = std::cos(p.heading_rad);
+	const double sn = std::sin(p.heading_rad);
+	for (size_t k = 0; k < obstacles_ && k < s.solids.size(); ++k) {
+		for (const auto &q : s.solids[k].footprint_m) {
+			const double ahead = (q[0] - p.x_m) * c + (q[1] - p.y_m) * sn;
+			if (ahead > -front_m_) {
+				return true;
+			}
+		}
+	}
+	return false;
+}
+
+void referee::on_light(std::int64_t t_us, int lit_columns, const pose2d &pose)
+{
+	const bool now_in_light = lit_columns > 0;
+	if (now_in_light && t_in_light_ < 0) {
+		t_in_light_ = t_us;
+		emit(t_us, "obstacle_in_light", std::to_string(lit_columns) + " letterbox columns lit");
+		add_marker(marker_kind::first_seen, t_us, pose.x_m, pose.y_m);
+	}
+	in_light_ = now_in_light;
+}
+
+void referee::on_drives(std::int64_t t_us, bool host_bus_now, const std::array<bool, 2> &profile,
+			const pose2d &pose)
+{
+	if (host_had_bus_ && !host_bus_now) {
+		fw_holds_ = true;
+		if (t_taken_first_ < 0) {
+			t_taken_first_ = t_us;
+		}
+		if (!in_light_) {
+			++res_.false_detections;
+		}
+		emit(t_us, "drives_taken", in_light_ ? "obstacle in the light" : "no obstacle in the light");
+		add_marker(marker_kind::drives_taken, t_us, pose.x_m, pose.y_m);
+	} else if (!host_had_bus_ && host_bus_now && fw_holds_) {
+		fw_holds_ = false;
+		emit(t_us, "drives_given", "deviation " + fmt(pose.y_m) + " m");
+		add_marker(marker_kind::drives_given, t_us, pose.x_m, pose.y_m);
+	}
+	host_had_bus_ = host_bus_now;
+	// first avoidance motor command: a profiled move started while the unit holds the drives
+	for (unsigned i = 0; i < 2; ++i) {
+		if (fw_holds_ && profile[i] && !prev_profile_[i] && t_avoid_cmd_ < 0) {
+			t_avoid_cmd_ = t_us;
+			emit(t_us, "avoid_command", "first TURN/ADVANCE move");
+		}
+		prev_profile_[i] = profile[i];
+	}
+}
+
+void referee::on_host(std::int64_t t_us, host_event ev, const pose2d &pose, double pickup_y_m)
+{
+	switch (ev) {
+	case host_event::none:
+		return;
+	case host_event::reacquired:
+		t_reacquired_ = t_us;
+		rejoined_once_ = true;
+		dev_at_reacquire_ = pose.y_m;
+		emit(t_us, to_string(ev), "deviation " + fmt(pose.y_m) + " m");
+		add_marker(marker_kind::host_reacquired, t_us, pose.x_m, pose.y_m);
+		return;
+	case host_event::stranded:
+	case host_event::lost_wire:
+		stranded_ = true;
+		emit(t_us, to_string(ev),
+		     "pick-up " + fmt(pickup_y_m) + " m from the wire (range " + fmt(host_range_m_, 2) +
+			     " m)");
+		add_marker(marker_kind::halted, t_us, pose.x_m, pose.y_m);
+		return;
+	case host_event::started:
+	case host_event::handed_over:
+		emit(t_us, to_string(ev), "");
+		return;
+	}
+}
+
+void referee::on_pose(std::int64_t t_us, const pose2d &p, bool trail_sample)
+{
+	if (std::fabs(p.y_m) > std::fabs(max_dev_)) {
+		max_dev_ = p.y_m;
+	}
+	if (trail_sample) {
+		res_.trail.push_back({static_cast<double>(t_us) * 1e-6, p.x_m, p.y_m, p.heading_rad,
+				      phase_now()});
+	}
+}
+
+bool referee::decide(std::int64_t t_us, const pose2d &p, bool host_following)
+{
+	if (w_.in_contact()) {
+		const contact_record &cr = w_.contacts().front();
+		outcome_ = run_outcome::collision;
+		res_.collision = true;
+		emit(t_us, "collision", cr.detail);
+		add_marker(marker_kind::collision, t_us, cr.where_m[0], cr.where_m[1]);
+		decided_ = true;
+		return true;
+	}
+	if (fw_holds_ && (st_.halted_cannot_pass || st_.halted_fault)) {
+		if (halted_since_ < 0) {
+			halted_since_ = t_us;
+			emit(t_us, st_.halted_cannot_pass ? "cannot_pass" : "fault", st_.fail_reason);
+			add_marker(marker_kind::halted, t_us, p.x_m, p.y_m);
+		} else if (t_us - halted_since_ >= halt_confirm_us) {
+			outcome_ = st_.halted_cannot_pass ? run_outcome::halted_cannot_pass
+							  : run_outcome::halted_fault;
+			decided_ = true;
+			return true;
+		}
+	} else {
+		halted_since_ = -1;
+	}
+	if (stranded_ && t_end_request_ < 0) {
+		t_end_request_ = t_us + halt_confirm_us;
+	}
+	if (rejoined_once_ && !fw_holds_ && t_end_request_ < 0 && host_following &&
+	    !obstacle_ahead(p)) {
+		t_end_request_ = t_us + settle_after_rejoin_us;
+	}
+	return t_end_request_ >= 0 && t_us >= t_end_request_;
+}
+
+run_result referee::finish(std::int64_t t_us, const pose2d &pend)
+{
+	run_outcome outcome = outcome_;
+	if (!decided_) {
+		if (t_taken_first_ < 0) {
+			outcome = stranded_ ? run_outcome::halted_fault : run_outcome::no_obstacle;
+		} else if (stranded_) {
+			outcome = run_outcome::halted_fault;
+		} else if (rejoined_once_ && !fw_holds_) {
+			outcome = run_outcome::rejoined;
+		} else {
+			outcome = run_outcome::timeout;
+			emit(t_us, "timeout", "the unit still holds the drives");
+		}
+	}
+	run_result res = std::move(res_);
+	res.outcome = outcome;
+	res.host_reacquired = rejoined_once_;
+	if (t_taken_first_ >= 0) {
+		res.first_detection_s = static_cast<double>(t_taken_first_) * 1e-6;
+	}
+	if (t_in_light_ >= 0 && t_taken_first_ >= t_in_light_) {
+		res.detection_response_s = static_cast<double>(t_taken_first_ - t_in_light_) * 1e-6;
+	}
+	if (t_in_light_ >= 0 && t_avoid_cmd_ >= t_in_light_) {
+		res.avoidance_response_s = static_cast<double>(t_avoid_cmd_ - t_in_light_) * 1e-6;
+	}
+	res.final_deviation_m = dev_at_reacquire_ ? *dev_at_reacquire_ : pend.y_m;
+	res.max_deviation_m = max_dev_;
+	if (t_reacquired_ >= 0 && t_taken_first_ >= 0) {
+		res.rejoin_time_s = static_cast<double>(t_reacquired_ - t_taken_first_) * 1e-6;
+	}
+	res.turns = st_.turns;
+	res.advances = st_.advances;
+	res.scans = st_.scans;
+	res.sim_time_s = static_cast<double>(t_us) * 1e-6;
+	res.trail.push_back({res.sim_time_s, pend.x_m, pend.y_m, pend.heading_rad, phase_now()});
+	return res;
+}
+
+} // namespace oa::sil

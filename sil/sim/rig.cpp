@@ -1,0 +1,62 @@
+// The rig (sil/sim/rig.hpp): the firmware on the sil board over the motor-board emulator.
+#include "sim/rig.hpp"
+
+#include "hw/pia_adapter.hpp"
+#include "world/vehicle.hpp"
+
+#include <stdexcept>
+
+namespace oa::sil {
+
+namespace {
+constexpr std::uint32_t motor_chunk_clocks = 100; // one PWM period of the HCTL-1100
+} // namespace
+
+hw::motor_board_params rig_motor_board_params(const vehicle_params &vp)
+{
+	hw::motor_board_params mbp;
+	mbp.chunk_clocks = motor_chunk_clocks;
+	mbp.motor.gear_ratio = vp.gear_ratio;
+	mbp.motor.encoder_lines = static_cast<int>(vp.encoder_counts_per_rev / 4.0 + 0.5);
+	return mbp;
+}
+
+rig::rig(const hw::motor_board_params &mbp, const firmware_config &cfg, oa_board_sil_tap_fn tap,
+	 void *tap_ctx)
+	: mb_(std::make_unique<hw::motor_board>(mbp)), board_(std::make_unique<oa_board_sil>())
+{
+	const oa_pia downstream = hw::make_pia(*mb_);
+	if (oa_board_sil_init(board_.get(), &downstream, tap, tap_ctx) != 0) {
+		throw std::logic_error("rig: the sil board did not initialise");
+	}
+	fw_ = make_firmware(board_.get(), cfg);
+}
+
+bool rig::offer_frame(const frame &fr)
+{
+	return oa_board_sil_capture(board_.get(), fr.px.data()) == 0;
+}
+
+bool rig::frozen() const
+{
+	return oa_board_sil_is_frozen(board_.get());
+}
+
+void rig::step_firmware(std::uint32_t now_us)
+{
+	oa_board_sil_tick(board_.get(), now_us);
+	fw_->step(now_us);
+}
+
+bool rig::serial_feed(std::uint8_t byte)
+{
+	return oa_board_sil_serial_feed(board_.get(), byte) == 0;
+}
+
+int rig::serial_take()
+{
+	const int c = oa_board_sil_serial_take(board_.get());
+	return c >= 0 ? c : -1;
+}
+
+} // namespace oa::sil
