@@ -11,10 +11,10 @@
 // ticks, a frame every 25 ms, the motor board clocked at 2 MHz.
 #include "command.hpp"
 #include "common/units.hpp"
-#include "hw/motor_board.hpp"
 #include "render/render.hpp"
 #include "render/scenario_scene.hpp"
 #include "scenario/scenario.hpp"
+#include "sim/rig.hpp"
 
 // C headers where a function shares its struct's name (oa_app_counts): fine in C, a -Wshadow
 // warning in C++.
@@ -22,7 +22,6 @@
 #pragma GCC diagnostic ignored "-Wshadow"
 extern "C" {
 #include "oa/app.h"
-#include "oa_board_sil.h"
 }
 #pragma GCC diagnostic pop
 
@@ -42,16 +41,6 @@ struct calibrate_options {
 	bool json = false;
 	bool hide_dialogue = false;
 };
-
-void bus_write(void *ctx, enum oa_pia_port port, std::uint8_t v)
-{
-	static_cast<oa::sil::hw::motor_board *>(ctx)->cpu_write(static_cast<unsigned>(port), v);
-}
-
-std::uint8_t bus_read(void *ctx, enum oa_pia_port port)
-{
-	return static_cast<oa::sil::hw::motor_board *>(ctx)->cpu_read(static_cast<unsigned>(port));
-}
 
 // Printable form of the terminal's bytes: CR dropped, NUL delimiters dropped.
 std::string printable(const std::string &raw)
@@ -100,23 +89,10 @@ int run_calibrate(const calibrate_options &co)
 		board.solids.push_back(b);
 	}
 
-	oa::sil::hw::motor_board mb;
-	auto sil_board = std::make_unique<oa_board_sil>();
-	const oa_board_sil_bus bus = {bus_write, bus_read, &mb};
-	if (oa_board_sil_init(sil_board.get(), &bus, nullptr, nullptr) != 0) {
-		throw std::runtime_error("calibrate: the sil board did not initialise");
-	}
-	oa_app_cfg cfg;
-	oa_app_cfg_default(&cfg);
-	cfg.boot_dialogue = true;
-	oa_app_board hw{};
-	hw.pia = oa_board_sil_pia(sil_board.get());
-	hw.fs = oa_board_sil_framestore(sil_board.get());
-	hw.serial = oa_board_sil_serial(sil_board.get());
-	auto app = std::make_unique<oa_app>();
-	if (oa_app_init(app.get(), &cfg, &hw) != 0) {
-		throw std::runtime_error("calibrate: the firmware did not initialise");
-	}
+	// The firmware's own defaults, the learning-sequence offer on (the motor board idles).
+	oa::sil::rig rig(oa::sil::hw::motor_board_params{},
+			 oa::sil::firmware_config{"calibrate", {{"boot_dialogue", 1.0}}});
+	const oa_app *app = &rig.fw().app();
 
 	oa::sil::rendered_camera cam(o, rp, sc.seed);
 	oa::sil::frame fr;
@@ -127,36 +103,34 @@ int run_calibrate(const calibrate_options &co)
 	std::int64_t t_us = 0;
 	int result = -1; // 0 learned, 1 rejected
 	for (; t_us < end_us && result < 0; t_us += 1000) {
-		if (t_us % 25000 == 0 && !oa_board_sil_is_frozen(sil_board.get())) {
+		if (t_us % 25000 == 0 && !rig.frozen()) {
 			cam.render(board, pose, static_cast<double>(t_us) * 1e-6, o.letterbox_row0,
 				   o.letterbox_row0 + o.letterbox_rows - 1, fr);
-			oa_board_sil_capture(sil_board.get(), fr.px.data());
+			rig.offer_frame(fr);
 		}
-		const auto now32 = static_cast<std::uint32_t>(t_us);
-		oa_board_sil_tick(sil_board.get(), now32);
-		oa_app_step(app.get(), now32);
-		mb.advance_clock(2000);
-		for (int c; (c = oa_board_sil_serial_take(sil_board.get())) >= 0;) {
+		rig.step_firmware(static_cast<std::uint32_t>(t_us));
+		rig.motors().advance_clock(2000);
+		for (int c; (c = rig.serial_take()) >= 0;) {
 			dialogue += static_cast<char>(c);
 			since_key += static_cast<char>(c);
 		}
-		const auto state = oa_app_get_state(app.get());
+		const auto state = oa_app_get_state(app);
 		if (!sent_any && state == OA_APP_STATE_OFFER &&
 		    since_key.find("Press 'Q' Now") != std::string::npos) {
-			oa_board_sil_serial_feed(sil_board.get(), 'L');
+			rig.serial_feed('L');
 			dialogue += "[installer types L]";
 			since_key.clear();
 			sent_any = true;
 		} else if (sent_any && !sent_c && state == OA_APP_STATE_POSITION &&
 			   since_key.find("Press 'C' To Continue") != std::string::npos) {
-			oa_board_sil_serial_feed(sil_board.get(), 'C');
+			rig.serial_feed('C');
 			dialogue += "[installer types C]";
 			since_key.clear();
 			sent_c = true;
 		} else if (sent_c && state != OA_APP_STATE_LEARN &&
 			   state != OA_APP_STATE_POSITION) {
 			uint32_t seq = 0;
-			const auto ev = oa_app_last_event(app.get(), &seq);
+			const auto ev = oa_app_last_event(app, &seq);
 			if (ev == OA_APP_EVENT_LEARNED || ev == OA_APP_EVENT_LEARN_FAILED) {
 				// Let the terminal drain the rest of the report.
 				if (since_key.find("continue") != std::string::npos ||
@@ -169,7 +143,7 @@ int run_calibrate(const calibrate_options &co)
 	if (result < 0) {
 		throw std::runtime_error("calibrate: the firmware's learning sequence did not finish "
 					 "within 30 s of simulated time (state " +
-					 std::string(oa_app_state_name(oa_app_get_state(app.get()))) +
+					 std::string(oa_app_state_name(oa_app_get_state(app))) +
 					 ")");
 	}
 	const oa_vision_template &t = app->vision.tmpl;

@@ -22,21 +22,21 @@ constexpr double metres_per_u = 0.05 / 256.0; // 1 u = ADVANCE / 256
 
 class app_firmware : public firmware {
 public:
-	app_firmware(oa_board_sil *board, const scenario &sc)
+	app_firmware(oa_board_sil *board, const firmware_config &cfg)
 	{
 		oa_app_cfg_default(&cfg_);
-		for (const auto &kv : firmware_overrides(sc)) {
-			set(kv.first, kv.second, sc.source);
+		for (const auto &kv : cfg.fields) {
+			set(kv.first, kv.second, cfg.source);
 		}
 		if (oa_app_cfg_check(&cfg_) != 0) {
-			throw scenario_error(sc.source +
+			throw scenario_error(cfg.source +
 					     ": overrides.fw: the firmware rejects this combination "
 					     "of configuration values");
 		}
 		const oa_app_board hw = {oa_board_sil_pia(board), oa_board_sil_framestore(board),
 					 oa_board_sil_serial(board)};
 		if (oa_app_init(&app_, &cfg_, &hw) != 0) {
-			throw scenario_error(sc.source + ": the firmware refused to start");
+			throw scenario_error(cfg.source + ": the firmware refused to start");
 		}
 	}
 
@@ -114,6 +114,8 @@ public:
 		return true;
 	}
 
+	const oa_app &app() const override { return app_; }
+
 private:
 	void set(const std::string &name, double value, const std::string &source)
 	{
@@ -174,9 +176,19 @@ std::vector<std::pair<std::string, double>> firmware_overrides(const scenario &s
 	return out;
 }
 
+firmware_config firmware_config_of(const scenario &sc)
+{
+	return {sc.source, firmware_overrides(sc)};
+}
+
+std::unique_ptr<firmware> make_firmware(oa_board_sil *board, const firmware_config &cfg)
+{
+	return std::make_unique<app_firmware>(board, cfg);
+}
+
 std::unique_ptr<firmware> make_firmware(oa_board_sil *board, const scenario &sc)
 {
-	return std::make_unique<app_firmware>(board, sc);
+	return make_firmware(board, firmware_config_of(sc));
 }
 
 } // namespace oa::sil

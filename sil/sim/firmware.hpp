@@ -7,6 +7,7 @@
 
 extern "C" {
 #include "oa_board_sil.h"
+struct oa_app;
 }
 
 #include <cstdint>
@@ -42,6 +43,15 @@ public:
 	// The last scan, if one completed in the last step (for the observer).
 	virtual bool take_scan(scan_sample &out) = 0;
 	virtual bool take_avoid(avoid_sample &out) = 0;
+	// The firmware's state, for its read-only accessors (oa/app.h: oa_app_get_state(), ...).
+	virtual const oa_app &app() const = 0;
+};
+
+// A firmware configuration: oa_app_cfg_set() names and values, applied in order to
+// oa_app_cfg_default(); `source` names the file in error messages.
+struct firmware_config {
+	std::string source;
+	std::vector<std::pair<std::string, double>> fields;
 };
 
 // The harness's firmware configuration for a scenario as oa_app_cfg_set() names and values,
@@ -50,10 +60,14 @@ public:
 // order. make_firmware() configures exactly this; a replay of a run's inputs (the target's
 // golden vectors) must configure the same.
 std::vector<std::pair<std::string, double>> firmware_overrides(const scenario &sc);
+// firmware_overrides(sc), named after sc.source.
+firmware_config firmware_config_of(const scenario &sc);
 
-// The firmware on the board, configured from the scenario (aisle limit from "aisle",
-// overrides.fw applied by name). Throws scenario_error naming "overrides.fw.<name>" for a
-// name or value the firmware's configuration table rejects.
+// The firmware on the board, configured by `cfg`. Throws scenario_error naming
+// "<source>: overrides.fw.<name>" for a name or value the firmware's configuration table
+// rejects, or when it rejects the combination.
+std::unique_ptr<firmware> make_firmware(oa_board_sil *board, const firmware_config &cfg);
+// The firmware on the board, configured from the scenario (firmware_config_of(sc)).
 std::unique_ptr<firmware> make_firmware(oa_board_sil *board, const scenario &sc);
 
 } // namespace oa::sil

@@ -20,7 +20,7 @@
 #include "hw/motor_board.hpp"
 #include "render/render.hpp"
 #include "render/scenario_scene.hpp"
-#include "sim/firmware.hpp"
+#include "sim/rig.hpp"
 #include "world/world.hpp"
 
 #include <algorithm>
@@ -38,7 +38,6 @@ constexpr std::int64_t tick_us = 1000;	     // firmware and physics
 constexpr std::int64_t frame_us = 25000;     // 40 frames/s
 constexpr std::int64_t trail_us = 20000;     // trail sample
 constexpr std::uint64_t clocks_per_tick = 2000; // 2 MHz
-constexpr std::uint32_t motor_chunk_clocks = 100; // one PWM period of the HCTL-1100
 // World wheel 0 is the left wheel; the listing's motor A (chip 0) drives the right wheel.
 constexpr unsigned chip_of_wheel[2] = {1, 0};
 constexpr std::int64_t settle_after_rejoin_us = 3'000'000;
@@ -73,16 +72,6 @@ private:
 void tap_to_observer(void *ctx, const oa_board_sil_io *io)
 {
 	static_cast<observer *>(ctx)->on_fw_io(*io);
-}
-
-void board_bus_write(void *ctx, enum oa_pia_port port, std::uint8_t v)
-{
-	static_cast<hw::motor_board *>(ctx)->cpu_write(static_cast<unsigned>(port), v);
-}
-
-std::uint8_t board_bus_read(void *ctx, enum oa_pia_port port)
-{
-	return static_cast<hw::motor_board *>(ctx)->cpu_read(static_cast<unsigned>(port));
 }
 
 std::unique_ptr<camera> make_camera(const scenario &sc, const optics &o, std::uint64_t seed)
@@ -148,19 +137,11 @@ run_result run_scenario(const scenario &sc, const run_options &opt)
 		throw scenario_error(sc.source + ": " + e.what());
 	}
 
-	hw::motor_board_params mbp;
-	// motors stepped once per PWM period (50 us): the duty averages exactly over it
-	mbp.chunk_clocks = motor_chunk_clocks;
-	mbp.motor.gear_ratio = vp.gear_ratio;
-	mbp.motor.encoder_lines = static_cast<int>(vp.encoder_counts_per_rev / 4.0 + 0.5);
-	hw::motor_board mb(mbp);
+	rig r(rig_motor_board_params(vp), firmware_config_of(sc),
+	      opt.obs != nullptr ? tap_to_observer : nullptr, opt.obs);
+	hw::motor_board &mb = r.motors();
 	board_host_bus host_bus(mb);
-
-	auto board = std::make_unique<oa_board_sil>();
-	const oa_board_sil_bus bus = {board_bus_write, board_bus_read, &mb};
-	oa_board_sil_init(board.get(), &bus, opt.obs != nullptr ? tap_to_observer : nullptr,
-			  opt.obs);
-	std::unique_ptr<firmware> fw = make_firmware(board.get(), sc);
+	firmware *fw = &r.fw();
 
 	host_params hp;
 	hp.speed_m_s = sc.host_speed_m_s;
@@ -222,7 +203,7 @@ run_result run_scenario(const scenario &sc, const run_options &opt)
 		// ---- frame and ground truth
 		if (t_us % frame_us == 0) {
 			const scene s = w->scene_now();
-			const bool frozen = oa_board_sil_is_frozen(board.get());
+			const bool frozen = r.frozen();
 			if (!frozen) {
 				cam->render(s, pose, static_cast<double>(t_us) * 1e-6,
 					    optic.letterbox_row0,
@@ -247,7 +228,7 @@ run_result run_scenario(const scenario &sc, const run_options &opt)
 			}
 			in_light = now_in_light;
 			if (!frozen) {
-				oa_board_sil_capture(board.get(), fr.px.data());
+				r.offer_frame(fr);
 				if (opt.obs != nullptr) {
 					opt.obs->on_frame(t_us, fr);
 				}
@@ -258,9 +239,7 @@ run_result run_scenario(const scenario &sc, const run_options &opt)
 		    static_cast<double>(t_us) * 1e-6 >= opt.serial[serial_next].t_s) {
 			const std::string &b = opt.serial[serial_next].bytes;
 			if (serial_pos < b.size()) {
-				if (oa_board_sil_serial_feed(board.get(),
-							     static_cast<std::uint8_t>(b[serial_pos])) ==
-				    0) {
+				if (r.serial_feed(static_cast<std::uint8_t>(b[serial_pos]))) {
 					++serial_pos;
 				}
 			}
@@ -272,15 +251,14 @@ run_result run_scenario(const scenario &sc, const run_options &opt)
 		if (opt.serial_live != nullptr) {
 			const int c = opt.serial_live->receive();
 			if (c >= 0) {
-				oa_board_sil_serial_feed(board.get(), static_cast<std::uint8_t>(c));
+				r.serial_feed(static_cast<std::uint8_t>(c));
 			}
 		}
 		// ---- firmware
 		const auto now32 = static_cast<std::uint32_t>(t_us);
-		oa_board_sil_tick(board.get(), now32);
-		fw->step(now32);
+		r.step_firmware(now32);
 		st = fw->status();
-		for (int c; (c = oa_board_sil_serial_take(board.get())) >= 0;) {
+		for (int c; (c = r.serial_take()) >= 0;) {
 			if (opt.serial_live != nullptr) {
 				opt.serial_live->send(static_cast<std::uint8_t>(c));
 			}

@@ -128,16 +128,14 @@ std::string compare(const oa::avoid_t &logged, const oa::avoid_t &replayed)
 namespace {
 
 // Serves a logged step to the board and compares every record the board's tap reports with
-// the logged one at the same position.
+// the logged one at the same position. Behind the board's PIA stands the log: a read returns
+// the logged byte, a write goes nowhere (the tap checks both).
 class board_replayer {
 public:
 	board_replayer() : board_(std::make_unique<oa_board_sil>())
 	{
-		oa_board_sil_bus bus{};
-		bus.write = bus_write;
-		bus.read = bus_read;
-		bus.ctx = this;
-		oa_board_sil_init(board_.get(), &bus, tap, this);
+		const oa_pia logged_bus{&logged_bus_ops, this};
+		oa_board_sil_init(board_.get(), &logged_bus, tap, this);
 	}
 	oa_board_sil *board()
 	{
@@ -194,12 +192,12 @@ private:
 									 : nullptr;
 	}
 
-	static void bus_write(void *, enum oa_pia_port, uint8_t)
+	static void logged_write(void *, enum oa_pia_port, uint8_t)
 	{
 		/* nothing behind the PIA in a replay: the write is checked at the tap */
 	}
 
-	static uint8_t bus_read(void *ctx, enum oa_pia_port port)
+	static uint8_t logged_read(void *ctx, enum oa_pia_port port)
 	{
 		const auto *r = static_cast<board_replayer *>(ctx)->logged_next();
 		if (r != nullptr && r->op == oa::fw_io_record_t::OP_PIA_READ &&
@@ -208,6 +206,7 @@ private:
 		}
 		return 0; /* a read the log does not have: the tap reports the difference */
 	}
+	static constexpr oa_pia_ops logged_bus_ops{logged_write, logged_read};
 
 	static void tap(void *ctx, const oa_board_sil_io *io)
 	{

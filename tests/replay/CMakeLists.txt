@@ -30,11 +30,11 @@ add_test(NAME replay_detects_a_changed_input
 set_tests_properties(replay_detects_a_changed_input PROPERTIES LABELS replay TIMEOUT 300)
 
 set(update_cmds "")
-if(TARGET sil_hw AND TARGET oa_board_sil)
-	# The synthetic-scene recorder: the harness' motor-board emulator and the sil board behind
-	# the firmware, frames from a fixed synthetic scene.
+if(TARGET sil_sim)
+	# The synthetic-scene recorder: the harness's rig (the firmware on the sil board over the
+	# motor-board emulator), frames from a fixed synthetic scene.
 	add_executable(oa_record_vector record_vector.cpp oa_vector.c)
-	target_link_libraries(oa_record_vector PRIVATE sil_hw oa_board_sil oa_fw)
+	target_link_libraries(oa_record_vector PRIVATE sil_sim)
 	target_include_directories(oa_record_vector PRIVATE ${OA_REPLAY_DIR})
 	oa_host_warnings(oa_record_vector)
 	# oa/app.h names functions after their structs (oa_app_counts), which C++'s -Wshadow flags.
@@ -51,11 +51,11 @@ if(TARGET sil_hw AND TARGET oa_board_sil)
 	     -DWORKDIR=${CMAKE_CURRENT_BINARY_DIR}/update_synthetic -P ${OA_REPLAY_DIR}/update.cmake)
 endif()
 
-if(TARGET sil_telemetry AND TARGET oa_sil_scenario AND TARGET oa-sil)
+if(TARGET sil_telemetry AND TARGET sil_sim AND TARGET oa-sil)
 	# A vector from a real harness run: `oa-sil run --log` logs every firmware step's I/O
 	# (OA_FW_IO); oa_vector_from_log turns the log into a vector.
 	add_executable(oa_vector_from_log vector_from_log.cpp oa_vector.c)
-	target_link_libraries(oa_vector_from_log PRIVATE sil_telemetry oa_sil_scenario oa_fw)
+	target_link_libraries(oa_vector_from_log PRIVATE sil_telemetry sil_sim)
 	target_include_directories(oa_vector_from_log PRIVATE ${OA_REPLAY_DIR}
 				   ${PROJECT_SOURCE_DIR}/sil)
 	oa_host_warnings(oa_vector_from_log)

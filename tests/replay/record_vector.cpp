@@ -14,11 +14,13 @@
 // default: detection, poll, the turns, the first advances; about 2 MB).
 //
 // Usage: oa_record_vector OUT.oav [max_seconds]
+#include <algorithm>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -30,7 +32,7 @@ extern "C" {
 #include "oa_vector.h"
 }
 
-#include "hw/motor_board.hpp"
+#include "sim/rig.hpp"
 
 namespace {
 
@@ -61,16 +63,6 @@ void tap(void *ctx, const oa_board_sil_io *io)
 		rec->bytes.insert(rec->bytes.end(), io->line, io->line + io->len);
 	}
 	rec->records++;
-}
-
-void bus_write(void *ctx, enum oa_pia_port port, uint8_t value)
-{
-	static_cast<oa::sil::hw::motor_board *>(ctx)->cpu_write(static_cast<unsigned>(port), value);
-}
-
-uint8_t bus_read(void *ctx, enum oa_pia_port port)
-{
-	return static_cast<oa::sil::hw::motor_board *>(ctx)->cpu_read(static_cast<unsigned>(port));
 }
 
 // A frame: floor texture, optionally an obstacle face from column 96 to 159 lit by the code
@@ -108,35 +100,27 @@ int main(int argc, char **argv)
 	oa_vector_put_u32(n, static_cast<uint32_t>(overrides.size()));
 	rec.bytes.insert(rec.bytes.end(), n, n + 4);
 
-	static oa_app_cfg cfg;
-	oa_app_cfg_default(&cfg);
+	oa::sil::firmware_config cfg{"oa_record_vector", {}};
 	for (const auto &[name, value] : overrides) {
-		if (oa_app_cfg_set(&cfg, name.c_str(), value) != 0) {
-			std::cerr << "override " << name << " rejected\n";
-			return 2;
-		}
+		cfg.fields.emplace_back(name, value);
 		uint8_t ov[OA_VECTOR_NAME_LEN + 4] = {};
 		std::memcpy(ov, name.c_str(), name.size());
 		oa_vector_put_u32(ov + OA_VECTOR_NAME_LEN, static_cast<uint32_t>(value));
 		rec.bytes.insert(rec.bytes.end(), ov, ov + sizeof(ov));
 	}
 
-	oa::sil::hw::motor_board mb;
-	static oa_board_sil sb;
-	const oa_board_sil_bus bus{bus_write, bus_read, &mb};
-	if (oa_board_sil_init(&sb, &bus, tap, &rec) != 0) {
-		std::cerr << "oa_board_sil_init failed\n";
+	// The firmware on the sil board over the motor-board emulator (the harness's rig).
+	std::unique_ptr<oa::sil::rig> rig;
+	try {
+		rig = std::make_unique<oa::sil::rig>(oa::sil::hw::motor_board_params{}, cfg, tap, &rec);
+	} catch (const std::exception &e) {
+		std::cerr << e.what() << "\n";
 		return 2;
 	}
-	oa_app_board board{oa_board_sil_pia(&sb), oa_board_sil_framestore(&sb),
-			   oa_board_sil_serial(&sb)};
-	static oa_app app;
-	if (oa_app_init(&app, &cfg, &board) != 0) {
-		std::cerr << "oa_app_init failed\n";
-		return 2;
-	}
+	const oa_app &app = rig->fw().app();
 
 	std::vector<uint8_t> px(256u * 256u);
+	oa::sil::frame fr;
 	uint32_t seed = 1992;
 	uint32_t turns_at_detection = 0;
 	bool detected = false, cleared = false;
@@ -157,20 +141,20 @@ int main(int argc, char **argv)
 			}
 			const bool obstacle = now >= 1000000u && !cleared;
 			make_frame(px, obstacle, seed);
-			(void)oa_board_sil_capture(&sb, px.data());
+			std::copy(px.begin(), px.end(), fr.px.begin());
+			(void)rig->offer_frame(fr);
 		}
 		if (now == 100000u) {
-			(void)oa_board_sil_serial_feed(&sb, 'Q');
+			(void)rig->serial_feed('Q');
 		}
 		if (now == 200000u) {
-			(void)oa_board_sil_serial_feed(&sb, 'C');
+			(void)rig->serial_feed('C');
 		}
-		oa_board_sil_tick(&sb, now);
-		(void)oa_app_step(&app, now);
-		for (int c; (c = oa_board_sil_serial_take(&sb)) >= 0;) {
+		rig->step_firmware(now);
+		for (int c; (c = rig->serial_take()) >= 0;) {
 			tx.push_back(static_cast<char>(c));
 		}
-		mb.advance_clock(static_cast<uint64_t>(step_us) * chip_clocks_per_us);
+		rig->motors().advance_clock(static_cast<uint64_t>(step_us) * chip_clocks_per_us);
 		const auto st = oa_app_get_state(&app);
 		if (done_at_us == 0 && (oa_app_last_event(&app, nullptr) == OA_APP_EVENT_DONE ||
 					st == OA_APP_STATE_HALTED || st == OA_APP_STATE_FAULT)) {

@@ -1,9 +1,9 @@
 // Converts a harness run's telemetry log into a golden-replay vector (oa_vector.h): every
 // OA_FW_IO message of `oa-sil run --log` (the sil board's I/O tap, one message per firmware
 // step) becomes a tick record and the step's records, up to max_seconds of simulated time;
-// the firmware configuration is rebuilt from the logged scenario exactly as
-// sil/sim/firmware.cpp builds it (boot dialogue off, aisle limit from "aisle", overrides.fw
-// in order) and written as the vector's overrides.
+// the firmware configuration is rebuilt from the logged scenario by the run's own
+// firmware_overrides() (sil/sim/firmware.hpp: boot dialogue off, aisle limit from "aisle",
+// overrides.fw in order) and written as the vector's overrides.
 //
 // Usage: oa_vector_from_log RUN.lcmlog OUT.oav [max_seconds]
 #include <algorithm>
@@ -25,6 +25,7 @@ extern "C" {
 #pragma GCC diagnostic pop
 
 #include "scenario/scenario.hpp"
+#include "sim/firmware.hpp"
 #include "telemetry/observer.hpp"
 #include "telemetry/telemetry.hpp"
 
@@ -65,16 +66,7 @@ int main(int argc, char **argv)
 					continue;
 				}
 				const auto sc = oa::sil::parse_scenario_text(e.detail, "logged scenario");
-				constexpr double metres_per_u = 0.05 / 256.0;
-				const double half_band =
-				    std::min(sc.aisle_left_m, -sc.aisle_right_m) - 0.25;
-				const long limit_u = std::lround(std::max(0.0, half_band) / metres_per_u);
-				overrides.emplace_back("boot_dialogue", 0);
-				// the sil board's symmetric vehicle (firmware_overrides(), sil/sim)
-				overrides.emplace_back("turn_right_extra_counts", 0);
-				overrides.emplace_back("aisle_limit_u",
-						       static_cast<int32_t>(std::clamp(limit_u, 1L, 32000L)));
-				for (const auto &kv : sc.overrides_fw) {
+				for (const auto &kv : oa::sil::firmware_overrides(sc)) {
 					overrides.emplace_back(kv.first, static_cast<int32_t>(kv.second));
 				}
 				break;

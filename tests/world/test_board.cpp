@@ -40,8 +40,9 @@ struct fixture : ::testing::Test {
 	std::vector<uint8_t> img = std::vector<uint8_t>(256 * 256);
 	void SetUp() override
 	{
-		const oa_board_sil_bus cb = {bus_write, bus_read, &bus};
-		ASSERT_EQ(oa_board_sil_init(b.get(), &cb, tap, &rec), 0);
+		static const oa_pia_ops ops = {bus_write, bus_read};
+		const oa_pia downstream = {&ops, &bus};
+		ASSERT_EQ(oa_board_sil_init(b.get(), &downstream, tap, &rec), 0);
 		for (size_t i = 0; i < img.size(); ++i) {
 			img[i] = static_cast<uint8_t>(i / 256); // each row holds its row number
 		}

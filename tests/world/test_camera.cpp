@@ -50,8 +50,9 @@ void bus_write(void *, enum oa_pia_port, uint8_t)
 vision_run scan(const frame &f)
 {
 	static oa_board_sil board; // 66 KB: not on the stack
-	const oa_board_sil_bus bus = {bus_write, bus_read, nullptr};
-	EXPECT_EQ(oa_board_sil_init(&board, &bus, nullptr, nullptr), 0);
+	static const oa_pia_ops ops = {bus_write, bus_read};
+	const oa_pia downstream = {&ops, nullptr};
+	EXPECT_EQ(oa_board_sil_init(&board, &downstream, nullptr, nullptr), 0);
 	EXPECT_EQ(oa_board_sil_capture(&board, f.px.data()), 0);
 	oa_vision_cfg cfg;
 	oa_vision_cfg_default(&cfg);

@@ -29,14 +29,14 @@ static void pia_write(void *ctx, enum oa_pia_port port, uint8_t value)
 {
 	struct oa_board_sil *b = ctx;
 
-	b->bus.write(b->bus.ctx, port, value);
+	b->downstream.ops->write(b->downstream.ctx, port, value);
 	tap_simple(b, OA_BOARD_SIL_IO_PIA_WRITE, (uint8_t)port, value, 0);
 }
 
 static uint8_t pia_read(void *ctx, enum oa_pia_port port)
 {
 	struct oa_board_sil *b = ctx;
-	uint8_t v = b->bus.read(b->bus.ctx, port);
+	uint8_t v = b->downstream.ops->read(b->downstream.ctx, port);
 
 	tap_simple(b, OA_BOARD_SIL_IO_PIA_READ, (uint8_t)port, v, 0);
 	return v;
@@ -139,14 +139,15 @@ static const struct oa_serial_ops sil_serial_ops = {
     .putc = serial_putc,
 };
 
-int oa_board_sil_init(struct oa_board_sil *b, const struct oa_board_sil_bus *bus,
+int oa_board_sil_init(struct oa_board_sil *b, const struct oa_pia *downstream,
 		      oa_board_sil_tap_fn tap, void *tap_ctx)
 {
-	if (b == NULL || bus == NULL || bus->write == NULL || bus->read == NULL) {
+	if (b == NULL || downstream == NULL || downstream->ops == NULL ||
+	    downstream->ops->write == NULL || downstream->ops->read == NULL) {
 		return -OA_EINVAL;
 	}
 	memset(b, 0, sizeof(*b));
-	b->bus = *bus;
+	b->downstream = *downstream;
 	b->tap = tap;
 	b->tap_ctx = tap_ctx;
 	return 0;

@@ -2,8 +2,9 @@
  * @file
  * @brief The `sil` board: the firmware's HAL ops wired to the software-in-the-loop harness.
  *
- * The board holds no emulator code. Its PIA ops forward every bus cycle to callbacks the
- * harness supplies (the 8255 emulator behind them drives the HCTL-1100 emulators); its frame
+ * The board holds no emulator code. Its PIA wraps a downstream `struct oa_pia` the harness
+ * supplies and forwards every bus cycle to it (the 8255 emulator behind it drives the HCTL-1100
+ * emulators; a replay serves the logged cycles instead), adding only the I/O tap; its frame
  * store is a 256 x 256 x 8-bit memory the harness captures camera frames into (a new frame
  * every 25 ms of simulated time, dropped while the firmware holds the store frozen, as the
  * digitiser of the 1992 unit did); its serial port is a pair of byte queues the runner fills
@@ -63,18 +64,9 @@ struct oa_board_sil_io {
  */
 typedef void (*oa_board_sil_tap_fn)(void *ctx, const struct oa_board_sil_io *io);
 
-/** @brief The harness side of the PIA: where the board's PIA ops go. */
-struct oa_board_sil_bus {
-	/** Forward a PIA write (port, value) to the 8255 emulator. */
-	void (*write)(void *ctx, enum oa_pia_port port, uint8_t value);
-	/** Forward a PIA read to the 8255 emulator; return the byte it drives. */
-	uint8_t (*read)(void *ctx, enum oa_pia_port port);
-	void *ctx; /**< the emulator, passed to each call; not owned */
-};
-
 /** @brief Board state; caller-owned, initialised by oa_board_sil_init(). */
 struct oa_board_sil {
-	struct oa_board_sil_bus bus; /**< the 8255 emulator's entry points */
+	struct oa_pia downstream;    /**< the PIA the board wraps: the 8255 emulator's, not owned */
 	oa_board_sil_tap_fn tap;     /**< I/O tap, or NULL */
 	void *tap_ctx;		     /**< passed to the tap */
 	uint8_t store[OA_BOARD_SIL_FRAME_PX * OA_BOARD_SIL_FRAME_PX]; /**< the frame store */
@@ -94,19 +86,20 @@ struct oa_board_sil {
 /**
  * @brief Initialise the board: empty frame store (no frame yet), empty serial queues.
  * @param[out] b       the board.
- * @param[in]  bus     the 8255 emulator's write/read entry points (copied); both non-NULL.
+ * @param[in]  downstream the PIA behind the board's (the 8255 emulator's; copied): its ops
+ *                        and both their entry points non-NULL.
  * @param[in]  tap     the I/O tap, or NULL for none.
  * @param[in]  tap_ctx passed to @p tap.
  * @retval 0 initialised.
- * @retval -OA_EINVAL @p b or @p bus is NULL, or a bus entry point is NULL.
+ * @retval -OA_EINVAL @p b or @p downstream is NULL, or one of its ops is NULL.
  */
-int oa_board_sil_init(struct oa_board_sil *b, const struct oa_board_sil_bus *bus,
+int oa_board_sil_init(struct oa_board_sil *b, const struct oa_pia *downstream,
 		      oa_board_sil_tap_fn tap, void *tap_ctx);
 
 /**
  * @brief The board's PIA, for the firmware's HCTL-1100 driver.
  * @param[in] b the board.
- * @return a PIA whose ops forward to the harness bus (and the tap); ctx is @p b.
+ * @return a PIA whose ops forward to the downstream PIA (and the tap); ctx is @p b.
  */
 struct oa_pia oa_board_sil_pia(struct oa_board_sil *b);
 
