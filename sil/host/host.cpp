@@ -83,27 +83,27 @@ void host_follower::stop(hctl_bus &bus)
 	}
 }
 
-std::string host_follower::step(std::int64_t now_us, bool host_has_bus, double pickup_y_m,
-				hctl_bus &bus)
+host_event host_follower::step(std::int64_t now_us, bool host_has_bus, double pickup_y_m,
+			       hctl_bus &bus)
 {
 	const std::optional<double> offset = measure(pickup_y_m);
-	std::string ev;
+	const host_event ev = host_event::none;
 	switch (state_) {
 	case state::idle:
 		if (!host_has_bus) {
 			// the unit took the drives before the host's first cycle
 			state_ = state::handed_over;
-			return "host_handed_over";
+			return host_event::handed_over;
 		}
 		if (!offset) {
 			state_ = state::stranded;
 			stop(bus);
-			return "host_stranded";
+			return host_event::stranded;
 		}
 		init_chips(bus);
 		state_ = state::following;
 		last_us_ = now_us;
-		return "host_started";
+		return host_event::started;
 	case state::handed_over:
 		if (!host_has_bus) {
 			return ev;
@@ -111,13 +111,13 @@ std::string host_follower::step(std::int64_t now_us, bool host_has_bus, double p
 		if (!offset) {
 			state_ = state::stranded;
 			stop(bus);
-			return "host_stranded";
+			return host_event::stranded;
 		}
 		init_chips(bus);
 		state_ = state::following;
 		reacquired_us_ = now_us;
 		last_us_ = now_us;
-		return "host_reacquired";
+		return host_event::reacquired;
 	case state::stranded:
 		return ev;
 	case state::following:
@@ -125,12 +125,12 @@ std::string host_follower::step(std::int64_t now_us, bool host_has_bus, double p
 	}
 	if (!host_has_bus) {
 		state_ = state::handed_over;
-		return "host_handed_over";
+		return host_event::handed_over;
 	}
 	if (!offset) {
 		state_ = state::stranded;
 		stop(bus);
-		return "host_lost_wire";
+		return host_event::lost_wire;
 	}
 	// steering
 	const double v = p_.speed_m_s;

@@ -33,6 +33,37 @@ public:
 	virtual std::uint8_t read(int chip, std::uint8_t addr) = 0;
 };
 
+// What changed in a host cycle; to_string() gives the name summary.json's events use.
+enum class host_event {
+	none,	     // nothing changed
+	started,     // first cycle: the host initialised the controllers and follows the wire
+	handed_over, // the unit took the drives; the host waits
+	reacquired,  // the drives came back with the wire in range: following again
+	stranded,    // the drives came back (or the first cycle came) with the wire out of range
+	lost_wire,   // the wire left the pick-up's range while following
+};
+
+// "host_started", "host_handed_over", "host_reacquired", "host_stranded", "host_lost_wire";
+// "" for none.
+inline const char *to_string(host_event e)
+{
+	switch (e) {
+	case host_event::none:
+		return "";
+	case host_event::started:
+		return "host_started";
+	case host_event::handed_over:
+		return "host_handed_over";
+	case host_event::reacquired:
+		return "host_reacquired";
+	case host_event::stranded:
+		return "host_stranded";
+	case host_event::lost_wire:
+		return "host_lost_wire";
+	}
+	return "";
+}
+
 struct host_params {
 	double speed_m_s = 0.1;	       // along the wire
 	double range_m = 0.1;	       // the pick-up sees the wire within +/- this
@@ -65,10 +96,9 @@ public:
 	std::optional<double> measure(double pickup_y_m) const;
 
 	// One host cycle at simulated time now_us (call every cycle_us). host_has_bus: the
-	// HOST/8031 line gives the host the controllers. Returns an event name when something
-	// changed ("host_started", "host_handed_over", "host_reacquired", "host_stranded",
-	// "host_lost_wire"), else an empty string.
-	std::string step(std::int64_t now_us, bool host_has_bus, double pickup_y_m, hctl_bus &bus);
+	// HOST/8031 line gives the host the controllers. Returns what changed (host_event::none
+	// when nothing did).
+	host_event step(std::int64_t now_us, bool host_has_bus, double pickup_y_m, hctl_bus &bus);
 
 	state current_state() const { return state_; }
 	std::int64_t reacquired_us() const { return reacquired_us_; }

@@ -1,32 +1,36 @@
 // The lock-step simulation loop (sil/sim/sim.hpp). One simulated clock in integer
-// microseconds; per 1 ms tick, in this order:
+// microseconds; per 1 ms tick, in this order (one named step each, as in ArduPilot's
+// SITL_State):
 //   frame      every 25 ms: the camera renders the letterbox rows of the view at that instant
 //              and the sil board's digitiser captures it (dropped while the firmware holds
 //              the frame store frozen); the ground truth "obstacle in the light" is taken
 //              from the same instant;
+//   serial     scripted terminal input and the live serial line;
 //   firmware   oa_app_step(now_us) through the board (the I/O tap records every crossing);
+//   drives     who holds the drives (the HOST/8031 line), to the referee;
 //   host       every 20 ms: the line follower on the host side of the bus mux;
-//   motors     the motor board (8255, mux, two HCTL-1100s, two DC drives) runs 2000 clocks of
+//   physics    the motor board (8255, mux, two HCTL-1100s, two DC drives) runs 2000 clocks of
 //              its 2 MHz clock (each chip samples on its own 16(T+1)-clock period; the board
 //              turns each motor's shaft angle into encoder edges), loaded by the world's drag;
-//   physics    one 1 ms Box2D step with the body following the wheel speeds (worm drives
+//              then one 1 ms Box2D step with the body following the wheel speeds (worm drives
 //              cannot be back-driven); contacts end the run.
-// No decision reads the wall clock; --realtime only sleeps between ticks.
+// The rig (rig.hpp) holds the firmware and the motor board; the referee (referee.hpp) turns
+// the samples into the outcome, events and metrics. No decision reads the wall clock;
+// --realtime only sleeps between ticks.
 #include "sim/sim.hpp"
 
 #include "camera/geometric.hpp"
 #include "common/units.hpp"
 #include "host/host.hpp"
-#include "hw/motor_board.hpp"
 #include "render/render.hpp"
 #include "render/scenario_scene.hpp"
+#include "sim/referee.hpp"
 #include "sim/rig.hpp"
 #include "world/world.hpp"
 
-#include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <sstream>
+#include <functional>
 #include <stdexcept>
 #include <thread>
 
@@ -34,23 +38,12 @@ namespace oa::sil {
 
 namespace {
 
-constexpr std::int64_t tick_us = 1000;	     // firmware and physics
-constexpr std::int64_t frame_us = 25000;     // 40 frames/s
-constexpr std::int64_t trail_us = 20000;     // trail sample
+constexpr std::int64_t tick_us = 1000;		// firmware and physics
+constexpr std::int64_t frame_us = 25000;	// 40 frames/s
+constexpr std::int64_t trail_us = 20000;	// trail sample
 constexpr std::uint64_t clocks_per_tick = 2000; // 2 MHz
 // World wheel 0 is the left wheel; the listing's motor A (chip 0) drives the right wheel.
 constexpr unsigned chip_of_wheel[2] = {1, 0};
-constexpr std::int64_t settle_after_rejoin_us = 3'000'000;
-constexpr std::int64_t halt_confirm_us = 2'000'000;
-
-std::string fmt(double v, int prec = 3)
-{
-	std::ostringstream s;
-	s.setf(std::ios::fixed);
-	s.precision(prec);
-	s << v;
-	return s.str();
-}
 
 class board_host_bus : public hctl_bus {
 public:
@@ -74,45 +67,35 @@ void tap_to_observer(void *ctx, const oa_board_sil_io *io)
 	static_cast<observer *>(ctx)->on_fw_io(*io);
 }
 
-std::unique_ptr<camera> make_camera(const scenario &sc, const optics &o, std::uint64_t seed)
+// The scenario's camera, and the ground truth "letterbox columns an obstacle face lights" in
+// that camera's own model (the renderer's pinhole model and shadows, or the geometric
+// camera's linear-angle model, which its render has just computed when `rendered`).
+struct sim_camera {
+	std::unique_ptr<camera> cam;
+	std::function<int(const scene &, const pose2d &, bool rendered)> lit_columns;
+};
+
+sim_camera make_camera(const scenario &sc, const optics &o, std::uint64_t seed)
 {
 	if (sc.camera == "geometric") {
-		return std::make_unique<geometric_camera>(o);
+		auto geo = std::make_unique<geometric_camera>(o);
+		const geometric_camera *g = geo.get();
+		return {std::move(geo), [g, o](const scene &s, const pose2d &p, bool rendered) {
+				return rendered ? g->last_lit_columns() : lit_letterbox_columns(s, p, o);
+			}};
 	}
 	if (sc.camera == "rendered") {
-		return make_rendered_camera(o, scenario_render_params(sc), seed);
+		return {make_rendered_camera(o, scenario_render_params(sc), seed),
+			[o](const scene &s, const pose2d &p, bool) {
+				return rendered_lit_letterbox_columns(s, p, o);
+			}};
 	}
 	throw scenario_error(sc.source + ": camera: unknown camera '" + sc.camera +
 			     "' (geometric, rendered)");
 }
 
-// Whether any obstacle (not a wall: the scene lists the obstacles first) still lies ahead of
-// the vehicle's front, so the run goes on after a rejoin.
-bool obstacle_ahead(const scene &s, size_t obstacles, const pose2d &p, double front_m)
+vehicle_params scenario_vehicle(const scenario &sc)
 {
-	const double c = std::cos(p.heading_rad);
-	const double sn = std::sin(p.heading_rad);
-	for (size_t k = 0; k < obstacles && k < s.solids.size(); ++k) {
-		for (const auto &q : s.solids[k].footprint_m) {
-			const double ahead = (q[0] - p.x_m) * c + (q[1] - p.y_m) * sn;
-			if (ahead > -front_m) {
-				return true;
-			}
-		}
-	}
-	return false;
-}
-
-} // namespace
-
-run_result run_scenario(const scenario &sc, const run_options &opt)
-{
-	const auto wall_start = std::chrono::steady_clock::now();
-	run_result res;
-	res.scenario = sc.name;
-	res.seed = opt.seed.value_or(sc.seed);
-	const std::uint64_t seed = res.seed;
-
 	vehicle_params vp;
 	for (const auto &kv : sc.overrides_vehicle) {
 		try {
@@ -124,244 +107,208 @@ run_result run_scenario(const scenario &sc, const run_options &opt)
 	if (vp.width_m <= vp.track_m) {
 		throw scenario_error(sc.source + ": overrides.vehicle.width_m: must exceed track_m");
 	}
+	return vp;
+}
 
-	// overrides.optics and overrides.render apply to the run as they do to oa-sil render.
-	const optics optic = scenario_optics(sc);
-	std::unique_ptr<camera> cam = make_camera(sc, optic, seed);
-	const auto *geo = dynamic_cast<const geometric_camera *>(cam.get());
-
-	std::unique_ptr<world> w;
-	try {
-		w = std::make_unique<world>(vp, sc, seed);
-	} catch (const std::invalid_argument &e) {
-		throw scenario_error(sc.source + ": " + e.what());
-	}
-
-	rig r(rig_motor_board_params(vp), firmware_config_of(sc),
-	      opt.obs != nullptr ? tap_to_observer : nullptr, opt.obs);
-	hw::motor_board &mb = r.motors();
-	board_host_bus host_bus(mb);
-	firmware *fw = &r.fw();
-
+host_params scenario_host(const scenario &sc, const vehicle_params &vp)
+{
 	host_params hp;
 	hp.speed_m_s = sc.host_speed_m_s;
 	hp.track_m = vp.track_m;
 	hp.counts_per_m = vp.counts_per_wheel_rev() / (units::pi * vp.wheel_diameter_m);
-	host_follower host(hp);
-	const double pickup_ahead_m = hp.pickup_x_m;
+	return hp;
+}
 
-	auto emit = [&](std::int64_t t_us, const std::string &kind, const std::string &detail) {
-		res.events.push_back({static_cast<double>(t_us) * 1e-6, kind, detail});
-		if (opt.obs != nullptr) {
-			opt.obs->on_event({t_us, kind, detail});
-		}
-	};
-	auto add_marker = [&](marker_kind k, std::int64_t t_us, double x, double y) {
-		res.markers.push_back({k, static_cast<double>(t_us) * 1e-6, x, y});
-	};
+// One run: the rig, the world, the host and the camera on the one clock.
+class lock_step {
+public:
+	lock_step(const scenario &sc, const run_options &opt, std::uint64_t seed)
+		: sc_(sc), opt_(opt), vp_(scenario_vehicle(sc)), optic_(scenario_optics(sc)),
+		  cam_(make_camera(sc, optic_, seed)), w_(make_world(vp_, sc, seed)),
+		  rig_(rig_motor_board_params(vp_), firmware_config_of(sc),
+		       opt.obs != nullptr ? tap_to_observer : nullptr, opt.obs),
+		  host_bus_(rig_.motors()), hp_(scenario_host(sc, vp_)), host_(hp_),
+		  ref_(*w_, sc.obstacles.size(), 0.5 * vp_.length_m, hp_.range_m, opt.obs)
+	{
+		fr_.px.fill(0);
+	}
 
-	frame fr;
-	fr.px.fill(0);
-	const std::int64_t end_us = static_cast<std::int64_t>(std::llround(sc.duration_s * 1e6));
-	std::int64_t t_us = 0;
-	std::int64_t t_in_light = -1, t_taken_first = -1, t_avoid_cmd = -1, t_reacquired = -1;
-	std::int64_t t_end_request = -1;
-	std::int64_t halted_since = -1;
-	bool host_had_bus = true, fw_holds = false, in_light = false, stranded = false;
-	bool rejoined_once = false;
-	int light_columns = 0;
-	double max_dev = 0.0;
-	std::optional<double> dev_at_reacquire;
-	run_outcome outcome = run_outcome::timeout;
-	bool decided = false;
-	size_t serial_next = 0, serial_pos = 0;
-	std::array<bool, 2> prev_profile{false, false};
-	std::array<std::int32_t, 2> last_motor_pos{0, 0};
-	fw_status st;
+	// Steps the run to its end; wall_start: when the run began (setup included).
+	run_result run(std::chrono::steady_clock::time_point wall_start)
+	{
+		const auto end_us = static_cast<std::int64_t>(std::llround(sc_.duration_s * 1e6));
+		while (true) {
+			const pose2d pose = w_->pose();
+			if (t_us_ % frame_us == 0) {
+				step_frame(pose);
+			}
+			step_serial();
+			step_firmware();
+			const bool host_bus_now = step_drives(pose);
+			if (t_us_ % hp_.cycle_us == 0) {
+				step_host(pose, host_bus_now);
+			}
+			step_physics();
+			t_us_ += tick_us;
 
-	auto pickup_y = [&](const pose2d &p) {
-		return p.y_m + pickup_ahead_m * std::sin(p.heading_rad);
-	};
-	auto phase_now = [&]() {
-		if (!fw_holds) {
-			return stranded ? drive_phase::stopped : drive_phase::host;
+			const pose2d p2 = w_->pose();
+			ref_.on_pose(t_us_, p2, t_us_ % trail_us == 0);
+			observe(p2);
+			if (ref_.decide(t_us_, p2,
+					host_.current_state() == host_follower::state::following) ||
+			    t_us_ >= end_us) {
+				break;
+			}
+			if (opt_.realtime > 0.0 && t_us_ % 10000 == 0) {
+				pace(wall_start);
+			}
 		}
-		if (st.halted_cannot_pass || st.halted_fault) {
-			return drive_phase::stopped;
-		}
-		if (st.recovering) {
-			return drive_phase::recovering;
-		}
-		if (st.poll_active) {
-			return drive_phase::polling;
-		}
-		return drive_phase::avoiding;
-	};
+		run_result res = ref_.finish(t_us_, w_->pose());
+		res.scenario = sc_.name;
+		res.seed = opt_.seed.value_or(sc_.seed);
+		const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() -
+								  wall_start)
+					    .count();
+		res.wall_time_s = wall;
+		res.realtime_factor = wall > 0.0 ? res.sim_time_s / wall : 0.0;
+		return res;
+	}
 
-	while (true) {
-		const pose2d pose = w->pose();
-		// ---- frame and ground truth
-		if (t_us % frame_us == 0) {
-			const scene s = w->scene_now();
-			const bool frozen = r.frozen();
-			if (!frozen) {
-				cam->render(s, pose, static_cast<double>(t_us) * 1e-6,
-					    optic.letterbox_row0,
-					    optic.letterbox_row0 + optic.letterbox_rows - 1, fr);
-			}
-			// the truth uses the geometry of the camera in use (the renderer's pinhole
-			// model and shadows, or the geometric camera's linear-angle model, which
-			// its render has just computed)
-			if (geo != nullptr && !frozen) {
-				light_columns = geo->last_lit_columns();
-			} else if (geo != nullptr) {
-				light_columns = lit_letterbox_columns(s, pose, optic);
-			} else {
-				light_columns = rendered_lit_letterbox_columns(s, pose, optic);
-			}
-			const bool now_in_light = light_columns > 0;
-			if (now_in_light && t_in_light < 0) {
-				t_in_light = t_us;
-				emit(t_us, "obstacle_in_light",
-				     std::to_string(light_columns) + " letterbox columns lit");
-				add_marker(marker_kind::first_seen, t_us, pose.x_m, pose.y_m);
-			}
-			in_light = now_in_light;
-			if (!frozen) {
-				r.offer_frame(fr);
-				if (opt.obs != nullptr) {
-					opt.obs->on_frame(t_us, fr);
-				}
+private:
+	static std::unique_ptr<world> make_world(const vehicle_params &vp, const scenario &sc,
+						 std::uint64_t seed)
+	{
+		try {
+			return std::make_unique<world>(vp, sc, seed);
+		} catch (const std::invalid_argument &e) {
+			throw scenario_error(sc.source + ": " + e.what());
+		}
+	}
+
+	// The camera frame and the ground truth of the same instant.
+	void step_frame(const pose2d &pose)
+	{
+		const scene s = w_->scene_now();
+		const bool frozen = rig_.frozen();
+		if (!frozen) {
+			cam_.cam->render(s, pose, static_cast<double>(t_us_) * 1e-6,
+					 optic_.letterbox_row0,
+					 optic_.letterbox_row0 + optic_.letterbox_rows - 1, fr_);
+		}
+		ref_.on_light(t_us_, cam_.lit_columns(s, pose, !frozen), pose);
+		if (!frozen) {
+			rig_.offer_frame(fr_);
+			if (opt_.obs != nullptr) {
+				opt_.obs->on_frame(t_us_, fr_);
 			}
 		}
-		// ---- serial input
-		if (serial_next < opt.serial.size() &&
-		    static_cast<double>(t_us) * 1e-6 >= opt.serial[serial_next].t_s) {
-			const std::string &b = opt.serial[serial_next].bytes;
-			if (serial_pos < b.size()) {
-				if (r.serial_feed(static_cast<std::uint8_t>(b[serial_pos]))) {
-					++serial_pos;
-				}
+	}
+
+	// Scripted terminal input, one byte per tick while the queue takes it; the live line.
+	void step_serial()
+	{
+		if (serial_next_ < opt_.serial.size() &&
+		    static_cast<double>(t_us_) * 1e-6 >= opt_.serial[serial_next_].t_s) {
+			const std::string &b = opt_.serial[serial_next_].bytes;
+			if (serial_pos_ < b.size() &&
+			    rig_.serial_feed(static_cast<std::uint8_t>(b[serial_pos_]))) {
+				++serial_pos_;
 			}
-			if (serial_pos >= b.size()) {
-				++serial_next;
-				serial_pos = 0;
+			if (serial_pos_ >= b.size()) {
+				++serial_next_;
+				serial_pos_ = 0;
 			}
 		}
-		if (opt.serial_live != nullptr) {
-			const int c = opt.serial_live->receive();
+		if (opt_.serial_live != nullptr) {
+			const int c = opt_.serial_live->receive();
 			if (c >= 0) {
-				r.serial_feed(static_cast<std::uint8_t>(c));
+				rig_.serial_feed(static_cast<std::uint8_t>(c));
 			}
 		}
-		// ---- firmware
-		const auto now32 = static_cast<std::uint32_t>(t_us);
-		r.step_firmware(now32);
-		st = fw->status();
-		for (int c; (c = r.serial_take()) >= 0;) {
-			if (opt.serial_live != nullptr) {
-				opt.serial_live->send(static_cast<std::uint8_t>(c));
+	}
+
+	void step_firmware()
+	{
+		rig_.step_firmware(static_cast<std::uint32_t>(t_us_));
+		firmware &fw = rig_.fw();
+		ref_.on_firmware(fw.status());
+		for (int c; (c = rig_.serial_take()) >= 0;) {
+			if (opt_.serial_live != nullptr) {
+				opt_.serial_live->send(static_cast<std::uint8_t>(c));
 			}
 		}
-		if (opt.obs != nullptr) {
+		if (opt_.obs != nullptr) {
 			scan_sample ss;
-			ss.utime = t_us;
-			if (fw->take_scan(ss)) {
-				opt.obs->on_scan(ss);
+			ss.utime = t_us_;
+			if (fw.take_scan(ss)) {
+				opt_.obs->on_scan(ss);
 			}
 			avoid_sample as;
-			as.utime = t_us;
-			if (fw->take_avoid(as)) {
-				opt.obs->on_avoid(as);
+			as.utime = t_us_;
+			if (fw.take_avoid(as)) {
+				opt_.obs->on_avoid(as);
 			}
 		}
-		// ---- who holds the drives (the HOST/8031 line)
+	}
+
+	// Who holds the drives (the HOST/8031 line) and whether a profiled move started.
+	bool step_drives(const pose2d &pose)
+	{
+		const hw::motor_board &mb = rig_.motors();
 		const bool host_bus_now = mb.host_owns_bus();
-		if (host_had_bus && !host_bus_now) {
-			fw_holds = true;
-			if (t_taken_first < 0) {
-				t_taken_first = t_us;
-			}
-			if (!in_light) {
-				++res.false_detections;
-			}
-			emit(t_us, "drives_taken",
-			     in_light ? "obstacle in the light" : "no obstacle in the light");
-			add_marker(marker_kind::drives_taken, t_us, pose.x_m, pose.y_m);
-		} else if (!host_had_bus && host_bus_now && fw_holds) {
-			fw_holds = false;
-			emit(t_us, "drives_given", "deviation " + fmt(pose.y_m) + " m");
-			add_marker(marker_kind::drives_given, t_us, pose.x_m, pose.y_m);
-		}
-		host_had_bus = host_bus_now;
-		// first avoidance motor command: a profiled move started while the unit holds the
-		// drives
-		for (unsigned i = 0; i < 2; ++i) {
-			const bool prof = mb.chip(i).profile_pin();
-			if (fw_holds && prof && !prev_profile[i] && t_avoid_cmd < 0) {
-				t_avoid_cmd = t_us;
-				emit(t_us, "avoid_command", "first TURN/ADVANCE move");
-			}
-			prev_profile[i] = prof;
-		}
-		// ---- host
-		if (t_us % hp.cycle_us == 0) {
-			const std::string ev = host.step(t_us, host_bus_now, pickup_y(pose), host_bus);
-			if (ev == "host_reacquired") {
-				t_reacquired = t_us;
-				rejoined_once = true;
-				dev_at_reacquire = pose.y_m;
-				emit(t_us, ev, "deviation " + fmt(pose.y_m) + " m");
-				add_marker(marker_kind::host_reacquired, t_us, pose.x_m, pose.y_m);
-			} else if (ev == "host_stranded" || ev == "host_lost_wire") {
-				stranded = true;
-				emit(t_us, ev,
-				     "pick-up " + fmt(pickup_y(pose)) + " m from the wire (range " +
-					     fmt(hp.range_m, 2) + " m)");
-				add_marker(marker_kind::halted, t_us, pose.x_m, pose.y_m);
-			} else if (!ev.empty()) {
-				emit(t_us, ev, "");
-			}
-		}
-		// ---- motors and physics: the worm drives own the wheels' motion (they cannot be
-		// back-driven); the body follows the wheels and loads the motors with its drag
+		ref_.on_drives(t_us_, host_bus_now, {mb.chip(0).profile_pin(), mb.chip(1).profile_pin()},
+			       pose);
+		return host_bus_now;
+	}
+
+	void step_host(const pose2d &pose, bool host_bus_now)
+	{
+		const double pickup_y = pose.y_m + hp_.pickup_x_m * std::sin(pose.heading_rad);
+		ref_.on_host(t_us_, host_.step(t_us_, host_bus_now, pickup_y, host_bus_), pose,
+			     pickup_y);
+	}
+
+	// Motors and physics: the worm drives own the wheels' motion (they cannot be
+	// back-driven); the body follows the wheels and loads the motors with its drag.
+	void step_physics()
+	{
+		hw::motor_board &mb = rig_.motors();
 		for (int wheel = 0; wheel < 2; ++wheel) {
-			mb.set_wheel_load_torque(chip_of_wheel[wheel], w->wheel_load_torque_nm(wheel));
+			mb.set_wheel_load_torque(chip_of_wheel[wheel], w_->wheel_load_torque_nm(wheel));
 		}
 		mb.advance_clock(clocks_per_tick);
 		for (int wheel = 0; wheel < 2; ++wheel) {
-			w->set_wheel_speed(wheel, mb.motor(chip_of_wheel[wheel]).wheel_speed_rad_s());
+			w_->set_wheel_speed(wheel, mb.motor(chip_of_wheel[wheel]).wheel_speed_rad_s());
 		}
-		w->step();
-		t_us += tick_us;
+		w_->step();
+	}
 
-		const pose2d p2 = w->pose();
-		if (std::fabs(p2.y_m) > std::fabs(max_dev)) {
-			max_dev = p2.y_m;
+	// Ground truth and the motor controllers for the observer, at their sample periods.
+	void observe(const pose2d &p2)
+	{
+		if (opt_.obs == nullptr) {
+			return;
 		}
-		if (t_us % trail_us == 0) {
-			res.trail.push_back(
-				{static_cast<double>(t_us) * 1e-6, p2.x_m, p2.y_m, p2.heading_rad, phase_now()});
-		}
-		if (opt.obs != nullptr && opt.truth_period_us > 0 && t_us % opt.truth_period_us == 0) {
+		if (opt_.truth_period_us > 0 && t_us_ % opt_.truth_period_us == 0) {
 			truth_sample ts;
-			ts.utime = t_us;
+			ts.utime = t_us_;
 			ts.pose = p2;
-			ts.speed_m_s = w->forward_speed_m_s();
-			ts.yaw_rate_rad_s = w->yaw_rate_rad_s();
+			ts.speed_m_s = w_->forward_speed_m_s();
+			ts.yaw_rate_rad_s = w_->yaw_rate_rad_s();
 			for (int i = 0; i < 2; ++i) {
-				ts.wheel_speed_m_s[static_cast<size_t>(i)] = w->wheel_ground_speed_m_s(i);
+				ts.wheel_speed_m_s[static_cast<size_t>(i)] = w_->wheel_ground_speed_m_s(i);
 			}
-			ts.contact = w->in_contact();
-			ts.obstacle_in_light = in_light;
-			ts.obstacle_poses = w->obstacle_poses();
-			opt.obs->on_truth(ts);
+			ts.contact = w_->in_contact();
+			ts.obstacle_in_light = ref_.obstacle_in_light();
+			ts.obstacle_poses = w_->obstacle_poses();
+			opt_.obs->on_truth(ts);
 		}
-		if (opt.obs != nullptr && opt.motor_period_us > 0 && t_us % opt.motor_period_us == 0) {
+		if (opt_.motor_period_us > 0 && t_us_ % opt_.motor_period_us == 0) {
+			const hw::motor_board &mb = rig_.motors();
 			for (unsigned i = 0; i < 2; ++i) {
 				const hw::hctl1100 &c = mb.chip(i);
 				motor_sample ms;
-				ms.utime = t_us;
+				ms.utime = t_us_;
 				ms.axis = static_cast<int>(i);
 				ms.mode = static_cast<std::uint8_t>(c.current_mode());
 				ms.flags = c.flags();
@@ -369,105 +316,49 @@ run_result run_scenario(const scenario &sc, const run_options &opt)
 				ms.actual_pos_counts = c.actual_position();
 				// measured velocity over the sample period, counts per chip sample, 12.4
 				// (a position reset by the driver shows as one spike)
-				const double samples = static_cast<double>(opt.motor_period_us) * 2.0 /
+				const double samples = static_cast<double>(opt_.motor_period_us) * 2.0 /
 						       static_cast<double>(c.sample_period_clocks());
 				ms.velocity_counts_per_sample_q4 = static_cast<std::int32_t>(std::lround(
-					16.0 * (c.actual_position() - last_motor_pos[i]) / samples));
-				last_motor_pos[i] = c.actual_position();
+					16.0 * (c.actual_position() - last_motor_pos_[i]) / samples));
+				last_motor_pos_[i] = c.actual_position();
 				ms.motor_command = c.motor_command();
 				ms.host_master = mb.host_owns_bus();
-				opt.obs->on_motor(ms);
+				opt_.obs->on_motor(ms);
 			}
-		}
-
-		// ---- outcome
-		if (w->in_contact()) {
-			const contact_record &cr = w->contacts().front();
-			outcome = run_outcome::collision;
-			res.collision = true;
-			emit(t_us, "collision", cr.detail);
-			add_marker(marker_kind::collision, t_us, cr.where_m[0], cr.where_m[1]);
-			decided = true;
-			break;
-		}
-		if (fw_holds && (st.halted_cannot_pass || st.halted_fault)) {
-			if (halted_since < 0) {
-				halted_since = t_us;
-				emit(t_us, st.halted_cannot_pass ? "cannot_pass" : "fault",
-				     st.fail_reason);
-				add_marker(marker_kind::halted, t_us, p2.x_m, p2.y_m);
-			} else if (t_us - halted_since >= halt_confirm_us) {
-				outcome = st.halted_cannot_pass ? run_outcome::halted_cannot_pass
-								: run_outcome::halted_fault;
-				decided = true;
-				break;
-			}
-		} else {
-			halted_since = -1;
-		}
-		if (stranded && t_end_request < 0) {
-			t_end_request = t_us + halt_confirm_us;
-		}
-		if (rejoined_once && !fw_holds && t_end_request < 0 &&
-		    host.current_state() == host_follower::state::following &&
-		    !obstacle_ahead(w->scene_now(), sc.obstacles.size(), p2, 0.5 * vp.length_m)) {
-			t_end_request = t_us + settle_after_rejoin_us;
-		}
-		if (t_end_request >= 0 && t_us >= t_end_request) {
-			break;
-		}
-		if (t_us >= end_us) {
-			break;
-		}
-		if (opt.realtime > 0.0 && t_us % 10000 == 0) {
-			const auto due = wall_start + std::chrono::duration_cast<
-							      std::chrono::steady_clock::duration>(
-							      std::chrono::duration<double>(
-								      static_cast<double>(t_us) * 1e-6 /
-								      opt.realtime));
-			std::this_thread::sleep_until(due);
 		}
 	}
 
-	const pose2d pend = w->pose();
-	if (!decided) {
-		if (t_taken_first < 0) {
-			outcome = stranded ? run_outcome::halted_fault : run_outcome::no_obstacle;
-		} else if (stranded) {
-			outcome = run_outcome::halted_fault;
-		} else if (rejoined_once && !fw_holds) {
-			outcome = run_outcome::rejoined;
-		} else {
-			outcome = run_outcome::timeout;
-			emit(t_us, "timeout", "the unit still holds the drives");
-		}
+	void pace(std::chrono::steady_clock::time_point wall_start) const
+	{
+		const auto due = wall_start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+						      std::chrono::duration<double>(
+							      static_cast<double>(t_us_) * 1e-6 / opt_.realtime));
+		std::this_thread::sleep_until(due);
 	}
-	res.outcome = outcome;
-	res.host_reacquired = rejoined_once;
-	if (t_taken_first >= 0) {
-		res.first_detection_s = static_cast<double>(t_taken_first) * 1e-6;
-	}
-	if (t_in_light >= 0 && t_taken_first >= t_in_light) {
-		res.detection_response_s = static_cast<double>(t_taken_first - t_in_light) * 1e-6;
-	}
-	if (t_in_light >= 0 && t_avoid_cmd >= t_in_light) {
-		res.avoidance_response_s = static_cast<double>(t_avoid_cmd - t_in_light) * 1e-6;
-	}
-	res.final_deviation_m = dev_at_reacquire ? *dev_at_reacquire : pend.y_m;
-	res.max_deviation_m = max_dev;
-	if (t_reacquired >= 0 && t_taken_first >= 0) {
-		res.rejoin_time_s = static_cast<double>(t_reacquired - t_taken_first) * 1e-6;
-	}
-	res.turns = st.turns;
-	res.advances = st.advances;
-	res.scans = st.scans;
-	res.sim_time_s = static_cast<double>(t_us) * 1e-6;
-	res.trail.push_back({res.sim_time_s, pend.x_m, pend.y_m, pend.heading_rad, phase_now()});
-	const double wall =
-		std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-	res.wall_time_s = wall;
-	res.realtime_factor = wall > 0.0 ? res.sim_time_s / wall : 0.0;
-	return res;
+
+	const scenario &sc_;
+	const run_options &opt_;
+	const vehicle_params vp_;
+	const optics optic_;
+	sim_camera cam_;
+	std::unique_ptr<world> w_;
+	rig rig_;
+	board_host_bus host_bus_;
+	const host_params hp_;
+	host_follower host_;
+	referee ref_;
+	frame fr_;
+	std::int64_t t_us_ = 0;
+	size_t serial_next_ = 0, serial_pos_ = 0;
+	std::array<std::int32_t, 2> last_motor_pos_{0, 0};
+};
+
+} // namespace
+
+run_result run_scenario(const scenario &sc, const run_options &opt)
+{
+	const auto wall_start = std::chrono::steady_clock::now();
+	return lock_step(sc, opt, opt.seed.value_or(sc.seed)).run(wall_start);
 }
 
 } // namespace oa::sil

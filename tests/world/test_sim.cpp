@@ -121,7 +121,7 @@ TEST(Host, StartsBothChipsInProportionalVelocityWithTheThesisFilter)
 {
 	fake_bus bus;
 	host_follower h(host_params{});
-	EXPECT_EQ(h.step(0, true, 0.0, bus), "host_started");
+	EXPECT_EQ(h.step(0, true, 0.0, bus), host_event::started);
 	// per chip: PC=01 (Init/Idle), T=20h, A=E5h, B=40h, K=05h, clear F0 F2 F3 F4 F5,
 	// set F3, velocity 0 (R23H, R24H), PC=03 (Control)
 	const std::vector<std::pair<int, int>> expect = {
@@ -138,7 +138,7 @@ TEST(Host, StartsBothChipsInProportionalVelocityWithTheThesisFilter)
 	// a cycle later, on the wire: both wheels commanded forward at 0.1 m/s = 1.08
 	// counts/sample = 17.3 in 12.4 (plus the outer loop's first correction)
 	bus.writes.clear();
-	EXPECT_EQ(h.step(20000, true, 0.0, bus), "");
+	EXPECT_EQ(h.step(20000, true, 0.0, bus), host_event::none);
 	EXPECT_GT(h.command_q4()[0], 17);
 	EXPECT_EQ(h.command_q4()[0], h.command_q4()[1]);
 	// left of the wire: the right wheel (chip 0) slower than the left (chip 1)
@@ -152,17 +152,17 @@ TEST(Host, StopsWhenGivenTheDrivesBackOffTheWire)
 	fake_bus bus;
 	host_follower h(host_params{});
 	h.step(0, true, 0.0, bus);
-	EXPECT_EQ(h.step(20000, false, 0.0, bus), "host_handed_over");
+	EXPECT_EQ(h.step(20000, false, 0.0, bus), host_event::handed_over);
 	bus.writes.clear();
-	EXPECT_EQ(h.step(40000, false, 0.3, bus), ""); // waits while the unit drives
+	EXPECT_EQ(h.step(40000, false, 0.3, bus), host_event::none); // waits while the unit drives
 	EXPECT_TRUE(bus.writes.empty());
-	EXPECT_EQ(h.step(60000, true, 0.15, bus), "host_stranded");
+	EXPECT_EQ(h.step(60000, true, 0.15, bus), host_event::stranded);
 	EXPECT_EQ(h.current_state(), host_follower::state::stranded);
 	// both chips: velocity 0 and Init/Idle
 	ASSERT_FALSE(bus.writes.empty());
 	EXPECT_EQ(std::get<1>(bus.writes.back()), 0x05);
 	EXPECT_EQ(std::get<2>(bus.writes.back()), 0x01);
-	EXPECT_EQ(h.step(80000, true, 0.0, bus), ""); // stays stopped
+	EXPECT_EQ(h.step(80000, true, 0.0, bus), host_event::none); // stays stopped
 	EXPECT_EQ(h.current_state(), host_follower::state::stranded);
 }
 
@@ -172,7 +172,7 @@ TEST(Host, ReacquiresWhenGivenTheDrivesBackNearTheWire)
 	host_follower h(host_params{});
 	h.step(0, true, 0.0, bus);
 	h.step(20000, false, 0.0, bus);
-	EXPECT_EQ(h.step(40000, true, 0.08, bus), "host_reacquired");
+	EXPECT_EQ(h.step(40000, true, 0.08, bus), host_event::reacquired);
 	EXPECT_EQ(h.reacquired_us(), 40000);
 	EXPECT_EQ(h.current_state(), host_follower::state::following);
 }
