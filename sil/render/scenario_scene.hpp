@@ -6,11 +6,11 @@
 #include "camera/camera.hpp"
 #include "render/render.hpp"
 #include "scenario/scenario.hpp"
+#include "scenario/scene.hpp"
 
 namespace oa::sil {
 
-// The scene of `sc` at t_s (obstacles follow their motion waypoints).
-scene scenario_scene(const scenario &sc, double t_s);
+// scenario_scene(sc, t_s): scenario/scene.hpp.
 
 // The scenario's optics: the defaults of sil/camera/camera.hpp with overrides.optics applied
 // by field name. Throws scenario_error naming "overrides.optics.<name>" for an unknown name, a

@@ -6,6 +6,6 @@ add_custom_command(
 		-P ${CMAKE_CURRENT_SOURCE_DIR}/embed_schema.cmake
 	DEPENDS schema.json embed_schema.cmake
 	COMMENT "Embedding the scenario schema")
-add_library(oa_sil_scenario STATIC scenario.cpp schema_validator.cpp ${schema_cpp})
+add_library(oa_sil_scenario STATIC scenario.cpp scene.cpp schema_validator.cpp ${schema_cpp})
 target_link_libraries(oa_sil_scenario PUBLIC nlohmann_json::nlohmann_json sil_common)
 oa_sil_library(oa_sil_scenario)

@@ -485,4 +485,13 @@ std::vector<point2> marking_footprint(const marking &m)
 	return rect(m.x_m, m.y_m, m.length_m, m.width_m, m.yaw_deg);
 }
 
+point2 obstacle_position_at(const obstacle &o, double t_s)
+{
+	const point2 d = obstacle_offset_at(o, t_s);
+	const point2 ref = o.shape == shape_kind::polygon && !o.points_m.empty()
+				   ? o.points_m[0]
+				   : point2{o.x_m, o.y_m};
+	return {ref[0] + d[0], ref[1] + d[1]};
+}
+
 } // namespace oa::sil

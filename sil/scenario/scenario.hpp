@@ -158,6 +158,9 @@ const nlohmann::ordered_json &scenario_schema();
 std::vector<point2> obstacle_footprint(const obstacle &o, double t_s, int cylinder_sides = 32);
 // Offset of the obstacle's reference point at t_s from where it is declared (motion).
 point2 obstacle_offset_at(const obstacle &o, double t_s);
+// The obstacle's reference point (box or cylinder centre, the polygon's first point) at t_s:
+// where it is declared plus obstacle_offset_at().
+point2 obstacle_position_at(const obstacle &o, double t_s);
 // Footprint of a wall: the rectangle of its thickness around from-to, counter-clockwise.
 std::vector<point2> wall_footprint(const wall &w);
 // Footprint of a floor marking, counter-clockwise.

@@ -24,9 +24,9 @@ std::string fmt(double v, int prec = 3)
 
 } // namespace
 
-referee::referee(const world &w, std::size_t obstacles, double front_m, double host_range_m,
+referee::referee(const scenario &sc, const world &w, double front_m, double host_range_m,
 		 observer *obs)
-	: w_(w), obstacles_(obstacles), front_m_(front_m), host_range_m_(host_range_m), obs_(obs)
+	: sc_(sc), w_(w), front_m_(front_m), host_range_m_(host_range_m), obs_(obs)
 {
 }
 
@@ -60,15 +60,15 @@ drive_phase referee::phase_now() const
 	return drive_phase::avoiding;
 }
 
-// Whether any obstacle (not a wall: the scene lists the obstacles first) still lies ahead of
-// the vehicle's front, so the run goes on after a rejoin.
+// Whether any obstacle (not a wall) still lies ahead of the vehicle's front at the world's
+// time, so the run goes on after a rejoin.
 bool referee::obstacle_ahead(const pose2d &p) const
 {
-	const scene s = w_.scene_now();
+	const double t_s = static_cast<double>(w_.time_ns()) * 1e-9;
 	const double c = std::cos(p.heading_rad);
 	const double sn = std::sin(p.heading_rad);
-	for (size_t k = 0; k < obstacles_ && k < s.solids.size(); ++k) {
-		for (const auto &q : s.solids[k].footprint_m) {
+	for (const obstacle &o : sc_.obstacles) {
+		for (const auto &q : obstacle_footprint(o, t_s)) {
 			const double ahead = (q[0] - p.x_m) * c + (q[1] - p.y_m) * sn;
 			if (ahead > -front_m_) {
 				return true;

@@ -9,6 +9,7 @@
 
 #include "camera/camera.hpp"
 #include "host/host.hpp"
+#include "scenario/scenario.hpp"
 #include "sim/firmware.hpp"
 #include "sim/observer.hpp"
 #include "sim/run_result.hpp"
@@ -24,10 +25,10 @@ class world;
 
 class referee {
 public:
-	// `w` is the run's world (contacts and the scene ahead are read from it), `obstacles`
-	// the scenario's obstacle count, `front_m` half the vehicle's length, `host_range_m` the
-	// host pick-up's range (for event details). `obs` (may be null) gets every event.
-	referee(const world &w, std::size_t obstacles, double front_m, double host_range_m,
+	// `sc` is the run's scenario (where its obstacles are at a time), `w` its world (the
+	// clock and the contacts), `front_m` half the vehicle's length, `host_range_m` the host
+	// pick-up's range (for event details). `obs` (may be null) gets every event.
+	referee(const scenario &sc, const world &w, double front_m, double host_range_m,
 		observer *obs);
 
 	// A frame instant: `lit_columns` letterbox columns are lit by an obstacle face (ground
@@ -58,8 +59,8 @@ private:
 	drive_phase phase_now() const;
 	bool obstacle_ahead(const pose2d &p) const;
 
+	const scenario &sc_;
 	const world &w_;
-	std::size_t obstacles_;
 	double front_m_;
 	double host_range_m_;
 	observer *obs_;

@@ -75,8 +75,11 @@ struct sim_camera {
 	std::function<int(const scene &, const pose2d &, bool rendered)> lit_columns;
 };
 
+// overrides.optics (in `o`) and overrides.render are checked for every camera, whether it
+// uses them or not: a field the file names wrongly is an error on any camera.
 sim_camera make_camera(const scenario &sc, const optics &o, std::uint64_t seed)
 {
+	const render_params rp = scenario_render_params(sc);
 	if (sc.camera == "geometric") {
 		auto geo = std::make_unique<geometric_camera>(o);
 		const geometric_camera *g = geo.get();
@@ -85,7 +88,7 @@ sim_camera make_camera(const scenario &sc, const optics &o, std::uint64_t seed)
 			}};
 	}
 	if (sc.camera == "rendered") {
-		return {make_rendered_camera(o, scenario_render_params(sc), seed),
+		return {make_rendered_camera(o, rp, seed),
 			[o](const scene &s, const pose2d &p, bool) {
 				return rendered_lit_letterbox_columns(s, p, o);
 			}};
@@ -128,7 +131,7 @@ public:
 		  rig_(rig_motor_board_params(vp_), firmware_config_of(sc),
 		       opt.obs != nullptr ? tap_to_observer : nullptr, opt.obs),
 		  host_bus_(rig_.motors()), hp_(scenario_host(sc, vp_)), host_(hp_),
-		  ref_(*w_, sc.obstacles.size(), 0.5 * vp_.length_m, hp_.range_m, opt.obs)
+		  ref_(sc, *w_, 0.5 * vp_.length_m, hp_.range_m, opt.obs)
 	{
 		fr_.px.fill(0);
 	}

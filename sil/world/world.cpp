@@ -1,4 +1,6 @@
 #include "world/world.hpp"
+
+#include "scenario/scene.hpp"
 #include "common/units.hpp"
 
 #include <box2d/box2d.h>
@@ -14,30 +16,11 @@ namespace {
 
 using units::pi;
 constexpr double deg = pi / 180.0;
-constexpr int cylinder_sides = 32;
 constexpr std::uintptr_t tag_vehicle = 1;
 constexpr std::uintptr_t tag_obstacle = 0x10000; // + index
 constexpr std::uintptr_t tag_wall = 0x20000;	 // + index
 
 using pt = std::array<double, 2>;
-
-double signed_area(const std::vector<pt> &p)
-{
-	double a = 0.0;
-	for (size_t i = 0; i < p.size(); ++i) {
-		const pt &u = p[i];
-		const pt &v = p[(i + 1) % p.size()];
-		a += u[0] * v[1] - v[0] * u[1];
-	}
-	return 0.5 * a;
-}
-
-void make_ccw(std::vector<pt> &p)
-{
-	if (signed_area(p) < 0.0) {
-		std::reverse(p.begin(), p.end());
-	}
-}
 
 double cross(const pt &o, const pt &a, const pt &b)
 {
@@ -100,88 +83,6 @@ double normal(std::mt19937_64 &rng)
 
 
 } // namespace
-
-std::array<double, 2> world_obstacle_offset(const obstacle &o, double t_s)
-{
-	if (o.motion.empty()) {
-		return {0.0, 0.0};
-	}
-	const pt ref = o.shape == shape_kind::polygon && !o.points_m.empty()
-			       ? pt{o.points_m[0][0], o.points_m[0][1]}
-			       : pt{o.x_m, o.y_m};
-	// keyframes: the declared place at t = 0 (unless the first waypoint is at t <= 0),
-	// then the waypoints
-	std::vector<waypoint> k;
-	if (o.motion.front().t_s > 0.0) {
-		k.push_back({0.0, ref[0], ref[1]});
-	}
-	k.insert(k.end(), o.motion.begin(), o.motion.end());
-	pt at{k.back().x_m, k.back().y_m};
-	if (t_s <= k.front().t_s) {
-		at = {k.front().x_m, k.front().y_m};
-	} else {
-		for (size_t i = 0; i + 1 < k.size(); ++i) {
-			if (t_s <= k[i + 1].t_s) {
-				const double span = k[i + 1].t_s - k[i].t_s;
-				const double f = span > 0.0 ? (t_s - k[i].t_s) / span : 1.0;
-				at = {k[i].x_m + f * (k[i + 1].x_m - k[i].x_m),
-				      k[i].y_m + f * (k[i + 1].y_m - k[i].y_m)};
-				break;
-			}
-		}
-	}
-	return {at[0] - ref[0], at[1] - ref[1]};
-}
-
-std::vector<std::array<double, 2>> world_obstacle_footprint(const obstacle &o, double t_s)
-{
-	std::vector<pt> p;
-	switch (o.shape) {
-	case shape_kind::box: {
-		const double c = std::cos(o.yaw_deg * deg);
-		const double s = std::sin(o.yaw_deg * deg);
-		const double hl = 0.5 * o.length_m;
-		const double hw = 0.5 * o.width_m;
-		const double corners[4][2] = {{-hl, -hw}, {hl, -hw}, {hl, hw}, {-hl, hw}};
-		for (const auto &q : corners) {
-			p.push_back({o.x_m + c * q[0] - s * q[1], o.y_m + s * q[0] + c * q[1]});
-		}
-		break;
-	}
-	case shape_kind::cylinder:
-		for (int i = 0; i < cylinder_sides; ++i) {
-			const double a = 2.0 * pi * i / cylinder_sides;
-			p.push_back(
-				{o.x_m + o.radius_m * std::cos(a), o.y_m + o.radius_m * std::sin(a)});
-		}
-		break;
-	case shape_kind::polygon:
-		p = o.points_m;
-		make_ccw(p);
-		break;
-	}
-	const pt d = world_obstacle_offset(o, t_s);
-	for (auto &q : p) {
-		q[0] += d[0];
-		q[1] += d[1];
-	}
-	return p;
-}
-
-std::vector<std::array<double, 2>> world_wall_footprint(const wall &w)
-{
-	const double dx = w.to_m[0] - w.from_m[0];
-	const double dy = w.to_m[1] - w.from_m[1];
-	const double len = std::hypot(dx, dy);
-	const double nx = len > 0.0 ? -dy / len * 0.5 * w.thickness_m : 0.0;
-	const double ny = len > 0.0 ? dx / len * 0.5 * w.thickness_m : 0.5 * w.thickness_m;
-	std::vector<pt> p = {{w.from_m[0] - nx, w.from_m[1] - ny},
-			     {w.to_m[0] - nx, w.to_m[1] - ny},
-			     {w.to_m[0] + nx, w.to_m[1] + ny},
-			     {w.from_m[0] + nx, w.from_m[1] + ny}};
-	make_ccw(p);
-	return p;
-}
 
 struct world::impl : b2ContactListener {
 	world &w;
@@ -287,15 +188,15 @@ world::world(const vehicle_params &vp, const scenario &sc, std::uint64_t seed,
 			cf.shape = &c;
 			body->CreateFixture(&cf);
 		} else {
-			impl_->add_polygon(body, world_obstacle_footprint(o, -1e9));
+			impl_->add_polygon(body, obstacle_footprint(o, -1e9));
 		}
 		if (body->GetFixtureList() == nullptr) {
 			throw std::invalid_argument("obstacles[" + std::to_string(i) +
 						    "]: footprint is degenerate");
 		}
 		// body origin = offset of the reference point from its declared place
-		const pt d0 = world_obstacle_offset(o, 0.0);
-		const pt dm = world_obstacle_offset(o, -1e9);
+		const pt d0 = obstacle_offset_at(o, 0.0);
+		const pt dm = obstacle_offset_at(o, -1e9);
 		body->SetTransform(b2Vec2(static_cast<float>(d0[0] - dm[0]),
 					  static_cast<float>(d0[1] - dm[1])),
 				   0.0f);
@@ -306,7 +207,7 @@ world::world(const vehicle_params &vp, const scenario &sc, std::uint64_t seed,
 		wd.type = b2_staticBody;
 		wd.userData.pointer = tag_wall + i;
 		b2Body *body = b2w.CreateBody(&wd);
-		impl_->add_polygon(body, world_wall_footprint(sc.walls[i]));
+		impl_->add_polygon(body, wall_footprint(sc.walls[i]));
 	}
 }
 
@@ -353,8 +254,8 @@ void world::step()
 			continue;
 		}
 		b2Body *b = impl_->obstacles[i];
-		const pt dm = world_obstacle_offset(o, -1e9);
-		const pt d = world_obstacle_offset(o, t_next);
+		const pt dm = obstacle_offset_at(o, -1e9);
+		const pt d = obstacle_offset_at(o, t_next);
 		const b2Vec2 now = b->GetPosition();
 		b->SetLinearVelocity(
 			b2Vec2(static_cast<float>((d[0] - dm[0] - static_cast<double>(now.x)) / dt),
@@ -472,43 +373,7 @@ double world::yaw_rate_rad_s() const
 
 scene world::scene_now() const
 {
-	scene s;
-	const double t = static_cast<double>(t_ns_) * 1e-9;
-	for (const obstacle &o : sc_.obstacles) {
-		solid so;
-		so.footprint_m = world_obstacle_footprint(o, t);
-		so.height_m = o.height_m;
-		so.material = o.material;
-		so.texture = o.texture;
-		s.solids.push_back(std::move(so));
-	}
-	for (const wall &w : sc_.walls) {
-		solid so;
-		so.footprint_m = world_wall_footprint(w);
-		so.height_m = w.height_m;
-		so.material = w.material;
-		so.texture = w.texture;
-		s.solids.push_back(std::move(so));
-	}
-	for (const auto &m : sc_.floor_markings) {
-		oa::sil::floor_marking fm;
-		if (m.shape == shape_kind::polygon) {
-			fm.footprint_m = m.points_m;
-			make_ccw(fm.footprint_m);
-		} else {
-			obstacle as_box;
-			as_box.x_m = m.x_m;
-			as_box.y_m = m.y_m;
-			as_box.length_m = m.length_m;
-			as_box.width_m = m.width_m;
-			as_box.yaw_deg = m.yaw_deg;
-			fm.footprint_m = world_obstacle_footprint(as_box, 0.0);
-		}
-		fm.albedo = m.albedo;
-		fm.specular = m.specular;
-		s.markings.push_back(std::move(fm));
-	}
-	return s;
+	return scenario_scene(sc_, static_cast<double>(t_ns_) * 1e-9);
 }
 
 std::vector<pose2d> world::obstacle_poses() const
@@ -516,11 +381,8 @@ std::vector<pose2d> world::obstacle_poses() const
 	std::vector<pose2d> out;
 	const double t = static_cast<double>(t_ns_) * 1e-9;
 	for (const obstacle &o : sc_.obstacles) {
-		const pt d = world_obstacle_offset(o, t);
-		const pt ref = o.shape == shape_kind::polygon && !o.points_m.empty()
-				       ? pt{o.points_m[0][0], o.points_m[0][1]}
-				       : pt{o.x_m, o.y_m};
-		out.push_back({ref[0] + d[0], ref[1] + d[1], o.yaw_deg * deg});
+		const point2 at = obstacle_position_at(o, t);
+		out.push_back({at[0], at[1], o.yaw_deg * deg});
 	}
 	return out;
 }

@@ -33,15 +33,8 @@ struct contact_record {
 	std::string detail;    // "obstacles[0] (box)", "walls[1]"
 };
 
-// Footprint of an obstacle at time t_s after its motion, counter-clockwise, world metres;
-// cylinders as 32-sided polygons.
-std::vector<std::array<double, 2>> world_obstacle_footprint(const obstacle &o, double t_s);
-// Offset of the obstacle's reference point at t_s from where it is declared: linear between
-// waypoints (the declared place counts as the keyframe at t = 0 when the first waypoint is
-// later), the last waypoint's place after it.
-std::array<double, 2> world_obstacle_offset(const obstacle &o, double t_s);
-// The wall's footprint: a rectangle of its thickness around from-to, counter-clockwise.
-std::vector<std::array<double, 2>> world_wall_footprint(const wall &w);
+// Scene geometry (footprints, motion) comes from the scenario: obstacle_footprint(),
+// obstacle_offset_at(), wall_footprint() (scenario.hpp) and scenario_scene() (scene.hpp).
 
 class world {
 public:

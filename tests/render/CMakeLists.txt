@@ -101,3 +101,10 @@ add_test(NAME run_rejects_unknown_optics_field
 	 COMMAND oa-sil run ${rs}/bad_optics.json --out ${CMAKE_CURRENT_BINARY_DIR}/bad_optics_run)
 set_tests_properties(run_rejects_unknown_optics_field PROPERTIES LABELS "render;sil"
 	PASS_REGULAR_EXPRESSION "^oa-sil: .*bad_optics.json: overrides.optics.camera_pitch: unknown field")
+# overrides.render is checked on the geometric camera too, which does not render (it used to be
+# ignored there unchecked).
+add_test(NAME run_rejects_bad_render_field_on_geometric_camera
+	 COMMAND oa-sil run ${rs}/bad_render_geometric.json
+		 --out ${CMAKE_CURRENT_BINARY_DIR}/bad_render_geometric_run)
+set_tests_properties(run_rejects_bad_render_field_on_geometric_camera PROPERTIES LABELS "render;sil"
+	PASS_REGULAR_EXPRESSION "^oa-sil: .*bad_render_geometric.json: overrides.render.supersample: must be an integer, got 2.5")
