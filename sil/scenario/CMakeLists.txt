@@ -7,5 +7,5 @@ add_custom_command(
 	DEPENDS schema.json embed_schema.cmake
 	COMMENT "Embedding the scenario schema")
 add_library(oa_sil_scenario STATIC scenario.cpp scene.cpp schema_validator.cpp ${schema_cpp})
-target_link_libraries(oa_sil_scenario PUBLIC nlohmann_json::nlohmann_json sil_common)
+target_link_libraries(oa_sil_scenario PUBLIC nlohmann_json::nlohmann_json sil_camera sil_common)
 oa_sil_library(oa_sil_scenario)

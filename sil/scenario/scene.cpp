@@ -2,27 +2,26 @@
 #include "scenario/scene.hpp"
 
 #include <utility>
+#include <vector>
 
 namespace oa::sil {
 
 scene scenario_scene(const scenario &sc, double t_s)
 {
 	scene s;
-	for (const auto &o : sc.obstacles) {
+	auto add = [&s](std::vector<point2> footprint, const auto &from) {
 		solid so;
-		so.footprint_m = obstacle_footprint(o, t_s);
-		so.height_m = o.height_m;
-		so.material = o.material;
-		so.texture = o.texture;
+		so.footprint_m = std::move(footprint);
+		so.height_m = from.height_m;
+		so.material = from.material;
+		so.texture = from.texture;
 		s.solids.push_back(std::move(so));
+	};
+	for (const auto &o : sc.obstacles) {
+		add(obstacle_footprint(o, t_s), o);
 	}
 	for (const auto &w : sc.walls) {
-		solid so;
-		so.footprint_m = wall_footprint(w);
-		so.height_m = w.height_m;
-		so.material = w.material;
-		so.texture = w.texture;
-		s.solids.push_back(std::move(so));
+		add(wall_footprint(w), w);
 	}
 	for (const auto &m : sc.floor_markings) {
 		floor_marking fm;

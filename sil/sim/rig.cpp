@@ -34,7 +34,12 @@ rig::rig(const hw::motor_board_params &mbp, const firmware_config &cfg, oa_board
 
 bool rig::offer_frame(const frame &fr)
 {
-	return oa_board_sil_capture(board_.get(), fr.px.data()) == 0;
+	return offer_frame(fr.px.data());
+}
+
+bool rig::offer_frame(const std::uint8_t *px)
+{
+	return oa_board_sil_capture(board_.get(), px) == 0;
 }
 
 bool rig::frozen() const

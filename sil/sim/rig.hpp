@@ -41,6 +41,8 @@ public:
 	// The digitiser: offers a camera frame to the frame store (dropped while frozen).
 	// Returns true when the store took it.
 	bool offer_frame(const frame &fr);
+	// The same for 256 x 256 pixels, row-major, row 0 at the top.
+	bool offer_frame(const std::uint8_t *px);
 	// The firmware holds the frame store (a frame offered now would be dropped).
 	bool frozen() const;
 	// One firmware step at now_us: the TICK record on the tap, then oa_app_step().

@@ -14,7 +14,6 @@
 // default: detection, poll, the turns, the first advances; about 2 MB).
 //
 // Usage: oa_record_vector OUT.oav [max_seconds]
-#include <algorithm>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
@@ -120,7 +119,6 @@ int main(int argc, char **argv)
 	const oa_app &app = rig->fw().app();
 
 	std::vector<uint8_t> px(256u * 256u);
-	oa::sil::frame fr;
 	uint32_t seed = 1992;
 	uint32_t turns_at_detection = 0;
 	bool detected = false, cleared = false;
@@ -141,8 +139,7 @@ int main(int argc, char **argv)
 			}
 			const bool obstacle = now >= 1000000u && !cleared;
 			make_frame(px, obstacle, seed);
-			std::copy(px.begin(), px.end(), fr.px.begin());
-			(void)rig->offer_frame(fr);
+			(void)rig->offer_frame(px.data());
 		}
 		if (now == 100000u) {
 			(void)rig->serial_feed('Q');
