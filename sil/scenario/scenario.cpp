@@ -1,6 +1,7 @@
 // Scenario files: JSON text -> schema check (schema.json) -> struct scenario, with the checks a
 // schema cannot express (motion times increasing, convex polygons, start inside the aisle).
 #include "scenario/scenario.hpp"
+#include "common/units.hpp"
 #include "scenario/schema_validator.hpp"
 
 #include <algorithm>
@@ -15,7 +16,7 @@ extern const char *const scenario_schema_text; // schema_text.cpp, generated fro
 namespace {
 
 using ojson = nlohmann::ordered_json;
-constexpr double pi = 3.14159265358979323846;
+using units::pi;
 
 [[noreturn]] void fail(const std::string &source, const std::string &msg)
 {
@@ -482,6 +483,15 @@ std::vector<point2> marking_footprint(const marking &m)
 		return ccw(m.points_m);
 	}
 	return rect(m.x_m, m.y_m, m.length_m, m.width_m, m.yaw_deg);
+}
+
+point2 obstacle_position_at(const obstacle &o, double t_s)
+{
+	const point2 d = obstacle_offset_at(o, t_s);
+	const point2 ref = o.shape == shape_kind::polygon && !o.points_m.empty()
+				   ? o.points_m[0]
+				   : point2{o.x_m, o.y_m};
+	return {ref[0] + d[0], ref[1] + d[1]};
 }
 
 } // namespace oa::sil

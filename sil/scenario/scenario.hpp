@@ -10,7 +10,7 @@
 // file and here (the simulation converts); heading anticlockwise positive.
 #pragma once
 
-#include "app/command.hpp"
+#include "common/error.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -23,12 +23,7 @@
 
 namespace oa::sil {
 
-// Bad scenario input: a file that cannot be read, malformed JSON, a schema violation, a fault
-// kind not supported yet, or an override name the simulation does not know. The message names
-// the file and the JSON path; oa-sil maps it to exit code 2.
-struct scenario_error : usage_error {
-	using usage_error::usage_error;
-};
+// Bad scenario input throws scenario_error (common/error.hpp), naming the file and JSON path.
 
 using point2 = std::array<double, 2>; // {x_m, y_m}
 
@@ -163,6 +158,9 @@ const nlohmann::ordered_json &scenario_schema();
 std::vector<point2> obstacle_footprint(const obstacle &o, double t_s, int cylinder_sides = 32);
 // Offset of the obstacle's reference point at t_s from where it is declared (motion).
 point2 obstacle_offset_at(const obstacle &o, double t_s);
+// The obstacle's reference point (box or cylinder centre, the polygon's first point) at t_s:
+// where it is declared plus obstacle_offset_at().
+point2 obstacle_position_at(const obstacle &o, double t_s);
 // Footprint of a wall: the rectangle of its thickness around from-to, counter-clockwise.
 std::vector<point2> wall_footprint(const wall &w);
 // Footprint of a floor marking, counter-clockwise.

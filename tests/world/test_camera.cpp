@@ -1,5 +1,6 @@
 // The geometric camera, checked against DESIGN.md section 4's geometry and against the
 // firmware's own vision pipeline (fw/core/vision) reading the frame through the sil board.
+#include "common/units.hpp"
 #include "camera/geometric.hpp"
 
 extern "C" {
@@ -50,8 +51,9 @@ void bus_write(void *, enum oa_pia_port, uint8_t)
 vision_run scan(const frame &f)
 {
 	static oa_board_sil board; // 66 KB: not on the stack
-	const oa_board_sil_bus bus = {bus_write, bus_read, nullptr};
-	EXPECT_EQ(oa_board_sil_init(&board, &bus, nullptr, nullptr), 0);
+	static const oa_pia_ops ops = {bus_write, bus_read};
+	const oa_pia downstream = {&ops, nullptr};
+	EXPECT_EQ(oa_board_sil_init(&board, &downstream, nullptr, nullptr), 0);
 	EXPECT_EQ(oa_board_sil_capture(&board, f.px.data()), 0);
 	oa_vision_cfg cfg;
 	oa_vision_cfg_default(&cfg);
@@ -179,7 +181,7 @@ TEST(GeometricCamera, VehicleHeadingTurnsTheView)
 	// degree half field
 	const scene s = box_ahead(1.0, 0.2);
 	pose2d p;
-	p.heading_rad = 30.0 * 3.14159265358979 / 180.0;
+	p.heading_rad = oa::sil::units::deg_to_rad(30.0);
 	EXPECT_EQ(lit_letterbox_columns(s, p, optics{}), 0);
 }
 
