@@ -1,7 +1,8 @@
 // oa-sil replay LOG.lcmlog: feeds a logged run's firmware inputs (OA_FW_IO) back into the
 // firmware alone, on a sil board with nothing behind it, and checks that every logged firmware
 // output (PIA writes, serial bytes, OA_SCAN, OA_AVOID) comes out bit for bit (sil/README.md,
-// "Telemetry (LCM)"). Exit 0 identical, 1 with the first difference, 2 for a log it cannot use.
+// "Telemetry (LCM)"). Exit 0 identical, 1 with the first difference, 2 for a log it cannot use
+// (not a log, damaged or incomplete: "log damaged/incomplete at record N").
 #include "command.hpp"
 #include "scenario/scenario.hpp"
 #include "sim/firmware.hpp"
@@ -89,13 +90,21 @@ std::string seconds(int64_t utime)
 	return os.str();
 }
 
-int replay_command(const std::string &log_path, const std::string &scenario_path)
+int replay_command(const std::string &log_path, const std::string &scenario_path,
+		   bool allow_incomplete)
 {
 	try {
 		const oa::sil::scenario sc = logged_scenario(log_path, scenario_path);
 		run_firmware fw(sc);
 		const auto wall_start = std::chrono::steady_clock::now(); /* to report speed only */
-		const auto res = oa::telemetry::replay_log(log_path, fw);
+		oa::telemetry::replay_options ro;
+		ro.allow_incomplete = allow_incomplete;
+		const auto res = oa::telemetry::replay_log(log_path, fw, ro);
+		if (!res.log.warning.empty()) {
+			std::cerr << "oa-sil: warning: " << res.log.warning
+				  << " (--allow-incomplete: replayed the " << res.log.records
+				  << " records before it)\n";
+		}
 		const double wall_s =
 			std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start)
 				.count();
@@ -130,5 +139,11 @@ OA_SIL_COMMAND([](CLI::App &app) {
 	sub->add_option("log", *log, "LCM log written by oa-sil run --log")->required();
 	sub->add_option("--scenario", *sc,
 			"Configure the firmware from this scenario instead of the logged one");
-	return oa::sil::command{sub, [log, sc] { return replay_command(*log, *sc); }};
+	auto incomplete = std::make_shared<bool>(false);
+	sub->add_flag("--allow-incomplete", *incomplete,
+		      "Replay a log without its end-of-run record or cut at its end (a killed "
+		      "run) with a warning, instead of rejecting it");
+	return oa::sil::command{sub, [log, sc, incomplete] {
+					return replay_command(*log, *sc, *incomplete);
+				}};
 });

@@ -126,7 +126,7 @@ int run_command(const run_args &a)
 
 	const run_result r = run_checked(sc, opt);
 	if (obs) {
-		obs->finish();
+		obs->publish_end_of_run(); /* a complete log: oa-sil replay checks it */
 	}
 	write_outputs(sc, r, out);
 	std::cout << summary_line(r) << std::endl;

@@ -55,11 +55,18 @@ inline std::uint64_t parse_seed(const std::string &s)
 	if (s.empty() || s.find_first_not_of("0123456789") != std::string::npos || s.size() > 20) {
 		throw usage_error("--seed: must be a non-negative integer, got '" + s + "'");
 	}
+	// The scenario file's range (schema.json "seed"): 0 .. 2^32 - 1.
+	constexpr std::uint64_t max_seed = 4294967295u;
+	std::uint64_t v = max_seed + 1;
 	try {
-		return std::stoull(s);
+		v = std::stoull(s);
 	} catch (const std::exception &) {
-		throw usage_error("--seed: out of range, got '" + s + "'");
+		/* more than 64 bits: out of range below */
 	}
+	if (v > max_seed) {
+		throw usage_error("--seed: must be <= 4294967295, got '" + s + "'");
+	}
+	return v;
 }
 
 } // namespace oa::sil

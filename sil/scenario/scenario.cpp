@@ -5,8 +5,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <deque>
 #include <fstream>
 #include <sstream>
+#include <unordered_set>
 
 namespace oa::sil {
 
@@ -153,6 +155,106 @@ std::string format_number(double v)
 	return s.str();
 }
 
+// Separating-axis test of two convex polygons: true when their interiors overlap by more than
+// a micrometre (touching is not overlapping).
+bool convex_overlap(const std::vector<point2> &a, const std::vector<point2> &b)
+{
+	for (const auto *poly : {&a, &b}) {
+		const auto &p = *poly;
+		for (std::size_t i = 0; i < p.size(); ++i) {
+			const auto &u = p[i];
+			const auto &w = p[(i + 1) % p.size()];
+			const double nx = w[1] - u[1], ny = u[0] - w[0];
+			const double len = std::hypot(nx, ny);
+			if (len < 1e-12) {
+				continue;
+			}
+			double amin = INFINITY, amax = -INFINITY, bmin = INFINITY, bmax = -INFINITY;
+			for (const auto &q : a) {
+				const double d = (q[0] * nx + q[1] * ny) / len;
+				amin = std::min(amin, d);
+				amax = std::max(amax, d);
+			}
+			for (const auto &q : b) {
+				const double d = (q[0] * nx + q[1] * ny) / len;
+				bmin = std::min(bmin, d);
+				bmax = std::max(bmax, d);
+			}
+			if (amax <= bmin + 1e-6 || bmax <= amin + 1e-6) {
+				return false;
+			}
+		}
+	}
+	return true;
+}
+
+// A circle against a convex counter-clockwise polygon: true when they overlap by more than a
+// micrometre.
+bool circle_overlap(double cx, double cy, double r, const std::vector<point2> &p)
+{
+	bool inside = true;
+	double dmin = INFINITY;
+	for (std::size_t i = 0; i < p.size(); ++i) {
+		const auto &u = p[i];
+		const auto &w = p[(i + 1) % p.size()];
+		const double ex = w[0] - u[0], ey = w[1] - u[1];
+		const double l2 = ex * ex + ey * ey;
+		const double t = l2 > 0.0 ? std::clamp(((cx - u[0]) * ex + (cy - u[1]) * ey) / l2, 0.0, 1.0)
+					  : 0.0;
+		dmin = std::min(dmin, std::hypot(cx - u[0] - t * ex, cy - u[1] - t * ey));
+		inside = inside && ex * (cy - u[1]) - ey * (cx - u[0]) >= 0.0;
+	}
+	return inside || dmin < r - 1e-6;
+}
+
+double override_or(const override_map &m, const char *name, double fallback)
+{
+	double v = fallback;
+	for (const auto &kv : m) {
+		if (kv.first == name) {
+			v = kv.second;
+		}
+	}
+	return v;
+}
+
+// The vehicle's start: its body (length x width at the start heading) inside the aisle and
+// clear of every obstacle (at t = 0) and wall. Throws scenario_error naming what it overlaps.
+void check_start_clear(const scenario &sc)
+{
+	const double length = override_or(sc.overrides_vehicle, "length_m", default_vehicle_length_m);
+	const double width = override_or(sc.overrides_vehicle, "width_m", default_vehicle_width_m);
+	const auto body = rect(sc.vehicle_x_m, sc.vehicle_y_m, length, width, sc.vehicle_heading_deg);
+	const std::string pose = "the vehicle's start (" + format_number(length) + " x " +
+				 format_number(width) + " m at x " + format_number(sc.vehicle_x_m) +
+				 ", y " + format_number(sc.vehicle_y_m) + ", heading " +
+				 format_number(sc.vehicle_heading_deg) + " deg)";
+	for (const auto &c : body) {
+		if (c[1] > sc.aisle_left_m + 1e-9 || c[1] < sc.aisle_right_m - 1e-9) {
+			fail(sc.source, "vehicle: " + pose + " reaches y " + format_number(c[1]) +
+						" m, outside the aisle [" + format_number(sc.aisle_right_m) +
+						", " + format_number(sc.aisle_left_m) + "]");
+		}
+	}
+	for (std::size_t i = 0; i < sc.obstacles.size(); ++i) {
+		const auto &o = sc.obstacles[i];
+		const point2 d = obstacle_offset_at(o, 0.0);
+		const bool hit = o.shape == shape_kind::cylinder
+					 ? circle_overlap(o.x_m + d[0], o.y_m + d[1], o.radius_m, body)
+					 : convex_overlap(body, obstacle_footprint(o, 0.0));
+		if (hit) {
+			fail(sc.source, json_path_index("obstacles", i) + ": " + pose +
+						" overlaps this obstacle");
+		}
+	}
+	for (std::size_t i = 0; i < sc.walls.size(); ++i) {
+		if (convex_overlap(body, wall_footprint(sc.walls[i]))) {
+			fail(sc.source, json_path_index("walls", i) + ": " + pose +
+						" overlaps this wall");
+		}
+	}
+}
+
 } // namespace
 
 const nlohmann::ordered_json &scenario_schema()
@@ -289,6 +391,7 @@ scenario parse_scenario(const nlohmann::ordered_json &doc, const std::string &so
 			sc.overrides_render = to_overrides(*v);
 		}
 	}
+	check_start_clear(sc);
 	if (auto it = doc.find("expect"); it != doc.end()) {
 		const auto &e = *it;
 		auto &x = sc.expect;
@@ -328,73 +431,162 @@ scenario parse_scenario(const nlohmann::json &doc, const std::string &source_nam
 	return parse_scenario(ojson::parse(doc.dump()), source_name);
 }
 
-scenario parse_scenario_text(const std::string &text, const std::string &source_name)
-{
-	// A stack of open containers, to name a duplicate key by its path.
+namespace {
+
+// Builds the document from nlohmann's SAX events, in one pass and linear time (the callback
+// parser of nlohmann json 3.11 rescans the parent container at the end of every object: a
+// file with n obstacles took O(n^2)). It keeps the JSON path of the value being parsed, so that
+// a duplicate key, a number too large for a double ("1e999") or a syntax error is named by its
+// path, and it refuses nesting deeper than max_scenario_depth.
+class scenario_sax final : public nlohmann::json_sax<ojson> {
+public:
+	explicit scenario_sax(ojson &root) : root_(root) {}
+
+	bool null() override { return put(nullptr); }
+	bool boolean(bool v) override { return put(v); }
+	bool number_integer(number_integer_t v) override { return put(v); }
+	bool number_unsigned(number_unsigned_t v) override { return put(v); }
+	bool number_float(number_float_t v, const string_t &) override { return put(v); }
+	bool string(string_t &v) override { return put(std::move(v)); }
+	bool binary(binary_t &) override { return put(nullptr); /* not produced by JSON text */ }
+	bool start_object(std::size_t) override { return open(ojson::object()); }
+	bool start_array(std::size_t) override { return open(ojson::array()); }
+	bool end_object() override { return close(); }
+	bool end_array() override { return close(); }
+	bool key(string_t &k) override
+	{
+		auto &top = stack_.back();
+		if (!top.keys.insert(k).second) {
+			if (duplicate.empty()) {
+				const auto p = container_path();
+				duplicate = "duplicate key '" + k + "' at " +
+					    (p.empty() ? std::string("top level") : p);
+			}
+		} else {
+			/* the key is new (checked above): append without ordered_map's linear search */
+			auto &members = static_cast<ojson::object_t::Container &>(
+				top.value->get_ref<ojson::object_t &>());
+			members.emplace_back(k, nullptr);
+			top.slot = &members.back().second;
+		}
+		top.key = k;
+		return true;
+	}
+	bool parse_error(std::size_t, const std::string &token,
+			 const nlohmann::detail::exception &ex) override
+	{
+		if (ex.id == 406) { /* out_of_range.406: number overflow */
+			const auto p = value_path();
+			error = (p.empty() ? std::string("top level") : p) +
+				": number too large for a double, got '" + token + "'";
+		} else {
+			std::string what = ex.what();
+			if (auto pos = what.find("] "); pos != std::string::npos) {
+				what = what.substr(pos + 2);
+			}
+			error = "malformed JSON: " + what;
+		}
+		return false;
+	}
+
+	std::string duplicate; // the first duplicate key, with its path
+	std::string error;     // a syntax error or a number overflow
+
+private:
 	struct level {
-		bool array = false;
-		std::size_t count = 0; // elements seen (arrays)
-		std::string key;       // current key (objects)
-		std::vector<std::string> keys;
+		ojson *value = nullptr;
+		std::size_t count = 0; // arrays: elements so far
+		std::string key;       // objects: the current key
+		std::unordered_set<std::string> keys;
+		ojson *slot = nullptr; // objects: where the current key's value goes
 	};
-	std::vector<level> stack;
-	auto path = [&stack]() {
+
+	// Where the next value goes: the root, the array's end or the current key's slot.
+	ojson *slot()
+	{
+		if (stack_.empty()) {
+			return &root_;
+		}
+		auto &top = stack_.back();
+		if (top.value->is_array()) {
+			++top.count;
+			top.value->push_back(nullptr);
+			return &top.value->back();
+		}
+		if (top.slot == nullptr) {
+			/* a duplicate key: the document is rejected; keep a throw-away value */
+			spare_.emplace_back();
+			return &spare_.back();
+		}
+		ojson *s = top.slot;
+		top.slot = nullptr;
+		return s;
+	}
+	template <typename T> bool put(T &&v)
+	{
+		*slot() = std::forward<T>(v);
+		return true;
+	}
+	bool open(ojson empty)
+	{
+		if (stack_.size() >= max_scenario_depth) {
+			const auto p = value_path();
+			error = (p.empty() ? std::string("top level") : p) + ": nested deeper than " +
+				std::to_string(max_scenario_depth) + " levels";
+			return false;
+		}
+		ojson *s = slot();
+		*s = std::move(empty);
+		stack_.push_back(level{});
+		stack_.back().value = s;
+		return true;
+	}
+	bool close()
+	{
+		stack_.pop_back();
+		return true;
+	}
+	// The path of the innermost open container.
+	std::string container_path() const
+	{
 		std::string p;
-		for (std::size_t i = 0; i + 1 < stack.size(); ++i) {
-			p = stack[i].array ? json_path_index(p, stack[i].count - 1)
-					   : json_path_key(p, stack[i].key);
+		for (std::size_t i = 0; i + 1 < stack_.size(); ++i) {
+			p = stack_[i].value->is_array() ? json_path_index(p, stack_[i].count - 1)
+							: json_path_key(p, stack_[i].key);
 		}
 		return p;
-	};
-	auto element = [&stack]() {
-		if (!stack.empty() && stack.back().array) {
-			++stack.back().count;
-		}
-	};
-	std::string duplicate;
-	ojson doc;
-	try {
-		doc = ojson::parse(
-			text, [&](int, ojson::parse_event_t ev, ojson &parsed) {
-				switch (ev) {
-				case ojson::parse_event_t::object_start:
-				case ojson::parse_event_t::array_start:
-					element();
-					stack.emplace_back();
-					stack.back().array = ev == ojson::parse_event_t::array_start;
-					break;
-				case ojson::parse_event_t::object_end:
-				case ojson::parse_event_t::array_end:
-					stack.pop_back();
-					break;
-				case ojson::parse_event_t::key: {
-					auto &top = stack.back();
-					const auto k = parsed.get<std::string>();
-					if (duplicate.empty() &&
-					    std::find(top.keys.begin(), top.keys.end(), k) != top.keys.end()) {
-						const auto p = path();
-						duplicate = "duplicate key '" + k + "' at " +
-							    (p.empty() ? std::string("top level") : p);
-					}
-					top.keys.push_back(k);
-					top.key = k;
-					break;
-				}
-				case ojson::parse_event_t::value:
-					element();
-					break;
-				}
-				return true;
-			});
-	} catch (const nlohmann::json::parse_error &e) {
-		std::string what = e.what();
-		if (auto pos = what.find("] "); pos != std::string::npos) {
-			what = what.substr(pos + 2);
-		}
-		fail(source_name, "malformed JSON: " + what);
 	}
-	if (!duplicate.empty()) {
-		fail(source_name, duplicate);
+	// The path of the value being parsed (the next element of an array, the current key's).
+	std::string value_path() const
+	{
+		if (stack_.empty()) {
+			return "";
+		}
+		const auto &top = stack_.back();
+		return top.value->is_array() ? json_path_index(container_path(), top.count)
+					     : json_path_key(container_path(), top.key);
+	}
+
+	ojson &root_;
+	std::vector<level> stack_;
+	std::deque<ojson> spare_;
+};
+
+} // namespace
+
+scenario parse_scenario_text(const std::string &text, const std::string &source_name)
+{
+	if (text.size() > max_scenario_bytes) {
+		fail(source_name, "larger than " + std::to_string(max_scenario_bytes) +
+					  " bytes, the limit of a scenario");
+	}
+	ojson doc;
+	scenario_sax sax(doc);
+	if (!ojson::sax_parse(text, &sax)) {
+		fail(source_name, sax.error.empty() ? std::string("malformed JSON") : sax.error);
+	}
+	if (!sax.duplicate.empty()) {
+		fail(source_name, sax.duplicate);
 	}
 	return parse_scenario(doc, source_name);
 }
@@ -405,12 +597,18 @@ scenario load_scenario(const std::string &path)
 	if (!in) {
 		throw scenario_error(path + ": cannot open the scenario file");
 	}
-	std::ostringstream text;
-	text << in.rdbuf();
+	// At most one byte more than the limit: /dev/zero or a huge file fails at once.
+	std::string text(max_scenario_bytes + 1, '\0');
+	in.read(&text[0], static_cast<std::streamsize>(text.size()));
 	if (in.bad()) {
 		throw scenario_error(path + ": cannot read the scenario file");
 	}
-	return parse_scenario_text(text.str(), path);
+	text.resize(static_cast<std::size_t>(in.gcount()));
+	if (text.size() > max_scenario_bytes) {
+		throw scenario_error(path + ": larger than " + std::to_string(max_scenario_bytes) +
+				     " bytes, the limit of a scenario file");
+	}
+	return parse_scenario_text(text, path);
 }
 
 point2 obstacle_offset_at(const obstacle &o, double t_s)

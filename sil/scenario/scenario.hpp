@@ -116,6 +116,12 @@ struct expectation {
 // "overrides.fw.<name>" / "overrides.vehicle.<name>" for one it does not know.
 using override_map = std::vector<std::pair<std::string, double>>;
 
+// The simulated vehicle's body when overrides.vehicle does not set length_m / width_m (the
+// defaults of vehicle_params in sil/world/vehicle.hpp; a test keeps them equal): the parser
+// checks that the body starts inside the aisle and clear of every obstacle and wall.
+inline constexpr double default_vehicle_length_m = 1.0;
+inline constexpr double default_vehicle_width_m = 0.5;
+
 struct scenario {
 	std::string source;       // the file it came from (or the name given to parse_scenario)
 	std::string name;         // required; [A-Za-z0-9_.-]+, used as the default output folder
@@ -146,12 +152,18 @@ struct scenario {
 scenario parse_scenario(const nlohmann::ordered_json &doc, const std::string &source_name);
 scenario parse_scenario(const nlohmann::json &doc, const std::string &source_name);
 
-// Parses JSON text (line and column in the error for malformed JSON, duplicate keys rejected
-// with their path) and validates it. Throws scenario_error.
+// Bounds of a scenario's text: its size in bytes (a file or a logged scenario; a larger one,
+// or /dev/zero, is rejected before it is parsed) and the nesting depth of its JSON.
+inline constexpr std::size_t max_scenario_bytes = 4u << 20; // 4 MiB
+inline constexpr std::size_t max_scenario_depth = 64;
+
+// Parses JSON text (line and column in the error for malformed JSON; duplicate keys, numbers
+// too large for a double and nesting deeper than max_scenario_depth rejected with their path)
+// in time linear in its size, and validates it. Throws scenario_error.
 scenario parse_scenario_text(const std::string &text, const std::string &source_name);
 
-// Reads the file (errors for an unreadable file or malformed JSON give line and column) and
-// parses it. Throws scenario_error.
+// Reads the file (at most max_scenario_bytes; errors for an unreadable or larger file, and
+// for malformed JSON with line and column) and parses it. Throws scenario_error.
 scenario load_scenario(const std::string &path);
 
 // The JSON schema the files are checked against (sil/scenario/schema.json, compiled in).

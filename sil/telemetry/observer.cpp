@@ -132,7 +132,7 @@ void lcm_observer::on_scan(const oa::sil::scan_sample &s)
 	if (m.utime == 0 && io_open_ && io_.step_count >= 0) {
 		m.utime = io_.utime; /* a sample without a time: the step it came from */
 	}
-	out_.publish(chan_scan, m);
+	send(chan_scan, m);
 }
 
 void lcm_observer::on_avoid(const oa::sil::avoid_sample &s)
@@ -141,28 +141,28 @@ void lcm_observer::on_avoid(const oa::sil::avoid_sample &s)
 	if (m.utime == 0 && io_open_ && io_.step_count >= 0) {
 		m.utime = io_.utime;
 	}
-	out_.publish(chan_avoid, m);
+	send(chan_avoid, m);
 }
 
 void lcm_observer::on_motor(const oa::sil::motor_sample &s)
 {
-	out_.publish(chan_motor, to_msg(s));
+	send(chan_motor, to_msg(s));
 }
 
 void lcm_observer::on_event(const oa::sil::sim_event &e)
 {
-	out_.publish(chan_event, to_msg(e));
+	send(chan_event, to_msg(e));
 }
 
 void lcm_observer::on_truth(const oa::sil::truth_sample &s)
 {
-	out_.publish(chan_truth, to_msg(s));
+	send(chan_truth, to_msg(s));
 }
 
 void lcm_observer::on_frame(std::int64_t utime, const oa::sil::frame &f)
 {
 	if (opt_.frames) {
-		out_.publish(chan_frame, to_msg(utime, f, frames_++));
+		send(chan_frame, to_msg(utime, f, frames_++));
 	}
 }
 
@@ -220,21 +220,43 @@ void lcm_observer::publish_scenario(const std::string &path, std::optional<uint6
 	e.utime = 0;
 	e.kind = event_kind_scenario;
 	e.detail = doc.dump();
-	out_.publish(chan_event, e);
+	send(chan_event, e);
 }
 
 void lcm_observer::publish_fw_io(const fw_io_step &io)
 {
-	out_.publish(chan_fw_io, encode_fw_io(io));
+	send(chan_fw_io, encode_fw_io(io));
 }
 
 void lcm_observer::finish()
 {
 	if (io_open_) {
-		out_.publish(chan_fw_io, encode_fw_io(io_));
+		send(chan_fw_io, encode_fw_io(io_));
 		io_open_ = false;
 		io_ = fw_io_step{};
 	}
+}
+
+void lcm_observer::publish_end_of_run()
+{
+	finish();
+	out_.publish(chan_event, end_of_run_event(last_utime_, sent_, counts_));
+}
+
+oa::event_t end_of_run_event(int64_t utime, uint64_t records,
+			     const std::map<std::string, uint64_t> &channels)
+{
+	nlohmann::ordered_json d;
+	d["records"] = records;
+	d["channels"] = nlohmann::ordered_json::object();
+	for (const auto &kv : channels) {
+		d["channels"][kv.first] = kv.second;
+	}
+	oa::event_t e{};
+	e.utime = utime;
+	e.kind = event_kind_end_of_run;
+	e.detail = d.dump();
+	return e;
 }
 
 lcm_observer::~lcm_observer()

@@ -14,7 +14,9 @@
 #include <oa/sim_frame_t.hpp>
 #include <oa/sim_truth_t.hpp>
 
+#include <algorithm>
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 
@@ -31,6 +33,16 @@ oa::fw_io_record_t to_msg(const oa_board_sil_io &io);
 
 // The OA_EVENT kind that carries the run's scenario JSON.
 inline constexpr const char *event_kind_scenario = "scenario";
+// The OA_EVENT kind that ends a complete run's telemetry: its detail is JSON,
+// {"records": N, "channels": {"OA_EVENT": n, "OA_FW_IO": n, ...}}, the messages the run
+// published before it (N in all, n on each channel). In a log it is the last record, and N is
+// its record number; `oa-sil replay` checks both and every count (sil/README.md).
+inline constexpr const char *event_kind_end_of_run = "end_of_run";
+
+// The end-of-run event at utime for a run that published `records` messages, `channels` of
+// them per channel (logs written by hand in tests and tools use it too).
+oa::event_t end_of_run_event(int64_t utime, uint64_t records,
+			     const std::map<std::string, uint64_t> &channels);
 
 struct observer_options {
 	bool frames = false; // publish SIM_FRAME (64 KiB a frame, 40 frames/s): off by default
@@ -59,10 +71,25 @@ public:
 	void publish_scenario(const std::string &path, std::optional<uint64_t> seed);
 	// Publishes the step still being gathered; call once at the end of the run.
 	void finish();
+	// finish(), then the end-of-run event (event_kind_end_of_run) with the counts of every
+	// message published so far: call once when the run has ended normally. A run that is
+	// killed or fails leaves a log without it, which `oa-sil replay` reports as incomplete.
+	void publish_end_of_run();
 	~lcm_observer() override;
 
 private:
+	template <typename Msg> void send(const char *channel, const Msg &m)
+	{
+		out_.publish(channel, m);
+		++counts_[channel];
+		++sent_;
+		last_utime_ = std::max<int64_t>(last_utime_, m.utime);
+	}
+
 	sink &out_;
+	std::map<std::string, uint64_t> counts_; // messages published per channel
+	uint64_t sent_ = 0;
+	int64_t last_utime_ = 0;
 	observer_options opt_;
 	int32_t scans_ = 0;
 	int32_t frames_ = 0;

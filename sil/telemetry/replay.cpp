@@ -7,9 +7,12 @@ extern "C" {
 #include "oa/err.h"
 }
 
+#include <nlohmann/json.hpp>
+
 #include <cstdio>
-#include <memory>
 #include <cstring>
+#include <map>
+#include <memory>
 #include <sstream>
 
 namespace oa::telemetry {
@@ -153,7 +156,8 @@ public:
 		bool freeze_seen = false;
 		for (const auto &r : step.records) {
 			if (r.op == oa::fw_io_record_t::OP_FS_LINE && r.result == 0 && r.row >= 0 &&
-			    r.row < static_cast<int>(OA_BOARD_SIL_FRAME_PX) && r.ndata == r.len &&
+			    r.row < static_cast<int>(OA_BOARD_SIL_FRAME_PX) && r.len >= 0 &&
+			    r.ndata == r.len && r.data.size() == static_cast<std::size_t>(r.len) &&
 			    r.len <= static_cast<int>(OA_BOARD_SIL_FRAME_PX)) {
 				std::memcpy(&b->store[static_cast<std::size_t>(r.row) *
 						      OA_BOARD_SIL_FRAME_PX],
@@ -291,10 +295,132 @@ std::optional<replay_difference> match(std::deque<Msg> &logged, std::deque<Msg> 
 
 } // namespace
 
-replay_result replay_log(const std::string &path, replay_target &fw)
+log_check verify_log(const std::string &path, const replay_options &opt)
 {
 	log_reader log(path);
+	log_check chk;
+	std::map<std::string, uint64_t> counts;
+	std::optional<int32_t> last_step;
+	int32_t next_scan = 0;
+	std::optional<int64_t> end_at;
+	std::string end_detail;
+	auto damaged = [&](int64_t at, const std::string &why) { return log_damaged(path, at, why); };
+	try {
+		while (auto ev = log.next()) {
+			const int64_t n = log.records() - 1;
+			if (end_at) {
+				throw damaged(n, "a record on " + ev->channel +
+							 " after the end-of-run record (record " +
+							 std::to_string(*end_at) + ")");
+			}
+			if (ev->channel == chan_fw_io) {
+				oa::fw_io_t msg;
+				if (!decode(ev->data, msg)) {
+					throw damaged(n, "OA_FW_IO data is not an oa.fw_io_t");
+				}
+				try {
+					(void)decode_fw_io(msg);
+				} catch (const telemetry_error &e) {
+					throw damaged(n, e.what());
+				}
+				const int32_t want = last_step ? *last_step + 1 : msg.step_count < 0 ? -1 : 0;
+				if (msg.step_count != want) {
+					throw damaged(n, "OA_FW_IO step " + std::to_string(msg.step_count) +
+								 ", expected step " + std::to_string(want) +
+								 (msg.step_count < want ? " (a step repeated)"
+											: " (steps missing)"));
+				}
+				last_step = msg.step_count;
+			} else if (ev->channel == chan_scan) {
+				oa::scan_t m;
+				if (!decode(ev->data, m)) {
+					throw damaged(n, "OA_SCAN data is not an oa.scan_t");
+				}
+				if (m.scan_count != next_scan) {
+					throw damaged(n, "OA_SCAN scan_count " + std::to_string(m.scan_count) +
+								 ", expected " + std::to_string(next_scan) +
+								 (m.scan_count < next_scan ? " (a scan repeated)"
+											   : " (scans missing)"));
+				}
+				++next_scan;
+			} else if (ev->channel == chan_avoid) {
+				oa::avoid_t m;
+				if (!decode(ev->data, m)) {
+					throw damaged(n, "OA_AVOID data is not an oa.avoid_t");
+				}
+			} else if (ev->channel == chan_event) {
+				oa::event_t m;
+				if (!decode(ev->data, m)) {
+					throw damaged(n, "OA_EVENT data is not an oa.event_t");
+				}
+				if (m.kind == event_kind_end_of_run) {
+					end_at = n;
+					end_detail = m.detail;
+					continue; /* not counted: it counts what came before it */
+				}
+			}
+			++counts[ev->channel];
+		}
+	} catch (const log_damaged &e) {
+		/* a log cut at its end (a killed run): accepted with a warning when asked to */
+		const bool at_end = std::string(e.what()).find("cut short") != std::string::npos;
+		if (!opt.allow_incomplete || !at_end || end_at) {
+			throw;
+		}
+		chk.warning = e.what();
+	}
+	chk.records = log.records();
+	if (!end_at) {
+		const std::string why =
+			"no end-of-run record after the last one (the run was killed, or failed, or "
+			"the log was cut or written before end-of-run records existed)";
+		if (!opt.allow_incomplete) {
+			throw damaged(log.records(), why);
+		}
+		if (chk.warning.empty()) {
+			chk.warning = path + ": log damaged/incomplete at record " +
+				      std::to_string(log.records()) + ": " + why;
+		}
+		return chk;
+	}
+	chk.end_of_run = true;
+	/* the counts the run published against the log's */
+	const auto d = nlohmann::json::parse(end_detail, nullptr, false);
+	if (!d.is_object() || !d.contains("records") || !d["records"].is_number_unsigned() ||
+	    !d.contains("channels") || !d["channels"].is_object()) {
+		throw damaged(*end_at, "the end-of-run record's detail is not {\"records\": N, "
+				       "\"channels\": {...}}");
+	}
+	if (d["records"].get<uint64_t>() != static_cast<uint64_t>(*end_at)) {
+		throw damaged(*end_at, "the run published " +
+					       std::to_string(d["records"].get<uint64_t>()) +
+					       " messages before its end-of-run record, the log holds " +
+					       std::to_string(*end_at));
+	}
+	for (const auto &kv : d["channels"].items()) {
+		const uint64_t want = kv.value().is_number_unsigned() ? kv.value().get<uint64_t>() : 0;
+		const uint64_t have = counts.count(kv.key()) ? counts[kv.key()] : 0;
+		if (want != have) {
+			throw damaged(*end_at, "the run published " + std::to_string(want) + " " +
+						       kv.key() + " messages, the log holds " +
+						       std::to_string(have) + " (messages lost)");
+		}
+	}
+	for (const auto &kv : counts) {
+		if (!d["channels"].contains(kv.first)) {
+			throw damaged(*end_at, "the log holds " + std::to_string(kv.second) + " " +
+						       kv.first +
+						       " messages the run's end-of-run record does not count");
+		}
+	}
+	return chk;
+}
+
+replay_result replay_log(const std::string &path, replay_target &fw, const replay_options &opt)
+{
 	replay_result res;
+	res.log = verify_log(path, opt);
+	log_reader log(path);
 	board_replayer hal;
 	bool inited = false;
 	bool any_io = false;
@@ -307,7 +433,14 @@ replay_result replay_log(const std::string &path, replay_target &fw)
 		return res;
 	};
 
-	while (auto ev = log.next()) {
+	while (true) {
+		std::optional<log_event> ev;
+		if (log.records() < res.log.records) {
+			ev = log.next();
+		}
+		if (!ev) {
+			break;
+		}
 		if (ev->channel == chan_fw_io) {
 			oa::fw_io_t msg;
 			if (!decode(ev->data, msg)) {

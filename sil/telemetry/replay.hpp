@@ -51,12 +51,27 @@ struct replay_difference {
 				// firmware made PIA write port B 0x00"
 };
 
+// What verify_log found in a log that it accepts.
+struct log_check {
+	int64_t records = 0;	 // records in the log
+	bool end_of_run = false; // it ends with its end-of-run record
+	std::string warning;	 // why it is incomplete (only with allow_incomplete), else ""
+};
+
+struct replay_options {
+	// Accept a log without its end-of-run record (a killed run, or one written before
+	// end-of-run records existed) and a log cut short at its end; verify_log's warning says so.
+	// Damage inside the log is still an error.
+	bool allow_incomplete = false;
+};
+
 struct replay_result {
 	std::optional<replay_difference> first_difference; // empty: identical
 	uint64_t steps = 0;
 	uint64_t records = 0;
 	uint64_t scans = 0;
 	uint64_t avoids = 0;
+	log_check log;	// what verify_log found
 };
 
 // Describes a tap record the way differences are reported ("PIA write port B 0x12").
@@ -66,8 +81,18 @@ std::string describe(const oa::fw_io_record_t &r);
 std::string compare(const oa::scan_t &logged, const oa::scan_t &replayed);
 std::string compare(const oa::avoid_t &logged, const oa::avoid_t &replayed);
 
-// Replays the log at path into fw. Throws telemetry_error when the file cannot be read or
-// holds no OA_FW_IO channel (a log written without the firmware tap).
-replay_result replay_log(const std::string &path, replay_target &fw);
+// Checks that the log is whole before anything is replayed: its framing (log_reader), every
+// OA_FW_IO message decodes, its step_count runs -1 (optional), 0, 1, ... without a gap or a
+// repeat, OA_SCAN's scan_count runs 0, 1, ..., every OA_SCAN, OA_AVOID and OA_EVENT decodes,
+// and the last record is the end-of-run event whose counts equal the log's, per channel.
+// Throws log_damaged naming the first record that breaks this (telemetry_error when the file
+// cannot be read).
+log_check verify_log(const std::string &path, const replay_options &opt = {});
+
+// Replays the log at path into fw, after verify_log. Throws log_damaged for a log that is not
+// whole, telemetry_error when the file cannot be read or holds no OA_FW_IO channel (a log
+// written without the firmware tap).
+replay_result replay_log(const std::string &path, replay_target &fw,
+			 const replay_options &opt = {});
 
 } // namespace oa::telemetry

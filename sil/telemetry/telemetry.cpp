@@ -6,6 +6,8 @@
 #include <cstdlib>
 #include <cstring>
 
+#include <sys/stat.h>
+
 namespace oa::telemetry {
 
 lcm_sink::lcm_sink(const std::string &url) : own_(std::make_unique<lcm::LCM>(url))
@@ -94,34 +96,157 @@ std::unique_ptr<sink> open_sinks(const std::string &lcm_url, const std::string &
 	return all;
 }
 
-log_reader::log_reader(const std::string &path)
+namespace {
+
+constexpr uint32_t lcm_event_magic = 0xEDA1DA01u;
+constexpr std::size_t lcm_event_header_bytes = 4 + 8 + 8 + 4 + 4;
+constexpr int32_t max_channel_bytes = 255;
+// For a file whose size is not known (a pipe, a device): the largest record accepted.
+constexpr int64_t max_record_bytes_unsized = 64 << 20;
+
+uint64_t be(const uint8_t *p, int n)
 {
-	log_ = lcm_eventlog_create(path.c_str(), "r");
-	if (log_ == nullptr) {
+	uint64_t v = 0;
+	for (int i = 0; i < n; ++i) {
+		v = (v << 8) | p[i];
+	}
+	return v;
+}
+
+} // namespace
+
+log_reader::log_reader(const std::string &path) : path_(path)
+{
+	f_ = std::fopen(path.c_str(), "rb");
+	if (f_ == nullptr) {
 		throw telemetry_error("cannot read log file '" + path + "': " +
 				      std::strerror(errno));
+	}
+	struct stat st {};
+	if (fstat(fileno(f_), &st) == 0 && S_ISREG(st.st_mode)) {
+		size_ = static_cast<uint64_t>(st.st_size);
+	} else if (fstat(fileno(f_), &st) == 0 && S_ISDIR(st.st_mode)) {
+		std::fclose(f_);
+		f_ = nullptr;
+		throw telemetry_error("cannot read log file '" + path + "': a directory");
 	}
 }
 
 log_reader::~log_reader()
 {
-	lcm_eventlog_destroy(log_);
+	if (f_ != nullptr) {
+		std::fclose(f_);
+	}
 }
 
 std::optional<log_event> log_reader::next()
 {
-	lcm_eventlog_event_t *ev = lcm_eventlog_read_next_event(log_);
-	if (ev == nullptr) {
+	uint8_t h[lcm_event_header_bytes];
+	const std::size_t got = std::fread(h, 1, sizeof h, f_);
+	if (got == 0 && std::feof(f_)) {
 		return std::nullopt;
 	}
+	const std::string at = " (byte " + std::to_string(offset_) + ")";
+	if (got < sizeof h) {
+		throw log_damaged(path_, records_,
+				  "cut short in its header" + at + ": " + std::to_string(got) +
+					  " of " + std::to_string(sizeof h) + " bytes");
+	}
+	if (be(h, 4) != lcm_event_magic) {
+		throw log_damaged(path_, records_,
+				  "no LCM event starts where it should" + at +
+					  " (overwritten, or not an LCM log)");
+	}
+	const auto eventnum = static_cast<int64_t>(be(h + 4, 8));
+	const auto channellen = static_cast<int32_t>(be(h + 20, 4));
+	const auto datalen = static_cast<int32_t>(be(h + 24, 4));
+	if (eventnum != records_) {
+		throw log_damaged(path_, records_,
+				  "numbered " + std::to_string(eventnum) + at +
+					  " (records lost, duplicated or out of order)");
+	}
+	if (channellen <= 0 || channellen > max_channel_bytes) {
+		throw log_damaged(path_, records_,
+				  "channel name length " + std::to_string(channellen) + at +
+					  " outside 1.." + std::to_string(max_channel_bytes));
+	}
+	const uint64_t body = static_cast<uint64_t>(channellen) +
+			      static_cast<uint64_t>(datalen < 0 ? 0 : datalen);
+	const uint64_t pos = offset_ + sizeof h;
+	const uint64_t left = size_ ? (*size_ > pos ? *size_ - pos : 0)
+				    : static_cast<uint64_t>(max_record_bytes_unsized);
+	if (datalen < 0) {
+		throw log_damaged(path_, records_,
+				  "negative data length " + std::to_string(datalen) + at);
+	}
+	if (body > left) {
+		throw log_damaged(path_, records_,
+				  "cut short" + at + ": it needs " + std::to_string(body) +
+					  " bytes after its header, the file holds " +
+					  std::to_string(left));
+	}
 	log_event out;
-	out.eventnum = ev->eventnum;
-	out.utime = ev->timestamp;
-	out.channel.assign(ev->channel, static_cast<std::size_t>(ev->channellen));
-	const auto *bytes = static_cast<const uint8_t *>(ev->data);
-	out.data.assign(bytes, bytes + ev->datalen);
-	lcm_eventlog_free_event(ev);
+	out.eventnum = eventnum;
+	out.utime = static_cast<int64_t>(be(h + 12, 8));
+	out.channel.resize(static_cast<std::size_t>(channellen));
+	out.data.resize(static_cast<std::size_t>(datalen));
+	if (std::fread(&out.channel[0], 1, out.channel.size(), f_) != out.channel.size() ||
+	    (datalen > 0 && std::fread(out.data.data(), 1, out.data.size(), f_) != out.data.size())) {
+		throw log_damaged(path_, records_, "cut short" + at + " in its channel or data");
+	}
+	offset_ = pos + body;
+	++records_;
 	return out;
+}
+
+namespace {
+
+// The int16/int32 length at `at` of a message (big-endian), or nothing when the data is
+// shorter than that.
+std::optional<int64_t> length_at(const std::vector<uint8_t> &d, std::size_t at, int bytes)
+{
+	if (d.size() < at + static_cast<std::size_t>(bytes)) {
+		return std::nullopt;
+	}
+	const uint64_t v = be(d.data() + at, bytes);
+	return bytes == 2 ? static_cast<int64_t>(static_cast<int16_t>(v))
+			  : static_cast<int64_t>(static_cast<int32_t>(v));
+}
+
+// The array length at `at` is >= 0 and its elements fit in what follows the length field.
+bool fits(const std::vector<uint8_t> &d, std::size_t at, int bytes, int64_t element_bytes)
+{
+	const auto n = length_at(d, at, bytes);
+	if (!n) {
+		return true; /* too short: the decoder fails on its own, allocating nothing */
+	}
+	const auto rest = static_cast<int64_t>(d.size() - at - static_cast<std::size_t>(bytes));
+	return *n >= 0 && *n * element_bytes <= rest;
+}
+
+constexpr std::size_t hash_bytes = 8;
+
+} // namespace
+
+// Field offsets after the 8-byte fingerprint, from sil/lcmtypes/*.lcm.
+bool array_lengths_fit(const std::vector<uint8_t> &d, const oa::fw_io_t *)
+{
+	return fits(d, hash_bytes + 8 + 4 + 4, 4, 1); /* utime step_count nrecords | nbytes */
+}
+
+bool array_lengths_fit(const std::vector<uint8_t> &d, const oa::scan_t *)
+{
+	return fits(d, hash_bytes + 8 + 4 + 3 * 256, 2, 2); /* ... turning[256] | ncodes */
+}
+
+bool array_lengths_fit(const std::vector<uint8_t> &d, const oa::sim_truth_t *)
+{
+	return fits(d, hash_bytes + 5 * 8 + 2 * 8 + 8 + 2, 2, 3 * 8); /* ... contact in_light | n */
+}
+
+bool array_lengths_fit(const std::vector<uint8_t> &d, const oa::sim_frame_t *)
+{
+	return fits(d, hash_bytes + 8 + 4 + 2 + 2, 4, 1); /* ... height_px | npixels */
 }
 
 namespace {
@@ -219,10 +344,21 @@ fw_io_step decode_fw_io(const oa::fw_io_t &msg)
 			need(2);
 			r.result = s16();
 			break;
-		case oa::fw_io_record_t::OP_FS_LINE:
+		case oa::fw_io_record_t::OP_FS_LINE: {
 			need(6);
-			r.row = static_cast<int16_t>(u16());
-			r.len = static_cast<int16_t>(u16());
+			const uint16_t row = u16();
+			const uint16_t len = u16();
+			if (row > 0x7FFF || len > 0x7FFF) {
+				/* fw_io_record_t holds them as int16: 0x8000.. would be negative */
+				throw telemetry_error("malformed OA_FW_IO message (step " +
+						      std::to_string(msg.step_count) + "): record #" +
+						      std::to_string(s.records.size() + 1) +
+						      ", a frame-store line of row " + std::to_string(row) +
+						      " length " + std::to_string(len) +
+						      ": outside 0..32767");
+			}
+			r.row = static_cast<int16_t>(row);
+			r.len = static_cast<int16_t>(len);
 			r.result = s16();
 			if (r.result == 0) {
 				need(static_cast<std::size_t>(static_cast<uint16_t>(r.len)));
@@ -232,6 +368,7 @@ fw_io_step decode_fw_io(const oa::fw_io_t &msg)
 				r.ndata = r.len;
 			}
 			break;
+		}
 		case oa::fw_io_record_t::OP_FS_RELEASE:
 			break;
 		case oa::fw_io_record_t::OP_SERIAL_RX:

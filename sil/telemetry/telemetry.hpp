@@ -12,8 +12,13 @@
 
 #include <oa/fw_io_record_t.hpp>
 #include <oa/fw_io_t.hpp>
+#include <oa/scan_t.hpp>
+#include <oa/sim_frame_t.hpp>
+#include <oa/sim_truth_t.hpp>
 
+#include <climits>
 #include <cstdint>
+#include <cstdio>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -128,7 +133,25 @@ struct log_event {
 	std::vector<uint8_t> data;
 };
 
-// Reads an LCM event log in order.
+// A log that is not whole: cut short, overwritten, with records lost, duplicated or out of
+// order, or without its end-of-run record. what() reads "<path>: log damaged/incomplete at
+// record N: <reason>"; record is N (0-based, in file order; -1: the log as a whole).
+struct log_damaged : telemetry_error {
+	log_damaged(const std::string &path, int64_t record_index, const std::string &reason)
+	    : telemetry_error(path + ": log damaged/incomplete at record " +
+			      std::to_string(record_index) + ": " + reason),
+	      record(record_index)
+	{
+	}
+	int64_t record;
+};
+
+// Reads an LCM event log in order, strictly: every record must start with the event magic
+// exactly where the previous one ended, be numbered one more than it (from 0, as lcm-logger
+// and log_sink number them), have a channel name of 1..255 bytes and a data length that the
+// rest of the file holds; the file must end at a record's end. Anything else throws
+// log_damaged naming the record (LCM's own reader skips to the next magic and stops quietly at
+// a cut, so a damaged log read as a shorter whole one). Memory is bounded by the file's size.
 class log_reader {
 public:
 	// Opens path; throws telemetry_error naming the file if it cannot.
@@ -136,17 +159,52 @@ public:
 	~log_reader();
 	log_reader(const log_reader &) = delete;
 	log_reader &operator=(const log_reader &) = delete;
-	// The next event, or nothing at the end of the log (a truncated last event ends it too).
+	// The next event, or nothing at the end of the log; throws log_damaged (see above).
 	std::optional<log_event> next();
+	// Records read so far (the index of the next one).
+	int64_t records() const
+	{
+		return records_;
+	}
+	const std::string &path() const
+	{
+		return path_;
+	}
 
 private:
-	lcm_eventlog_t *log_;
+	std::FILE *f_ = nullptr;
+	std::string path_;
+	int64_t records_ = 0;
+	uint64_t offset_ = 0;	       // bytes read so far
+	std::optional<uint64_t> size_; // the file's size (regular files)
 };
 
-// Decodes an lcm-gen C++ message; false when the data is not a Msg (wrong fingerprint, short).
+// The lengths of the variable-size arrays of a message, checked against the data before it is
+// decoded, so that a damaged length allocates nothing (lcm-gen's decoders resize to a length
+// before they check it: 2 GB for an nbytes of 0x7FFFFFFF, length_error for a negative one).
+// The types without arrays need no check (their strings are checked by lcm-gen's decoder).
+bool array_lengths_fit(const std::vector<uint8_t> &data, const oa::fw_io_t *);
+bool array_lengths_fit(const std::vector<uint8_t> &data, const oa::scan_t *);
+bool array_lengths_fit(const std::vector<uint8_t> &data, const oa::sim_truth_t *);
+bool array_lengths_fit(const std::vector<uint8_t> &data, const oa::sim_frame_t *);
+template <typename Msg> bool array_lengths_fit(const std::vector<uint8_t> &, const Msg *)
+{
+	return true;
+}
+
+// Decodes an lcm-gen C++ message; false when the data is not a Msg (wrong fingerprint, short,
+// an array or string length that the data cannot hold).
 template <typename Msg> bool decode(const std::vector<uint8_t> &data, Msg &msg)
 {
-	return msg.decode(data.data(), 0, static_cast<int>(data.size())) >= 0;
+	if (data.size() > static_cast<std::size_t>(INT32_MAX) ||
+	    !array_lengths_fit(data, static_cast<const Msg *>(nullptr))) {
+		return false;
+	}
+	try {
+		return msg.decode(data.data(), 0, static_cast<int>(data.size())) >= 0;
+	} catch (const std::exception &) {
+		return false; /* a negative string or array length: length_error, bad_alloc */
+	}
 }
 
 // One firmware step's HAL records, unpacked (OA_FW_IO carries them packed: fw_io_t.lcm).

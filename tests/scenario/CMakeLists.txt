@@ -19,3 +19,10 @@ if(TARGET oa-sil)
 			 ${inv}/missing_required.json ${inv}/bad_enum.json ${inv}/not_an_object.json)
 	set_tests_properties(sil_schema_agrees_with_jsonschema PROPERTIES LABELS scenario TIMEOUT 120)
 endif()
+
+# Input that used to crash or stall the tools (1e999, unbounded or deep input, quadratic
+# parsing, a start inside an obstacle or outside the aisle): issue 14.
+if(TARGET sil_world)
+	oa_add_gtest(sil_scenario_limits_test SOURCES test_scenario_limits.cpp
+		     LIBS oa_sil_scenario sil_world LABELS scenario)
+endif()
