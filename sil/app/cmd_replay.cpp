@@ -75,7 +75,11 @@ oa::sil::scenario logged_scenario(const std::string &log_path, const std::string
 			continue;
 		}
 		oa::event_t e;
-		if (oa::telemetry::decode(ev->data, e) && e.kind == oa::telemetry::event_kind_scenario) {
+		if (!oa::telemetry::decode(ev->data, e)) {
+			throw oa::telemetry::log_damaged(log_path, log.records() - 1,
+							 "OA_EVENT data is not an oa.event_t");
+		}
+		if (e.kind == oa::telemetry::event_kind_scenario) {
 			return oa::sil::parse_scenario_text(e.detail, log_path + " (logged scenario)");
 		}
 	}

@@ -65,3 +65,16 @@ add_custom_target(bench_telemetry
 		${CMAKE_CURRENT_SOURCE_DIR}/replay_box.json ${CMAKE_CURRENT_BINARY_DIR}/bench
 	DEPENDS oa-sil USES_TERMINAL
 	COMMENT "telemetry benchmark: logging cost, log size, replay speed")
+
+# Damaged and incomplete logs (issue 14): the strict reader, bounded decoders, verify_log; and
+# oa-sil replay on damaged copies of a recorded run and on the log of a killed run: exit 2,
+# "log damaged/incomplete at record N", never "identical" or a crash.
+oa_add_gtest(telemetry_log_damage_test SOURCES test_log_damage.cpp LIBS sil_telemetry
+	     LABELS "sil;telemetry")
+add_test(NAME telemetry_replay_damaged_logs_are_rejected
+	 COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_damaged_logs.py
+		 --oa-sil $<TARGET_FILE:oa-sil> --scenario ${CMAKE_CURRENT_SOURCE_DIR}/damage_box.json
+		 --damage ${CMAKE_CURRENT_SOURCE_DIR}/damage_log.py
+		 --out ${CMAKE_CURRENT_BINARY_DIR}/damaged)
+set_tests_properties(telemetry_replay_damaged_logs_are_rejected PROPERTIES
+		     LABELS "sil;telemetry" TIMEOUT 600)

@@ -1,4 +1,5 @@
 // The replay engine against a hand-written log and a small stand-in firmware.
+#include "telemetry/observer.hpp"
 #include "telemetry/replay.hpp"
 
 #include <oa/event_t.hpp>
@@ -124,6 +125,8 @@ struct toy_log {
 		log.publish(chan_scan, scan); /* published during step 1, before its OA_FW_IO */
 		log.publish(chan_fw_io, encode_fw_io(s0));
 		log.publish(chan_fw_io, encode_fw_io(s1));
+		/* a complete log ends with its end-of-run record (verify_log checks it) */
+		log.publish(chan_event, end_of_run_event(528, 4, {{chan_fw_io, 3}, {chan_scan, 1}}));
 		return path;
 	}
 };

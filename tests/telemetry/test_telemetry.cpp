@@ -95,7 +95,9 @@ TEST(TelemetryLog, ReaderReturnsEveryMessageDecodableInOrder)
 	std::remove(path.c_str());
 }
 
-TEST(TelemetryLog, ReaderStopsAtATruncatedLastEvent)
+// A cut log is damaged, not a shorter whole one (LCM's reader stopped there quietly, so a log
+// cut by a byte replayed as "identical"): issue 14.
+TEST(TelemetryLog, ReaderReportsATruncatedLastEventAsDamage)
 {
 	const std::string path = temp_path("truncated.lcmlog");
 	{
@@ -113,7 +115,15 @@ TEST(TelemetryLog, ReaderStopsAtATruncatedLastEvent)
 	}
 	log_reader r(path);
 	EXPECT_TRUE(r.next().has_value());
-	EXPECT_FALSE(r.next().has_value());
+	try {
+		(void)r.next();
+		FAIL() << "a cut record read as the end of the log";
+	} catch (const log_damaged &e) {
+		EXPECT_EQ(e.record, 1);
+		EXPECT_NE(std::string(e.what()).find("log damaged/incomplete at record 1: cut short"),
+			  std::string::npos)
+			<< e.what();
+	}
 	std::remove(path.c_str());
 }
 
