@@ -46,16 +46,11 @@ std::string many_obstacles(std::size_t n)
 
 double seconds_to_parse(const std::string &text)
 {
-	double best = 1e9;
-	for (int k = 0; k < 3; ++k) {
-		const auto t0 = std::chrono::steady_clock::now();
-		const std::string e = error_of(text);
-		const double s =
-			std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-		EXPECT_NE(e.find("obstacles: must have at most 64 items"), std::string::npos) << e;
-		best = std::min(best, s);
-	}
-	return best;
+	const auto t0 = std::chrono::steady_clock::now();
+	const std::string e = error_of(text);
+	const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+	EXPECT_NE(e.find("obstacles: must have at most 64 items"), std::string::npos) << e;
+	return s;
 }
 
 } // namespace
@@ -127,19 +122,37 @@ TEST(ScenarioLimits, AnEndlessFileIsRejectedPromptly)
 	EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 5.0);
 }
 
-// Parsing is linear: four times the obstacles take about four times as long (nlohmann's
-// callback parser rescanned the obstacles array at the end of each obstacle: sixteen times as
-// long, 2.4 s for 64 000 obstacles and 45 s for 256 000 in oa-sil run).
+// Parsing is linear in the number of obstacles. nlohmann json's callback parser, used before,
+// rescanned the obstacles array at the end of every obstacle: quadratic (2.4 s for 64 000
+// obstacles and 45 s for 256 000 in oa-sil run). The reference is nlohmann's plain DOM parse
+// of the same text, linear and with the same memory traffic (so that cache effects, which make
+// 4x the obstacles take 8-14x as long on a loaded machine, cancel out): the scenario parser,
+// duplicate-key and path tracking included, must stay within a small factor of it at 20 000
+// and at 80 000 obstacles (the callback parser was 50x slower at 80 000).
 TEST(ScenarioLimits, ParsingTimeIsLinearInTheNumberOfObstacles)
 {
-	const std::string small = many_obstacles(20000), large = many_obstacles(80000);
-	ASSERT_LT(large.size(), oa::sil::max_scenario_bytes);
-	const double t_small = seconds_to_parse(small);
-	const double t_large = seconds_to_parse(large);
-	std::printf("20000 obstacles: %.4f s, 80000: %.4f s, ratio %.1f\n", t_small, t_large,
-		    t_large / t_small);
-	EXPECT_LT(t_large, 8.0 * t_small) << "quadratic: 4x the obstacles took "
-					  << t_large / t_small << "x the time";
+	for (std::size_t n : {20000u, 80000u}) {
+		const std::string text = many_obstacles(n);
+		ASSERT_LT(text.size(), oa::sil::max_scenario_bytes);
+		// the fastest of 5 alternating runs each: other load on the machine only adds time
+		double ours = 1e9, plain = 1e9;
+		for (int k = 0; k < 5; ++k) {
+			ours = std::min(ours, seconds_to_parse(text));
+			const auto t0 = std::chrono::steady_clock::now();
+			std::size_t parsed = 0;
+			{
+				const auto doc = nlohmann::ordered_json::parse(text);
+				parsed = doc["obstacles"].size();
+			} /* destroyed inside the timing, as the scenario parser's document is */
+			plain = std::min(plain, std::chrono::duration<double>(
+							std::chrono::steady_clock::now() - t0)
+							.count());
+			ASSERT_EQ(parsed, n);
+		}
+		std::printf("%zu obstacles: %.4f s, nlohmann's DOM parse %.4f s, ratio %.1f\n", n,
+			    ours, plain, ours / plain);
+		EXPECT_LT(ours, 5.0 * plain) << n << " obstacles: not linear";
+	}
 }
 
 TEST(ScenarioLimits, AVehicleStartingInsideAnObstacleIsRejected)
