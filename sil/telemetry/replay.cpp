@@ -391,12 +391,6 @@ log_check verify_log(const std::string &path, const replay_options &opt)
 		throw damaged(*end_at, "the end-of-run record's detail is not {\"records\": N, "
 				       "\"channels\": {...}}");
 	}
-	if (d["records"].get<uint64_t>() != static_cast<uint64_t>(*end_at)) {
-		throw damaged(*end_at, "the run published " +
-					       std::to_string(d["records"].get<uint64_t>()) +
-					       " messages before its end-of-run record, the log holds " +
-					       std::to_string(*end_at));
-	}
 	for (const auto &kv : d["channels"].items()) {
 		const uint64_t want = kv.value().is_number_unsigned() ? kv.value().get<uint64_t>() : 0;
 		const uint64_t have = counts.count(kv.key()) ? counts[kv.key()] : 0;
@@ -406,13 +400,8 @@ log_check verify_log(const std::string &path, const replay_options &opt)
 						       std::to_string(have) + " (messages lost)");
 		}
 	}
-	for (const auto &kv : counts) {
-		if (!d["channels"].contains(kv.first)) {
-			throw damaged(*end_at, "the log holds " + std::to_string(kv.second) + " " +
-						       kv.first +
-						       " messages the run's end-of-run record does not count");
-		}
-	}
+	/* channels the run did not publish (other traffic in a live capture) are not counted;
+	 * "records" is the run's total, for people: the log may hold more */
 	return chk;
 }
 

@@ -84,7 +84,8 @@ std::string compare(const oa::avoid_t &logged, const oa::avoid_t &replayed);
 // Checks that the log is whole before anything is replayed: its framing (log_reader), every
 // OA_FW_IO message decodes, its step_count runs -1 (optional), 0, 1, ... without a gap or a
 // repeat, OA_SCAN's scan_count runs 0, 1, ..., every OA_SCAN, OA_AVOID and OA_EVENT decodes,
-// and the last record is the end-of-run event whose counts equal the log's, per channel.
+// and the last record is the end-of-run event whose count of each channel equals the log's
+// (other channels, such as foreign traffic in a live capture, are not counted).
 // Throws log_damaged naming the first record that breaks this (telemetry_error when the file
 // cannot be read).
 log_check verify_log(const std::string &path, const replay_options &opt = {});
