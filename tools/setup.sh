@@ -1,18 +1,31 @@
 #!/usr/bin/env bash
-# Install every Debian 12 package the project needs. Idempotent: when everything is already
+# Install the Debian 12 packages the project needs. Idempotent: when everything is already
 # present it prints nothing and returns at once. Run as root, or with sudo available.
+#
+#   tools/setup.sh          everything: the run set and the test set (tools/run-tests, CI)
+#   tools/setup.sh --run    only the run set: what builds, installs and runs oa-sil and the
+#                           Python tools (tools/run-default)
 set -euo pipefail
 
-PACKAGES=(
+# The run set: build the harness and run it, plot its logs.
+RUN_PACKAGES=(
 	# build
-	cmake ninja-build gcc g++ clang clang-format libclang-rt-14-dev pkg-config
+	cmake ninja-build gcc g++ pkg-config git
 	# harness libraries
 	libbox2d-dev libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev
-	nlohmann-json3-dev libcli11-dev libgtest-dev libgmock-dev
-	# telemetry: LCM 1.3.1 (pkg-config needs glib's .pc), lcm-spy's chart library, Java
-	liblcm-dev liblcm-bin liblcm-java libglib2.0-dev libjchart2d-java default-jdk-headless
-	# lcm-spy is a Swing GUI: it needs the full JRE (libawt_xawt), not only the headless one
-	default-jre
+	nlohmann-json3-dev libcli11-dev
+	# telemetry: LCM 1.3.1 (pkg-config needs glib's .pc) and lcm-gen
+	liblcm-dev liblcm-bin libglib2.0-dev
+	# tools (oa-plot)
+	python3 python3-matplotlib python3-numpy
+)
+
+# The test set: test frameworks, the Cortex-M4 and 8031 targets, lcm-spy, docs, fuzzing.
+TEST_PACKAGES=(
+	clang clang-format libclang-rt-14-dev libgtest-dev libgmock-dev
+	# lcm-spy's chart library, Java (the type jar); lcm-spy is a Swing GUI: it needs the full
+	# JRE (libawt_xawt), not only the headless one
+	liblcm-java libjchart2d-java default-jdk-headless default-jre
 	# lcm-spy under a virtual display, screenshots, a private network namespace
 	xvfb x11-apps imagemagick xdotool iproute2 util-linux
 	# docs
@@ -21,11 +34,17 @@ PACKAGES=(
 	gcc-arm-none-eabi libnewlib-arm-none-eabi qemu-system-arm sdcc sdcc-ucsim
 	# benchmarks: instructions per scan on x86-64 (tools/bench/scan_cost.sh)
 	valgrind
-	# tools and Python references
-	python3 python3-matplotlib python3-numpy python3-jsonschema
+	# Python references
+	python3-jsonschema
 	# campaigns: Dask (LocalCluster or a scheduler address); headless checks of the HTML reports
 	python3-distributed chromium
 )
+
+case "${1:-}" in
+--run) PACKAGES=("${RUN_PACKAGES[@]}") ;;
+"") PACKAGES=("${RUN_PACKAGES[@]}" "${TEST_PACKAGES[@]}") ;;
+*) echo "setup: unknown argument '$1' (use --run, or nothing for everything)" >&2; exit 2 ;;
+esac
 
 missing=()
 for p in "${PACKAGES[@]}"; do

@@ -207,6 +207,8 @@ OA_SIL_COMMAND([](CLI::App &app) {
 	sub->add_option("--material", co->material, "Board material (default painted)");
 	sub->add_flag("--json", co->json, "Print JSON (learned, template, dialogue)");
 	sub->add_flag("--no-dialogue", co->hide_dialogue, "Do not print the terminal dialogue");
+	sub->footer("Exit codes: 0 template learned, 1 the firmware rejected the board, 2 bad "
+		    "input.\nExample: oa-sil calibrate sil/scenarios/default.json");
 	return oa::sil::command{sub, [co] {
 					try {
 						return run_calibrate(*co);

@@ -142,5 +142,7 @@ OA_SIL_COMMAND([](CLI::App &app) {
 	sub->add_option("--rows", o->rows, "Letterbox rows, a power of two (default 8)");
 	sub->add_option("--min-contrast", o->min_contrast,
 			"Least group contrast in grey levels, 0 = off (default 0)");
+	sub->footer("Exit codes: 0 done (detected or not), 2 bad input.\n"
+		    "Example: oa-sil detect tests/vectors/sample_frame.pgm");
 	return oa::sil::command{sub, [o] { return run_detect(*o); }};
 });

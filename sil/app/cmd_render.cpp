@@ -167,7 +167,11 @@ OA_SIL_COMMAND([](CLI::App &app) {
 					    "host's drive")
 		->delimiter(',')
 		->expected(3);
-	sub->add_option("--seed", ro->seed, "Noise seed (default: the scenario's)");
+	sub->add_option("--seed", ro->seed, "Noise seed (default: the scenario's)")
+		->type_name("UINT")
+		->check(CLI::Range(std::int64_t{0}, std::int64_t{4294967295}));
 	sub->add_flag("--report", ro->report, "Print the geometry report of the optics");
+	sub->footer("Exit codes: 0 done, 2 bad input.\n"
+		    "Example: oa-sil render sil/scenarios/default.json --t 10 --out out/frame.png");
 	return oa::sil::command{sub, [ro] { return run_render(*ro); }};
 });

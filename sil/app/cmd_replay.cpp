@@ -130,5 +130,7 @@ OA_SIL_COMMAND([](CLI::App &app) {
 	sub->add_option("log", *log, "LCM log written by oa-sil run --log")->required();
 	sub->add_option("--scenario", *sc,
 			"Configure the firmware from this scenario instead of the logged one");
+	sub->footer("Exit codes: 0 identical, 1 the firmware's outputs differ (first difference "
+		    "printed), 2 a log it cannot use.\nExample: oa-sil replay out/run.lcmlog");
 	return oa::sil::command{sub, [log, sc] { return replay_command(*log, *sc); }};
 });

@@ -4,6 +4,7 @@
 // not met, 2 on bad input.
 #include "command.hpp"
 #include "run_common.hpp"
+#include "run_status.hpp"
 #include "telemetry/observer.hpp"
 #include "telemetry/serial_pty.hpp"
 #include "telemetry/telemetry.hpp"
@@ -124,17 +125,36 @@ int run_command(const run_args &a)
 		opt.serial_live = pty.get();
 	}
 
-	const run_result r = run_checked(sc, opt);
+	// A paced run shows its progress on stderr (sil/app/run_status.hpp).
+	std::unique_ptr<run_status> status;
+	if (opt.realtime > 0.0) {
+		status = std::make_unique<run_status>(opt.obs);
+		opt.obs = status.get();
+	}
+	// Ctrl-C: the run stops at the next 10 ms of simulated time with outcome interrupted;
+	// summary.json, the picture and the log are written and closed as for any other end.
+	run_result r;
+	{
+		const stop_on_signals signals;
+		opt.stop = &stop_flag();
+		r = run_checked(sc, opt);
+	}
+	if (status) {
+		status->finish();
+	}
 	if (obs) {
 		obs->finish();
 	}
 	write_outputs(sc, r, out);
 	std::cout << summary_line(r) << std::endl;
-	const auto failed = check_expect(sc.expect, r);
-	for (const auto &f : failed) {
-		std::cerr << "oa-sil: " << sc.name << ": expect not met: " << f << "\n";
+	if (r.outcome == run_outcome::interrupted) {
+		std::cerr << "oa-sil: " << sc.name << ": interrupted at " << r.sim_time_s
+			  << " s of simulated time\n";
+		return 130;
 	}
-	return failed.empty() ? 0 : 1;
+	const auto failed = check_expect(sc.expect, r);
+	report_expect(sc, failed, std::cerr);
+	return failed.empty() || sc.expect.known_failure ? 0 : 1;
 }
 
 } // namespace
@@ -160,12 +180,17 @@ OA_SIL_COMMAND([](CLI::App &app) {
 				return "";
 			},
 			"X>0"));
-	sub->add_option("--seed", a->seed, "Override the scenario's seed");
+	sub->add_option("--seed", a->seed, "Override the scenario's seed")->type_name("UINT");
 	sub->add_flag("--serial-pty", a->serial_pty,
 		      "Connect the firmware's serial port to a new pseudo-terminal");
 	sub->add_option("--serial", a->serial,
 			"Type TEXT on the firmware's serial port at T_S seconds (T_S:TEXT, repeatable; "
 			"escapes \\r \\n \\t \\\\ \\xHH)");
 	sub->add_flag("--frames", a->frames, "Also publish every camera frame (SIM_FRAME)");
+	sub->footer("Exit codes: 0 the run completed (whatever its outcome; also when only a "
+		    "known failure's expectations failed), 1 the scenario's expect block not met, 2 "
+		    "bad input, 130 interrupted (Ctrl-C: summary.json says interrupted, the log is "
+		    "closed).\n"
+		    "Example: oa-sil run sil/scenarios/default.json --out out/default");
 	return oa::sil::command{sub, [a] { return run_command(*a); }};
 });

@@ -17,6 +17,9 @@ struct usage_error : std::runtime_error {
 	using std::runtime_error::runtime_error;
 };
 
+// "oa-sil VERSION (commit HASH)": oa-sil version, oa-sil --version.
+std::string version_line();
+
 // A registered command: its subcommand (owned by the app) and what runs it after parsing,
 // returning the process exit code.
 struct command {

@@ -7,7 +7,10 @@
 #include "scenario/scenario.hpp"
 #include "sim/sim.hpp"
 
+#include <atomic>
+#include <csignal>
 #include <filesystem>
+#include <ostream>
 #include <stdexcept>
 #include <string>
 #include <system_error>
@@ -42,11 +45,76 @@ inline run_result run_checked(const scenario &sc, const run_options &opt)
 	}
 }
 
-// Writes DIR/summary.json and DIR/trajectory.png.
+// Set by SIGINT / SIGTERM while a stop_on_signals is alive; a run given it as
+// run_options::stop ends with outcome interrupted.
+inline std::atomic<bool> &stop_flag()
+{
+	static std::atomic<bool> flag{false};
+	return flag;
+}
+
+extern "C" inline void oa_sil_on_stop_signal(int)
+{
+	stop_flag().store(true);
+}
+
+// Ctrl-C (and SIGTERM) request a clean stop for the lifetime of this object, then the
+// previous handlers come back.
+class stop_on_signals {
+public:
+	stop_on_signals()
+	{
+		stop_flag().store(false);
+		old_int_ = std::signal(SIGINT, oa_sil_on_stop_signal);
+		old_term_ = std::signal(SIGTERM, oa_sil_on_stop_signal);
+	}
+	~stop_on_signals()
+	{
+		std::signal(SIGINT, old_int_);
+		std::signal(SIGTERM, old_term_);
+	}
+	stop_on_signals(const stop_on_signals &) = delete;
+	stop_on_signals &operator=(const stop_on_signals &) = delete;
+
+private:
+	void (*old_int_)(int) = SIG_DFL;
+	void (*old_term_)(int) = SIG_DFL;
+};
+
+// Moves the finished temporary file `tmp` onto `path` (atomic on one file system: a reader
+// sees the old file or the new one, never half of one); usage_error when it cannot.
+inline void commit_file(const std::filesystem::path &tmp, const std::filesystem::path &path)
+{
+	std::error_code ec;
+	std::filesystem::rename(tmp, path, ec);
+	if (ec) {
+		std::filesystem::remove(tmp, ec);
+		throw usage_error(path.string() + ": cannot write (" + ec.message() + ")");
+	}
+}
+
+// Writes DIR/summary.json and DIR/trajectory.png, each through a temporary file in DIR
+// (".NAME.tmp.EXT", the extension kept for the image encoder) renamed into place.
 inline void write_outputs(const scenario &sc, const run_result &r, const std::string &dir)
 {
-	write_summary(r, (std::filesystem::path(dir) / "summary.json").string());
-	write_trajectory_png(sc, r, (std::filesystem::path(dir) / "trajectory.png").string());
+	const std::filesystem::path d(dir);
+	write_summary(r, (d / ".summary.tmp.json").string());
+	commit_file(d / ".summary.tmp.json", d / "summary.json");
+	write_trajectory_png(sc, r, (d / ".trajectory.tmp.png").string());
+	commit_file(d / ".trajectory.tmp.png", d / "trajectory.png");
+}
+
+// The scenario's expectations not met, and the line that reports them: a recorded known
+// failure (expect.known_failure) is reported with its reason and does not fail the run.
+inline void report_expect(const scenario &sc, const std::vector<std::string> &failed,
+			  std::ostream &err)
+{
+	for (const auto &f : failed) {
+		err << "oa-sil: " << sc.name << ": expect not met"
+		    << (sc.expect.known_failure ? " (known failure: " + *sc.expect.known_failure + ")"
+						: std::string())
+		    << ": " << f << "\n";
+	}
 }
 
 // A strictly parsed unsigned seed ("--seed 12"); usage_error otherwise.

@@ -2,18 +2,11 @@
 # lcm-gen runs at build time and writes C, C++, Java and Python bindings into the build tree:
 #   oa_lcmtypes_c    C library (oa_<type>.h), linked against LCM
 #   oa_lcmtypes_cpp  header-only C++ (oa/<type>.hpp)
-#   oa_lcmtypes_jar  ${OA_LCMTYPES_JAR}: the compiled Java classes for lcm-spy (tools/oa-spy)
+#   oa_lcmtypes_jar  ${OA_LCMTYPES_JAR}: the compiled Java classes for lcm-spy (tools/oa-spy);
+#                    only where a JDK is found (the test set of tools/setup.sh brings one)
 #   oa_lcmtypes_py   ${OA_LCMTYPES_PYDIR}/oa/*.py for the Python tools (tools/oa-plot)
+# Installed as <prefix>/share/oa/java/oa_lcmtypes.jar and <prefix>/share/oa/python/oa/.
 find_program(LCM_GEN lcm-gen REQUIRED)
-find_package(Java COMPONENTS Development REQUIRED)
-include(UseJava)
-execute_process(COMMAND ${PKG_CONFIG_EXECUTABLE} --variable=classpath lcm-java
-		OUTPUT_VARIABLE OA_LCM_JAR OUTPUT_STRIP_TRAILING_WHITESPACE RESULT_VARIABLE rc)
-if(NOT rc EQUAL 0 OR NOT EXISTS "${OA_LCM_JAR}")
-	find_file(OA_LCM_JAR lcm.jar PATHS /usr/share/java REQUIRED)
-endif()
-set(OA_LCM_JAR ${OA_LCM_JAR} CACHE FILEPATH "LCM's Java library (lcm.jar)" FORCE)
-
 set(types scan_t avoid_t motor_t event_t sim_truth_t sim_frame_t fw_io_t fw_io_record_t)
 set(gen ${CMAKE_CURRENT_BINARY_DIR}/gen)
 set(lcm_files "")
@@ -56,6 +49,28 @@ add_dependencies(oa_lcmtypes_cpp oa_lcmtypes_gen)
 target_include_directories(oa_lcmtypes_cpp SYSTEM INTERFACE ${gen}/cpp)
 target_link_libraries(oa_lcmtypes_cpp INTERFACE PkgConfig::LCM)
 
+set(OA_LCMTYPES_PYDIR ${gen}/py)
+set(OA_LCMTYPES_PYDIR ${OA_LCMTYPES_PYDIR} CACHE INTERNAL "Python path of the oa LCM types")
+add_custom_target(oa_lcmtypes_py ALL DEPENDS ${py_src})
+install(DIRECTORY ${gen}/py/oa DESTINATION share/oa/python)
+
+if(OA_TESTS)
+	find_package(Java COMPONENTS Development REQUIRED)
+else()
+	find_package(Java COMPONENTS Development)
+endif()
+if(NOT Java_FOUND)
+	message(STATUS "no JDK: the oa LCM type jar (lcm-spy, tools/oa-spy) is not built")
+	return()
+endif()
+include(UseJava)
+execute_process(COMMAND ${PKG_CONFIG_EXECUTABLE} --variable=classpath lcm-java
+		OUTPUT_VARIABLE OA_LCM_JAR OUTPUT_STRIP_TRAILING_WHITESPACE RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0 OR NOT EXISTS "${OA_LCM_JAR}")
+	find_file(OA_LCM_JAR lcm.jar PATHS /usr/share/java REQUIRED)
+endif()
+set(OA_LCM_JAR ${OA_LCM_JAR} CACHE FILEPATH "LCM's Java library (lcm.jar)" FORCE)
+
 # The Java classes, compiled against lcm.jar, in one jar that lcm-spy loads.
 set(OA_LCMTYPES_JAR ${CMAKE_CURRENT_BINARY_DIR}/oa_lcmtypes.jar)
 set(OA_LCMTYPES_JAR ${OA_LCMTYPES_JAR} CACHE INTERNAL "jar of the oa LCM types")
@@ -71,7 +86,4 @@ add_custom_command(
 	COMMENT "javac + jar: ${OA_LCMTYPES_JAR}"
 	VERBATIM)
 add_custom_target(oa_lcmtypes_jar ALL DEPENDS ${OA_LCMTYPES_JAR})
-
-set(OA_LCMTYPES_PYDIR ${gen}/py)
-set(OA_LCMTYPES_PYDIR ${OA_LCMTYPES_PYDIR} CACHE INTERNAL "Python path of the oa LCM types")
-add_custom_target(oa_lcmtypes_py ALL DEPENDS ${py_src})
+install(FILES ${OA_LCMTYPES_JAR} DESTINATION share/oa/java OPTIONAL)

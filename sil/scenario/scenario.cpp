@@ -319,6 +319,9 @@ scenario parse_scenario(const nlohmann::ordered_json &doc, const std::string &so
 		if (e.contains("max_rejoin_time_s")) {
 			x.max_rejoin_time_s = e["max_rejoin_time_s"].get<double>();
 		}
+		if (e.contains("known_failure")) {
+			x.known_failure = e["known_failure"].get<std::string>();
+		}
 	}
 	return sc;
 }

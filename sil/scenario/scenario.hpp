@@ -103,6 +103,9 @@ struct expectation {
 	std::optional<std::string> avoid_side;       // "left" (max_deviation_m > 0) or "right" (< 0)
 	std::optional<int> max_false_detections;     // false_detections <= this
 	std::optional<double> max_rejoin_time_s;     // rejoin_time_s not null and <= this
+	// A recorded expected failure and its reason ("thesis 9.2: ..."): the expectations are
+	// still checked and reported, but a failure does not fail run or sweep (counted apart).
+	std::optional<std::string> known_failure;
 	bool empty() const
 	{
 		return !outcome && !collision && !host_reacquired && !detected &&

@@ -36,7 +36,16 @@
 
 namespace oa::sil {
 
-enum class run_outcome { no_obstacle, rejoined, halted_cannot_pass, halted_fault, collision, timeout };
+// interrupted: run_options::stop was set (Ctrl-C on oa-sil run or sweep) before the end.
+enum class run_outcome {
+	no_obstacle,
+	rejoined,
+	halted_cannot_pass,
+	halted_fault,
+	collision,
+	timeout,
+	interrupted
+};
 
 // "no_obstacle", "rejoined", ... as in summary.json.
 inline const char *to_string(run_outcome o)
@@ -54,6 +63,8 @@ inline const char *to_string(run_outcome o)
 		return "collision";
 	case run_outcome::timeout:
 		return "timeout";
+	case run_outcome::interrupted:
+		return "interrupted";
 	}
 	return "unknown";
 }

@@ -440,6 +440,12 @@ run_result run_scenario(const scenario &sc, const run_options &opt)
 		if (t_us >= end_us) {
 			break;
 		}
+		if (opt.stop != nullptr && t_us % 10000 == 0 &&
+		    opt.stop->load(std::memory_order_relaxed)) {
+			outcome = run_outcome::interrupted;
+			decided = true;
+			break;
+		}
 		if (opt.realtime > 0.0 && t_us % 10000 == 0) {
 			const auto due = wall_start + std::chrono::duration_cast<
 							      std::chrono::steady_clock::duration>(

@@ -7,6 +7,7 @@
 #include "sim/observer.hpp"
 #include "sim/run_result.hpp"
 
+#include <atomic>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -39,6 +40,8 @@ struct run_options {
 	std::string log_path;                   // --log (empty: none); for the telemetry part
 	std::vector<serial_input> serial;       // scripted terminal input; empty: idle line
 	serial_link *serial_live = nullptr;     // --serial-pty: polled every step; not owned
+	const std::atomic<bool> *stop = nullptr; // set (Ctrl-C): the run ends at the next 10 ms
+						 // of simulated time, outcome interrupted
 };
 
 // Runs the scenario to its end (outcome decided or duration_s elapsed) and returns the result.

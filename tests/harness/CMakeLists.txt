@@ -1,0 +1,34 @@
+# The harness as a user meets it (label harness; issue 17): oa-sil's version, help and option
+# types; sweep reports (known failures, totals, results.csv, index.html in headless Chromium,
+# --seeds, --set) and their robustness (names, atomic writes, Ctrl-C); Ctrl-C on a paced run;
+# and every command block of README.md's "Using the harness" in a fresh copy of the
+# repository with the harness installed into it (label readme).
+if(NOT TARGET oa-sil)
+	return()
+endif()
+set(here ${CMAKE_CURRENT_SOURCE_DIR})
+set(out ${CMAKE_CURRENT_BINARY_DIR}/out)
+
+add_test(NAME harness_version_help_and_option_types
+	 COMMAND ${Python3_EXECUTABLE} ${here}/test_cli.py --oa-sil $<TARGET_FILE:oa-sil>
+		 --source ${PROJECT_SOURCE_DIR})
+set_tests_properties(harness_version_help_and_option_types PROPERTIES LABELS harness TIMEOUT 300)
+
+add_test(NAME harness_sweep_report_known_failures_seeds_names_interrupt
+	 COMMAND ${Python3_EXECUTABLE} ${here}/test_sweep_report.py --oa-sil $<TARGET_FILE:oa-sil>
+		 --scenarios ${here}/scenarios --out ${out}/sweep)
+set_tests_properties(harness_sweep_report_known_failures_seeds_names_interrupt PROPERTIES
+		     LABELS harness TIMEOUT 600 FIXTURES_SETUP harness_sweep_out)
+
+add_test(NAME harness_sweep_index_html_in_headless_chromium
+	 COMMAND ${Python3_EXECUTABLE} ${here}/test_index_chromium.py
+		 --index ${out}/sweep/mixed/index.html --out ${out}/chromium)
+set_tests_properties(harness_sweep_index_html_in_headless_chromium PROPERTIES
+		     LABELS harness TIMEOUT 300 FIXTURES_REQUIRED harness_sweep_out
+		     SKIP_RETURN_CODE 77)
+
+add_test(NAME harness_run_ctrl_c_writes_interrupted_summary_and_closes_log
+	 COMMAND ${Python3_EXECUTABLE} ${here}/test_run_interrupt.py --oa-sil $<TARGET_FILE:oa-sil>
+		 --scenario ${PROJECT_SOURCE_DIR}/sil/scenarios/default.json --out ${out}/interrupt)
+set_tests_properties(harness_run_ctrl_c_writes_interrupted_summary_and_closes_log PROPERTIES
+		     LABELS harness TIMEOUT 300)
