@@ -32,3 +32,11 @@ add_test(NAME harness_run_ctrl_c_writes_interrupted_summary_and_closes_log
 		 --scenario ${PROJECT_SOURCE_DIR}/sil/scenarios/default.json --out ${out}/interrupt)
 set_tests_properties(harness_run_ctrl_c_writes_interrupted_summary_and_closes_log PROPERTIES
 		     LABELS harness TIMEOUT 300)
+
+# Every ```sh block of README.md's "Using the harness", in a copy of the repository with the
+# harness installed from this build (cmake --install: oa-sil, the tools, the LCM types).
+add_test(NAME readme_using_the_harness_blocks_in_a_fresh_copy
+	 COMMAND ${Python3_EXECUTABLE} ${here}/test_readme.py --source ${PROJECT_SOURCE_DIR}
+		 --build ${CMAKE_BINARY_DIR} --out ${out}/readme)
+set_tests_properties(readme_using_the_harness_blocks_in_a_fresh_copy PROPERTIES
+		     LABELS "readme;harness" TIMEOUT 900)
