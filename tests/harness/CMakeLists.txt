@@ -40,3 +40,8 @@ add_test(NAME readme_using_the_harness_blocks_in_a_fresh_copy
 		 --build ${CMAKE_BINARY_DIR} --out ${out}/readme)
 set_tests_properties(readme_using_the_harness_blocks_in_a_fresh_copy PROPERTIES
 		     LABELS "readme;harness" TIMEOUT 900)
+
+add_test(NAME harness_check_params_and_schema_key
+	 COMMAND ${Python3_EXECUTABLE} ${here}/test_check_params.py --oa-sil $<TARGET_FILE:oa-sil>
+		 --source ${PROJECT_SOURCE_DIR})
+set_tests_properties(harness_check_params_and_schema_key PROPERTIES LABELS harness TIMEOUT 300)
