@@ -115,6 +115,9 @@ int run_command(const run_args &a)
 		obs = std::make_unique<oa::telemetry::lcm_observer>(*sink, oo);
 		opt.obs = obs.get();
 		try {
+			// The log starts with what made it (OA_EVENT "harness": version and commit) and
+			// the scenario, and ends with the outcome (OA_EVENT "outcome": the summary line).
+			obs->on_event({0, "harness", version_line()});
 			obs->publish_scenario(a.scenario, opt.seed); /* what oa-sil replay configures from */
 		} catch (const oa::telemetry::telemetry_error &e) {
 			throw usage_error(e.what());
@@ -143,6 +146,13 @@ int run_command(const run_args &a)
 		status->finish();
 	}
 	if (obs) {
+		// The summary line without its wall-clock part: the log stays the same at any pacing.
+		std::string line = summary_line(r);
+		if (const auto cut = line.rfind(", "); cut != std::string::npos &&
+		    line.find("real time", cut) != std::string::npos) {
+			line.erase(cut);
+		}
+		obs->on_event({std::llround(r.sim_time_s * 1e6), "outcome", line});
 		obs->finish();
 	}
 	write_outputs(sc, r, out);
