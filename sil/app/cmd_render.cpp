@@ -2,14 +2,17 @@
 // with the letterbox rows marked, and a plot of the firmware's letterbox signals (average,
 // filtered line, turning points, codes). oa-sil render --report: the geometry report.
 //
-// Without running the simulation the vehicle is where the host would have driven it by S
-// (start pose, along its heading at host.speed_m_s) unless --pose says otherwise; the
-// auto-iris starts settled on that view.
+// The vehicle is where it was at S in the run: the simulation runs to S (flat out, nothing
+// written) and the frame is rendered from the vehicle's true pose there, with the obstacles
+// where their motion has taken them. --host-drive instead places it where the host alone
+// would have driven it by S (start pose, along its heading at host.speed_m_s), --pose at a
+// given pose; the auto-iris starts settled on that view.
 #include "command.hpp"
 #include "render/plot.hpp"
 #include "render/render.hpp"
 #include "render/report.hpp"
 #include "render/scenario_scene.hpp"
+#include "run_common.hpp"
 
 extern "C" {
 #include "oa/vision.h"
@@ -35,6 +38,7 @@ struct render_options {
 	std::string mask;
 	std::vector<double> pose;
 	bool report = false;
+	bool host_drive = false;
 	std::int64_t seed = -1;
 };
 
@@ -44,6 +48,29 @@ std::string num(double v)
 	s << v;
 	return s.str();
 }
+
+// Where the vehicle was at T in the run: the simulation runs (flat out, no outputs) to T and
+// stops; the last SIM_TRUTH pose at or before T (sampled every 1 ms).
+class pose_at_t final : public oa::sil::observer {
+public:
+	explicit pose_at_t(double t_s) : t_us_(std::llround(t_s * 1e6)) {}
+	void on_truth(const oa::sil::truth_sample &s) override
+	{
+		if (s.utime <= t_us_) {
+			pose_ = s.pose;
+			have_ = true;
+		}
+		if (s.utime >= t_us_) {
+			stop_.store(true);
+		}
+	}
+	std::atomic<bool> stop_{false};
+	oa::sil::pose2d pose_{};
+	bool have_ = false;
+
+private:
+	std::int64_t t_us_;
+};
 
 std::string plot_path_for(const std::string &out)
 {
@@ -87,7 +114,27 @@ int run_render(const render_options &ro)
 				  num(sc.duration_s));
 	}
 	oa::sil::pose2d pose = oa::sil::host_drive_pose(sc, ro.t_s);
+	const char *where = "host drive";
+	if (ro.pose.empty() && !ro.host_drive && ro.t_s > 0.0) {
+		pose_at_t probe(ro.t_s);
+		oa::sil::run_options opt;
+		if (ro.seed >= 0) {
+			opt.seed = static_cast<std::uint64_t>(ro.seed);
+		}
+		opt.obs = &probe;
+		opt.truth_period_us = 1000;
+		opt.stop = &probe.stop_;
+		const oa::sil::run_result res = oa::sil::run_checked(sc, opt);
+		if (!probe.have_ || res.sim_time_s + 1e-9 < ro.t_s) {
+			throw usage_error("--t " + num(ro.t_s) + ": the run ended at " +
+					  num(res.sim_time_s) + " s (" + to_string(res.outcome) +
+					  "), before it");
+		}
+		pose = probe.pose_;
+		where = "run";
+	}
 	if (!ro.pose.empty()) {
+		where = "--pose";
 		if (ro.pose.size() != 3) {
 			throw usage_error("--pose needs X_M,Y_M,HEADING_DEG, got " +
 					  std::to_string(ro.pose.size()) + " values");
@@ -124,8 +171,10 @@ int run_render(const render_options &ro)
 	sig.detected = r.detected;
 
 	char caption[160];
-	std::snprintf(caption, sizeof caption, "%s t=%.2fs x=%.2f y=%.2f  %s", sc.name.c_str(),
-		      ro.t_s, pose.x_m, pose.y_m, r.detected ? "CODE" : "no code");
+	std::snprintf(caption, sizeof caption, "%s t=%.2fs x=%.2f y=%.2f h=%.0f (%s)  %s",
+		      sc.name.c_str(), ro.t_s, pose.x_m, pose.y_m,
+		      pose.heading_rad * 180.0 / 3.14159265358979323846, where,
+		      r.detected ? "CODE" : "no code");
 	const int rows = 1 << cfg.rows_log2;
 	try {
 		oa::sil::write_image(ro.out,
@@ -171,6 +220,9 @@ OA_SIL_COMMAND([](CLI::App &app) {
 		->type_name("UINT")
 		->check(CLI::Range(std::int64_t{0}, std::int64_t{4294967295}));
 	sub->add_flag("--report", ro->report, "Print the geometry report of the optics");
+	sub->add_flag("--host-drive", ro->host_drive,
+		      "Place the vehicle where the host alone would have driven it by --t, instead "
+		      "of running the simulation to --t (faster; wrong once the unit has moved it)");
 	sub->footer("Exit codes: 0 done, 2 bad input.\n"
 		    "Example: oa-sil render sil/scenarios/default.json --t 10 --out out/frame.png");
 	return oa::sil::command{sub, [ro] { return run_render(*ro); }};

@@ -45,3 +45,11 @@ add_test(NAME harness_check_params_and_schema_key
 	 COMMAND ${Python3_EXECUTABLE} ${here}/test_check_params.py --oa-sil $<TARGET_FILE:oa-sil>
 		 --source ${PROJECT_SOURCE_DIR})
 set_tests_properties(harness_check_params_and_schema_key PROPERTIES LABELS harness TIMEOUT 300)
+
+add_test(NAME harness_render_at_t_shows_the_run_frame
+	 COMMAND ${CMAKE_COMMAND} -E env OA_LCMTYPES_PYDIR=${OA_LCMTYPES_PYDIR}
+		 ${Python3_EXECUTABLE} ${here}/test_render_at_t.py --oa-sil $<TARGET_FILE:oa-sil>
+		 --oa-plot ${PROJECT_SOURCE_DIR}/tools/oa-plot
+		 --scenario ${PROJECT_SOURCE_DIR}/sil/scenarios/default.json --out ${out}/render_at_t)
+set_tests_properties(harness_render_at_t_shows_the_run_frame PROPERTIES LABELS harness
+		     TIMEOUT 600)
