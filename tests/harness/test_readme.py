@@ -11,7 +11,9 @@ repository (issue 17, "Commands that work as written"):
    builds the same install set), without building again;
 3. in DIR/clone, runs the README's `export PATH=...` line of the quick start, then each ```sh
    block under "## Using the harness" with bash -e -o pipefail; each must exit 0 within the
-   timeout. Prints the blocks it ran.
+   timeout. Prints the blocks it ran;
+4. then the ```python block of tools/README.md (decoding a log with the generated types), on
+   the log block 3 wrote: it must exit 0 and print the log's events.
 """
 import argparse
 import os
@@ -88,6 +90,17 @@ def main():
         print(out[-3000:] + f"exit {rc} after {time.monotonic() - t0:.1f} s", flush=True)
         if rc != 0:
             bad.append(f"block {i} ({block.splitlines()[0]} ...): exit {rc}")
+    with open(os.path.join(clone, "tools", "README.md"), encoding="utf-8") as f:
+        py = re.findall(r"^```python\n(.*?)^```", f.read(), re.M | re.S)
+    if len(py) != 1:
+        bad.append(f"tools/README.md: {len(py)} python blocks, expected 1")
+    else:
+        print(f"--- tools/README.md python block:\n{py[0]}", flush=True)
+        p = subprocess.run([sys.executable, "-c", py[0]], cwd=clone, env=env,
+                           capture_output=True, text=True, timeout=a.timeout_s)
+        print(p.stdout[:1500] + p.stderr[-1500:] + f"exit {p.returncode}")
+        if p.returncode != 0 or "harness: oa-sil" not in p.stdout or "outcome:" not in p.stdout:
+            bad.append("tools/README.md python block: no events decoded")
     stray = [n for n in os.listdir(clone) if n not in
              {"fw", "sil", "tests", "tools", "out", "CMakeLists.txt", "CMakePresets.json",
               "Doxyfile", "README.md"} and not n.startswith(".")]
