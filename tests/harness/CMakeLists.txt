@@ -53,3 +53,11 @@ add_test(NAME harness_render_at_t_shows_the_run_frame
 		 --scenario ${PROJECT_SOURCE_DIR}/sil/scenarios/default.json --out ${out}/render_at_t)
 set_tests_properties(harness_render_at_t_shows_the_run_frame PROPERTIES LABELS harness
 		     TIMEOUT 600)
+
+add_test(NAME harness_log_bounds_and_oa_plot_obstacles_frames
+	 COMMAND ${CMAKE_COMMAND} -E env OA_LCMTYPES_PYDIR=${OA_LCMTYPES_PYDIR}
+		 ${Python3_EXECUTABLE} ${here}/test_oa_plot_scenario.py --oa-sil $<TARGET_FILE:oa-sil>
+		 --oa-plot ${PROJECT_SOURCE_DIR}/tools/oa-plot --scenario ${here}/scenarios/quick_box.json
+		 --out ${out}/oa_plot)
+set_tests_properties(harness_log_bounds_and_oa_plot_obstacles_frames PROPERTIES LABELS harness
+		     TIMEOUT 600)
