@@ -38,11 +38,9 @@ public:
 	}
 	void on_avoid(const avoid_sample &s) override
 	{
-		if (s.phase != phase_) {
-			turns_ += s.phase == "turn" ? 1 : 0;
-			advances_ += s.phase == "advance" ? 1 : 0;
-			phase_ = s.phase;
-		}
+		phase_ = s.phase;
+		turns_ = s.turns;
+		advances_ = s.advances;
 		if (next_ != nullptr) {
 			next_->on_avoid(s);
 		}

@@ -45,6 +45,8 @@ struct avoid_sample {
 	bool canpass = true;
 	bool passedyet = false;
 	int side = 0; // +1 avoiding to the left, -1 to the right, 0 none
+	int turns = 0;    // TURN moves completed so far (the firmware's count)
+	int advances = 0; // ADVANCE moves completed so far
 };
 
 // One HCTL-1100 as the harness sees it (OA_MOTOR), every run_options::motor_period_us.

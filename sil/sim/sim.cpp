@@ -292,6 +292,8 @@ run_result run_scenario(const scenario &sc, const run_options &opt)
 			}
 			avoid_sample as;
 			as.utime = t_us;
+			as.turns = static_cast<int>(st.turns);
+			as.advances = static_cast<int>(st.advances);
 			if (fw->take_avoid(as)) {
 				opt.obs->on_avoid(as);
 			}
