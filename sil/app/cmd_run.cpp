@@ -4,6 +4,7 @@
 // not met, 2 on bad input.
 #include "command.hpp"
 #include "run_common.hpp"
+#include "run_status.hpp"
 #include "telemetry/observer.hpp"
 #include "telemetry/serial_pty.hpp"
 #include "telemetry/telemetry.hpp"
@@ -114,6 +115,9 @@ int run_command(const run_args &a)
 		obs = std::make_unique<oa::telemetry::lcm_observer>(*sink, oo);
 		opt.obs = obs.get();
 		try {
+			// The log starts with what made it (OA_EVENT "harness": version and commit) and
+			// the scenario, and ends with the outcome (OA_EVENT "outcome": the summary line).
+			obs->on_event({0, "harness", version_line()});
 			obs->publish_scenario(a.scenario, opt.seed); /* what oa-sil replay configures from */
 		} catch (const oa::telemetry::telemetry_error &e) {
 			throw usage_error(e.what());
@@ -124,17 +128,43 @@ int run_command(const run_args &a)
 		opt.serial_live = pty.get();
 	}
 
-	const run_result r = run_checked(sc, opt);
+	// A paced run shows its progress on stderr (sil/app/run_status.hpp).
+	std::unique_ptr<run_status> status;
+	if (opt.realtime > 0.0) {
+		status = std::make_unique<run_status>(opt.obs);
+		opt.obs = status.get();
+	}
+	// Ctrl-C: the run stops at the next 10 ms of simulated time with outcome interrupted;
+	// summary.json, the picture and the log are written and closed as for any other end.
+	run_result r;
+	{
+		const stop_on_signals signals;
+		opt.stop = &stop_flag();
+		r = run_checked(sc, opt);
+	}
+	if (status) {
+		status->finish();
+	}
 	if (obs) {
+		// The summary line without its wall-clock part: the log stays the same at any pacing.
+		std::string line = summary_line(r);
+		if (const auto cut = line.rfind(", "); cut != std::string::npos &&
+		    line.find("real time", cut) != std::string::npos) {
+			line.erase(cut);
+		}
+		obs->on_event({std::llround(r.sim_time_s * 1e6), "outcome", line});
 		obs->publish_end_of_run(); /* a complete log: oa-sil replay checks it */
 	}
 	write_outputs(sc, r, out);
 	std::cout << summary_line(r) << std::endl;
-	const auto failed = check_expect(sc.expect, r);
-	for (const auto &f : failed) {
-		std::cerr << "oa-sil: " << sc.name << ": expect not met: " << f << "\n";
+	if (r.outcome == run_outcome::interrupted) {
+		std::cerr << "oa-sil: " << sc.name << ": interrupted at " << r.sim_time_s
+			  << " s of simulated time\n";
+		return 130;
 	}
-	return failed.empty() ? 0 : 1;
+	const auto failed = check_expect(sc.expect, r);
+	report_expect(sc, failed, std::cerr);
+	return failed.empty() || sc.expect.known_failure ? 0 : 1;
 }
 
 } // namespace
@@ -160,12 +190,17 @@ OA_SIL_COMMAND([](CLI::App &app) {
 				return "";
 			},
 			"X>0"));
-	sub->add_option("--seed", a->seed, "Override the scenario's seed");
+	sub->add_option("--seed", a->seed, "Override the scenario's seed")->type_name("UINT");
 	sub->add_flag("--serial-pty", a->serial_pty,
 		      "Connect the firmware's serial port to a new pseudo-terminal");
 	sub->add_option("--serial", a->serial,
 			"Type TEXT on the firmware's serial port at T_S seconds (T_S:TEXT, repeatable; "
 			"escapes \\r \\n \\t \\\\ \\xHH)");
 	sub->add_flag("--frames", a->frames, "Also publish every camera frame (SIM_FRAME)");
+	sub->footer("Exit codes: 0 the run completed (whatever its outcome; also when only a "
+		    "known failure's expectations failed), 1 the scenario's expect block not met, 2 "
+		    "bad input, 130 interrupted (Ctrl-C: summary.json says interrupted, the log is "
+		    "closed).\n"
+		    "Example: oa-sil run sil/scenarios/default.json --out out/default");
 	return oa::sil::command{sub, [a] { return run_command(*a); }};
 });

@@ -15,6 +15,9 @@ namespace oa::sil {
 
 // Bad input throws usage_error (common/error.hpp): main prints "oa-sil: <message>", exits 2.
 
+// "oa-sil VERSION (commit HASH)": oa-sil version, oa-sil --version.
+std::string version_line();
+
 // A registered command: its subcommand (owned by the app) and what runs it after parsing,
 // returning the process exit code.
 struct command {

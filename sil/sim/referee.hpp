@@ -48,6 +48,12 @@ public:
 	// Whether the run ends now: a collision or a confirmed halt (decided), the settle time
 	// after a rejoin or a stranding elapsed. `host_following`: the host follows the wire.
 	bool decide(std::int64_t t_us, const pose2d &pose, bool host_following);
+	// The run was stopped from outside (run_options::stop, Ctrl-C): outcome interrupted.
+	void interrupt()
+	{
+		outcome_ = run_outcome::interrupted;
+		decided_ = true;
+	}
 	// The result at the end of the run (t_us the last instant, `pose` the vehicle's there).
 	run_result finish(std::int64_t t_us, const pose2d &pose);
 

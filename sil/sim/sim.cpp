@@ -162,6 +162,11 @@ public:
 			    t_us_ >= end_us) {
 				break;
 			}
+			if (opt_.stop != nullptr && t_us_ % 10000 == 0 &&
+			    opt_.stop->load(std::memory_order_relaxed)) {
+				ref_.interrupt();
+				break;
+			}
 			if (opt_.realtime > 0.0 && t_us_ % 10000 == 0) {
 				pace(wall_start);
 			}
@@ -248,6 +253,9 @@ private:
 			}
 			avoid_sample as;
 			as.utime = t_us_;
+			const fw_status st = fw.status();
+			as.turns = static_cast<int>(st.turns);
+			as.advances = static_cast<int>(st.advances);
 			if (fw.take_avoid(as)) {
 				opt_.obs->on_avoid(as);
 			}
