@@ -289,6 +289,12 @@ scenario parse_scenario(const nlohmann::ordered_json &doc, const std::string &so
 			sc.overrides_render = to_overrides(*v);
 		}
 	}
+	if (auto it = doc.find("world"); it != doc.end()) {
+		sc.world_noise = value_or<std::string>(*it, "noise", sc.world_noise);
+		if (auto v = it->find("noise_overrides"); v != it->end()) {
+			sc.world_noise_overrides = to_overrides(*v);
+		}
+	}
 	if (auto it = doc.find("expect"); it != doc.end()) {
 		const auto &e = *it;
 		auto &x = sc.expect;

@@ -136,6 +136,8 @@ struct scenario {
 	override_map overrides_vehicle;
 	override_map overrides_optics; // overrides.optics: struct optics fields (sil/render checks)
 	override_map overrides_render; // overrides.render: struct render_params fields
+	std::string world_noise = "none"; // world.noise: preset of sil/world/noise.hpp
+	override_map world_noise_overrides; // world.noise_overrides, in file order
 	expectation expect;
 };
 

@@ -20,6 +20,7 @@
 #include "render/render.hpp"
 #include "render/scenario_scene.hpp"
 #include "sim/firmware.hpp"
+#include "world/noise.hpp"
 #include "world/world.hpp"
 
 #include <algorithm>
@@ -115,13 +116,16 @@ bool obstacle_ahead(const scene &s, size_t obstacles, const pose2d &p, double fr
 
 } // namespace
 
-run_result run_scenario(const scenario &sc, const run_options &opt)
+run_result run_scenario(const scenario &sc_file, const run_options &opt)
 {
 	const auto wall_start = std::chrono::steady_clock::now();
 	run_result res;
-	res.scenario = sc.name;
-	res.seed = opt.seed.value_or(sc.seed);
+	res.scenario = sc_file.name;
+	res.seed = opt.seed.value_or(sc_file.seed);
 	const std::uint64_t seed = res.seed;
+	// the world's noise (sil/world/noise.hpp): the identity unless the scenario opts in
+	noise_model nz(sc_file, seed);
+	const scenario sc = nz.perturb(sc_file);
 
 	vehicle_params vp;
 	for (const auto &kv : sc.overrides_vehicle) {
@@ -131,6 +135,7 @@ run_result run_scenario(const scenario &sc, const run_options &opt)
 			throw scenario_error(sc.source + ": " + e.what());
 		}
 	}
+	nz.perturb(vp);
 	if (vp.width_m <= vp.track_m) {
 		throw scenario_error(sc.source + ": overrides.vehicle.width_m: must exceed track_m");
 	}
@@ -142,7 +147,7 @@ run_result run_scenario(const scenario &sc, const run_options &opt)
 
 	std::unique_ptr<world> w;
 	try {
-		w = std::make_unique<world>(vp, sc, seed);
+		w = std::make_unique<world>(vp, sc, nz.world_seed(seed));
 	} catch (const std::invalid_argument &e) {
 		throw scenario_error(sc.source + ": " + e.what());
 	}
@@ -162,7 +167,7 @@ run_result run_scenario(const scenario &sc, const run_options &opt)
 	std::unique_ptr<firmware> fw = make_firmware(board.get(), sc);
 
 	host_params hp;
-	hp.speed_m_s = sc.host_speed_m_s;
+	hp.speed_m_s = nz.host_speed_m_s(sc.host_speed_m_s);
 	hp.track_m = vp.track_m;
 	hp.counts_per_m = vp.counts_per_wheel_rev() / (3.14159265358979323846 * vp.wheel_diameter_m);
 	host_follower host(hp);
@@ -226,6 +231,8 @@ run_result run_scenario(const scenario &sc, const run_options &opt)
 				cam->render(s, pose, static_cast<double>(t_us) * 1e-6,
 					    optic.letterbox_row0,
 					    optic.letterbox_row0 + optic.letterbox_rows - 1, fr);
+				nz.apply_camera(fr, optic.letterbox_row0,
+						optic.letterbox_row0 + optic.letterbox_rows - 1);
 			}
 			// the truth uses the geometry of the camera in use (the renderer's pinhole
 			// model and shadows, or the geometric camera's linear-angle model, which
@@ -327,7 +334,8 @@ run_result run_scenario(const scenario &sc, const run_options &opt)
 		}
 		// ---- host
 		if (t_us % hp.cycle_us == 0) {
-			const std::string ev = host.step(t_us, host_bus_now, pickup_y(pose), host_bus);
+			const std::string ev = host.step(t_us, host_bus_now,
+							   pickup_y(pose) + nz.pickup_error_m(), host_bus);
 			if (ev == "host_reacquired") {
 				t_reacquired = t_us;
 				rejoined_once = true;

@@ -82,3 +82,9 @@ oa_sil_reject(sweep_bad_jobs "--jobs: .*0" sweep ${here}/sweep --jobs 0 --out ${
 add_custom_target(bench_sil_realtime
 	COMMAND ${Python3_EXECUTABLE} ${here}/bench_realtime.py --oa-sil $<TARGET_FILE:oa-sil>
 	DEPENDS oa-sil USES_TERMINAL)
+
+# The world's noise model: with "world": {"noise": "realistic"} the seed matters, and repeats.
+add_test(NAME sil_noise_seed_matters_and_repeats
+	 COMMAND ${Python3_EXECUTABLE} ${here}/check_noise.py --oa-sil $<TARGET_FILE:oa-sil>
+		 --scenario ${sil_dir}/default.json --out ${out}/noise)
+set_tests_properties(sil_noise_seed_matters_and_repeats PROPERTIES LABELS sil TIMEOUT 1500)
