@@ -19,3 +19,8 @@ if(TARGET oa-sil)
 			 ${inv}/missing_required.json ${inv}/bad_enum.json ${inv}/not_an_object.json)
 	set_tests_properties(sil_schema_agrees_with_jsonschema PROPERTIES LABELS scenario TIMEOUT 120)
 endif()
+
+# Generated scenario families (oa-sil generate).
+if(TARGET oa_sil_generate)
+	oa_add_gtest(sil_generate_test SOURCES test_generate.cpp LIBS oa_sil_generate LABELS scenario)
+endif()

@@ -88,3 +88,7 @@ add_test(NAME sil_noise_seed_matters_and_repeats
 	 COMMAND ${Python3_EXECUTABLE} ${here}/check_noise.py --oa-sil $<TARGET_FILE:oa-sil>
 		 --scenario ${sil_dir}/default.json --out ${out}/noise)
 set_tests_properties(sil_noise_seed_matters_and_repeats PROPERTIES LABELS sil TIMEOUT 1500)
+oa_sil_reject(generate_bad_family "FAMILY: unknown family 'flying_saucer'" generate flying_saucer
+	      --n 3 --out ${out}/invalid/generate_bad_family)
+oa_sil_reject(generate_bad_n "--n: must be in 1\\.\\.100000, got 0" generate thin --n 0
+	      --out ${out}/invalid/generate_bad_n)
