@@ -13,6 +13,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
+#include <fstream>
 #include <memory>
 
 namespace {
@@ -22,6 +23,7 @@ struct run_args {
 	std::string out;
 	std::string log;
 	std::string lcm;
+	std::string markers;
 	double realtime = 0.0;
 	std::string seed;
 	bool serial_pty = false;
@@ -71,6 +73,26 @@ oa::sil::serial_input parse_serial(const std::string &spec)
 		}
 	}
 	return in;
+}
+
+// --markers FILE: the markers of the trajectory picture with their world positions.
+void write_markers(const oa::sil::run_result &r, const std::string &path)
+{
+	using oa::sil::marker_kind;
+	static const char *const names[] = {"first_seen",      "drives_taken", "drives_given",
+					    "host_reacquired", "collision",    "halted"};
+	nlohmann::ordered_json a = nlohmann::ordered_json::array();
+	for (const auto &m : r.markers) {
+		a.push_back({{"kind", names[static_cast<int>(m.kind)]},
+			     {"t_s", m.t_s},
+			     {"x_m", m.x_m},
+			     {"y_m", m.y_m}});
+	}
+	std::ofstream o(path);
+	o << a.dump(1) << "\n";
+	if (!o) {
+		throw oa::sil::usage_error("--markers: cannot write " + path);
+	}
 }
 
 int run_command(const run_args &a)
@@ -129,6 +151,9 @@ int run_command(const run_args &a)
 		obs->finish();
 	}
 	write_outputs(sc, r, out);
+	if (!a.markers.empty()) {
+		write_markers(r, a.markers);
+	}
 	std::cout << summary_line(r) << std::endl;
 	const auto failed = check_expect(sc.expect, r);
 	for (const auto &f : failed) {
@@ -166,6 +191,9 @@ OA_SIL_COMMAND([](CLI::App &app) {
 	sub->add_option("--serial", a->serial,
 			"Type TEXT on the firmware's serial port at T_S seconds (T_S:TEXT, repeatable; "
 			"escapes \\r \\n \\t \\\\ \\xHH)");
+	sub->add_option("--markers", a->markers,
+			"Also write the picture's markers (first seen, drives taken/given, collision, "
+			"halt: kind, t_s, x_m, y_m) to this JSON file (oa-campaign's map)");
 	sub->add_flag("--frames", a->frames, "Also publish every camera frame (SIM_FRAME)");
 	return oa::sil::command{sub, [a] { return run_command(*a); }};
 });
