@@ -143,13 +143,21 @@ ojson draw_family(const std::string &family, drawer &d, const vehicle_params &vp
 			}
 		}
 	} else if (family == "moving_into") {
-		// thesis 9.3.6: beside the path, it slides into it about when the unit sees it
+		// thesis 9.3.6: partly in the path, so the unit sees it and starts to turn; about a
+		// second after it is seen (it lights the code at ~1.4 m ahead of the front) it slides
+		// further into the path, slowly, while the vehicle turns in front of it
 		const double s = d.sign();
 		const double x = d.u(2.5, 3.5);
-		const double y0 = s * d.u(0.6, 0.9), y1 = s * d.u(0.0, 0.2);
-		const double t0 = std::max(0.0, (x - 2.0) / v);
-		const double speed = d.u(0.05, 0.1);
-		ojson o = ordinary(d, x, y0);
+		ojson o = box(x, 0.0, d.u(0.1, 0.4), d.u(0.2, 0.4), d.u(0.3, 1.0), 0.0, d.material());
+		const double half_len = 0.5 * o["length_m"].get<double>();
+		const double half_wid = 0.5 * o["width_m"].get<double>();
+		// inner edge 0.05..0.15 m inside the vehicle's swept band
+		const double y0 = s * (half_w + half_wid - d.u(0.05, 0.15));
+		const double y1 = s * d.u(0.0, 0.15);
+		o["y_m"] = r4(y0);
+		const double seen_s = std::max(0.0, (x - half_len - 1.4 - 0.5 * vp.length_m) / v);
+		const double t0 = seen_s + d.u(0.5, 2.0);
+		const double speed = d.u(0.02, 0.05);
 		o["motion"] = ojson::array({{{"t_s", r4(t0)}, {"x_m", r4(x)}, {"y_m", r4(y0)}},
 					    {{"t_s", r4(t0 + std::fabs(y1 - y0) / speed)},
 					     {"x_m", r4(x)},
