@@ -335,7 +335,7 @@ run_result run_scenario(const scenario &sc_file, const run_options &opt)
 		// ---- host
 		if (t_us % hp.cycle_us == 0) {
 			const std::string ev = host.step(t_us, host_bus_now,
-							   pickup_y(pose) + nz.pickup_error_m(), host_bus);
+							   nz.pickup_y_m(pickup_y(pose)), host_bus);
 			if (ev == "host_reacquired") {
 				t_reacquired = t_us;
 				rejoined_once = true;

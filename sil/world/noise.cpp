@@ -198,12 +198,16 @@ double noise_model::host_speed_m_s(double nominal) const
 	return active_ ? nominal * host_speed_factor_ : nominal;
 }
 
-double noise_model::pickup_error_m()
+double noise_model::pickup_y_m(double true_y_m)
 {
-	if (p_.host_pickup_noise_m <= 0.0) {
-		return pickup_bias_m_;
+	if (p_.host_pickup_noise_m <= 0.0 && p_.host_pickup_bias_m <= 0.0) {
+		return true_y_m;
 	}
-	return pickup_bias_m_ + p_.host_pickup_noise_m * pickup_rng_.normal();
+	double e = pickup_bias_m_;
+	if (p_.host_pickup_noise_m > 0.0) {
+		e += p_.host_pickup_noise_m * pickup_rng_.normal();
+	}
+	return true_y_m + e;
 }
 
 void noise_model::apply_camera(frame &f, int row0, int row1)

@@ -96,8 +96,9 @@ public:
 	std::uint64_t world_seed(std::uint64_t run_seed) const;
 	// The host's speed, with its drawn variation.
 	double host_speed_m_s(double nominal) const;
-	// What the pick-up adds to the true lateral offset this host cycle (bias + white noise).
-	double pickup_error_m();
+	// The lateral offset the pick-up reports this host cycle for the true one (bias + white
+	// noise added; exactly the true one when the noise is off).
+	double pickup_y_m(double true_y_m);
 	// Applies gain and sensor noise to rows row0..row1 (inclusive) of a camera frame.
 	void apply_camera(frame &f, int row0, int row1);
 

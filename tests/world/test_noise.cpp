@@ -54,7 +54,7 @@ TEST(Noise, OffIsTheIdentity)
 	EXPECT_EQ(vp.caster_drag_n_s_m, ref.caster_drag_n_s_m);
 	EXPECT_EQ(nz.world_seed(42), 42U);
 	EXPECT_EQ(nz.host_speed_m_s(0.1), 0.1);
-	EXPECT_EQ(nz.pickup_error_m(), 0.0);
+	EXPECT_EQ(nz.pickup_y_m(0.0123), 0.0123);
 	const scenario p = nz.perturb(sc);
 	EXPECT_EQ(p.obstacles[0].x_m, 2.0);
 	EXPECT_EQ(p.obstacles[0].y_m, 0.1);
@@ -97,7 +97,7 @@ TEST(Noise, AnotherParameterDoesNotReshuffleTheOthers)
 	EXPECT_EQ(a.caster_drag_n_s_m, b.caster_drag_n_s_m);
 	EXPECT_EQ(na.host_speed_m_s(0.1), nb.host_speed_m_s(0.1));
 	for (int k = 0; k < 5; ++k) {
-		EXPECT_EQ(na.pickup_error_m(), nb.pickup_error_m());
+		EXPECT_EQ(na.pickup_y_m(0.0), nb.pickup_y_m(0.0));
 	}
 	// the jitter scales with sigma on the same draw: 5 times the realistic 1 cm
 	const double da = na.perturb(base).obstacles[0].x_m - 2.0;
