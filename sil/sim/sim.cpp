@@ -26,6 +26,7 @@
 #include "render/scenario_scene.hpp"
 #include "sim/referee.hpp"
 #include "sim/rig.hpp"
+#include "world/noise.hpp"
 #include "world/world.hpp"
 
 #include <chrono>
@@ -125,12 +126,16 @@ host_params scenario_host(const scenario &sc, const vehicle_params &vp)
 // One run: the rig, the world, the host and the camera on the one clock.
 class lock_step {
 public:
-	lock_step(const scenario &sc, const run_options &opt, std::uint64_t seed)
-		: sc_(sc), opt_(opt), vp_(scenario_vehicle(sc)), optic_(scenario_optics(sc)),
-		  cam_(make_camera(sc, optic_, seed)), w_(make_world(vp_, sc, seed)),
+	// `sc`: the scenario as the noise model perturbed it; `nz` that model (the identity
+	// unless the scenario opts in, sil/world/noise.hpp).
+	lock_step(const scenario &sc, const run_options &opt, std::uint64_t seed,
+		  noise_model &nz)
+		: sc_(sc), opt_(opt), nz_(nz), vp_(noisy_vehicle(sc, nz)),
+		  optic_(scenario_optics(sc)), cam_(make_camera(sc, optic_, seed)),
+		  w_(make_world(vp_, sc, nz.world_seed(seed))),
 		  rig_(rig_motor_board_params(vp_), firmware_config_of(sc),
 		       opt.obs != nullptr ? tap_to_observer : nullptr, opt.obs),
-		  host_bus_(rig_.motors()), hp_(scenario_host(sc, vp_)), host_(hp_),
+		  host_bus_(rig_.motors()), hp_(noisy_host(sc, vp_, nz)), host_(hp_),
 		  ref_(sc, *w_, 0.5 * vp_.length_m, hp_.range_m, opt.obs)
 	{
 		fr_.px.fill(0);
@@ -183,6 +188,21 @@ public:
 	}
 
 private:
+	static vehicle_params noisy_vehicle(const scenario &sc, const noise_model &nz)
+	{
+		vehicle_params vp = scenario_vehicle(sc);
+		nz.perturb(vp);
+		return vp;
+	}
+
+	static host_params noisy_host(const scenario &sc, const vehicle_params &vp,
+				      const noise_model &nz)
+	{
+		host_params hp = scenario_host(sc, vp);
+		hp.speed_m_s = nz.host_speed_m_s(hp.speed_m_s);
+		return hp;
+	}
+
 	static std::unique_ptr<world> make_world(const vehicle_params &vp, const scenario &sc,
 						 std::uint64_t seed)
 	{
@@ -202,6 +222,8 @@ private:
 			cam_.cam->render(s, pose, static_cast<double>(t_us_) * 1e-6,
 					 optic_.letterbox_row0,
 					 optic_.letterbox_row0 + optic_.letterbox_rows - 1, fr_);
+			nz_.apply_camera(fr_, optic_.letterbox_row0,
+					 optic_.letterbox_row0 + optic_.letterbox_rows - 1);
 		}
 		ref_.on_light(t_us_, cam_.lit_columns(s, pose, !frozen), pose);
 		if (!frozen) {
@@ -275,8 +297,9 @@ private:
 	void step_host(const pose2d &pose, bool host_bus_now)
 	{
 		const double pickup_y = pose.y_m + hp_.pickup_x_m * std::sin(pose.heading_rad);
-		ref_.on_host(t_us_, host_.step(t_us_, host_bus_now, pickup_y, host_bus_), pose,
-			     pickup_y);
+		ref_.on_host(t_us_,
+			     host_.step(t_us_, host_bus_now, nz_.pickup_y_m(pickup_y), host_bus_),
+			     pose, pickup_y);
 	}
 
 	// Motors and physics: the worm drives own the wheels' motion (they cannot be
@@ -349,6 +372,7 @@ private:
 
 	const scenario &sc_;
 	const run_options &opt_;
+	noise_model &nz_;
 	const vehicle_params vp_;
 	const optics optic_;
 	sim_camera cam_;
@@ -369,7 +393,10 @@ private:
 run_result run_scenario(const scenario &sc, const run_options &opt)
 {
 	const auto wall_start = std::chrono::steady_clock::now();
-	return lock_step(sc, opt, opt.seed.value_or(sc.seed)).run(wall_start);
+	const std::uint64_t seed = opt.seed.value_or(sc.seed);
+	noise_model nz(sc, seed);
+	const scenario noisy = nz.perturb(sc);
+	return lock_step(noisy, opt, seed, nz).run(wall_start);
 }
 
 } // namespace oa::sil

@@ -26,3 +26,8 @@ if(TARGET sil_world)
 	oa_add_gtest(sil_scenario_limits_test SOURCES test_scenario_limits.cpp
 		     LIBS oa_sil_scenario sil_world LABELS scenario)
 endif()
+
+# Generated scenario families (oa-sil generate).
+if(TARGET oa_sil_generate)
+	oa_add_gtest(sil_generate_test SOURCES test_generate.cpp LIBS oa_sil_generate LABELS scenario)
+endif()
