@@ -146,7 +146,7 @@ int run_calibrate(const calibrate_options &co)
 					 std::string(oa_app_state_name(oa_app_get_state(app))) +
 					 ")");
 	}
-	const oa_vision_template &t = *oa_app_template(app.get());
+	const oa_vision_template &t = *oa_app_template(app);
 	if (co.json) {
 		nlohmann::json j;
 		j["learned"] = result == 0;
