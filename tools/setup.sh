@@ -16,8 +16,8 @@ RUN_PACKAGES=(
 	nlohmann-json3-dev libcli11-dev
 	# telemetry: LCM 1.3.1 (pkg-config needs glib's .pc) and lcm-gen
 	liblcm-dev liblcm-bin libglib2.0-dev
-	# tools (oa-plot)
-	python3 python3-matplotlib python3-numpy
+	# tools (oa-plot; oa-campaign runs on Dask)
+	python3 python3-matplotlib python3-numpy python3-distributed
 )
 
 # The test set: test frameworks, the Cortex-M4 and 8031 targets, lcm-spy, docs, fuzzing.
@@ -36,8 +36,8 @@ TEST_PACKAGES=(
 	valgrind
 	# Python references
 	python3-jsonschema
-	# campaigns: Dask (LocalCluster or a scheduler address); headless checks of the HTML reports
-	python3-distributed chromium
+	# headless checks of the HTML reports (campaign, sweep)
+	chromium
 )
 
 case "${1:-}" in
