@@ -68,5 +68,8 @@ OA_SIL_COMMAND([](CLI::App &app) {
 						 "rendered");
 	sub->add_option("--noise", a->g.noise, "world.noise of every file: realistic (default) "
 					       "or none");
+	sub->footer("Exit codes: 0 the files were written, 2 bad input (an unknown family, --n "
+		    "outside 1..100000, an unknown camera or noise preset, an unwritable --out).\n"
+		    "Example: oa-sil generate thin --n 20 --seed 1 --out out/thin");
 	return oa::sil::command{sub, [a] { return generate_command(*a); }};
 });

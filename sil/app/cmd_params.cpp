@@ -1,6 +1,6 @@
 // oa-sil params fw|vehicle|optics|render: every field a scenario's overrides.<group> can set,
 // with its range, default and one line of doc with the unit, from the tables the run applies
-// them through (fw/app/app.c, sil/world/vehicle.cpp, sil/render/scenario_scene.cpp).
+// them through (fw/app/app_cfg.c, sil/world/vehicle.cpp, sil/render/scenario_scene.cpp).
 // --json prints the same as a JSON array. Exit 0 done, 2 an unknown group.
 #include "command.hpp"
 #include "render/scenario_scene.hpp"

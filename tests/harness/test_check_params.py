@@ -7,7 +7,7 @@
   "$schema" key): exit 0, one "FILE: ok" line each; with bad files among good ones: exit 2, one
   error line per bad file naming it and the key, the good ones still reported ok;
 - `oa-sil params G --json` for fw, vehicle, optics, render: every field of the table the run
-  applies (read here from the sources: fw/app/app.c FIELD(...), sil/world/vehicle.cpp,
+  applies (read here from the sources: fw/app/app_cfg.c FIELD(...), sil/world/vehicle.cpp,
   sil/render/scenario_scene.cpp OA_FIELD(...)) with a range, a default and a doc line; the
   defaults equal the initialisers in the headers (sil/world/vehicle.hpp, sil/camera/camera.hpp,
   sil/render/render.hpp) and, for fw, the listing value each doc line states in parentheses;
@@ -69,7 +69,7 @@ def main():
     check(f"{good[0]}: ok" in p.stdout, "the good file is still reported ok")
 
     tables = {
-        "fw": re.findall(r'FIELD\("(\w+)"', src(a, "fw/app/app.c")),
+        "fw": re.findall(r'FIELD\("(\w+)"', src(a, "fw/app/app_cfg.c")),
         "vehicle": re.findall(r'\{"(\w+)", &vehicle_params::', src(a, "sil/world/vehicle.cpp")),
         "optics": re.findall(r"OA_FIELD\(optics, (\w+),", src(a, "sil/render/scenario_scene.cpp")),
         "render": re.findall(r"OA_FIELD\(R, (\w+),", src(a, "sil/render/scenario_scene.cpp")),

@@ -20,6 +20,8 @@ import shutil
 import subprocess
 import sys
 
+csv.field_size_limit(sys.maxsize)  # a SIM_FRAME row holds 65536 pixels
+
 
 def run(*args):
     p = subprocess.run(list(args), capture_output=True, text=True, timeout=600)
