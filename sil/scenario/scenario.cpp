@@ -373,7 +373,7 @@ scenario parse_scenario(const nlohmann::ordered_json &doc, const std::string &so
 	}
 	if (auto it = doc.find("faults"); it != doc.end() && !it->empty()) {
 		const auto kind = (*it)[0]["kind"].get<std::string>();
-		fail(source_name, "faults[0].kind: fault kind '" + kind +
+		fail(source_name, "faults[0].kind: fault kind '" + printable(kind) +
 					  "' is not supported yet (fault injection arrives with a later "
 					  "issue; remove the faults entry)");
 	}
@@ -459,7 +459,7 @@ public:
 		if (!top.keys.insert(k).second) {
 			if (duplicate.empty()) {
 				const auto p = container_path();
-				duplicate = "duplicate key '" + k + "' at " +
+				duplicate = "duplicate key '" + printable(k) + "' at " +
 					    (p.empty() ? std::string("top level") : p);
 			}
 		} else {

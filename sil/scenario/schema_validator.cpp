@@ -29,7 +29,7 @@ std::string prefix(const std::string &path)
 // A value as a message shows it: strings quoted with ', long values shortened.
 std::string show(const json &v)
 {
-	std::string s = v.is_string() ? "'" + v.get<std::string>() + "'" : v.dump();
+	std::string s = v.is_string() ? "'" + printable(v.get<std::string>()) + "'" : v.dump();
 	if (s.size() > 60) {
 		s = s.substr(0, 57) + "...";
 	}
@@ -233,7 +233,7 @@ private:
 				for (const auto &p : props.items()) {
 					allowed += (allowed.empty() ? "" : ", ") + p.key();
 				}
-				return "unknown key '" + kv.key() + "' at " + where(path) +
+				return "unknown key '" + printable(kv.key()) + "' at " + where(path) +
 				       (allowed.empty() ? "" : " (allowed: " + allowed + ")");
 			}
 		}
@@ -341,9 +341,32 @@ private:
 
 } // namespace
 
+std::string printable(const std::string &s)
+{
+	std::string out;
+	for (const char ch : s) {
+		const auto c = static_cast<unsigned char>(ch);
+		if (c == '\n') {
+			out += "\\n";
+		} else if (c == '\t') {
+			out += "\\t";
+		} else if (c == '\r') {
+			out += "\\r";
+		} else if (c < 0x20 || c == 0x7F) {
+			static const char hex[] = "0123456789abcdef";
+			out += "\\u00";
+			out += hex[c >> 4];
+			out += hex[c & 0x0F];
+		} else {
+			out += ch;
+		}
+	}
+	return out;
+}
+
 std::string json_path_key(const std::string &parent, const std::string &key)
 {
-	return parent.empty() ? key : parent + "." + key;
+	return parent.empty() ? printable(key) : parent + "." + printable(key);
 }
 
 std::string json_path_index(const std::string &parent, std::size_t index)

@@ -24,7 +24,11 @@ std::optional<std::string> schema_validate(const nlohmann::ordered_json &root,
 					   const nlohmann::ordered_json &schema,
 					   const nlohmann::ordered_json &instance);
 
-// "obstacles[1].height_m" from a parent path and a key / an index.
+// A string from a file as a one-line message shows it: control characters escaped (\n, \t,
+// \u0001), everything else as is.
+std::string printable(const std::string &s);
+
+// "obstacles[1].height_m" from a parent path and a key (made printable) / an index.
 std::string json_path_key(const std::string &parent, const std::string &key);
 std::string json_path_index(const std::string &parent, std::size_t index);
 

@@ -216,3 +216,18 @@ TEST(ScenarioLimits, TheParsersVehicleIsTheSimulatedOne)
 	EXPECT_DOUBLE_EQ(oa::sil::default_vehicle_length_m, vp.length_m);
 	EXPECT_DOUBLE_EQ(oa::sil::default_vehicle_width_m, vp.width_m);
 }
+
+// Found by fuzz_scenario: a string with a newline in it (a value, a key) made the error two
+// lines. Control characters are escaped in every message.
+TEST(ScenarioLimits, StringsInMessagesStayOnOneLine)
+{
+	EXPECT_EQ(error_of("\"A{ax\\n1\\n11\\\"fw\""),
+		  "t.json: must be an object, got a string 'A{ax\\n1\\n11\"fw'");
+	EXPECT_EQ(error_of("{\"name\": \"a\", \"co\\nlour\\u0001\": 1}").rfind(
+			  "t.json: unknown key 'co\\nlour\\u0001' at top level", 0),
+		  0u);
+	EXPECT_EQ(error_of("{\"name\": \"a\", \"host\": {\"x\\ty\": 1, \"x\\ty\": 2}}"),
+		  "t.json: duplicate key 'x\\ty' at host");
+	EXPECT_EQ(error_of("{\"name\": \"a\", \"overrides\": {\"fw\": {\"a\\nb\": \"1\"}}}"),
+		  "t.json: overrides.fw.a\\nb: must be a number, got a string '1'");
+}
