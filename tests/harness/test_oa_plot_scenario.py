@@ -4,7 +4,7 @@
   test_oa_plot_scenario.py --oa-sil EXE --oa-plot TOOL --scenario quick_box.json --out DIR
 
 - the log starts with OA_EVENT "harness" (oa-sil's version line) then "scenario", and ends
-  with OA_EVENT "outcome" (oa-plot --csv OA_EVENT);
+  with OA_EVENT "outcome" and the "end_of_run" record (oa-plot --csv OA_EVENT);
 - the trajectory draws the obstacles of the logged scenario as footprints (their fill colour
   covers about the area the scenario gives them at the plot's scale), not as a dot;
 - --frames DIR writes one 256 x 256 PNG per SIM_FRAME message of the log (oa-plot --summary
@@ -15,6 +15,7 @@ import argparse
 import csv
 import glob
 import io
+import json
 import os
 import shutil
 import subprocess
@@ -50,8 +51,12 @@ def main():
     version = run(a.oa_sil, "--version").stdout.strip()
     if kinds[:2] != ["harness", "scenario"] or ev[0]["detail"] != version:
         bad.append(f"the log does not start with harness ({version}) and scenario: {kinds[:2]}")
-    if not kinds or kinds[-1] != "outcome" or "quick_box: no_obstacle" not in ev[-1]["detail"]:
-        bad.append("the log does not end with the outcome")
+    # the outcome, then the end-of-run record that oa-sil replay checks the log against
+    with open(o("run/summary.json")) as f:
+        outcome = json.load(f)["outcome"]
+    if kinds[-2:] != ["outcome", "end_of_run"] or \
+            not ev[-2]["detail"].startswith(f"quick_box: {outcome},"):
+        bad.append(f"the log does not end with the outcome and end_of_run: {kinds[-2:]}")
 
     p = run(*plot, o("f.lcmlog"), "--out", o("plots"))
     import matplotlib.image
