@@ -66,9 +66,9 @@ typedef void (*oa_board_sil_tap_fn)(void *ctx, const struct oa_board_sil_io *io)
 
 /** @brief Board state; caller-owned, initialised by oa_board_sil_init(). */
 struct oa_board_sil {
-	struct oa_pia downstream;    /**< the PIA the board wraps: the 8255 emulator's, not owned */
-	oa_board_sil_tap_fn tap;     /**< I/O tap, or NULL */
-	void *tap_ctx;		     /**< passed to the tap */
+	struct oa_pia downstream; /**< the PIA the board wraps: the 8255 emulator's, not owned */
+	oa_board_sil_tap_fn tap;  /**< I/O tap, or NULL */
+	void *tap_ctx;		  /**< passed to the tap */
 	uint8_t store[OA_BOARD_SIL_FRAME_PX * OA_BOARD_SIL_FRAME_PX]; /**< the frame store */
 	bool fresh;			  /**< a frame was captured since the last freeze */
 	bool frozen;			  /**< the firmware holds the store */
