@@ -177,6 +177,8 @@ static struct oa_avoid_scan scan_flags(const struct oa_vision_result *r)
 	s.left = r->left;
 	s.centre = r->centre;
 	s.right = r->right;
+	s.leftmost_col = r->leftmost_col;
+	s.rightmost_col = r->rightmost_col;
 	return s;
 }
 
@@ -489,7 +491,7 @@ static void step_scan(struct oa_app *app, uint32_t now_us)
 
 static void step_poll(struct oa_app *app, uint32_t now_us, bool after_move)
 {
-	static const struct oa_avoid_scan clear = {false, false, false, false};
+	static const struct oa_avoid_scan clear = {false, false, false, false, 255u, 0u};
 	struct oa_avoid_scan s;
 	enum oa_poll_result r;
 

@@ -155,6 +155,17 @@ private:
 
 } // namespace
 
+long aisle_side_limit_u(double edge_m)
+{
+	const long limit_u = std::lround(std::max(0.0, edge_m - 0.25) / metres_per_u);
+	return std::clamp(limit_u, 1L, 32000L);
+}
+
+long aisle_limit_u(const scenario &sc)
+{
+	return aisle_side_limit_u(std::min(sc.aisle_left_m, -sc.aisle_right_m));
+}
+
 std::vector<std::pair<std::string, double>> firmware_overrides(const scenario &sc)
 {
 	std::vector<std::pair<std::string, double>> out;
@@ -166,10 +177,17 @@ std::vector<std::pair<std::string, double>> firmware_overrides(const scenario &s
 	// (overrides.fw.turn_right_extra_counts = 40 brings the listing's back).
 	out.emplace_back("turn_right_extra_counts", 0.0);
 	// The aisle: the vehicle's centre may stray as far as the nearer edge of the band less
-	// half the vehicle's width.
-	const double half_band = std::min(sc.aisle_left_m, -sc.aisle_right_m) - 0.25;
-	const long limit_u = std::lround(std::max(0.0, half_band) / metres_per_u);
-	out.emplace_back("aisle_limit_u", static_cast<double>(std::clamp(limit_u, 1L, 32000L)));
+	// half the vehicle's width (the thesis' one limit), and, for the SAFE policy, as far as
+	// each side's own edge (aisle_limit_left_u / _right_u, given only when the aisle is
+	// asymmetric: a symmetric aisle is the one limit, and the recorded replay vectors keep
+	// their configuration).
+	out.emplace_back("aisle_limit_u", static_cast<double>(aisle_limit_u(sc)));
+	const long left_u = aisle_side_limit_u(sc.aisle_left_m);
+	const long right_u = aisle_side_limit_u(-sc.aisle_right_m);
+	if (left_u != right_u) {
+		out.emplace_back("aisle_limit_left_u", static_cast<double>(left_u));
+		out.emplace_back("aisle_limit_right_u", static_cast<double>(right_u));
+	}
 	out.insert(out.end(), sc.overrides_fw.begin(), sc.overrides_fw.end());
 	return out;
 }

@@ -51,6 +51,13 @@ public:
 // golden vectors) must configure the same.
 std::vector<std::pair<std::string, double>> firmware_overrides(const scenario &sc);
 
+// One side's aisle limit in u for an aisle edge edge_m metres from the wire (> 0): the
+// vehicle's centre may come within half its width (0.25 m) of it; clamped to 1..32000.
+long aisle_side_limit_u(double edge_m);
+
+// The thesis' one symmetric aisle limit, u: the nearer side's aisle_side_limit_u().
+long aisle_limit_u(const scenario &sc);
+
 // The firmware on the board, configured from the scenario (aisle limit from "aisle",
 // overrides.fw applied by name). Throws scenario_error naming "overrides.fw.<name>" for a
 // name or value the firmware's configuration table rejects.

@@ -31,6 +31,7 @@ static uint32_t now;
 static void setup(void)
 {
 	oa_app_cfg_default(&cfg);
+	cfg.avoid.mode = OA_AVOID_MODE_THESIS; /* the listing's supervisor, as recorded */
 	now = 1000;
 }
 

@@ -2,9 +2,9 @@
 #include "oa/poll.h"
 #include "oa_test.h"
 
-static const struct oa_avoid_scan NEG = {false, false, false, false};
-static const struct oa_avoid_scan POS_L = {true, true, false, false};
-static const struct oa_avoid_scan POS_R = {true, false, false, true};
+static const struct oa_avoid_scan NEG = {false, false, false, false, 255, 0};
+static const struct oa_avoid_scan POS_L = {true, true, false, false, 20, 60};
+static const struct oa_avoid_scan POS_R = {true, false, false, true, 190, 230};
 
 static void poll_two_of_three_for_all_eight_patterns(void)
 {

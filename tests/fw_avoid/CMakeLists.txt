@@ -1,4 +1,5 @@
 oa_add_fw_test(test_avoid SOURCES test_avoid.c)
+oa_add_fw_test(test_avoid_safe SOURCES test_avoid_safe.c)
 
 # Differential test against an independent Python transcription of the listing (host only).
 if(NOT CMAKE_CROSSCOMPILING)

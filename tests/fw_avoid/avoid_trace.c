@@ -64,6 +64,7 @@ int main(void)
 			cfg.apriori_side = v[6] < 0 ? OA_SIDE_LEFT : OA_SIDE_RIGHT;
 			cfg.policy = v[7] ? OA_AVOID_POLICY_HOLD : OA_AVOID_POLICY_THESIS;
 			cfg.table = v[8] ? OA_AVOID_TABLE_HYPERBOLA : OA_AVOID_TABLE_THESIS;
+			cfg.mode = OA_AVOID_MODE_THESIS; /* the model transcribes the listing */
 			started = oa_avoid_init(&sm, &cfg) == 0;
 			if (started) {
 				oa_avoid_start(&sm);

@@ -5,19 +5,21 @@
 #include "oa/nav.h"
 #include "oa_test.h"
 
-static const struct oa_avoid_scan CLEAR = {false, false, false, false};
-static const struct oa_avoid_scan LEFT = {true, true, false, false};
-static const struct oa_avoid_scan RIGHT = {true, false, false, true};
-static const struct oa_avoid_scan CENTRE = {true, false, true, false};
-static const struct oa_avoid_scan CENTRE_LISTING = {true, true, true, false};
-static const struct oa_avoid_scan BOTH = {true, true, false, true};
+static const struct oa_avoid_scan CLEAR = {false, false, false, false, 255, 0};
+static const struct oa_avoid_scan LEFT = {true, true, false, false, 20, 60};
+static const struct oa_avoid_scan RIGHT = {true, false, false, true, 190, 230};
+static const struct oa_avoid_scan CENTRE = {true, false, true, false, 100, 150};
+static const struct oa_avoid_scan CENTRE_LISTING = {true, true, true, false, 100, 150};
+static const struct oa_avoid_scan BOTH = {true, true, false, true, 20, 230};
 
 static struct oa_avoid_cfg cfg;
 static struct oa_avoid sm;
 
+/* The thesis' machine: every test below that does not name a policy tests THESIS. */
 static void setup(void)
 {
 	oa_avoid_cfg_default(&cfg);
+	cfg.mode = OA_AVOID_MODE_THESIS;
 }
 
 static void begin(void)
@@ -49,6 +51,13 @@ static void avoid_defaults_are_the_listing_constants(void)
 	OA_CHECK_EQ(cfg.apriori_side, OA_SIDE_RIGHT);
 	OA_CHECK_EQ(cfg.policy, OA_AVOID_POLICY_THESIS);
 	OA_CHECK_EQ(cfg.table, OA_AVOID_TABLE_THESIS);
+	OA_CHECK_EQ(oa_avoid_cfg_check(&cfg), 0);
+	oa_avoid_cfg_default(&cfg);
+	OA_CHECK_EQ(cfg.mode, OA_AVOID_MODE_SAFE);
+	OA_CHECK_EQ(cfg.aisle_left_u, 0);
+	OA_CHECK_EQ(cfg.aisle_right_u, 0);
+	OA_CHECK_EQ(cfg.side_room_margin_u, 256);
+	OA_CHECK_EQ(cfg.side_extent_margin_col, 16);
 	OA_CHECK_EQ(oa_avoid_cfg_check(&cfg), 0);
 }
 
@@ -151,7 +160,7 @@ static void avoid_idle_machine_commands_stop(void)
 
 static void avoid_step_rejects_null_arguments(void)
 {
-	struct oa_avoid_in in = {{false, false, false, false}, false};
+	struct oa_avoid_in in = {{false, false, false, false, 255, 0}, false};
 	struct oa_avoid_out out;
 
 	setup();

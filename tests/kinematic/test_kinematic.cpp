@@ -18,6 +18,7 @@ struct avoid_cfg : oa_avoid_cfg {
 	avoid_cfg()
 	{
 		oa_avoid_cfg_default(this);
+		mode = OA_AVOID_MODE_THESIS; // the thesis' machine; SAFE has its own tests
 	}
 };
 

@@ -96,7 +96,7 @@ struct oa_avoid_scan world::scan() const
 {
 	const int n = 30;
 	polygon pat = pattern_at(geo, vehicle);
-	struct oa_avoid_scan s = {false, false, false, false};
+	struct oa_avoid_scan s = {false, false, false, false, 255, 0};
 	auto sample = [&](point a, point b, int i) {
 		return point{a.x + (b.x - a.x) * i / n, a.y + (b.y - a.y) * i / n};
 	};

@@ -74,6 +74,18 @@ int main(int argc, char **argv)
 				overrides.emplace_back("turn_right_extra_counts", 0);
 				overrides.emplace_back("aisle_limit_u",
 						       static_cast<int32_t>(std::clamp(limit_u, 1L, 32000L)));
+				// per-side limits when the aisle is asymmetric (aisle_side_limit_u())
+				auto side_u = [&](double edge_m) {
+					const long u = std::lround(std::max(0.0, edge_m - 0.25) /
+								   metres_per_u);
+					return static_cast<int32_t>(std::clamp(u, 1L, 32000L));
+				};
+				if (side_u(sc.aisle_left_m) != side_u(-sc.aisle_right_m)) {
+					overrides.emplace_back("aisle_limit_left_u",
+							       side_u(sc.aisle_left_m));
+					overrides.emplace_back("aisle_limit_right_u",
+							       side_u(-sc.aisle_right_m));
+				}
 				for (const auto &kv : sc.overrides_fw) {
 					overrides.emplace_back(kv.first, static_cast<int32_t>(kv.second));
 				}

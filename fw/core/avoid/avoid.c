@@ -111,6 +111,11 @@ void oa_avoid_cfg_default(struct oa_avoid_cfg *cfg)
 	cfg->apriori_side = OA_SIDE_RIGHT;
 	cfg->policy = OA_AVOID_POLICY_THESIS;
 	cfg->table = OA_AVOID_TABLE_THESIS;
+	cfg->mode = OA_AVOID_MODE_SAFE;
+	cfg->aisle_left_u = 0u;
+	cfg->aisle_right_u = 0u;
+	cfg->side_room_margin_u = 256u;
+	cfg->side_extent_margin_col = 16u;
 }
 
 int oa_avoid_cfg_check(const struct oa_avoid_cfg *cfg)
@@ -142,6 +147,13 @@ int oa_avoid_cfg_check(const struct oa_avoid_cfg *cfg)
 	if (cfg->table != OA_AVOID_TABLE_THESIS && cfg->table != OA_AVOID_TABLE_HYPERBOLA) {
 		return -OA_EINVAL;
 	}
+	if (cfg->mode != OA_AVOID_MODE_THESIS && cfg->mode != OA_AVOID_MODE_SAFE) {
+		return -OA_EINVAL;
+	}
+	if (cfg->aisle_left_u > OA_AVOID_LIMIT_U_MAX || cfg->aisle_right_u > OA_AVOID_LIMIT_U_MAX ||
+	    cfg->side_room_margin_u > OA_AVOID_SIDE_MARGIN_U_MAX) {
+		return -OA_EINVAL;
+	}
 	return 0;
 }
 
@@ -154,6 +166,52 @@ enum oa_side oa_avoid_left_or_right(const struct oa_avoid_cfg *cfg,
 	if (from_right(scan)) {
 		return OA_SIDE_LEFT;
 	}
+	return cfg->apriori_side;
+}
+
+uint16_t oa_avoid_side_limit_u(const struct oa_avoid_cfg *cfg, enum oa_side side)
+{
+	uint16_t lim = side == OA_SIDE_LEFT ? cfg->aisle_left_u : cfg->aisle_right_u;
+
+	if (cfg->mode != OA_AVOID_MODE_SAFE || lim == 0u) {
+		return cfg->aisle_limit_u;
+	}
+	return lim;
+}
+
+enum oa_side oa_avoid_choose_side(const struct oa_avoid_cfg *cfg,
+				  const struct oa_avoid_scan *scan)
+{
+	int32_t room_l;
+	int32_t room_r;
+	int32_t reach_l;
+	int32_t reach_r;
+
+	if (cfg->mode != OA_AVOID_MODE_SAFE || from_left(scan) || from_right(scan)) {
+		return oa_avoid_left_or_right(cfg, scan);
+	}
+	/* (1) the aisle: more room on one side by more than the margin */
+	room_l = (int32_t)oa_avoid_side_limit_u(cfg, OA_SIDE_LEFT);
+	room_r = (int32_t)oa_avoid_side_limit_u(cfg, OA_SIDE_RIGHT);
+	if (room_l - room_r > (int32_t)cfg->side_room_margin_u) {
+		return OA_SIDE_LEFT;
+	}
+	if (room_r - room_l > (int32_t)cfg->side_room_margin_u) {
+		return OA_SIDE_RIGHT;
+	}
+	/* (2) the obstacle's seen extent: how far its codes reach past the view centre (columns
+	 * 0..255, centre between 127 and 128) on each side; pass where it reaches less */
+	if (scan->detected && scan->leftmost_col <= scan->rightmost_col) {
+		reach_l = 128 - (int32_t)scan->leftmost_col;
+		reach_r = (int32_t)scan->rightmost_col - 127;
+		if (reach_l - reach_r > (int32_t)cfg->side_extent_margin_col) {
+			return OA_SIDE_RIGHT;
+		}
+		if (reach_r - reach_l > (int32_t)cfg->side_extent_margin_col) {
+			return OA_SIDE_LEFT;
+		}
+	}
+	/* (3) the thesis' a-priori side */
 	return cfg->apriori_side;
 }
 
@@ -249,6 +307,8 @@ void oa_avoid_start(struct oa_avoid *sm)
 	sm->turns = 0;
 	sm->advances = 0;
 	sm->restarts = 0;
+	sm->other_side = false;
+	sm->crossing = false;
 }
 
 static void set_cmd(struct oa_avoid *sm, struct oa_avoid_out *out, enum oa_avoid_cmd cmd)
@@ -356,7 +416,37 @@ static bool passed_enough(const struct oa_avoid *sm)
 /* ADVANCEAGV: the deviation has left the aisle. */
 static bool outside_aisle(const struct oa_avoid *sm)
 {
-	return abs16(sm->nav.deviation_u) > (int16_t)sm->cfg->aisle_limit_u;
+	int16_t dev = sm->nav.deviation_u;
+
+	if (sm->cfg->mode != OA_AVOID_MODE_SAFE) {
+		return abs16(dev) > (int16_t)sm->cfg->aisle_limit_u;
+	}
+	/* + deviation is left: each side against its own limit */
+	if (dev >= 0) {
+		return (int32_t)dev > (int32_t)oa_avoid_side_limit_u(sm->cfg, OA_SIDE_LEFT);
+	}
+	return -(int32_t)dev > (int32_t)oa_avoid_side_limit_u(sm->cfg, OA_SIDE_RIGHT);
+}
+
+/* SAFE, before the first advance on a side: its aisle limit is below allowable_u, so the
+ * vehicle cannot leave the path on it at all. */
+static bool no_room_on_side(const struct oa_avoid *sm)
+{
+	return sm->cfg->mode == OA_AVOID_MODE_SAFE && sm->advances == 0u &&
+	       oa_avoid_side_limit_u(sm->cfg, sm->side) < sm->cfg->allowable_u;
+}
+
+/* SAFE: the heading has crossed back through the path onto the side being tried (heading +
+ * is anticlockwise = towards the left). */
+static bool heading_on_side(const struct oa_avoid *sm)
+{
+	return (sm->side == OA_SIDE_LEFT) ? sm->nav.heading_steps > 0 : sm->nav.heading_steps < 0;
+}
+
+/* SAFE, TURNAGV failed: whether the other side may still be tried (before any advance, once). */
+static bool may_try_other_side(const struct oa_avoid *sm)
+{
+	return sm->cfg->mode == OA_AVOID_MODE_SAFE && !sm->other_side && sm->advances == 0u;
 }
 
 /* ADVANCEAGV: an obstacle on the side being passed on, after pass_check_advances advances:
@@ -380,11 +470,32 @@ static bool back_on_path(const struct oa_avoid *sm)
 
 /* --- one helper per thesis routine: true when it decided, false to go on ------------------- */
 
+/* TURNAGV failed: THESIS halts; SAFE, before any advance, turns back through the path to try
+ * the other side once (TESTTURN is not applied until the heading is on that side). */
+static bool turnagv_failed(struct oa_avoid *sm, struct oa_avoid_out *out, enum oa_avoid_fail why)
+{
+	if (!may_try_other_side(sm)) {
+		fail(sm, out, why);
+		return true;
+	}
+	sm->other_side = true;
+	sm->crossing = true;
+	sm->side = (enum oa_side)(-(int)sm->side);
+	go(sm, ENTRY_TURN_DONE);
+	turn(sm, out, true);
+	return true;
+}
+
 /* Top of the REPEAT: lor := LeftOrRight, then TURNAGV's first turn (or, with a clear view at
  * the very start, straight to its margin turns). */
 static bool left_or_right(struct oa_avoid *sm, struct oa_avoid_out *out)
 {
-	sm->side = oa_avoid_left_or_right(sm->cfg, &sm->scan);
+	if (sm->turns == 0u && sm->advances == 0u) {
+		/* the first decision of the manoeuvre (SAFE: by free space) */
+		sm->side = oa_avoid_choose_side(sm->cfg, &sm->scan);
+	} else {
+		sm->side = oa_avoid_left_or_right(sm->cfg, &sm->scan);
+	}
 	if (!obstacle_in_view(sm)) {
 		/* only reached at the very start with a clear view: TURNAGV makes its margin
 		 * turns and ADVANCEAGV goes on from there */
@@ -393,8 +504,7 @@ static bool left_or_right(struct oa_avoid *sm, struct oa_avoid_out *out)
 		return false;
 	}
 	if (at_turn_limit(sm)) {
-		fail(sm, out, OA_AVOID_FAIL_TURN_LIMIT);
-		return true;
+		return turnagv_failed(sm, out, OA_AVOID_FAIL_TURN_LIMIT);
 	}
 	go(sm, ENTRY_TURN_DONE);
 	turn(sm, out, true);
@@ -406,14 +516,20 @@ static bool left_or_right(struct oa_avoid *sm, struct oa_avoid_out *out)
 static bool turnagv(struct oa_avoid *sm, struct oa_avoid_out *out)
 {
 	if ((enum entry)sm->entry == ENTRY_TURN_DONE) {
+		if (sm->crossing) {
+			if (!heading_on_side(sm)) {
+				/* still turning back through the path: the first side's view */
+				turn(sm, out, true);
+				return true;
+			}
+			sm->crossing = false;
+		}
 		if (!oa_avoid_test_turn(&sm->scan, sm->side)) {
-			fail(sm, out, OA_AVOID_FAIL_TURN_BLOCKED);
-			return true;
+			return turnagv_failed(sm, out, OA_AVOID_FAIL_TURN_BLOCKED);
 		}
 		if (obstacle_in_view(sm)) {
 			if (at_turn_limit(sm)) {
-				fail(sm, out, OA_AVOID_FAIL_TURN_LIMIT);
-				return true;
+				return turnagv_failed(sm, out, OA_AVOID_FAIL_TURN_LIMIT);
 			}
 			turn(sm, out, true);
 			return true;
@@ -437,6 +553,10 @@ static bool advanceagv(struct oa_avoid *sm, struct oa_avoid_out *out)
 {
 	switch ((enum entry)sm->entry) {
 	case ENTRY_ADVANCE_INIT:
+		if (no_room_on_side(sm)) {
+			/* SAFE: this side's aisle limit leaves no room to leave the path */
+			return turnagv_failed(sm, out, OA_AVOID_FAIL_AISLE_LIMIT);
+		}
 		sm->canpass = true;
 		sm->howmanysofar = 0;
 		sm->passedyet = false;

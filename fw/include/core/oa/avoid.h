@@ -50,6 +50,27 @@ enum oa_avoid_policy {
 	OA_AVOID_POLICY_HOLD = 1,
 };
 
+/**
+ * @brief The manoeuvre's policy (setting `policy`): the thesis' rules as they are, or the
+ *        rules of issue 13 that add to them.
+ *
+ * ::OA_AVOID_MODE_THESIS is today's machine bit for bit (the listing, the replay vectors, the
+ * differential model): one aisle limit for both sides (oa_avoid_cfg::aisle_limit_u), the
+ * a-priori side for a centre obstacle, and a halt when the first side is blocked.
+ * ::OA_AVOID_MODE_SAFE (the default) keeps every thesis rule and adds:
+ * - per-side aisle limits (oa_avoid_cfg::aisle_left_u, oa_avoid_cfg::aisle_right_u; 0 = the
+ *   common oa_avoid_cfg::aisle_limit_u);
+ * - the first side of a centre obstacle by the free space it implies
+ *   (oa_avoid_choose_side());
+ * - the other side: when TURNAGV fails (turn blocked, turn limit) before the first advance,
+ *   the machine turns back through the path and tries the other side once before halting
+ *   (a failure there is reported with its own reason; oa_avoid::other_side tells).
+ */
+enum oa_avoid_mode {
+	OA_AVOID_MODE_THESIS = 0, /**< the thesis' rules only, bit-exact with the listing port */
+	OA_AVOID_MODE_SAFE = 1,	  /**< thesis rules plus per-side limits and the other side */
+};
+
 /** @brief Which recovery table gives the desired heading (see oa/lut.h). */
 enum oa_avoid_table {
 	OA_AVOID_TABLE_THESIS = 0,    /**< ::oa_lut_recovery_thesis, the listing's table */
@@ -93,6 +114,10 @@ enum oa_avoid_fail {
 #define OA_AVOID_ENOUGH_ADVANCES_MAX 1000u
 /** @brief Largest oa_avoid_cfg::aisle_limit_u and oa_avoid_cfg::allowable_u, u (least: 1). */
 #define OA_AVOID_LIMIT_U_MAX 32000u
+/** @brief Largest oa_avoid_cfg::side_room_margin_u, u (least: 0). */
+#define OA_AVOID_SIDE_MARGIN_U_MAX 32000u
+/** @brief Largest oa_avoid_cfg::side_extent_margin_col, columns (least: 0). */
+#define OA_AVOID_SIDE_MARGIN_COL_MAX 255u
 
 /**
  * @brief Configuration; defaults (oa_avoid_cfg_default()) are the listing's; ranges are
@@ -112,6 +137,16 @@ struct oa_avoid_cfg {
 	enum oa_side apriori_side;   /**< side for a centre or full-view obstacle */
 	enum oa_avoid_policy policy; /**< RECOVER's steering when err = 0 */
 	enum oa_avoid_table table;   /**< the recovery table */
+	enum oa_avoid_mode mode;     /**< setting `policy`: THESIS or SAFE (default) */
+	uint16_t aisle_left_u;	     /**< SAFE: largest deviation to the left, u, 0..32000;
+					  0 = aisle_limit_u (THESIS: always aisle_limit_u) */
+	uint16_t aisle_right_u;	     /**< SAFE: largest deviation to the right, u, 0..32000;
+					  0 = aisle_limit_u (THESIS: always aisle_limit_u) */
+	uint16_t side_room_margin_u; /**< SAFE side choice: the aisle limits decide when they
+					  differ by more than this, u, 0..32000 (default 256) */
+	uint8_t side_extent_margin_col; /**< SAFE side choice: the code columns decide when
+					     the obstacle reaches further to one side of the view
+					     centre by more than this, columns, 0..255 (16) */
 };
 
 /** @brief A scan result as the machine needs it (the vision unit's region flags). */
@@ -120,6 +155,8 @@ struct oa_avoid_scan {
 	bool left;     /**< codes in the left third */
 	bool centre;   /**< codes in mid view only */
 	bool right;    /**< codes in the right third */
+	uint8_t leftmost_col;  /**< smallest code column (0 = left edge); 255 with no code */
+	uint8_t rightmost_col; /**< greatest code column; 0 with no code */
 };
 
 /** @brief Input of one step. */
@@ -157,13 +194,17 @@ struct oa_avoid {
 	uint32_t turns;			/**< TURNs commanded since start */
 	uint32_t advances;		/**< ADVANCEs commanded since start */
 	uint32_t restarts;		/**< times the REPEAT loop went round again */
+	bool other_side;		/**< SAFE: the other side is being tried (once) */
+	bool crossing;			/**< SAFE: turning back through the path to the other
+					     side; TESTTURN waits until the heading is on it */
 };
 
 /**
  * @brief Fill a configuration with the listing's defaults.
  * @param[out] cfg enough 36, aisle limit 4095 u, allowable 80 u, 90 degree limit, 2 margin
- *             turns, opposite-side check after 4 advances, a-priori side right, THESIS policy
- *             and table.
+ *             turns, opposite-side check after 4 advances, a-priori side right, THESIS
+ *             recovery policy and table; policy (mode) SAFE with both per-side limits 0
+ *             (= aisle_limit_u), side margins 256 u and 16 columns.
  */
 void oa_avoid_cfg_default(struct oa_avoid_cfg *cfg);
 
@@ -219,6 +260,33 @@ int oa_avoid_step(struct oa_avoid *sm, const struct oa_avoid_in *in, struct oa_a
  */
 enum oa_side oa_avoid_left_or_right(const struct oa_avoid_cfg *cfg,
 				    const struct oa_avoid_scan *scan);
+
+/**
+ * @brief The aisle limit in force on one side.
+ * @param[in] cfg configuration.
+ * @param[in] side the side of the deviation (+ deviation is left).
+ * @return THESIS: oa_avoid_cfg::aisle_limit_u; SAFE: that side's limit, or aisle_limit_u
+ *         when it is 0.
+ */
+uint16_t oa_avoid_side_limit_u(const struct oa_avoid_cfg *cfg, enum oa_side side);
+
+/**
+ * @brief SAFE's first side for an obstacle: by the free space each side implies.
+ *
+ * An obstacle seen from one side alone is passed on the other (the thesis' LeftOrRight). For
+ * any other scan, in order: (1) when the two aisle limits (oa_avoid_side_limit_u()) differ by
+ * more than oa_avoid_cfg::side_room_margin_u, the side with the larger limit; (2) when the
+ * codes reach further left of the view centre (column 128 - leftmost) than right of it
+ * (rightmost - 127), or the other way, by more than oa_avoid_cfg::side_extent_margin_col,
+ * the side the obstacle reaches less far into (the thesis' further work 3: its seen extent);
+ * (3) the a-priori side. With THESIS this is oa_avoid_left_or_right().
+ *
+ * @param[in] cfg configuration.
+ * @param[in] scan the scan (flags and code columns).
+ * @return the side to pass on.
+ */
+enum oa_side oa_avoid_choose_side(const struct oa_avoid_cfg *cfg,
+				  const struct oa_avoid_scan *scan);
 
 /**
  * @brief TESTTURN: whether turning towards @p side can still avoid the obstacle.
