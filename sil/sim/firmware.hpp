@@ -63,6 +63,13 @@ std::vector<std::pair<std::string, double>> firmware_overrides(const scenario &s
 // firmware_overrides(sc), named after sc.source.
 firmware_config firmware_config_of(const scenario &sc);
 
+// One side's aisle limit in u for an aisle edge edge_m metres from the wire (> 0): the
+// vehicle's centre may come within half its width (0.25 m) of it; clamped to 1..32000.
+long aisle_side_limit_u(double edge_m);
+
+// The thesis' one symmetric aisle limit, u: the nearer side's aisle_side_limit_u().
+long aisle_limit_u(const scenario &sc);
+
 // The firmware on the board, configured by `cfg`. Throws scenario_error naming
 // "<source>: overrides.fw.<name>" for a name or value the firmware's configuration table
 // rejects, or when it rejects the combination.
