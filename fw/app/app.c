@@ -12,6 +12,14 @@
 
 #define MAX_KEYS_PER_STEP 16
 
+/* The operator's clear sequence in FAULT / HALTED (oa_app::clear_stage). */
+enum clear_stage {
+	CLEAR_IDLE = 0, /* latched, nothing typed */
+	CLEAR_R,	/* a lone 'R': the prompt follows once the line stays quiet */
+	CLEAR_ASKED,	/* the prompt is shown, waiting for a lone 'Y' */
+	CLEAR_Y,	/* a lone 'Y': cleared once the line stays quiet */
+};
+
 /* --- names ------------------------------------------------------------------------------ */
 
 const char *oa_app_state_name(enum oa_app_state state)
@@ -74,7 +82,29 @@ const char *oa_app_event_text(enum oa_app_event event)
 	case OA_APP_EVENT_FAULT_IO:
 		return "fault: motor controller or frame store error, stopped, drives kept";
 	case OA_APP_EVENT_RESUMED:
-		return "operator continued, drives given back";
+		return "operator cleared the latch, drives given back";
+	case OA_APP_EVENT_FAULT_STOP:
+		return "fault: drives not read back stopped, drives kept";
+	default:
+		return "unknown";
+	}
+}
+
+const char *oa_app_cause_name(enum oa_app_event cause)
+{
+	switch (cause) {
+	case OA_APP_EVENT_FAILED_TURN:
+		return "FAILED DURING TURN";
+	case OA_APP_EVENT_FAILED_ADVANCE:
+		return "FAILED DURING ADVANCE";
+	case OA_APP_EVENT_FAULT_MOVE:
+		return "fault: move timeout";
+	case OA_APP_EVENT_FAULT_FRAME:
+		return "fault: no frame";
+	case OA_APP_EVENT_FAULT_IO:
+		return "fault: bus or driver error";
+	case OA_APP_EVENT_FAULT_STOP:
+		return "fault: stop not verified";
 	default:
 		return "unknown";
 	}
@@ -123,6 +153,16 @@ enum oa_app_event oa_app_last_event(const struct oa_app *app, uint32_t *seq)
 int oa_app_last_fault(const struct oa_app *app)
 {
 	return app->fault_err;
+}
+
+enum oa_app_event oa_app_latch_cause(const struct oa_app *app)
+{
+	return app->latch_cause;
+}
+
+bool oa_app_stop_verified(const struct oa_app *app)
+{
+	return app->stop_verified;
 }
 
 bool oa_app_has_drives(const struct oa_app *app)
@@ -205,19 +245,46 @@ static void enter(struct oa_app *app, enum oa_app_state state, uint32_t now_us)
 	app->since_us = now_us;
 }
 
-/* A safe stop: both motors to zero velocity, the drives kept (taken if the host had them). */
+/* Both motors to proportional velocity 0, each whatever the other's bus did: the first
+ * error, or 0. */
+static int stop_both(struct oa_app *app)
+{
+	int ra = oa_hctl_start_prop_velocity(&app->hctl, OA_HCTL_MOTOR_A, 0);
+	int rb = oa_hctl_start_prop_velocity(&app->hctl, OA_HCTL_MOTOR_B, 0);
+
+	return ra != 0 ? ra : rb;
+}
+
+/* Latch @p state for @p cause: the stop just commanded (its result @p stop_rc) is read back
+ * from the next step on; the clear sequence starts from nothing. */
+static void latch(struct oa_app *app, enum oa_app_state state, enum oa_app_event cause, int stop_rc,
+		  uint32_t now_us)
+{
+	app->latch_cause = cause;
+	app->stop_err = stop_rc;
+	app->stop_us = now_us;
+	app->stop_verified = false;
+	app->stop_reported = false;
+	app->clear_stage = (uint8_t)CLEAR_IDLE;
+	oa_term_message(&app->term, OA_TERM_MSG_LATCHED);
+	enter(app, state, now_us);
+}
+
+/* A safe stop: both motors to zero velocity, the drives kept (taken if the host had them),
+ * latched until the operator's clear sequence. */
 static void fault(struct oa_app *app, enum oa_app_event ev, int err, uint32_t now_us)
 {
+	int rc;
+
 	if (!oa_hctl_has_drives(&app->hctl)) {
 		(void)oa_hctl_take_drives(&app->hctl);
 	}
-	(void)oa_hctl_stop(&app->hctl);
+	rc = stop_both(app);
 	app->fault_err = err;
 	app->counts.faults++;
 	emit(app, ev);
 	oa_term_message(&app->term, OA_TERM_MSG_FAULT);
-	oa_term_message(&app->term, OA_TERM_MSG_PRESS_C);
-	enter(app, OA_APP_STATE_FAULT, now_us);
+	latch(app, OA_APP_STATE_FAULT, ev, rc, now_us);
 }
 
 /* "System Now Using Defaults": the configuration's template, whatever was learned or loaded. */
@@ -317,13 +384,14 @@ static void decide(struct oa_app *app, const struct oa_avoid_scan *scan, uint32_
 		return;
 	case OA_AVOID_CMD_FAILED: {
 		bool turn = oa_avoid_fail_is_turn(out.fail);
-		rc = oa_hctl_stop(&app->hctl);
+		enum oa_app_event ev =
+		    turn ? OA_APP_EVENT_FAILED_TURN : OA_APP_EVENT_FAILED_ADVANCE;
+		rc = stop_both(app);
 		oa_term_message(&app->term,
 				turn ? OA_TERM_MSG_TURN_FAIL : OA_TERM_MSG_ADVANCE_FAIL);
 		report(app);
-		oa_term_message(&app->term, OA_TERM_MSG_PRESS_C);
-		emit(app, turn ? OA_APP_EVENT_FAILED_TURN : OA_APP_EVENT_FAILED_ADVANCE);
-		enter(app, OA_APP_STATE_HALTED, now_us);
+		emit(app, ev);
+		latch(app, OA_APP_STATE_HALTED, ev, rc, now_us);
 		if (rc != 0) {
 			fault(app, OA_APP_EVENT_FAULT_IO, rc, now_us);
 		}
@@ -333,6 +401,118 @@ static void decide(struct oa_app *app, const struct oa_avoid_scan *scan, uint32_
 	case OA_AVOID_CMD_WAIT:
 	default:
 		fault(app, OA_APP_EVENT_FAULT_IO, -OA_EINVAL, now_us);
+		return;
+	}
+}
+
+/* --- the latch ---------------------------------------------------------------------------- */
+
+static void not_cleared(struct oa_app *app)
+{
+	oa_term_message(&app->term, OA_TERM_MSG_NOT_CLEARED);
+	app->clear_stage = (uint8_t)CLEAR_IDLE;
+}
+
+/* A byte while latched. Only a lone 'R' (quiet line before it) starts the sequence, only a
+ * lone 'Y' answers the prompt; any other byte after the 'R' cancels. Nothing else happens:
+ * no byte re-initialises, none reaches the drives. */
+static void latched_key(struct oa_app *app, uint8_t c)
+{
+	switch ((enum clear_stage)app->clear_stage) {
+	case CLEAR_IDLE:
+		if (c == (uint8_t)'R' && app->rx_quiet) {
+			app->clear_stage = (uint8_t)CLEAR_R;
+		}
+		return;
+	case CLEAR_R:
+		app->clear_stage = (uint8_t)CLEAR_IDLE; /* not a lone key: noise */
+		return;
+	case CLEAR_ASKED:
+		if (c == (uint8_t)'Y' && app->rx_quiet) {
+			app->clear_stage = (uint8_t)CLEAR_Y;
+		} else {
+			not_cleared(app);
+		}
+		return;
+	case CLEAR_Y:
+	default:
+		not_cleared(app);
+		return;
+	}
+}
+
+/* Read both actual velocities back; true when both are within the bound of 0. */
+static bool drives_read_stopped(struct oa_app *app)
+{
+	int16_t va = 0, vb = 0;
+
+	if (oa_hctl_read_actual_velocity(&app->hctl, OA_HCTL_MOTOR_A, &va) != 0 ||
+	    oa_hctl_read_actual_velocity(&app->hctl, OA_HCTL_MOTOR_B, &vb) != 0) {
+		return false;
+	}
+	return va >= -OA_APP_STOP_VEL_COUNTS && va <= OA_APP_STOP_VEL_COUNTS &&
+	       vb >= -OA_APP_STOP_VEL_COUNTS && vb <= OA_APP_STOP_VEL_COUNTS;
+}
+
+/* FAULT / HALTED, every step: keep the drives, read the stop back until both drives are
+ * still (a stop not read back within OA_APP_STOP_VERIFY_US is a fault of its own, and the
+ * stop is commanded again every step until it reads back), and run the clear sequence's
+ * timers. */
+static void step_latched(struct oa_app *app, uint32_t now_us)
+{
+	if (!oa_hctl_has_drives(&app->hctl)) {
+		(void)oa_hctl_take_drives(&app->hctl);
+	}
+	if (!app->stop_verified) {
+		if (app->stop_err == 0 && drives_read_stopped(app)) {
+			app->stop_verified = true;
+		} else {
+			app->stop_err = stop_both(app);
+			if (!app->stop_reported &&
+			    elapsed(now_us, app->stop_us, OA_APP_STOP_VERIFY_US)) {
+				app->stop_reported = true;
+				app->counts.faults++;
+				app->latch_cause = OA_APP_EVENT_FAULT_STOP;
+				if (app->stop_err != 0) {
+					app->fault_err = app->stop_err;
+				}
+				emit(app, OA_APP_EVENT_FAULT_STOP);
+				oa_term_message(&app->term, OA_TERM_MSG_STOP_FAILED);
+				app->state = OA_APP_STATE_FAULT;
+			}
+		}
+	}
+	switch ((enum clear_stage)app->clear_stage) {
+	case CLEAR_R:
+		if (elapsed(now_us, app->last_rx_us, OA_APP_CLEAR_QUIET_US)) {
+			oa_term_puts(&app->term, oa_term_text(OA_TERM_MSG_CLEAR_ASK));
+			oa_term_puts(&app->term, oa_app_cause_name(app->latch_cause));
+			oa_term_message(&app->term, OA_TERM_MSG_CLEAR_YN);
+			app->clear_stage = (uint8_t)CLEAR_ASKED;
+			app->clear_us = now_us;
+		}
+		return;
+	case CLEAR_ASKED:
+		if (elapsed(now_us, app->clear_us, OA_APP_CLEAR_PROMPT_US)) {
+			not_cleared(app);
+		}
+		return;
+	case CLEAR_Y:
+		if (!elapsed(now_us, app->last_rx_us, OA_APP_CLEAR_QUIET_US)) {
+			return;
+		}
+		if (!app->stop_verified) {
+			oa_term_message(&app->term, OA_TERM_MSG_STOP_FAILED);
+			not_cleared(app);
+			return;
+		}
+		app->fault_err = 0;
+		app->latch_cause = OA_APP_EVENT_NONE;
+		app->clear_stage = (uint8_t)CLEAR_IDLE;
+		hand_back(app, OA_APP_EVENT_RESUMED, now_us);
+		return;
+	case CLEAR_IDLE:
+	default:
 		return;
 	}
 }
@@ -375,13 +555,7 @@ static void on_key(struct oa_app *app, uint8_t c, uint32_t now_us)
 		return;
 	case OA_APP_STATE_HALTED:
 	case OA_APP_STATE_FAULT:
-		if (c == (uint8_t)'C') {
-			app->fault_err = 0;
-			hand_back(app, OA_APP_EVENT_RESUMED, now_us);
-		} else {
-			/* re-initialise: the host keeps no drives until 'C' again */
-			offer(app, now_us);
-		}
+		latched_key(app, c);
 		return;
 	case OA_APP_STATE_SCAN:
 		if (c == (uint8_t)'R') {
@@ -602,15 +776,22 @@ int oa_app_step(struct oa_app *app, uint32_t now_us)
 		if (c < 0) {
 			break;
 		}
+		/* a key of the clear sequence must be a lone keystroke: quiet line before it */
+		app->rx_quiet =
+		    !app->rx_seen || elapsed(now_us, app->last_rx_us, OA_APP_CLEAR_QUIET_US);
+		app->rx_seen = true;
+		app->last_rx_us = now_us;
 		on_key(app, (uint8_t)c, now_us);
 	}
 	switch (app->state) {
 	case OA_APP_STATE_OFFER:
 	case OA_APP_STATE_POSITION:
 	case OA_APP_STATE_PRESS_C:
+		break; /* waiting for a key */
 	case OA_APP_STATE_HALTED:
 	case OA_APP_STATE_FAULT:
-		break; /* waiting for a key */
+		step_latched(app, now_us);
+		break;
 	case OA_APP_STATE_LEARN:
 		step_learn(app, now_us);
 		break;

@@ -48,6 +48,11 @@ static const char *const texts[OA_TERM_MSG_COUNT] = {
     [OA_TERM_MSG_LEARN_FAILED] = "\r\n\r\nLearning Failed, System Now Using Defaults\r\n",
     [OA_TERM_MSG_FAULT] = "\r\nFAULT: AGV STOPPED, DRIVES KEPT\r\n",
     [OA_TERM_MSG_HANDED_BACK] = "\r\nDrives Given Back To Host\r\n",
+    [OA_TERM_MSG_LATCHED] = "\r\nLATCHED: press 'R', then 'Y' to the prompt, to clear\r\n",
+    [OA_TERM_MSG_CLEAR_ASK] = "\r\nClear ",
+    [OA_TERM_MSG_CLEAR_YN] = "? Y/N\r\n",
+    [OA_TERM_MSG_NOT_CLEARED] = "\r\nNot cleared, still latched\r\n",
+    [OA_TERM_MSG_STOP_FAILED] = "\r\nFAULT: DRIVES NOT VERIFIED STOPPED\r\n",
 };
 
 void oa_term_init(struct oa_terminal *t, const struct oa_serial *serial, bool nul_delimiter)
@@ -83,6 +88,11 @@ static void puts_raw(struct oa_terminal *t, const char *s)
 		oa_term_putc(t, (uint8_t)*s);
 		s++;
 	}
+}
+
+void oa_term_puts(struct oa_terminal *t, const char *s)
+{
+	puts_raw(t, s);
 }
 
 void oa_term_message(struct oa_terminal *t, enum oa_term_msg msg)

@@ -515,9 +515,18 @@ static void app_failed_during_turn_stops_and_keeps_drives(void)
 	step();
 	OA_CHECK(fs.ready);
 	OA_CHECK(!host_has_drives());
-	/* 'C' gives them back */
+	/* a 'C' no longer gives them back (latched); the clear sequence does */
 	fs.ready = false;
 	key('C');
+	OA_CHECK(!host_has_drives());
+	now += OA_APP_CLEAR_QUIET_US;
+	key('R');
+	now += OA_APP_CLEAR_QUIET_US;
+	step();
+	OA_CHECK_EQ(oa_app_get_state(&app), OA_APP_STATE_HALTED);
+	key('Y');
+	now += OA_APP_CLEAR_QUIET_US;
+	step();
 	OA_CHECK(host_has_drives());
 	OA_CHECK_EQ(oa_app_last_event(&app, NULL), OA_APP_EVENT_RESUMED);
 	OA_CHECK_EQ(oa_app_get_state(&app), OA_APP_STATE_SCAN);

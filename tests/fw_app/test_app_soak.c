@@ -4,7 +4,8 @@
  * fixed seed. It checks the safety rules after every step rather than outcomes:
  * - the 8255 bus rules hold (the fake decodes them independently of the driver);
  * - the host has the drives only in states where the unit is not manoeuvring or halted;
- * - after FAILED or a fault the host never gets the drives back without a 'C';
+ * - after FAILED or a fault the host never gets the drives back without the clear
+ *   sequence's 'Y' having been typed while latched (a 'C' or any other single byte does not);
  * - every step returns 0, and (under the sanitizers on the host) nothing overflows.
  */
 #include "fake_board.h"
@@ -34,12 +35,12 @@ static bool host_has_drives(void)
 
 static void app_soak_keeps_the_safety_rules(void)
 {
-	static const char keys[] = "QCRxQCC\r\n\x00\xff";
+	static const char keys[] = "QCRYRYRYxQCRYC\r\n\x00\xff";
 	struct oa_app_board b;
 	uint32_t now = 0xFFF00000u; /* wraps early in the run */
 	int i, bad_host = 0, bad_halt = 0, bad_rc = 0;
 	uint32_t events = 0, last_seq = 0;
-	bool halted_prev = false;
+	bool halted_prev = false, y_in_latch = false;
 
 	oa_app_cfg_default(&cfg);
 	cfg.move_timeout_us = 3000000u;
@@ -50,12 +51,11 @@ static void app_soak_keeps_the_safety_rules(void)
 		enum oa_app_state st;
 		uint32_t seq;
 		char k;
-		bool got_c = false;
 
 		if (rnd(40) == 0) {
 			k = keys[rnd(sizeof(keys) - 1u)];
 			fake_serial_feed(&ser, &k, 1);
-			got_c = k == 'C';
+			y_in_latch = y_in_latch || (halted_prev && k == 'Y');
 		}
 		if (rnd(3) == 0) {
 			fs.ready = true;
@@ -83,10 +83,13 @@ static void app_soak_keeps_the_safety_rules(void)
 		     st == OA_APP_STATE_HALTED || st == OA_APP_STATE_FAULT)) {
 			bad_host++;
 		}
-		if (halted_prev && host_has_drives() && !got_c) {
+		if (halted_prev && host_has_drives() && !y_in_latch) {
 			bad_halt++;
 		}
 		halted_prev = st == OA_APP_STATE_HALTED || st == OA_APP_STATE_FAULT;
+		if (!halted_prev) {
+			y_in_latch = false;
+		}
 		(void)oa_app_last_event(&app, &seq);
 		if (seq != last_seq) {
 			events++;

@@ -21,10 +21,13 @@
  * followed by a settling frame and a poll. DONE: both motors at zero velocity in
  * proportional velocity mode, drives given back, the AGV STATUS REPORT. FAILED: both motors
  * stopped, the drives KEPT (the host must not drive into the obstacle), FAILED DURING TURN or
- * FAILED DURING ADVANCE, the report, and "Press 'C' to continue": 'C' gives the drives back,
- * any other key re-initialises. A fault (a move not finished in time, the frame store not
- * delivering, a bus error) is a safe stop the same way. While the host drives, 'R' prints the
- * report; any other byte on the line is ignored.
+ * FAILED DURING ADVANCE, the report, and the unit is latched (HALTED). A fault (a move not
+ * finished in time, the frame store not delivering, a bus error) is the same safe stop,
+ * latched in FAULT with its cause. Latched, the stop is read back (both actual velocities 0
+ * within ::OA_APP_STOP_VERIFY_US, else ::OA_APP_EVENT_FAULT_STOP) and the drives stay with the
+ * unit until the operator's clear sequence: a lone 'R', the prompt "Clear <cause>? Y/N", a
+ * lone 'Y' (see ::OA_APP_CLEAR_QUIET_US); any other byte cancels, no single byte clears.
+ * While the host drives, 'R' prints the report; any other byte on the line is ignored.
  *
  * Time: `now_us` is a free-running 32-bit microsecond clock; it wraps after 71.6 minutes and
  * every interval is taken as a wrap-safe unsigned difference, so only intervals (timeouts,
@@ -56,6 +59,21 @@ extern "C" {
 #define OA_APP_TIMEOUT_US_MAX 0x7FFFFFFFu
 /** @brief Largest oa_app_cfg::settle_frames. */
 #define OA_APP_SETTLE_FRAMES_MAX 10u
+
+/**
+ * @brief Quiet time on the terminal line before and after each key of the clear sequence.
+ *
+ * Leaving FAULT or HALTED takes 'R' and then 'Y' to the prompt, each a lone keystroke: no
+ * other byte in this time before or after it. Line noise, a burst at line rate, cannot.
+ */
+#define OA_APP_CLEAR_QUIET_US 250000u
+/** @brief How long the clear prompt waits for its 'Y' before it is cancelled. */
+#define OA_APP_CLEAR_PROMPT_US 10000000u
+/** @brief Largest |actual velocity| (counts per sample, R34H/R35H) read back as stopped. */
+#define OA_APP_STOP_VEL_COUNTS 0
+/** @brief A safe stop not read back on both drives within this time is ::OA_APP_EVENT_FAULT_STOP.
+ */
+#define OA_APP_STOP_VERIFY_US 1000000u
 
 /** @brief Everything the firmware is configured with; const, owned by the board. */
 struct oa_app_cfg {
@@ -108,7 +126,8 @@ enum oa_app_event {
 	OA_APP_EVENT_FAULT_MOVE,     /**< a move did not finish in time */
 	OA_APP_EVENT_FAULT_FRAME,    /**< the frame store stopped delivering */
 	OA_APP_EVENT_FAULT_IO,	     /**< a bus or driver error */
-	OA_APP_EVENT_RESUMED,	     /**< 'C' after a halt: drives given back */
+	OA_APP_EVENT_RESUMED,	     /**< the clear sequence after a halt: drives given back */
+	OA_APP_EVENT_FAULT_STOP,     /**< a safe stop not read back as stopped on both drives */
 	OA_APP_EVENT_COUNT,	     /**< number of events (not an event) */
 };
 
@@ -148,6 +167,16 @@ struct oa_app {
 	uint32_t since_us;		 /**< start of the current wait (move, frame) */
 	uint8_t settle_left;		 /**< settling frames still to skip */
 	bool started;			 /**< oa_app_step() has run once (since_us valid) */
+	enum oa_app_event latch_cause;	 /**< why FAULT / HALTED latched; NONE otherwise */
+	int stop_err;			 /**< the safe stop's own bus error, 0 or -OA_E... */
+	uint32_t stop_us;		 /**< when the safe stop was commanded */
+	bool stop_verified;		 /**< both drives read back stopped since the latch */
+	bool stop_reported;		 /**< ::OA_APP_EVENT_FAULT_STOP raised for this latch */
+	uint8_t clear_stage;		 /**< progress of the operator's clear sequence */
+	bool rx_seen;			 /**< a byte has been received (last_rx_us valid) */
+	bool rx_quiet;			 /**< the byte being handled followed a quiet line */
+	uint32_t last_rx_us;		 /**< when the last byte was received */
+	uint32_t clear_us;		 /**< when the clear prompt was shown */
 };
 
 /** @brief Type of a settable configuration field. */
@@ -308,6 +337,27 @@ const char *oa_app_event_text(enum oa_app_event event);
  *         oa_strerror()).
  */
 int oa_app_last_fault(const struct oa_app *app);
+
+/**
+ * @brief Why the unit is latched (FAULT or HALTED).
+ * @param[in] app the state.
+ * @return the event that latched it, ::OA_APP_EVENT_NONE when not latched.
+ */
+enum oa_app_event oa_app_latch_cause(const struct oa_app *app);
+
+/**
+ * @brief Name a latch cause as the clear prompt shows it.
+ * @param[in] cause an event from oa_app_latch_cause().
+ * @return a constant short text ("fault: move timeout", ...); "unknown" otherwise.
+ */
+const char *oa_app_cause_name(enum oa_app_event cause);
+
+/**
+ * @brief Whether both drives have read back stopped since the latch.
+ * @param[in] app the state.
+ * @return true once both actual velocities were within ::OA_APP_STOP_VEL_COUNTS of 0.
+ */
+bool oa_app_stop_verified(const struct oa_app *app);
 
 /**
  * @brief Load persisted settings (a record saved by oa_app_save_settings()).

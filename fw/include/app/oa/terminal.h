@@ -63,6 +63,11 @@ enum oa_term_msg {
 	OA_TERM_MSG_LEARN_FAILED,  /**< not in the listing: calibration rejected */
 	OA_TERM_MSG_FAULT,	   /**< not in the listing: a fault stopped the vehicle */
 	OA_TERM_MSG_HANDED_BACK,   /**< not in the listing: drives given back to the host */
+	OA_TERM_MSG_LATCHED,	   /**< not in the listing: latched, how to clear it */
+	OA_TERM_MSG_CLEAR_ASK,	   /**< not in the listing: the clear prompt, before the cause */
+	OA_TERM_MSG_CLEAR_YN,	   /**< not in the listing: the clear prompt, after the cause */
+	OA_TERM_MSG_NOT_CLEARED,   /**< not in the listing: clear cancelled, still latched */
+	OA_TERM_MSG_STOP_FAILED,   /**< not in the listing: drives not read back stopped */
 	OA_TERM_MSG_COUNT,	   /**< number of messages (not a message) */
 };
 
@@ -147,6 +152,13 @@ void oa_term_send_report(struct oa_terminal *t, const struct oa_term_report *r);
  * @param[in] t_px the template as six bytes: T1min, T1max, T2min, T2max, T3min, T3max.
  */
 void oa_term_learned(struct oa_terminal *t, const uint8_t t_px[6]);
+
+/**
+ * @brief Queue a zero-terminated text as it is (no delimiter).
+ * @param[in,out] t the terminal.
+ * @param[in] s the text.
+ */
+void oa_term_puts(struct oa_terminal *t, const char *s);
 
 /**
  * @brief Send queued bytes until the port is full or the queue is empty.

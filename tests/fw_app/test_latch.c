@@ -1,0 +1,384 @@
+/*
+ * The latched safe stop (issue 14): FAULT and HALTED keep the vehicle stopped and the drives
+ * away from the host until the operator's clear sequence ('R', a quiet line, the prompt,
+ * 'Y', a quiet line); no single byte and no line noise leaves them. The safe stop is read
+ * back (actual velocity of both drives) as a state, and a stop that does not read back is a
+ * recorded fault of its own.
+ */
+#include <string.h>
+
+#include "fake_board.h"
+#include "oa/app.h"
+#include "oa/err.h"
+#include "oa_test.h"
+
+/* HCTL-1100 registers (data sheet addresses), typed here from appendix 4/5 */
+#define R_VEL_LSB     0x23
+#define R_VEL_MSB     0x24
+#define R_FINAL_LSB   0x29
+#define R_ACT_VEL_LSB 0x34
+#define R_ACT_VEL_MSB 0x35
+
+static struct oa_app_cfg cfg;
+static struct oa_app app;
+static struct fake_pia pia;
+static struct fake_serial ser;
+static struct fake_fs fs;
+static uint32_t now;
+
+static void step_us(uint32_t dt_us)
+{
+	now += dt_us;
+	OA_CHECK_EQ(oa_app_step(&app, now), 0);
+}
+
+static void key_after(char c, uint32_t dt_us)
+{
+	fake_serial_feed(&ser, &c, 1);
+	step_us(dt_us);
+}
+
+static bool host_has_drives(void)
+{
+	return (pia.pc & FK_HOST) != 0u;
+}
+
+static bool wrote_any(uint8_t reg)
+{
+	int i;
+
+	for (i = 0; i < pia.n_tx; i++) {
+		if (!pia.tx[i].is_read && pia.tx[i].reg == reg) {
+			return true;
+		}
+	}
+	return false;
+}
+
+static bool latched(void)
+{
+	enum oa_app_state st = oa_app_get_state(&app);
+
+	return st == OA_APP_STATE_FAULT || st == OA_APP_STATE_HALTED;
+}
+
+static bool tx_contains(const char *text)
+{
+	size_t n = strlen(text), i;
+
+	for (i = 0; i + n <= ser.tx_len; i++) {
+		if (memcmp(&ser.tx[i], text, n) == 0) {
+			return true;
+		}
+	}
+	return false;
+}
+
+/* Boot, 'Q', 'C': the host drives. */
+static void boot_running(void)
+{
+	struct oa_app_board b;
+
+	oa_app_cfg_default(&cfg);
+	cfg.move_timeout_us = 50000u;
+	b = fake_board_reset(&pia, &ser, &fs);
+	now = 1000u;
+	OA_CHECK_EQ(oa_app_init(&app, &cfg, &b), 0);
+	key_after('Q', 1000u);
+	key_after('C', 1000u);
+	OA_CHECK_EQ(oa_app_get_state(&app), OA_APP_STATE_SCAN);
+}
+
+static void frame(enum fake_view v)
+{
+	fs.view = v;
+	fs.ready = true;
+	step_us(25000u);
+}
+
+/* Into FAULT by a move that never finishes (the fake chips never reach the final position). */
+static void fault_by_move_timeout(void)
+{
+	boot_running();
+	frame(VIEW_LEFT);
+	frame(VIEW_LEFT);
+	frame(VIEW_LEFT);
+	OA_CHECK_EQ(oa_app_get_state(&app), OA_APP_STATE_MOVING);
+	step_us(60000u);
+	OA_CHECK_EQ(oa_app_get_state(&app), OA_APP_STATE_FAULT);
+	OA_CHECK(!host_has_drives());
+	step_us(1000u);
+}
+
+/* Into HALTED by FAILED DURING TURN: a new obstacle on the side the unit turns to. */
+static void halt_by_failed_turn(void)
+{
+	boot_running();
+	frame(VIEW_LEFT);
+	frame(VIEW_LEFT);
+	frame(VIEW_LEFT);
+	fake_board_finish_move(&pia);
+	step_us(1000u);
+	frame(VIEW_CLEAR); /* settle */
+	frame(VIEW_RIGHT);
+	frame(VIEW_RIGHT);
+	frame(VIEW_RIGHT);
+	OA_CHECK_EQ(oa_app_get_state(&app), OA_APP_STATE_HALTED);
+	OA_CHECK(!host_has_drives());
+	step_us(1000u);
+}
+
+/* The bytes of the issue: FF re-initialised, 00 and 13 went through the dialogue, 'C' took
+ * the drives and handed them to the host. */
+static void four_bytes(void)
+{
+	static const char bytes[] = {'\xFF', '\x00', '\x13', '\x43'};
+	int i;
+
+	pia.n_tx = 0;
+	for (i = 0; i < 4; i++) {
+		key_after(bytes[i], 1000u);
+	}
+	step_us(1000u);
+	OA_CHECK(latched());
+	OA_CHECK(!host_has_drives());
+	OA_CHECK(!wrote_any(R_FINAL_LSB)); /* no new move commanded */
+}
+
+static void latch_ff_00_13_43_does_not_restart_a_faulted_unit(void)
+{
+	fault_by_move_timeout();
+	four_bytes();
+	OA_CHECK_EQ(oa_app_get_state(&app), OA_APP_STATE_FAULT);
+}
+
+static void latch_ff_00_13_43_does_not_restart_a_halted_unit(void)
+{
+	halt_by_failed_turn();
+	four_bytes();
+	OA_CHECK_EQ(oa_app_get_state(&app), OA_APP_STATE_HALTED);
+}
+
+static void latch_single_bytes_never_clear(void)
+{
+	int c;
+
+	fault_by_move_timeout();
+	for (c = 0; c < 256; c++) {
+		key_after((char)c, OA_APP_CLEAR_QUIET_US + 1000u);
+		step_us(OA_APP_CLEAR_QUIET_US + 1000u);
+		OA_CHECK(latched());
+		OA_CHECK(!host_has_drives());
+	}
+}
+
+/* A key typed by an operator: quiet line before, the key, quiet line after. */
+static void lone_key(char c)
+{
+	step_us(OA_APP_CLEAR_QUIET_US + 1000u);
+	key_after(c, 1000u);
+	step_us(OA_APP_CLEAR_QUIET_US + 1000u);
+}
+
+/* The documented sequence: 'R', the prompt with the cause, 'Y', a quiet line: cleared. */
+static void latch_operator_sequence_clears_and_names_the_cause(void)
+{
+	fault_by_move_timeout();
+	fake_serial_clear_tx(&ser);
+	step_us(OA_APP_CLEAR_QUIET_US + 1000u);
+	key_after('R', 1000u);
+	step_us(OA_APP_CLEAR_QUIET_US - 1000u);
+	OA_CHECK(!tx_contains("Clear")); /* the prompt waits for the quiet line */
+	step_us(1000u);
+	OA_CHECK(tx_contains("\r\nClear fault: move timeout? Y/N\r\n"));
+	OA_CHECK(latched());
+	step_us(OA_APP_CLEAR_QUIET_US);
+	key_after('Y', 1000u);
+	OA_CHECK(latched()); /* not yet: the line must stay quiet after the 'Y' */
+	OA_CHECK(!host_has_drives());
+	step_us(OA_APP_CLEAR_QUIET_US);
+	OA_CHECK_EQ(oa_app_get_state(&app), OA_APP_STATE_SCAN);
+	OA_CHECK(host_has_drives());
+	OA_CHECK_EQ(oa_app_last_event(&app, NULL), OA_APP_EVENT_RESUMED);
+	OA_CHECK_EQ(oa_app_latch_cause(&app), OA_APP_EVENT_NONE);
+}
+
+static void latch_halt_is_cleared_by_the_same_sequence(void)
+{
+	halt_by_failed_turn();
+	OA_CHECK_EQ(oa_app_latch_cause(&app), OA_APP_EVENT_FAILED_TURN);
+	fake_serial_clear_tx(&ser);
+	lone_key('R');
+	OA_CHECK(tx_contains("\r\nClear FAILED DURING TURN? Y/N\r\n"));
+	lone_key('Y');
+	OA_CHECK(host_has_drives());
+	OA_CHECK_EQ(oa_app_get_state(&app), OA_APP_STATE_SCAN);
+}
+
+static void latch_any_other_byte_cancels_the_prompt(void)
+{
+	fault_by_move_timeout();
+	lone_key('R');
+	fake_serial_clear_tx(&ser);
+	lone_key('N');
+	OA_CHECK(tx_contains("Not cleared, still latched"));
+	lone_key('Y'); /* a 'Y' without a prompt */
+	OA_CHECK(latched());
+	/* a byte right after the 'Y' cancels */
+	lone_key('R');
+	step_us(OA_APP_CLEAR_QUIET_US + 1000u);
+	key_after('Y', 1000u);
+	key_after('x', 1000u);
+	step_us(OA_APP_CLEAR_QUIET_US + 1000u);
+	OA_CHECK(latched());
+	/* a byte right after the 'R' (not a lone key): no prompt */
+	fake_serial_clear_tx(&ser);
+	step_us(OA_APP_CLEAR_QUIET_US + 1000u);
+	key_after('R', 1000u);
+	key_after('R', 1000u);
+	step_us(OA_APP_CLEAR_QUIET_US + 1000u);
+	OA_CHECK(!tx_contains("Clear"));
+	/* a 'Y' with no quiet line before it */
+	lone_key('R');
+	key_after('Y', 1000u);
+	key_after('Y', 1000u);
+	step_us(OA_APP_CLEAR_QUIET_US + 1000u);
+	OA_CHECK(latched());
+	/* the prompt times out */
+	lone_key('R');
+	step_us(OA_APP_CLEAR_PROMPT_US);
+	lone_key('Y');
+	OA_CHECK(latched());
+	OA_CHECK(!host_has_drives());
+	/* and the sequence still works afterwards */
+	lone_key('R');
+	lone_key('Y');
+	OA_CHECK(!latched());
+	OA_CHECK(host_has_drives());
+}
+
+static uint32_t rng;
+
+static uint32_t rnd(uint32_t n)
+{
+	rng = rng * 1664525u + 1013904223u;
+	return (rng >> 8) % n;
+}
+
+/* Line noise: seeded random streams of up to 512 bytes at line rate (0..3 ms apart, several
+ * bytes in one step), half of the bytes from the sequence's own keys, fed to a latched unit in
+ * both latched states; none may leave the latch. */
+static void latch_random_byte_streams_never_leave(void)
+{
+	static const char keys[] = "RYRYRYNrCy\r\n";
+	int stream, halted;
+	uint32_t ry_pairs = 0;
+
+	rng = 14u;
+	for (halted = 0; halted < 2; halted++) {
+		if (halted) {
+			halt_by_failed_turn();
+		} else {
+			fault_by_move_timeout();
+		}
+		for (stream = 0; stream < 200; stream++) {
+			uint32_t len = 1u + rnd(512u), i;
+			int prev = -1;
+
+			for (i = 0; i < len; i++) {
+				char c = rnd(2u) == 0u ? keys[rnd(sizeof(keys) - 1u)] : (char)rnd(256u);
+
+				ry_pairs += (prev == 'R' && c == 'Y') ? 1u : 0u;
+				prev = (unsigned char)c;
+				fake_serial_feed(&ser, &c, 1);
+				if (rnd(3u) != 0u) {
+					step_us(rnd(3001u));
+				}
+				if (!latched() || host_has_drives()) {
+					printf("  stream %d byte %u left the latch\n", stream, (unsigned)i);
+					oa_test_failures++;
+					return;
+				}
+			}
+			step_us(OA_APP_CLEAR_QUIET_US + 1000u); /* the burst ends */
+			step_us(OA_APP_CLEAR_QUIET_US + 1000u);
+			OA_CHECK(latched());
+			OA_CHECK(!host_has_drives());
+			if (ser.tx_len > FAKE_TX_MAX - 1024) {
+				ser.tx_len = 0;
+			}
+		}
+	}
+	OA_CHECK(ry_pairs > 1000u); /* the streams did contain the sequence's keys in order */
+	printf("  %u 'R','Y' pairs in the streams\n", (unsigned)ry_pairs);
+}
+
+/* The safe stop is read back: both actual velocities 0 within OA_APP_STOP_VERIFY_US. */
+static void latch_stop_is_read_back_as_a_state(void)
+{
+	fault_by_move_timeout();
+	OA_CHECK(oa_app_stop_verified(&app));
+	OA_CHECK_EQ(oa_app_last_event(&app, NULL), OA_APP_EVENT_FAULT_MOVE);
+}
+
+static void latch_a_drive_still_moving_is_a_stop_fault(void)
+{
+	uint32_t t0;
+
+	boot_running();
+	frame(VIEW_LEFT);
+	frame(VIEW_LEFT);
+	frame(VIEW_LEFT);
+	OA_CHECK_EQ(oa_app_get_state(&app), OA_APP_STATE_MOVING);
+	pia.regs[1][R_ACT_VEL_LSB] = 0xFBu; /* drive B still turning at -5 counts per sample */
+	pia.regs[1][R_ACT_VEL_MSB] = 0xFFu;
+	step_us(60000u);
+	OA_CHECK_EQ(oa_app_get_state(&app), OA_APP_STATE_FAULT);
+	t0 = now;
+	pia.n_tx = 0;
+	while ((uint32_t)(now - t0) < OA_APP_STOP_VERIFY_US - 1000u) {
+		step_us(1000u);
+	}
+	OA_CHECK(!oa_app_stop_verified(&app));
+	OA_CHECK_EQ(oa_app_last_event(&app, NULL), OA_APP_EVENT_FAULT_MOVE);
+	/* the stop is commanded again while it does not read back */
+	OA_CHECK(wrote_any(R_VEL_LSB) && wrote_any(R_VEL_MSB));
+	step_us(1000u);
+	OA_CHECK_EQ(oa_app_last_event(&app, NULL), OA_APP_EVENT_FAULT_STOP);
+	OA_CHECK_EQ(oa_app_latch_cause(&app), OA_APP_EVENT_FAULT_STOP);
+	OA_CHECK_EQ(oa_app_get_counts(&app)->faults, 2);
+	OA_CHECK(tx_contains("FAULT: DRIVES NOT VERIFIED STOPPED"));
+	/* the clear sequence is refused while the stop does not read back */
+	lone_key('R');
+	OA_CHECK(tx_contains("\r\nClear fault: stop not verified? Y/N\r\n"));
+	lone_key('Y');
+	OA_CHECK(latched());
+	OA_CHECK(!host_has_drives());
+	/* the drive comes to rest: read back, and the sequence clears */
+	pia.regs[1][R_ACT_VEL_LSB] = 0u;
+	pia.regs[1][R_ACT_VEL_MSB] = 0u;
+	step_us(1000u);
+	OA_CHECK(oa_app_stop_verified(&app));
+	lone_key('R');
+	lone_key('Y');
+	OA_CHECK(host_has_drives());
+	OA_CHECK_EQ(oa_app_get_state(&app), OA_APP_STATE_SCAN);
+}
+
+#define CASE(fn) {#fn, fn}
+
+int main(void)
+{
+	static const struct oa_test_case cases[] = {
+		CASE(latch_ff_00_13_43_does_not_restart_a_faulted_unit),
+		CASE(latch_ff_00_13_43_does_not_restart_a_halted_unit),
+		CASE(latch_single_bytes_never_clear),
+		CASE(latch_operator_sequence_clears_and_names_the_cause),
+		CASE(latch_halt_is_cleared_by_the_same_sequence),
+		CASE(latch_any_other_byte_cancels_the_prompt),
+		CASE(latch_random_byte_streams_never_leave),
+		CASE(latch_stop_is_read_back_as_a_state),
+		CASE(latch_a_drive_still_moving_is_a_stop_fault),
+	};
+	return oa_test_run("latch", cases, OA_TEST_COUNT(cases));
+}
