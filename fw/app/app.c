@@ -85,6 +85,10 @@ const char *oa_app_event_text(enum oa_app_event event)
 		return "operator cleared the latch, drives given back";
 	case OA_APP_EVENT_FAULT_STOP:
 		return "fault: drives not read back stopped, drives kept";
+	case OA_APP_EVENT_FAULT_RESET:
+		return "fault: reset during an avoidance, stopped, drives kept";
+	case OA_APP_EVENT_NV_DEFAULTS:
+		return "warning: settings page corrupt or of another version, defaults";
 	default:
 		return "unknown";
 	}
@@ -105,6 +109,8 @@ const char *oa_app_cause_name(enum oa_app_event cause)
 		return "fault: bus or driver error";
 	case OA_APP_EVENT_FAULT_STOP:
 		return "fault: stop not verified";
+	case OA_APP_EVENT_FAULT_RESET:
+		return "fault: reset during avoidance";
 	default:
 		return "unknown";
 	}
@@ -202,6 +208,53 @@ static void emit(struct oa_app *app, enum oa_app_event ev)
 {
 	app->event = ev;
 	app->event_seq++;
+}
+
+/* Write the page: the template in force and whether an avoidance is in progress. A write
+ * error is not a fault (it must not stop a vehicle that is fine); the flag in RAM follows. */
+static void nv_save(struct oa_app *app, bool avoiding)
+{
+	struct oa_nv nv;
+	uint8_t page[OA_NVPAGE_SIZE];
+
+	app->nv_avoiding = avoiding;
+	if (app->nv.ops == NULL) {
+		return;
+	}
+	nv.tmpl = app->vision.tmpl;
+	nv.avoiding = avoiding;
+	if (oa_nv_pack(&nv, page) == 0) {
+		(void)app->nv.ops->write(app->nv.ctx, page, (uint16_t)OA_NVPAGE_SIZE);
+	}
+}
+
+enum oa_nv_status oa_app_use_nvpage(struct oa_app *app, const struct oa_nvpage *nv)
+{
+	uint8_t page[OA_NVPAGE_SIZE];
+	struct oa_nv got;
+	enum oa_nv_status st;
+
+	if (app == NULL || nv == NULL || nv->ops == NULL) {
+		return OA_NV_CORRUPT;
+	}
+	app->nv = *nv;
+	st = nv->ops->read(nv->ctx, page, (uint16_t)OA_NVPAGE_SIZE) == 0 ? oa_nv_unpack(page, &got)
+									 : OA_NV_CORRUPT;
+	if (st == OA_NV_OK) {
+		if (oa_vision_set_template(&app->vision, &got.tmpl) != 0) {
+			st = OA_NV_CORRUPT;
+		} else if (got.avoiding) {
+			app->nv_avoiding = true;
+			app->reset_latch = true;
+			(void)oa_hctl_take_drives(
+			    &app->hctl); /* at once: not the host's to drive */
+		}
+	}
+	if (st == OA_NV_CORRUPT || st == OA_NV_OTHER_VERSION) {
+		emit(app, OA_APP_EVENT_NV_DEFAULTS);
+		oa_term_message(&app->term, OA_TERM_MSG_NV_DEFAULTS);
+	}
+	return st;
 }
 
 static bool elapsed(uint32_t now_us, uint32_t since_us, uint32_t limit_us)
@@ -381,6 +434,9 @@ static void decide(struct oa_app *app, const struct oa_avoid_scan *scan, uint32_
 		report(app);
 		oa_term_message(&app->term, OA_TERM_MSG_HANDED_BACK);
 		hand_back(app, OA_APP_EVENT_DONE, now_us);
+		if (app->state == OA_APP_STATE_SCAN) {
+			nv_save(app, false);
+		}
 		return;
 	case OA_AVOID_CMD_FAILED: {
 		bool turn = oa_avoid_fail_is_turn(out.fail);
@@ -509,6 +565,9 @@ static void step_latched(struct oa_app *app, uint32_t now_us)
 		app->fault_err = 0;
 		app->latch_cause = OA_APP_EVENT_NONE;
 		app->clear_stage = (uint8_t)CLEAR_IDLE;
+		if (app->nv_avoiding) {
+			nv_save(app, false); /* the operator has taken charge of the vehicle */
+		}
 		hand_back(app, OA_APP_EVENT_RESUMED, now_us);
 		return;
 	case CLEAR_IDLE:
@@ -620,6 +679,7 @@ static void step_learn(struct oa_app *app, uint32_t now_us)
 		px[5] = tmpl.t3_max_px;
 		oa_term_learned(&app->term, px);
 		emit(app, OA_APP_EVENT_LEARNED);
+		nv_save(app, app->nv_avoiding);
 	} else {
 		use_defaults(app);
 		oa_term_message(&app->term, OA_TERM_MSG_LEARN_FAILED);
@@ -687,6 +747,7 @@ static void step_poll(struct oa_app *app, uint32_t now_us, bool after_move)
 	app->counts.avoidances++;
 	oa_term_message(&app->term, OA_TERM_MSG_HELLO);
 	emit(app, OA_APP_EVENT_AVOIDING);
+	nv_save(app, true);
 	oa_avoid_start(&app->avoid);
 	app->shown_phase = OA_AVOID_PHASE_IDLE;
 	decide(app, oa_poll_scan(&app->poll), now_us);
@@ -767,7 +828,15 @@ int oa_app_step(struct oa_app *app, uint32_t now_us)
 		/* the clock starts now: every wait begun at init counts from here */
 		app->started = true;
 		app->since_us = now_us;
-		if (!app->cfg->boot_dialogue) {
+		if (app->reset_latch) {
+			/* reset mid-avoidance: controllers reset and stopped, latched */
+			int rc = oa_hctl_take_drives(&app->hctl);
+
+			if (rc == 0) {
+				rc = oa_hctl_configure_both(&app->hctl);
+			}
+			fault(app, OA_APP_EVENT_FAULT_RESET, rc, now_us);
+		} else if (!app->cfg->boot_dialogue) {
 			start_running(app, now_us);
 		}
 	}

@@ -38,6 +38,9 @@ public:
 		if (oa_app_init(&app_, &cfg_, &hw) != 0) {
 			throw scenario_error(sc.source + ": the firmware refused to start");
 		}
+		// The board's emulated flash page (erased at the start of a run: a first start).
+		const oa_nvpage nv = oa_board_sil_nvpage(board);
+		(void)oa_app_use_nvpage(&app_, &nv);
 	}
 
 	void step(std::uint32_t now_us) override { oa_app_step(&app_, now_us); }

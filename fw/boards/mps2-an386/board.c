@@ -143,6 +143,7 @@ void oa_board_init(struct oa_board *b, struct oa_app_board *board)
 	b->timer_last = b->timer[TIMER_VALUE];
 	b->timer_rem_ticks = 0u;
 	b->now_us = 0u;
+	b->nv = (volatile uint8_t *)OA_BOARD_NV_BASE;
 
 	board->pia.ops = &board_pia_ops;
 	board->pia.ctx = b;
@@ -150,6 +151,53 @@ void oa_board_init(struct oa_board *b, struct oa_app_board *board)
 	board->fs.ctx = b;
 	board->serial.ops = &board_serial_ops;
 	board->serial.ctx = b;
+}
+
+/* --- emulated flash page --------------------------------------------------------------- */
+
+static int board_nv_read(void *ctx, uint8_t *buf, uint16_t len)
+{
+	struct oa_board *b = ctx;
+	uint16_t i;
+
+	if (buf == NULL || len > OA_BOARD_NV_SIZE) {
+		return -OA_EIO;
+	}
+	for (i = 0; i < len; i++) {
+		buf[i] = (uint8_t)~b->nv[i];
+	}
+	return 0;
+}
+
+static int board_nv_write(void *ctx, const uint8_t *buf, uint16_t len)
+{
+	struct oa_board *b = ctx;
+	uint16_t i;
+
+	if (buf == NULL || len > OA_BOARD_NV_SIZE) {
+		return -OA_EIO;
+	}
+	for (i = 0; i < OA_BOARD_NV_SIZE; i++) {
+		b->nv[i] = 0u; /* erase: FFh inverted */
+	}
+	for (i = 0; i < len; i++) {
+		b->nv[i] = (uint8_t)~buf[i];
+	}
+	return 0;
+}
+
+static const struct oa_nvpage_ops board_nv_ops = {
+    board_nv_read,
+    board_nv_write,
+};
+
+struct oa_nvpage oa_board_nvpage(struct oa_board *b)
+{
+	struct oa_nvpage p;
+
+	p.ops = &board_nv_ops;
+	p.ctx = b;
+	return p;
 }
 
 uint32_t oa_board_now_us(struct oa_board *b)

@@ -31,6 +31,14 @@
 #define OA_BOARD_TIMER0_BASE 0x40000000u
 /** @brief Clock of the APB timer: the board's 25 MHz system clock. */
 #define OA_BOARD_TIMER_HZ 25000000u
+/**
+ * @brief The emulated flash page: the last 1 KiB of the SSRAM used as flash, outside every
+ *        image. Bytes are kept inverted, so the zero-filled memory of a fresh QEMU reads as
+ *        erased flash (FFh).
+ */
+#define OA_BOARD_NV_BASE 0x003FFC00u
+/** @brief Size of the emulated flash page, bytes. */
+#define OA_BOARD_NV_SIZE 1024u
 
 /** @brief The board's state: the bus windows and the devices' bookkeeping. */
 struct oa_board {
@@ -47,6 +55,7 @@ struct oa_board {
 	uint32_t timer_last;	    /**< timer value at the last oa_board_now_us() */
 	uint32_t timer_rem_ticks;   /**< ticks not yet counted as a whole microsecond */
 	uint32_t now_us;	    /**< the free-running microsecond clock */
+	volatile uint8_t *nv;	    /**< the emulated flash page, bytes inverted */
 };
 
 /**
@@ -56,6 +65,13 @@ struct oa_board {
  * @param[out] board the PIA, frame store and serial ops for oa_app_init().
  */
 void oa_board_init(struct oa_board *b, struct oa_app_board *board);
+
+/**
+ * @brief The emulated flash page, for oa_app_use_nvpage().
+ * @param[in] b board state (after oa_board_init()).
+ * @return a page on OA_BOARD_NV_BASE; ctx is @p b.
+ */
+struct oa_nvpage oa_board_nvpage(struct oa_board *b);
 
 /**
  * @brief Read the tick: the free-running microsecond clock (wraps at 2^32).

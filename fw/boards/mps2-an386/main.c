@@ -11,12 +11,15 @@ int main(void)
 	static struct oa_app_cfg cfg;
 	static struct oa_app app;
 	struct oa_app_board board;
+	struct oa_nvpage nv;
 
 	oa_board_init(&b, &board);
 	oa_app_cfg_default(&cfg);
 	if (oa_app_init(&app, &cfg, &board) != 0) {
 		return 1;
 	}
+	nv = oa_board_nvpage(&b);
+	(void)oa_app_use_nvpage(&app, &nv);
 	for (;;) {
 		(void)oa_app_step(&app, oa_board_now_us(&b));
 	}

@@ -146,10 +146,44 @@ int oa_board_sil_init(struct oa_board_sil *b, const struct oa_board_sil_bus *bus
 		return -OA_EINVAL;
 	}
 	memset(b, 0, sizeof(*b));
+	memset(b->nv, 0xFF, sizeof(b->nv));
 	b->bus = *bus;
 	b->tap = tap;
 	b->tap_ctx = tap_ctx;
 	return 0;
+}
+
+static int sil_nv_read(void *ctx, uint8_t *buf, uint16_t len)
+{
+	const struct oa_board_sil *b = ctx;
+
+	if (buf == NULL || len > sizeof(b->nv)) {
+		return -OA_EIO;
+	}
+	memcpy(buf, b->nv, len);
+	return 0;
+}
+
+static int sil_nv_write(void *ctx, const uint8_t *buf, uint16_t len)
+{
+	struct oa_board_sil *b = ctx;
+
+	if (buf == NULL || len > sizeof(b->nv)) {
+		return -OA_EIO;
+	}
+	memset(b->nv, 0xFF, sizeof(b->nv));
+	memcpy(b->nv, buf, len);
+	b->nv_writes++;
+	return 0;
+}
+
+static const struct oa_nvpage_ops sil_nv_ops = {sil_nv_read, sil_nv_write};
+
+struct oa_nvpage oa_board_sil_nvpage(struct oa_board_sil *b)
+{
+	struct oa_nvpage p = {&sil_nv_ops, b};
+
+	return p;
 }
 
 struct oa_pia oa_board_sil_pia(struct oa_board_sil *b)

@@ -23,6 +23,7 @@
 #include <stdint.h>
 
 #include "oa/hal.h"
+#include "oa/nvpage.h"
 
 /** @brief Width and height of the frame store in pixels. */
 #define OA_BOARD_SIL_FRAME_PX 256u
@@ -89,6 +90,8 @@ struct oa_board_sil {
 	uint8_t tx[OA_BOARD_SIL_TX_SIZE]; /**< transmit queue storage */
 	uint16_t tx_head;		  /**< next byte the runner drains */
 	uint16_t tx_count;		  /**< bytes waiting */
+	uint8_t nv[OA_NVPAGE_SIZE];	  /**< the emulated flash page (FFh = erased) */
+	uint32_t nv_writes;		  /**< page writes (erase + program) so far */
 };
 
 /**
@@ -123,6 +126,18 @@ struct oa_framestore oa_board_sil_framestore(struct oa_board_sil *b);
  * @return a serial port on the board's queues; ctx is @p b.
  */
 struct oa_serial oa_board_sil_serial(struct oa_board_sil *b);
+
+/**
+ * @brief The board's emulated flash page, for the firmware's settings and its
+ *        "avoidance in progress" flag (oa_app_use_nvpage()).
+ *
+ * Erased (all FFh) at oa_board_sil_init(); it keeps its bytes over a new oa_app_init() on the
+ * same board, as a flash page keeps them over a reset of the unit. A write erases the page
+ * and programs it at once.
+ * @param[in] b the board.
+ * @return a page on oa_board_sil::nv; ctx is @p b.
+ */
+struct oa_nvpage oa_board_sil_nvpage(struct oa_board_sil *b);
 
 /**
  * @brief Offer a new camera frame to the digitiser (the harness calls this every 25 ms).

@@ -45,6 +45,8 @@
 #include "oa/hal.h"
 #include "oa/hctl1100.h"
 #include "oa/motion.h"
+#include "oa/nvpage.h"
+#include "oa/nvstore.h"
 #include "oa/pia.h"
 #include "oa/poll.h"
 #include "oa/settings.h"
@@ -128,6 +130,9 @@ enum oa_app_event {
 	OA_APP_EVENT_FAULT_IO,	     /**< a bus or driver error */
 	OA_APP_EVENT_RESUMED,	     /**< the clear sequence after a halt: drives given back */
 	OA_APP_EVENT_FAULT_STOP,     /**< a safe stop not read back as stopped on both drives */
+	OA_APP_EVENT_FAULT_RESET,    /**< reset during an avoidance: stopped, latched at start */
+	OA_APP_EVENT_NV_DEFAULTS,    /**< warning: the non-volatile page was corrupt or of another
+					version; defaults in force */
 	OA_APP_EVENT_COUNT,	     /**< number of events (not an event) */
 };
 
@@ -177,6 +182,9 @@ struct oa_app {
 	bool rx_quiet;			 /**< the byte being handled followed a quiet line */
 	uint32_t last_rx_us;		 /**< when the last byte was received */
 	uint32_t clear_us;		 /**< when the clear prompt was shown */
+	struct oa_nvpage nv;		 /**< the non-volatile page (ops NULL: none) */
+	bool nv_avoiding;		 /**< the page says an avoidance is in progress */
+	bool reset_latch;		 /**< latch at the first step: reset mid-avoidance */
 };
 
 /** @brief Type of a settable configuration field. */
@@ -358,6 +366,24 @@ const char *oa_app_cause_name(enum oa_app_event cause);
  * @return true once both actual velocities were within ::OA_APP_STOP_VEL_COUNTS of 0.
  */
 bool oa_app_stop_verified(const struct oa_app *app);
+
+/**
+ * @brief Use a non-volatile page for the template and the "avoidance in progress" flag.
+ *
+ * Call after oa_app_init() and before the first step. Reads the page once: a valid page puts
+ * its template in force; if it says an avoidance was in progress (the unit was reset during
+ * one, the vehicle is off its wire) the unit takes the drives at once and, at the first step,
+ * resets the controllers, stops both drives and latches FAULT with ::OA_APP_EVENT_FAULT_RESET,
+ * whatever oa_app_cfg::boot_dialogue says. An erased page is a first start (defaults, no
+ * message); a corrupt page or one of another version keeps the defaults with
+ * ::OA_APP_EVENT_NV_DEFAULTS and "Settings page invalid, using defaults" on the terminal.
+ * From then on the page is written when an avoidance starts and ends, when a latch is cleared
+ * and when a template is learned.
+ * @param[in,out] app the state.
+ * @param[in] nv the page (copied); its ops may be NULL (no page, nothing happens).
+ * @return what the page held (::OA_NV_CORRUPT also when it could not be read).
+ */
+enum oa_nv_status oa_app_use_nvpage(struct oa_app *app, const struct oa_nvpage *nv);
 
 /**
  * @brief Load persisted settings (a record saved by oa_app_save_settings()).
