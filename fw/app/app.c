@@ -89,6 +89,10 @@ const char *oa_app_event_text(enum oa_app_event event)
 		return "fault: reset during an avoidance, stopped, drives kept";
 	case OA_APP_EVENT_NV_DEFAULTS:
 		return "warning: settings page corrupt or of another version, defaults";
+	case OA_APP_EVENT_FAULT_BUMPER:
+		return "fault: bumper contact, stopped, drives kept";
+	case OA_APP_EVENT_FAULT_WATCHDOG:
+		return "fault: step loop stalled, stopped, drives kept";
 	default:
 		return "unknown";
 	}
@@ -111,6 +115,10 @@ const char *oa_app_cause_name(enum oa_app_event cause)
 		return "fault: stop not verified";
 	case OA_APP_EVENT_FAULT_RESET:
 		return "fault: reset during avoidance";
+	case OA_APP_EVENT_FAULT_BUMPER:
+		return "fault: bumper";
+	case OA_APP_EVENT_FAULT_WATCHDOG:
+		return "fault: step watchdog";
 	default:
 		return "unknown";
 	}
@@ -557,8 +565,9 @@ static void step_latched(struct oa_app *app, uint32_t now_us)
 		if (!elapsed(now_us, app->last_rx_us, OA_APP_CLEAR_QUIET_US)) {
 			return;
 		}
-		if (!app->stop_verified) {
-			oa_term_message(&app->term, OA_TERM_MSG_STOP_FAILED);
+		if (!app->stop_verified || app->bumper_active) {
+			oa_term_message(&app->term, app->bumper_active ? OA_TERM_MSG_BUMPER
+								       : OA_TERM_MSG_STOP_FAILED);
 			not_cleared(app);
 			return;
 		}
@@ -817,6 +826,51 @@ int oa_app_init(struct oa_app *app, const struct oa_app_cfg *cfg, const struct o
 	return 0;
 }
 
+int oa_app_use_bumper(struct oa_app *app, const struct oa_input *bumper)
+{
+	if (app == NULL || bumper == NULL) {
+		return -OA_EINVAL;
+	}
+	app->bumper = *bumper;
+	return 0;
+}
+
+static bool latched_state(enum oa_app_state st)
+{
+	return st == OA_APP_STATE_FAULT || st == OA_APP_STATE_HALTED;
+}
+
+/* States in which a stalled loop leaves the vehicle unwatched: the host drives blind, or
+ * the unit manoeuvres. */
+static bool watched_state(enum oa_app_state st)
+{
+	return st == OA_APP_STATE_SCAN || st == OA_APP_STATE_POLL || st == OA_APP_STATE_MOVING ||
+	       st == OA_APP_STATE_SETTLE || st == OA_APP_STATE_MOVE_POLL;
+}
+
+/* The levels above the avoidance, first in every step: the bumper, the loop's watchdog. */
+static void guard(struct oa_app *app, uint32_t now_us)
+{
+	bool stalled = watched_state(app->state) &&
+		       elapsed(now_us, app->last_step_us, OA_APP_STEP_WATCHDOG_US);
+
+	app->last_step_us = now_us;
+	if (app->bumper.ops != NULL) {
+		bool active = true;
+		int rc = app->bumper.ops->read(app->bumper.ctx, &active);
+
+		app->bumper_active = rc != 0 || active;
+		if (app->bumper_active && !latched_state(app->state)) {
+			oa_term_message(&app->term, OA_TERM_MSG_BUMPER);
+			fault(app, OA_APP_EVENT_FAULT_BUMPER, rc, now_us);
+			return;
+		}
+	}
+	if (stalled) {
+		fault(app, OA_APP_EVENT_FAULT_WATCHDOG, -OA_ETIMEDOUT, now_us);
+	}
+}
+
 int oa_app_step(struct oa_app *app, uint32_t now_us)
 {
 	int i, c;
@@ -839,7 +893,9 @@ int oa_app_step(struct oa_app *app, uint32_t now_us)
 		} else if (!app->cfg->boot_dialogue) {
 			start_running(app, now_us);
 		}
+		app->last_step_us = now_us;
 	}
+	guard(app, now_us);
 	for (i = 0; i < MAX_KEYS_PER_STEP; i++) {
 		c = oa_term_getc(&app->term);
 		if (c < 0) {

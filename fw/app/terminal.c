@@ -54,6 +54,7 @@ static const char *const texts[OA_TERM_MSG_COUNT] = {
     [OA_TERM_MSG_NOT_CLEARED] = "\r\nNot cleared, still latched\r\n",
     [OA_TERM_MSG_STOP_FAILED] = "\r\nFAULT: DRIVES NOT VERIFIED STOPPED\r\n",
     [OA_TERM_MSG_NV_DEFAULTS] = "\r\nSettings page invalid, using defaults\r\n",
+    [OA_TERM_MSG_BUMPER] = "\r\nBUMPER CONTACT\r\n",
 };
 
 void oa_term_init(struct oa_terminal *t, const struct oa_serial *serial, bool nul_delimiter)

@@ -570,8 +570,10 @@ static void app_timeouts_survive_the_clock_wrap(void)
 {
 	setup();
 	cfg.move_timeout_us = 50000;
+	/* the 32-bit microsecond clock wraps during the move (set before the boot: a jump of the
+	 * clock while running is a stalled loop to the step watchdog) */
+	now = 0xFFFFFFFFu - 30000u - 80000u;
 	boot_running();
-	now = 0xFFFFFFFFu - 30000u; /* the 32-bit microsecond clock wraps during the move */
 	start_avoiding();
 	now += 48000;
 	step();

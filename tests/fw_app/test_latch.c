@@ -365,6 +365,92 @@ static void latch_a_drive_still_moving_is_a_stop_fault(void)
 	OA_CHECK_EQ(oa_app_get_state(&app), OA_APP_STATE_SCAN);
 }
 
+/* --- the bumper and the step watchdog ---------------------------------------------------- */
+
+static bool bumper_contact;
+static int bumper_err;
+
+static int bumper_read(void *ctx, bool *active)
+{
+	(void)ctx;
+	*active = bumper_contact;
+	return bumper_err;
+}
+
+static const struct oa_input_ops bumper_ops = {bumper_read};
+
+static void with_bumper(void)
+{
+	struct oa_input in = {&bumper_ops, NULL};
+
+	bumper_contact = false;
+	bumper_err = 0;
+	OA_CHECK_EQ(oa_app_use_bumper(&app, &in), 0);
+}
+
+/* Contact in every state the unit can be in with the vehicle moving: the same step stops
+ * both drives, takes them from the host and latches. */
+static void latch_bumper_stops_within_one_step(void)
+{
+	int phase;
+
+	for (phase = 0; phase < 3; phase++) {
+		boot_running();
+		with_bumper();
+		if (phase >= 1) {
+			frame(VIEW_LEFT); /* POLL */
+		}
+		if (phase >= 2) {
+			frame(VIEW_LEFT);
+			frame(VIEW_LEFT); /* MOVING */
+			OA_CHECK_EQ(oa_app_get_state(&app), OA_APP_STATE_MOVING);
+		}
+		pia.n_tx = 0;
+		bumper_contact = true;
+		step_us(1000u);
+		OA_CHECK_EQ(oa_app_get_state(&app), OA_APP_STATE_FAULT);
+		OA_CHECK_EQ(oa_app_last_event(&app, NULL), OA_APP_EVENT_FAULT_BUMPER);
+		OA_CHECK(!host_has_drives());
+		OA_CHECK(wrote_any(R_VEL_LSB) && wrote_any(R_VEL_MSB));
+		OA_CHECK(tx_contains("BUMPER CONTACT"));
+		/* no clearing while the contact lasts */
+		lone_key('R');
+		OA_CHECK(tx_contains("Clear fault: bumper? Y/N"));
+		lone_key('Y');
+		OA_CHECK(latched());
+		bumper_contact = false;
+		lone_key('R');
+		lone_key('Y');
+		OA_CHECK(host_has_drives());
+	}
+	/* an unreadable bumper is contact (fail safe) */
+	boot_running();
+	with_bumper();
+	bumper_err = -OA_EIO;
+	step_us(1000u);
+	OA_CHECK_EQ(oa_app_last_event(&app, NULL), OA_APP_EVENT_FAULT_BUMPER);
+	OA_CHECK_EQ(oa_app_last_fault(&app), -OA_EIO);
+}
+
+static void latch_step_watchdog_trips_on_a_stalled_loop(void)
+{
+	boot_running();
+	step_us(OA_APP_STEP_WATCHDOG_US - 1000u);
+	OA_CHECK_EQ(oa_app_get_state(&app), OA_APP_STATE_SCAN);
+	frame(VIEW_LEFT);
+	frame(VIEW_LEFT);
+	frame(VIEW_LEFT);
+	OA_CHECK_EQ(oa_app_get_state(&app), OA_APP_STATE_MOVING);
+	step_us(OA_APP_STEP_WATCHDOG_US);
+	OA_CHECK_EQ(oa_app_get_state(&app), OA_APP_STATE_FAULT);
+	OA_CHECK_EQ(oa_app_last_event(&app, NULL), OA_APP_EVENT_FAULT_WATCHDOG);
+	OA_CHECK(!host_has_drives());
+	/* latched, long gaps are not faults (the operator's pauses) */
+	step_us(OA_APP_STEP_WATCHDOG_US * 10u);
+	OA_CHECK_EQ(oa_app_latch_cause(&app), OA_APP_EVENT_FAULT_WATCHDOG);
+	OA_CHECK_EQ(oa_app_get_counts(&app)->faults, 1);
+}
+
 #define CASE(fn) {#fn, fn}
 
 int main(void)
@@ -379,6 +465,8 @@ int main(void)
 		CASE(latch_random_byte_streams_never_leave),
 		CASE(latch_stop_is_read_back_as_a_state),
 		CASE(latch_a_drive_still_moving_is_a_stop_fault),
+		CASE(latch_bumper_stops_within_one_step),
+		CASE(latch_step_watchdog_trips_on_a_stalled_loop),
 	};
 	return oa_test_run("latch", cases, OA_TEST_COUNT(cases));
 }

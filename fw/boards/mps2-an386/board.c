@@ -144,6 +144,7 @@ void oa_board_init(struct oa_board *b, struct oa_app_board *board)
 	b->timer_rem_ticks = 0u;
 	b->now_us = 0u;
 	b->nv = (volatile uint8_t *)OA_BOARD_NV_BASE;
+	b->button = (volatile uint32_t *)OA_BOARD_FPGAIO_BUTTON;
 
 	board->pia.ops = &board_pia_ops;
 	board->pia.ctx = b;
@@ -198,6 +199,29 @@ struct oa_nvpage oa_board_nvpage(struct oa_board *b)
 	p.ops = &board_nv_ops;
 	p.ctx = b;
 	return p;
+}
+
+/* --- bumper ------------------------------------------------------------------------------ */
+
+static int board_bumper_read(void *ctx, bool *active)
+{
+	struct oa_board *b = ctx;
+
+	*active = (*b->button & 1u) != 0u;
+	return 0;
+}
+
+static const struct oa_input_ops board_bumper_ops = {
+    board_bumper_read,
+};
+
+struct oa_input oa_board_bumper(struct oa_board *b)
+{
+	struct oa_input in;
+
+	in.ops = &board_bumper_ops;
+	in.ctx = b;
+	return in;
 }
 
 uint32_t oa_board_now_us(struct oa_board *b)

@@ -37,6 +37,11 @@
  *        erased flash (FFh).
  */
 #define OA_BOARD_NV_BASE 0x003FFC00u
+/**
+ * @brief FPGA IO BUTTON register (read): bit 0 is the bumper's contact (active high) on this
+ *        board; QEMU models the register (reads 0: no contact).
+ */
+#define OA_BOARD_FPGAIO_BUTTON 0x40028008u
 /** @brief Size of the emulated flash page, bytes. */
 #define OA_BOARD_NV_SIZE 1024u
 
@@ -56,6 +61,7 @@ struct oa_board {
 	uint32_t timer_rem_ticks;   /**< ticks not yet counted as a whole microsecond */
 	uint32_t now_us;	    /**< the free-running microsecond clock */
 	volatile uint8_t *nv;	    /**< the emulated flash page, bytes inverted */
+	volatile uint32_t *button;  /**< FPGA IO BUTTON register: the bumper */
 };
 
 /**
@@ -72,6 +78,13 @@ void oa_board_init(struct oa_board *b, struct oa_app_board *board);
  * @return a page on OA_BOARD_NV_BASE; ctx is @p b.
  */
 struct oa_nvpage oa_board_nvpage(struct oa_board *b);
+
+/**
+ * @brief The bumper input, for oa_app_use_bumper().
+ * @param[in] b board state (after oa_board_init()).
+ * @return an input on bit 0 of OA_BOARD_FPGAIO_BUTTON; ctx is @p b.
+ */
+struct oa_input oa_board_bumper(struct oa_board *b);
 
 /**
  * @brief Read the tick: the free-running microsecond clock (wraps at 2^32).

@@ -12,6 +12,7 @@ int main(void)
 	static struct oa_app app;
 	struct oa_app_board board;
 	struct oa_nvpage nv;
+	struct oa_input bumper;
 
 	oa_board_init(&b, &board);
 	oa_app_cfg_default(&cfg);
@@ -20,6 +21,8 @@ int main(void)
 	}
 	nv = oa_board_nvpage(&b);
 	(void)oa_app_use_nvpage(&app, &nv);
+	bumper = oa_board_bumper(&b);
+	(void)oa_app_use_bumper(&app, &bumper);
 	for (;;) {
 		(void)oa_app_step(&app, oa_board_now_us(&b));
 	}

@@ -186,6 +186,28 @@ struct oa_nvpage oa_board_sil_nvpage(struct oa_board_sil *b)
 	return p;
 }
 
+static int sil_bumper_read(void *ctx, bool *active)
+{
+	const struct oa_board_sil *b = ctx;
+
+	*active = b->bumper;
+	return 0;
+}
+
+static const struct oa_input_ops sil_bumper_ops = {sil_bumper_read};
+
+struct oa_input oa_board_sil_bumper(struct oa_board_sil *b)
+{
+	struct oa_input in = {&sil_bumper_ops, b};
+
+	return in;
+}
+
+void oa_board_sil_set_bumper(struct oa_board_sil *b, bool active)
+{
+	b->bumper = active;
+}
+
 struct oa_pia oa_board_sil_pia(struct oa_board_sil *b)
 {
 	struct oa_pia p = {&sil_pia_ops, b};

@@ -23,6 +23,7 @@
 #include <stdint.h>
 
 #include "oa/hal.h"
+#include "oa/input.h"
 #include "oa/nvpage.h"
 
 /** @brief Width and height of the frame store in pixels. */
@@ -92,6 +93,7 @@ struct oa_board_sil {
 	uint16_t tx_count;		  /**< bytes waiting */
 	uint8_t nv[OA_NVPAGE_SIZE];	  /**< the emulated flash page (FFh = erased) */
 	uint32_t nv_writes;		  /**< page writes (erase + program) so far */
+	bool bumper;			  /**< the bumper's contact is made */
 };
 
 /**
@@ -138,6 +140,20 @@ struct oa_serial oa_board_sil_serial(struct oa_board_sil *b);
  * @return a page on oa_board_sil::nv; ctx is @p b.
  */
 struct oa_nvpage oa_board_sil_nvpage(struct oa_board_sil *b);
+
+/**
+ * @brief The board's bumper input, for oa_app_use_bumper().
+ * @param[in] b the board.
+ * @return an input that reads oa_board_sil::bumper; ctx is @p b.
+ */
+struct oa_input oa_board_sil_bumper(struct oa_board_sil *b);
+
+/**
+ * @brief Make or break the bumper's contact (the harness' world does, on a collision).
+ * @param[in,out] b the board.
+ * @param[in] active true: contact.
+ */
+void oa_board_sil_set_bumper(struct oa_board_sil *b, bool active);
 
 /**
  * @brief Offer a new camera frame to the digitiser (the harness calls this every 25 ms).

@@ -44,6 +44,7 @@
 #include "oa/framestore.h"
 #include "oa/hal.h"
 #include "oa/hctl1100.h"
+#include "oa/input.h"
 #include "oa/motion.h"
 #include "oa/nvpage.h"
 #include "oa/nvstore.h"
@@ -69,6 +70,11 @@ extern "C" {
  * other byte in this time before or after it. Line noise, a burst at line rate, cannot.
  */
 #define OA_APP_CLEAR_QUIET_US 250000u
+/**
+ * @brief Software watchdog of the step loop: a gap longer than this between two
+ *        oa_app_step() calls while the unit scans or manoeuvres is ::OA_APP_EVENT_FAULT_WATCHDOG.
+ */
+#define OA_APP_STEP_WATCHDOG_US 200000u
 /** @brief How long the clear prompt waits for its 'Y' before it is cancelled. */
 #define OA_APP_CLEAR_PROMPT_US 10000000u
 /** @brief Largest |actual velocity| (counts per sample, R34H/R35H) read back as stopped. */
@@ -133,6 +139,8 @@ enum oa_app_event {
 	OA_APP_EVENT_FAULT_RESET,    /**< reset during an avoidance: stopped, latched at start */
 	OA_APP_EVENT_NV_DEFAULTS,    /**< warning: the non-volatile page was corrupt or of another
 					version; defaults in force */
+	OA_APP_EVENT_FAULT_BUMPER,   /**< bumper contact (or its input unreadable) */
+	OA_APP_EVENT_FAULT_WATCHDOG, /**< the step loop stalled (::OA_APP_STEP_WATCHDOG_US) */
 	OA_APP_EVENT_COUNT,	     /**< number of events (not an event) */
 };
 
@@ -185,6 +193,9 @@ struct oa_app {
 	struct oa_nvpage nv;		 /**< the non-volatile page (ops NULL: none) */
 	bool nv_avoiding;		 /**< the page says an avoidance is in progress */
 	bool reset_latch;		 /**< latch at the first step: reset mid-avoidance */
+	struct oa_input bumper;		 /**< the bumper input (ops NULL: none) */
+	bool bumper_active;		 /**< the bumper read active at this step */
+	uint32_t last_step_us;		 /**< now_us of the previous step (the watchdog) */
 };
 
 /** @brief Type of a settable configuration field. */
@@ -384,6 +395,20 @@ bool oa_app_stop_verified(const struct oa_app *app);
  * @return what the page held (::OA_NV_CORRUPT also when it could not be read).
  */
 enum oa_nv_status oa_app_use_nvpage(struct oa_app *app, const struct oa_nvpage *nv);
+
+/**
+ * @brief Use the board's bumper input (the subsumption level above the avoidance).
+ *
+ * Call after oa_app_init(). From then on every oa_app_step() reads it first: contact (or an
+ * input that cannot be read) in any state but FAULT / HALTED takes the drives, stops both
+ * and latches FAULT with ::OA_APP_EVENT_FAULT_BUMPER in that same step, before keys or frames
+ * are looked at; while the contact lasts the latch cannot be cleared.
+ * @param[in,out] app the state.
+ * @param[in] bumper the input (copied); ops NULL: no bumper.
+ * @retval 0 in use.
+ * @retval -OA_EINVAL a NULL argument.
+ */
+int oa_app_use_bumper(struct oa_app *app, const struct oa_input *bumper);
 
 /**
  * @brief Load persisted settings (a record saved by oa_app_save_settings()).

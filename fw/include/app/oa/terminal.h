@@ -69,6 +69,7 @@ enum oa_term_msg {
 	OA_TERM_MSG_NOT_CLEARED,   /**< not in the listing: clear cancelled, still latched */
 	OA_TERM_MSG_STOP_FAILED,   /**< not in the listing: drives not read back stopped */
 	OA_TERM_MSG_NV_DEFAULTS,   /**< not in the listing: settings page invalid, defaults */
+	OA_TERM_MSG_BUMPER,	   /**< not in the listing: bumper contact, cannot clear */
 	OA_TERM_MSG_COUNT,	   /**< number of messages (not a message) */
 };
 
