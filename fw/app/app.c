@@ -12,6 +12,10 @@
 
 #define MAX_KEYS_PER_STEP 16
 
+/* HCTL-1100 command velocity R23H (LSB), R24H (MSB), read back after a stop (data sheet). */
+#define HCTL_R_CMD_VEL_LSB 0x23u
+#define HCTL_R_CMD_VEL_MSB 0x24u
+
 /* The operator's clear sequence in FAULT / HALTED (oa_app::clear_stage). */
 enum clear_stage {
 	CLEAR_IDLE = 0, /* latched, nothing typed */
@@ -505,11 +509,28 @@ static void latched_key(struct oa_app *app, uint8_t c)
 	}
 }
 
-/* Read both actual velocities back; true when both are within the bound of 0. */
+/* The stop's write read back from one chip: command velocity R23H/R24H = 0. */
+static bool command_reads_zero(struct oa_app *app, enum oa_hctl_motor m)
+{
+	uint8_t lsb = 0xFFu, msb = 0xFFu;
+
+	if (oa_hctl_read_reg(&app->hctl, m, HCTL_R_CMD_VEL_LSB, &lsb) != 0 ||
+	    oa_hctl_read_reg(&app->hctl, m, HCTL_R_CMD_VEL_MSB, &msb) != 0) {
+		return false;
+	}
+	return lsb == 0u && msb == 0u;
+}
+
+/* Read the stop back: the command velocity written to both chips, then both actual
+ * velocities; true when the commands read 0 and both velocities are within the bound. */
 static bool drives_read_stopped(struct oa_app *app)
 {
 	int16_t va = 0, vb = 0;
 
+	if (!command_reads_zero(app, OA_HCTL_MOTOR_A) ||
+	    !command_reads_zero(app, OA_HCTL_MOTOR_B)) {
+		return false;
+	}
 	if (oa_hctl_read_actual_velocity(&app->hctl, OA_HCTL_MOTOR_A, &va) != 0 ||
 	    oa_hctl_read_actual_velocity(&app->hctl, OA_HCTL_MOTOR_B, &vb) != 0) {
 		return false;

@@ -365,6 +365,38 @@ static void latch_a_drive_still_moving_is_a_stop_fault(void)
 	OA_CHECK_EQ(oa_app_get_state(&app), OA_APP_STATE_SCAN);
 }
 
+/* The stop's write is read back: a chip whose command velocity does not read 0 is not
+ * stopped; the stop is written again; one that never reads back is FAULT_STOP. */
+static void latch_stop_write_is_read_back(void)
+{
+	uint32_t t0;
+
+	boot_running();
+	frame(VIEW_LEFT);
+	frame(VIEW_LEFT);
+	frame(VIEW_LEFT);
+	step_us(60000u); /* move timeout: FAULT, stop written */
+	OA_CHECK_EQ(oa_app_get_state(&app), OA_APP_STATE_FAULT);
+	pia.regs[0][R_VEL_MSB] = 0x10u; /* chip A's command velocity read back wrong */
+	step_us(1000u);
+	OA_CHECK(!oa_app_stop_verified(&app));
+	step_us(1000u); /* written again (the fake keeps the write): read back */
+	OA_CHECK(oa_app_stop_verified(&app));
+	/* a chip that never takes the write */
+	boot_running();
+	frame(VIEW_LEFT);
+	frame(VIEW_LEFT);
+	frame(VIEW_LEFT);
+	step_us(60000u);
+	t0 = now;
+	while ((uint32_t)(now - t0) <= OA_APP_STOP_VERIFY_US) {
+		pia.regs[1][R_VEL_LSB] = 0x22u;
+		step_us(1000u);
+	}
+	OA_CHECK(!oa_app_stop_verified(&app));
+	OA_CHECK_EQ(oa_app_last_event(&app, NULL), OA_APP_EVENT_FAULT_STOP);
+}
+
 /* --- the bumper and the step watchdog ---------------------------------------------------- */
 
 static bool bumper_contact;
@@ -465,6 +497,7 @@ int main(void)
 		CASE(latch_random_byte_streams_never_leave),
 		CASE(latch_stop_is_read_back_as_a_state),
 		CASE(latch_a_drive_still_moving_is_a_stop_fault),
+		CASE(latch_stop_write_is_read_back),
 		CASE(latch_bumper_stops_within_one_step),
 		CASE(latch_step_watchdog_trips_on_a_stalled_loop),
 	};
