@@ -12,6 +12,18 @@
 
 #define MAX_KEYS_PER_STEP 16
 
+/* HCTL-1100 command velocity R23H (LSB), R24H (MSB), read back after a stop (data sheet). */
+#define HCTL_R_CMD_VEL_LSB 0x23u
+#define HCTL_R_CMD_VEL_MSB 0x24u
+
+/* The operator's clear sequence in FAULT / HALTED (oa_app::clear_stage). */
+enum clear_stage {
+	CLEAR_IDLE = 0, /* latched, nothing typed */
+	CLEAR_R,	/* a lone 'R': the prompt follows once the line stays quiet */
+	CLEAR_ASKED,	/* the prompt is shown, waiting for a lone 'Y' */
+	CLEAR_Y,	/* a lone 'Y': cleared once the line stays quiet */
+};
+
 /* --- names ------------------------------------------------------------------------------ */
 
 const char *oa_app_state_name(enum oa_app_state state)
@@ -74,7 +86,43 @@ const char *oa_app_event_text(enum oa_app_event event)
 	case OA_APP_EVENT_FAULT_IO:
 		return "fault: motor controller or frame store error, stopped, drives kept";
 	case OA_APP_EVENT_RESUMED:
-		return "operator continued, drives given back";
+		return "operator cleared the latch, drives given back";
+	case OA_APP_EVENT_FAULT_STOP:
+		return "fault: drives not read back stopped, drives kept";
+	case OA_APP_EVENT_FAULT_RESET:
+		return "fault: reset during an avoidance, stopped, drives kept";
+	case OA_APP_EVENT_NV_DEFAULTS:
+		return "warning: settings page corrupt or of another version, defaults";
+	case OA_APP_EVENT_FAULT_BUMPER:
+		return "fault: bumper contact, stopped, drives kept";
+	case OA_APP_EVENT_FAULT_WATCHDOG:
+		return "fault: step loop stalled, stopped, drives kept";
+	default:
+		return "unknown";
+	}
+}
+
+const char *oa_app_cause_name(enum oa_app_event cause)
+{
+	switch (cause) {
+	case OA_APP_EVENT_FAILED_TURN:
+		return "FAILED DURING TURN";
+	case OA_APP_EVENT_FAILED_ADVANCE:
+		return "FAILED DURING ADVANCE";
+	case OA_APP_EVENT_FAULT_MOVE:
+		return "fault: move timeout";
+	case OA_APP_EVENT_FAULT_FRAME:
+		return "fault: no frame";
+	case OA_APP_EVENT_FAULT_IO:
+		return "fault: bus or driver error";
+	case OA_APP_EVENT_FAULT_STOP:
+		return "fault: stop not verified";
+	case OA_APP_EVENT_FAULT_RESET:
+		return "fault: reset during avoidance";
+	case OA_APP_EVENT_FAULT_BUMPER:
+		return "fault: bumper";
+	case OA_APP_EVENT_FAULT_WATCHDOG:
+		return "fault: step watchdog";
 	default:
 		return "unknown";
 	}
@@ -125,6 +173,16 @@ int oa_app_last_fault(const struct oa_app *app)
 	return app->fault_err;
 }
 
+enum oa_app_event oa_app_latch_cause(const struct oa_app *app)
+{
+	return app->latch_cause;
+}
+
+bool oa_app_stop_verified(const struct oa_app *app)
+{
+	return app->stop_verified;
+}
+
 bool oa_app_has_drives(const struct oa_app *app)
 {
 	return oa_hctl_has_drives(&app->hctl);
@@ -162,6 +220,53 @@ static void emit(struct oa_app *app, enum oa_app_event ev)
 {
 	app->event = ev;
 	app->event_seq++;
+}
+
+/* Write the page: the template in force and whether an avoidance is in progress. A write
+ * error is not a fault (it must not stop a vehicle that is fine); the flag in RAM follows. */
+static void nv_save(struct oa_app *app, bool avoiding)
+{
+	struct oa_nv nv;
+	uint8_t page[OA_NVPAGE_SIZE];
+
+	app->nv_avoiding = avoiding;
+	if (app->nv.ops == NULL) {
+		return;
+	}
+	nv.tmpl = app->vision.tmpl;
+	nv.avoiding = avoiding;
+	if (oa_nv_pack(&nv, page) == 0) {
+		(void)app->nv.ops->write(app->nv.ctx, page, (uint16_t)OA_NVPAGE_SIZE);
+	}
+}
+
+enum oa_nv_status oa_app_use_nvpage(struct oa_app *app, const struct oa_nvpage *nv)
+{
+	uint8_t page[OA_NVPAGE_SIZE];
+	struct oa_nv got;
+	enum oa_nv_status st;
+
+	if (app == NULL || nv == NULL || nv->ops == NULL) {
+		return OA_NV_CORRUPT;
+	}
+	app->nv = *nv;
+	st = nv->ops->read(nv->ctx, page, (uint16_t)OA_NVPAGE_SIZE) == 0 ? oa_nv_unpack(page, &got)
+									 : OA_NV_CORRUPT;
+	if (st == OA_NV_OK) {
+		if (oa_vision_set_template(&app->vision, &got.tmpl) != 0) {
+			st = OA_NV_CORRUPT;
+		} else if (got.avoiding) {
+			app->nv_avoiding = true;
+			app->reset_latch = true;
+			(void)oa_hctl_take_drives(
+			    &app->hctl); /* at once: not the host's to drive */
+		}
+	}
+	if (st == OA_NV_CORRUPT || st == OA_NV_OTHER_VERSION) {
+		emit(app, OA_APP_EVENT_NV_DEFAULTS);
+		oa_term_message(&app->term, OA_TERM_MSG_NV_DEFAULTS);
+	}
+	return st;
 }
 
 static bool elapsed(uint32_t now_us, uint32_t since_us, uint32_t limit_us)
@@ -207,19 +312,46 @@ static void enter(struct oa_app *app, enum oa_app_state state, uint32_t now_us)
 	app->since_us = now_us;
 }
 
-/* A safe stop: both motors to zero velocity, the drives kept (taken if the host had them). */
+/* Both motors to proportional velocity 0, each whatever the other's bus did: the first
+ * error, or 0. */
+static int stop_both(struct oa_app *app)
+{
+	int ra = oa_hctl_start_prop_velocity(&app->hctl, OA_HCTL_MOTOR_A, 0);
+	int rb = oa_hctl_start_prop_velocity(&app->hctl, OA_HCTL_MOTOR_B, 0);
+
+	return ra != 0 ? ra : rb;
+}
+
+/* Latch @p state for @p cause: the stop just commanded (its result @p stop_rc) is read back
+ * from the next step on; the clear sequence starts from nothing. */
+static void latch(struct oa_app *app, enum oa_app_state state, enum oa_app_event cause, int stop_rc,
+		  uint32_t now_us)
+{
+	app->latch_cause = cause;
+	app->stop_err = stop_rc;
+	app->stop_us = now_us;
+	app->stop_verified = false;
+	app->stop_reported = false;
+	app->clear_stage = (uint8_t)CLEAR_IDLE;
+	oa_term_message(&app->term, OA_TERM_MSG_LATCHED);
+	enter(app, state, now_us);
+}
+
+/* A safe stop: both motors to zero velocity, the drives kept (taken if the host had them),
+ * latched until the operator's clear sequence. */
 static void fault(struct oa_app *app, enum oa_app_event ev, int err, uint32_t now_us)
 {
+	int rc;
+
 	if (!oa_hctl_has_drives(&app->hctl)) {
 		(void)oa_hctl_take_drives(&app->hctl);
 	}
-	(void)oa_hctl_stop(&app->hctl);
+	rc = stop_both(app);
 	app->fault_err = err;
 	app->counts.faults++;
 	emit(app, ev);
 	oa_term_message(&app->term, OA_TERM_MSG_FAULT);
-	oa_term_message(&app->term, OA_TERM_MSG_PRESS_C);
-	enter(app, OA_APP_STATE_FAULT, now_us);
+	latch(app, OA_APP_STATE_FAULT, ev, rc, now_us);
 }
 
 /* "System Now Using Defaults": the configuration's template, whatever was learned or loaded. */
@@ -316,16 +448,20 @@ static void decide(struct oa_app *app, const struct oa_avoid_scan *scan, uint32_
 		report(app);
 		oa_term_message(&app->term, OA_TERM_MSG_HANDED_BACK);
 		hand_back(app, OA_APP_EVENT_DONE, now_us);
+		if (app->state == OA_APP_STATE_SCAN) {
+			nv_save(app, false);
+		}
 		return;
 	case OA_AVOID_CMD_FAILED: {
 		bool turn = oa_avoid_fail_is_turn(out.fail);
-		rc = oa_hctl_stop(&app->hctl);
+		enum oa_app_event ev =
+		    turn ? OA_APP_EVENT_FAILED_TURN : OA_APP_EVENT_FAILED_ADVANCE;
+		rc = stop_both(app);
 		oa_term_message(&app->term,
 				turn ? OA_TERM_MSG_TURN_FAIL : OA_TERM_MSG_ADVANCE_FAIL);
 		report(app);
-		oa_term_message(&app->term, OA_TERM_MSG_PRESS_C);
-		emit(app, turn ? OA_APP_EVENT_FAILED_TURN : OA_APP_EVENT_FAILED_ADVANCE);
-		enter(app, OA_APP_STATE_HALTED, now_us);
+		emit(app, ev);
+		latch(app, OA_APP_STATE_HALTED, ev, rc, now_us);
 		if (rc != 0) {
 			fault(app, OA_APP_EVENT_FAULT_IO, rc, now_us);
 		}
@@ -335,6 +471,139 @@ static void decide(struct oa_app *app, const struct oa_avoid_scan *scan, uint32_
 	case OA_AVOID_CMD_WAIT:
 	default:
 		fault(app, OA_APP_EVENT_FAULT_IO, -OA_EINVAL, now_us);
+		return;
+	}
+}
+
+/* --- the latch ---------------------------------------------------------------------------- */
+
+static void not_cleared(struct oa_app *app)
+{
+	oa_term_message(&app->term, OA_TERM_MSG_NOT_CLEARED);
+	app->clear_stage = (uint8_t)CLEAR_IDLE;
+}
+
+/* A byte while latched. Only a lone 'R' (quiet line before it) starts the sequence, only a
+ * lone 'Y' answers the prompt; any other byte after the 'R' cancels. Nothing else happens:
+ * no byte re-initialises, none reaches the drives. */
+static void latched_key(struct oa_app *app, uint8_t c)
+{
+	switch ((enum clear_stage)app->clear_stage) {
+	case CLEAR_IDLE:
+		if (c == (uint8_t)'R' && app->rx_quiet) {
+			app->clear_stage = (uint8_t)CLEAR_R;
+		}
+		return;
+	case CLEAR_R:
+		app->clear_stage = (uint8_t)CLEAR_IDLE; /* not a lone key: noise */
+		return;
+	case CLEAR_ASKED:
+		if (c == (uint8_t)'Y' && app->rx_quiet) {
+			app->clear_stage = (uint8_t)CLEAR_Y;
+		} else {
+			not_cleared(app);
+		}
+		return;
+	case CLEAR_Y:
+	default:
+		not_cleared(app);
+		return;
+	}
+}
+
+/* The stop's write read back from one chip: command velocity R23H/R24H = 0. */
+static bool command_reads_zero(struct oa_app *app, enum oa_hctl_motor m)
+{
+	uint8_t lsb = 0xFFu, msb = 0xFFu;
+
+	if (oa_hctl_read_reg(&app->hctl, m, HCTL_R_CMD_VEL_LSB, &lsb) != 0 ||
+	    oa_hctl_read_reg(&app->hctl, m, HCTL_R_CMD_VEL_MSB, &msb) != 0) {
+		return false;
+	}
+	return lsb == 0u && msb == 0u;
+}
+
+/* Read the stop back: the command velocity written to both chips, then both actual
+ * velocities; true when the commands read 0 and both velocities are within the bound. */
+static bool drives_read_stopped(struct oa_app *app)
+{
+	int16_t va = 0, vb = 0;
+
+	if (!command_reads_zero(app, OA_HCTL_MOTOR_A) ||
+	    !command_reads_zero(app, OA_HCTL_MOTOR_B)) {
+		return false;
+	}
+	if (oa_hctl_read_actual_velocity(&app->hctl, OA_HCTL_MOTOR_A, &va) != 0 ||
+	    oa_hctl_read_actual_velocity(&app->hctl, OA_HCTL_MOTOR_B, &vb) != 0) {
+		return false;
+	}
+	return va >= -OA_APP_STOP_VEL_COUNTS && va <= OA_APP_STOP_VEL_COUNTS &&
+	       vb >= -OA_APP_STOP_VEL_COUNTS && vb <= OA_APP_STOP_VEL_COUNTS;
+}
+
+/* FAULT / HALTED, every step: keep the drives, read the stop back until both drives are
+ * still (a stop not read back within OA_APP_STOP_VERIFY_US is a fault of its own, and the
+ * stop is commanded again every step until it reads back), and run the clear sequence's
+ * timers. */
+static void step_latched(struct oa_app *app, uint32_t now_us)
+{
+	if (!oa_hctl_has_drives(&app->hctl)) {
+		(void)oa_hctl_take_drives(&app->hctl);
+	}
+	if (!app->stop_verified) {
+		if (app->stop_err == 0 && drives_read_stopped(app)) {
+			app->stop_verified = true;
+		} else {
+			app->stop_err = stop_both(app);
+			if (!app->stop_reported &&
+			    elapsed(now_us, app->stop_us, OA_APP_STOP_VERIFY_US)) {
+				app->stop_reported = true;
+				app->counts.faults++;
+				app->latch_cause = OA_APP_EVENT_FAULT_STOP;
+				if (app->stop_err != 0) {
+					app->fault_err = app->stop_err;
+				}
+				emit(app, OA_APP_EVENT_FAULT_STOP);
+				oa_term_message(&app->term, OA_TERM_MSG_STOP_FAILED);
+				app->state = OA_APP_STATE_FAULT;
+			}
+		}
+	}
+	switch ((enum clear_stage)app->clear_stage) {
+	case CLEAR_R:
+		if (elapsed(now_us, app->last_rx_us, OA_APP_CLEAR_QUIET_US)) {
+			oa_term_puts(&app->term, oa_term_text(OA_TERM_MSG_CLEAR_ASK));
+			oa_term_puts(&app->term, oa_app_cause_name(app->latch_cause));
+			oa_term_message(&app->term, OA_TERM_MSG_CLEAR_YN);
+			app->clear_stage = (uint8_t)CLEAR_ASKED;
+			app->clear_us = now_us;
+		}
+		return;
+	case CLEAR_ASKED:
+		if (elapsed(now_us, app->clear_us, OA_APP_CLEAR_PROMPT_US)) {
+			not_cleared(app);
+		}
+		return;
+	case CLEAR_Y:
+		if (!elapsed(now_us, app->last_rx_us, OA_APP_CLEAR_QUIET_US)) {
+			return;
+		}
+		if (!app->stop_verified || app->bumper_active) {
+			oa_term_message(&app->term, app->bumper_active ? OA_TERM_MSG_BUMPER
+								       : OA_TERM_MSG_STOP_FAILED);
+			not_cleared(app);
+			return;
+		}
+		app->fault_err = 0;
+		app->latch_cause = OA_APP_EVENT_NONE;
+		app->clear_stage = (uint8_t)CLEAR_IDLE;
+		if (app->nv_avoiding) {
+			nv_save(app, false); /* the operator has taken charge of the vehicle */
+		}
+		hand_back(app, OA_APP_EVENT_RESUMED, now_us);
+		return;
+	case CLEAR_IDLE:
+	default:
 		return;
 	}
 }
@@ -377,13 +646,7 @@ static void on_key(struct oa_app *app, uint8_t c, uint32_t now_us)
 		return;
 	case OA_APP_STATE_HALTED:
 	case OA_APP_STATE_FAULT:
-		if (c == (uint8_t)'C') {
-			app->fault_err = 0;
-			hand_back(app, OA_APP_EVENT_RESUMED, now_us);
-		} else {
-			/* re-initialise: the host keeps no drives until 'C' again */
-			offer(app, now_us);
-		}
+		latched_key(app, c);
 		return;
 	case OA_APP_STATE_SCAN:
 		if (c == (uint8_t)'R') {
@@ -448,6 +711,7 @@ static void step_learn(struct oa_app *app, uint32_t now_us)
 		px[5] = tmpl.t3_max_px;
 		oa_term_learned(&app->term, px);
 		emit(app, OA_APP_EVENT_LEARNED);
+		nv_save(app, app->nv_avoiding);
 	} else {
 		use_defaults(app);
 		oa_term_message(&app->term, OA_TERM_MSG_LEARN_FAILED);
@@ -515,6 +779,7 @@ static void step_poll(struct oa_app *app, uint32_t now_us, bool after_move)
 	app->counts.avoidances++;
 	oa_term_message(&app->term, OA_TERM_MSG_HELLO);
 	emit(app, OA_APP_EVENT_AVOIDING);
+	nv_save(app, true);
 	oa_avoid_start(&app->avoid);
 	app->shown_phase = OA_AVOID_PHASE_IDLE;
 	decide(app, oa_poll_scan(&app->poll), now_us);
@@ -584,6 +849,51 @@ int oa_app_init(struct oa_app *app, const struct oa_app_cfg *cfg, const struct o
 	return 0;
 }
 
+int oa_app_use_bumper(struct oa_app *app, const struct oa_input *bumper)
+{
+	if (app == NULL || bumper == NULL) {
+		return -OA_EINVAL;
+	}
+	app->bumper = *bumper;
+	return 0;
+}
+
+static bool latched_state(enum oa_app_state st)
+{
+	return st == OA_APP_STATE_FAULT || st == OA_APP_STATE_HALTED;
+}
+
+/* States in which a stalled loop leaves the vehicle unwatched: the host drives blind, or
+ * the unit manoeuvres. */
+static bool watched_state(enum oa_app_state st)
+{
+	return st == OA_APP_STATE_SCAN || st == OA_APP_STATE_POLL || st == OA_APP_STATE_MOVING ||
+	       st == OA_APP_STATE_SETTLE || st == OA_APP_STATE_MOVE_POLL;
+}
+
+/* The levels above the avoidance, first in every step: the bumper, the loop's watchdog. */
+static void guard(struct oa_app *app, uint32_t now_us)
+{
+	bool stalled = watched_state(app->state) &&
+		       elapsed(now_us, app->last_step_us, OA_APP_STEP_WATCHDOG_US);
+
+	app->last_step_us = now_us;
+	if (app->bumper.ops != NULL) {
+		bool active = true;
+		int rc = app->bumper.ops->read(app->bumper.ctx, &active);
+
+		app->bumper_active = rc != 0 || active;
+		if (app->bumper_active && !latched_state(app->state)) {
+			oa_term_message(&app->term, OA_TERM_MSG_BUMPER);
+			fault(app, OA_APP_EVENT_FAULT_BUMPER, rc, now_us);
+			return;
+		}
+	}
+	if (stalled) {
+		fault(app, OA_APP_EVENT_FAULT_WATCHDOG, -OA_ETIMEDOUT, now_us);
+	}
+}
+
 int oa_app_step(struct oa_app *app, uint32_t now_us)
 {
 	int i, c;
@@ -595,24 +905,41 @@ int oa_app_step(struct oa_app *app, uint32_t now_us)
 		/* the clock starts now: every wait begun at init counts from here */
 		app->started = true;
 		app->since_us = now_us;
-		if (!app->cfg->boot_dialogue) {
+		if (app->reset_latch) {
+			/* reset mid-avoidance: controllers reset and stopped, latched */
+			int rc = oa_hctl_take_drives(&app->hctl);
+
+			if (rc == 0) {
+				rc = oa_hctl_configure_both(&app->hctl);
+			}
+			fault(app, OA_APP_EVENT_FAULT_RESET, rc, now_us);
+		} else if (!app->cfg->boot_dialogue) {
 			start_running(app, now_us);
 		}
+		app->last_step_us = now_us;
 	}
+	guard(app, now_us);
 	for (i = 0; i < MAX_KEYS_PER_STEP; i++) {
 		c = oa_term_getc(&app->term);
 		if (c < 0) {
 			break;
 		}
+		/* a key of the clear sequence must be a lone keystroke: quiet line before it */
+		app->rx_quiet =
+		    !app->rx_seen || elapsed(now_us, app->last_rx_us, OA_APP_CLEAR_QUIET_US);
+		app->rx_seen = true;
+		app->last_rx_us = now_us;
 		on_key(app, (uint8_t)c, now_us);
 	}
 	switch (app->state) {
 	case OA_APP_STATE_OFFER:
 	case OA_APP_STATE_POSITION:
 	case OA_APP_STATE_PRESS_C:
+		break; /* waiting for a key */
 	case OA_APP_STATE_HALTED:
 	case OA_APP_STATE_FAULT:
-		break; /* waiting for a key */
+		step_latched(app, now_us);
+		break;
 	case OA_APP_STATE_LEARN:
 		step_learn(app, now_us);
 		break;

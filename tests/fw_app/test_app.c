@@ -516,9 +516,18 @@ static void app_failed_during_turn_stops_and_keeps_drives(void)
 	step();
 	OA_CHECK(fs.ready);
 	OA_CHECK(!host_has_drives());
-	/* 'C' gives them back */
+	/* a 'C' no longer gives them back (latched); the clear sequence does */
 	fs.ready = false;
 	key('C');
+	OA_CHECK(!host_has_drives());
+	now += OA_APP_CLEAR_QUIET_US;
+	key('R');
+	now += OA_APP_CLEAR_QUIET_US;
+	step();
+	OA_CHECK_EQ(oa_app_get_state(&app), OA_APP_STATE_HALTED);
+	key('Y');
+	now += OA_APP_CLEAR_QUIET_US;
+	step();
 	OA_CHECK(host_has_drives());
 	OA_CHECK_EQ(oa_app_last_event(&app, NULL), OA_APP_EVENT_RESUMED);
 	OA_CHECK_EQ(oa_app_get_state(&app), OA_APP_STATE_SCAN);
@@ -562,8 +571,10 @@ static void app_timeouts_survive_the_clock_wrap(void)
 {
 	setup();
 	cfg.move_timeout_us = 50000;
+	/* the 32-bit microsecond clock wraps during the move (set before the boot: a jump of the
+	 * clock while running is a stalled loop to the step watchdog) */
+	now = 0xFFFFFFFFu - 30000u - 80000u;
 	boot_running();
-	now = 0xFFFFFFFFu - 30000u; /* the 32-bit microsecond clock wraps during the move */
 	start_avoiding();
 	now += 48000;
 	step();

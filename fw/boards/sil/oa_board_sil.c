@@ -147,10 +147,66 @@ int oa_board_sil_init(struct oa_board_sil *b, const struct oa_pia *downstream,
 		return -OA_EINVAL;
 	}
 	memset(b, 0, sizeof(*b));
+	memset(b->nv, 0xFF, sizeof(b->nv));
 	b->downstream = *downstream;
 	b->tap = tap;
 	b->tap_ctx = tap_ctx;
 	return 0;
+}
+
+static int sil_nv_read(void *ctx, uint8_t *buf, uint16_t len)
+{
+	const struct oa_board_sil *b = ctx;
+
+	if (buf == NULL || len > sizeof(b->nv)) {
+		return -OA_EIO;
+	}
+	memcpy(buf, b->nv, len);
+	return 0;
+}
+
+static int sil_nv_write(void *ctx, const uint8_t *buf, uint16_t len)
+{
+	struct oa_board_sil *b = ctx;
+
+	if (buf == NULL || len > sizeof(b->nv)) {
+		return -OA_EIO;
+	}
+	memset(b->nv, 0xFF, sizeof(b->nv));
+	memcpy(b->nv, buf, len);
+	b->nv_writes++;
+	return 0;
+}
+
+static const struct oa_nvpage_ops sil_nv_ops = {sil_nv_read, sil_nv_write};
+
+struct oa_nvpage oa_board_sil_nvpage(struct oa_board_sil *b)
+{
+	struct oa_nvpage p = {&sil_nv_ops, b};
+
+	return p;
+}
+
+static int sil_bumper_read(void *ctx, bool *active)
+{
+	const struct oa_board_sil *b = ctx;
+
+	*active = b->bumper;
+	return 0;
+}
+
+static const struct oa_input_ops sil_bumper_ops = {sil_bumper_read};
+
+struct oa_input oa_board_sil_bumper(struct oa_board_sil *b)
+{
+	struct oa_input in = {&sil_bumper_ops, b};
+
+	return in;
+}
+
+void oa_board_sil_set_bumper(struct oa_board_sil *b, bool active)
+{
+	b->bumper = active;
 }
 
 struct oa_pia oa_board_sil_pia(struct oa_board_sil *b)

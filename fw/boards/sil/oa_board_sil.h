@@ -24,6 +24,8 @@
 #include <stdint.h>
 
 #include "oa/hal.h"
+#include "oa/input.h"
+#include "oa/nvpage.h"
 
 /** @brief Width and height of the frame store in pixels. */
 #define OA_BOARD_SIL_FRAME_PX 256u
@@ -81,6 +83,9 @@ struct oa_board_sil {
 	uint8_t tx[OA_BOARD_SIL_TX_SIZE]; /**< transmit queue storage */
 	uint16_t tx_head;		  /**< next byte the runner drains */
 	uint16_t tx_count;		  /**< bytes waiting */
+	uint8_t nv[OA_NVPAGE_SIZE];	  /**< the emulated flash page (FFh = erased) */
+	uint32_t nv_writes;		  /**< page writes (erase + program) so far */
+	bool bumper;			  /**< the bumper's contact is made */
 };
 
 /**
@@ -116,6 +121,32 @@ struct oa_framestore oa_board_sil_framestore(struct oa_board_sil *b);
  * @return a serial port on the board's queues; ctx is @p b.
  */
 struct oa_serial oa_board_sil_serial(struct oa_board_sil *b);
+
+/**
+ * @brief The board's emulated flash page, for the firmware's settings and its
+ *        "avoidance in progress" flag (oa_app_use_nvpage()).
+ *
+ * Erased (all FFh) at oa_board_sil_init(); it keeps its bytes over a new oa_app_init() on the
+ * same board, as a flash page keeps them over a reset of the unit. A write erases the page
+ * and programs it at once.
+ * @param[in] b the board.
+ * @return a page on oa_board_sil::nv; ctx is @p b.
+ */
+struct oa_nvpage oa_board_sil_nvpage(struct oa_board_sil *b);
+
+/**
+ * @brief The board's bumper input, for oa_app_use_bumper().
+ * @param[in] b the board.
+ * @return an input that reads oa_board_sil::bumper; ctx is @p b.
+ */
+struct oa_input oa_board_sil_bumper(struct oa_board_sil *b);
+
+/**
+ * @brief Make or break the bumper's contact (the harness' world does, on a collision).
+ * @param[in,out] b the board.
+ * @param[in] active true: contact.
+ */
+void oa_board_sil_set_bumper(struct oa_board_sil *b, bool active);
 
 /**
  * @brief Offer a new camera frame to the digitiser (the harness calls this every 25 ms).
