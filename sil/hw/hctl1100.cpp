@@ -454,14 +454,6 @@ void hctl1100::set_bus_pins(const bus_pins &p)
 	}
 }
 
-std::optional<std::uint8_t> hctl1100::ad_out() const
-{
-	if (!pins_.oe_n) {
-		return out_latch_;
-	}
-	return std::nullopt;
-}
-
 // ---- encoder -------------------------------------------------------------------------------
 
 void hctl1100::set_encoder(bool cha, bool chb)

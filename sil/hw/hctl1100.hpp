@@ -130,7 +130,14 @@ public:
 	// listing pulses CS before OE]; while OE is low the chip drives AD0-7 with that latch.
 	void set_bus_pins(const bus_pins &pins);
 	// The byte the chip drives on AD0-7, or nothing when OE is high.
-	std::optional<std::uint8_t> ad_out() const;
+	std::optional<std::uint8_t> ad_out() const
+	{
+		return pins_.oe_n ? std::nullopt : std::optional<std::uint8_t>(out_latch_);
+	}
+	// The bus pin levels of the last set_bus_pins(). Every pin action is taken on an edge of
+	// ALE, CS or OE, with the AD0-7 and R/W levels of that call: set_bus_pins() with the same
+	// ALE, CS, OE and R/W levels again changes nothing, whatever AD0-7 carry.
+	const bus_pins &bus_pin_levels() const { return pins_; }
 
 	// --- time -----------------------------------------------------------------------------
 	void advance_clock(std::uint64_t clocks);

@@ -48,6 +48,22 @@ bool motor_board::host_owns_bus() const
 	return pc_bit(pia_.output_pins(pia8255::port_c), params_.wiring.host8031);
 }
 
+void motor_board::drive_chip(unsigned i, const hctl1100::bus_pins &pins)
+{
+	hctl1100 &c = chips_[i];
+	if (params_.bus_fast_path) {
+		const hctl1100::bus_pins &now = c.bus_pin_levels();
+		// The chip acts only on an edge of ALE, CS or OE, and takes AD0-7 only at such an
+		// edge: levels that change nothing else (a new byte on port B) are left for the
+		// call that brings the edge.
+		if (now.ale == pins.ale && now.cs_n == pins.cs_n && now.oe_n == pins.oe_n &&
+		    now.rw == pins.rw) {
+			return;
+		}
+	}
+	c.set_bus_pins(pins);
+}
+
 void motor_board::update_bus()
 {
 	const board_wiring &w = params_.wiring;
@@ -55,8 +71,8 @@ void motor_board::update_bus()
 	if (pc_bit(pc, w.host8031)) {
 		// The host owns the chips: the 8031's lines are cut off; its bus idles.
 		hctl1100::bus_pins idle{};
-		chips_[0].set_bus_pins(idle);
-		chips_[1].set_bus_pins(idle);
+		drive_chip(0, idle);
+		drive_chip(1, idle);
 		pia_.release_input_pins(pia8255::port_a);
 		return;
 	}
@@ -67,10 +83,10 @@ void motor_board::update_bus()
 	pins.rw = pc_bit(pc, w.rw);
 	pins.cs_n = pc_bit(pc, w.cs_a);
 	pins.oe_n = pc_bit(pc, w.oe_a);
-	chips_[0].set_bus_pins(pins);
+	drive_chip(0, pins);
 	pins.cs_n = pc_bit(pc, w.cs_b);
 	pins.oe_n = pc_bit(pc, w.oe_b);
-	chips_[1].set_bus_pins(pins);
+	drive_chip(1, pins);
 
 	const auto a = chips_[0].ad_out();
 	const auto b = chips_[1].ad_out();

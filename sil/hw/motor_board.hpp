@@ -53,6 +53,11 @@ struct motor_board_params {
 	// true: positive motor rotation counts down (encoder wired the other way round: the loop
 	// then runs away, as on a miswired vehicle).
 	bool invert_encoder = false;
+	// true: a PIA access that leaves a chip's ALE, CS, OE and R/W as they were skips that
+	// chip's pin update (the chip acts only on edges of these, so the result is the same; the
+	// differential test tests/hw/test_bus_fast_path.cpp runs random bus sequences with it on
+	// and off). false: every access goes to both chips' pins.
+	bool bus_fast_path = true;
 };
 
 class motor_board {
@@ -91,6 +96,7 @@ public:
 private:
 	bool pc_bit(std::uint8_t pc, unsigned bit) const { return ((pc >> (bit & 7u)) & 1u) != 0; }
 	void update_bus();
+	void drive_chip(unsigned i, const hctl1100::bus_pins &pins);
 	void feed_and_advance(unsigned i, std::uint32_t clocks);
 
 	motor_board_params params_;
