@@ -20,7 +20,9 @@ if(NOT OpenCV_FOUND)
 				      INTERFACE_INCLUDE_DIRECTORIES ${OPENCV_INCLUDE_DIR})
 	endforeach()
 endif()
-set(OA_OPENCV_LIBS opencv_core opencv_imgproc opencv_imgcodecs)
+# No imgcodecs in the harness (it alone loads about 120 shared libraries at every start): the
+# harness writes its pictures through sil/imageio; a test that reads one back links it itself.
+set(OA_OPENCV_LIBS opencv_core opencv_imgproc)
 
 # LCM 1.3.1 ships no CMake config either; its pkg-config file needs glib's.
 find_package(PkgConfig REQUIRED)
@@ -32,7 +34,7 @@ function(oa_sil_library target)
 	set_property(GLOBAL APPEND PROPERTY OA_SIL_LIBS ${target})
 endfunction()
 
-foreach(part pgm hw camera world render scenario host sim lcmtypes telemetry report)
+foreach(part pgm imageio hw camera world render scenario host sim lcmtypes telemetry report)
 	if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
 		add_subdirectory(${part})
 	endif()

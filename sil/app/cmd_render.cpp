@@ -15,7 +15,7 @@ extern "C" {
 #include "oa/vision.h"
 }
 
-#include <opencv2/imgcodecs.hpp>
+#include <opencv2/core.hpp>
 
 #include <cmath>
 #include <cstdio>

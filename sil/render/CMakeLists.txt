@@ -2,7 +2,7 @@
 # it needs only the camera seam and OpenCV. sil_render_scenario turns a scenario into a scene
 # for the commands that render without running the simulation.
 add_library(sil_render STATIC render.cpp geometry.cpp report.cpp plot.cpp)
-target_link_libraries(sil_render PUBLIC ${OA_OPENCV_LIBS})
+target_link_libraries(sil_render PUBLIC ${OA_OPENCV_LIBS} oa_sil_imageio)
 oa_sil_library(sil_render)
 
 add_library(sil_render_scenario STATIC scenario_scene.cpp)

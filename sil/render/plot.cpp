@@ -1,6 +1,6 @@
 #include "render/plot.hpp"
+#include "imageio/image_file.hpp"
 
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include <stdexcept>
@@ -122,7 +122,7 @@ void write_image(const std::string &path, const cv::Mat &img)
 {
 	bool ok = false;
 	try {
-		ok = cv::imwrite(path, img);
+		ok = write_image_file(path, img);
 	} catch (const cv::Exception &) {
 		ok = false;
 	}

@@ -1,11 +1,11 @@
 // The structured-light renderer: see render.hpp for the model and sil/README.md for its
 // parameters and the numbers it gives.
 #include "render/render.hpp"
+#include "imageio/image_file.hpp"
 
 #include "render/geometry.hpp"
 
 #include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
@@ -412,7 +412,7 @@ void rendered_camera::write_mask(const std::string &path) const
 {
 	cv::Mat img;
 	d_->mask.convertTo(img, CV_8U, 255.0);
-	if (!cv::imwrite(path, img)) {
+	if (!write_image_file(path, img)) {
 		throw std::runtime_error("cannot write '" + path + "'");
 	}
 }

@@ -1,10 +1,10 @@
 // trajectory.png with OpenCV: world metres to pixels with x to the right and y (left of the
 // guide path) up, as a plan of the aisle is read.
 #include "report/trajectory.hpp"
+#include "imageio/image_file.hpp"
 #include "report/summary.hpp"
 
 #include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
@@ -534,7 +534,7 @@ void write_trajectory_png(const scenario &sc, const run_result &r, const std::st
 
 	bool ok = false;
 	try {
-		ok = cv::imwrite(path, img);
+		ok = write_image_file(path, img);
 	} catch (const cv::Exception &) {
 		ok = false;
 	}
