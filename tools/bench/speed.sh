@@ -45,9 +45,10 @@ export CMAKE_CXX_COMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER:-$CMAKE_C_COMPI
 base=$root/build/bench-base/$base_commit
 if [ ! -x "$base/build/sil/app/oa-sil" ]; then
 	echo "speed.sh: building the baseline $base_commit (once) in $base" >&2
-	rm -rf "$base"
-	mkdir -p "$base/src"
-	git -C "$root" archive "$base_commit" | tar -x -C "$base/src"
+	if [ ! -f "$base/src/CMakeLists.txt" ]; then
+		mkdir -p "$base/src"
+		git -C "$root" archive "$base_commit" | tar -x -C "$base/src"
+	fi
 	(cd "$base/src" && cmake --preset release -B "$base/build" >/dev/null &&
 		cmake --build "$base/build" -j2 --target oa-sil >"$base/build.log" 2>&1) || {
 		echo "speed.sh: baseline build failed, see $base/build.log" >&2; exit 1; }
