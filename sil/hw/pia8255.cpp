@@ -15,33 +15,6 @@ void pia8255::reset()
 	++generation_;
 }
 
-std::uint8_t pia8255::output_mask(unsigned p) const
-{
-	switch (p) {
-	case port_a:
-		return (mode_ & 0x10u) ? 0x00 : 0xFF;
-	case port_b:
-		return (mode_ & 0x02u) ? 0x00 : 0xFF;
-	case port_c: {
-		unsigned m = 0;
-		m |= (mode_ & 0x08u) ? 0x00u : 0xF0u;
-		m |= (mode_ & 0x01u) ? 0x00u : 0x0Fu;
-		return static_cast<std::uint8_t>(m);
-	}
-	default:
-		return 0;
-	}
-}
-
-std::uint8_t pia8255::output_pins(unsigned p) const
-{
-	if (p > port_c) {
-		return params_.undriven_level;
-	}
-	const unsigned out = output_mask(p);
-	return static_cast<std::uint8_t>((latch_[p] & out) | (params_.undriven_level & ~out));
-}
-
 void pia8255::set_input_pins(unsigned p, std::uint8_t value)
 {
 	if (p <= port_c) {

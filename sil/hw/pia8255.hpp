@@ -48,9 +48,30 @@ public:
 
 	// Board side. Bits of the port configured as outputs carry the latch, the others the
 	// undriven (pull-up) level: what a buffer on the board sees.
-	std::uint8_t output_pins(unsigned p) const;
+	// (Inline: the motor board asks for them at every bus access.)
+	std::uint8_t output_pins(unsigned p) const
+	{
+		if (p > port_c) {
+			return params_.undriven_level;
+		}
+		const unsigned out = output_mask(p);
+		return static_cast<std::uint8_t>((latch_[p] & out) | (params_.undriven_level & ~out));
+	}
 	// Mask of the bits of port @p p that are outputs (1 = output).
-	std::uint8_t output_mask(unsigned p) const;
+	std::uint8_t output_mask(unsigned p) const
+	{
+		switch (p) {
+		case port_a:
+			return (mode_ & 0x10u) ? 0x00 : 0xFF;
+		case port_b:
+			return (mode_ & 0x02u) ? 0x00 : 0xFF;
+		case port_c:
+			return static_cast<std::uint8_t>(((mode_ & 0x08u) ? 0x00u : 0xF0u) |
+							 ((mode_ & 0x01u) ? 0x00u : 0x0Fu));
+		default:
+			return 0;
+		}
+	}
 	// Levels the board drives into port @p p (only input bits are read from them).
 	void set_input_pins(unsigned p, std::uint8_t value);
 	// Stops the board driving port @p p: its input bits float to the undriven level.
