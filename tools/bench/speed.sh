@@ -11,7 +11,7 @@
 #   start-up:   wall and CPU time of `oa-sil run sil/scenarios/no_obstacle.json`, best of --reps.
 #   sweep:      wall time of `oa-sil sweep sil/scenarios --jobs 2`.
 #   per scan:   x86-64: callgrind inside oa_framestore_scan() of tests/target/scan built with
-#               gcc -O2 (as tools/bench/scan_cost.sh does at -O3/-Os); Cortex-M4: that tree's
+#               gcc -O2 (the goal's) and -O3 (as tools/bench/scan_cost.sh); Cortex-M4: that tree's
 #               scan_cost.sh (QEMU count) when its cortex-m4 build exists (--m4 builds both).
 #   8031:       machine cycles of one scan on uCsim (tests/target/mcs51), with --mcs51.
 #
@@ -93,7 +93,8 @@ row "figure" "goal" "now" "ratio" "before"
 row "--------------------------------------------" "--------------" "--------------" \
 	"----------" "--------------"
 ratio() { awk -v a="$1" -v b="$2" -v inv="${3:-0}" \
-	'BEGIN{ if (a == 0 || b == 0) print "-"; else printf "%.2fx\n", inv ? b / a : a / b }'; }
+	'BEGIN{ if (a !~ /^[0-9.]+$/ || b !~ /^[0-9.]+$/ || a == 0 || b == 0) print "-";
+		else printf "%.2fx\n", inv ? b / a : a / b }'; }
 
 # ---- SIL geometric and rendered
 for which in geometric rendered; do
@@ -169,9 +170,12 @@ if [ $m4 = 1 ]; then
 fi
 xc=$(x86_cost "$root" O2)
 xb=$(x86_cost "$base/src" O2)
+x3c=$(x86_cost "$root" O3)
+x3b=$(x86_cost "$base/src" O3)
 mc=$(m4_cost "$root" "$root/build/cortex-m4")
 mb=$(m4_cost "$base/src" "$base/build-m4")
 row "instructions per scan, x86-64 gcc -O2" "<= 10000" "$xc" "$(ratio "$xc" "$xb" 1)" "$xb"
+row "instructions per scan, x86-64 gcc -O3" "" "$x3c" "$(ratio "$x3c" "$x3b" 1)" "$x3b"
 row "instructions per scan, Cortex-M4 -Os" "<= 20000" "$mc" "$(ratio "$mc" "$mb" 1)" "$mb"
 
 # ---- 8031
