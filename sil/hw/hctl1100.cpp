@@ -438,7 +438,14 @@ std::uint8_t hctl1100::read_reg(std::uint8_t addr)
 void hctl1100::set_bus_pins(const bus_pins &p)
 {
 	const bus_pins old = pins_;
-	pins_ = p;
+	// Field by field: callers build p byte by byte on the stack, and a whole-struct copy
+	// (one 4-byte load) of just-stored bytes stalls on store forwarding, which made this the
+	// hottest function of a run.
+	pins_.ad = p.ad;
+	pins_.ale = p.ale;
+	pins_.cs_n = p.cs_n;
+	pins_.oe_n = p.oe_n;
+	pins_.rw = p.rw;
 	if (old.ale && !p.ale) {
 		addr_latch_ = p.ad;
 	}
