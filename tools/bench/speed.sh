@@ -182,7 +182,8 @@ row "instructions per scan, Cortex-M4 -Os" "<= 20000" "$mc" "$(ratio "$mc" "$mb"
 if [ $mcs51 = 1 ]; then
 	m51() { # TREE DIR: machine cycles of one scan
 		(cmake -S "$1/tests/target/mcs51" -B "$2" \
-			--toolchain "$1/tools/cmake/sdcc-mcs51.cmake" >/dev/null &&
+			--toolchain "$1/tools/cmake/sdcc-mcs51.cmake" -DCMAKE_C_COMPILER="$(command -v sdcc)" \
+			>/dev/null &&
 			cmake --build "$2" --target scan51 >/dev/null 2>&1) || { echo "-"; return; }
 		cmake -DS51="$(command -v s51)" -DIHX="$2/scan51.ihx" -DMEM="$2/scan51.mem" \
 			-DWORK="$2" -P "$1/tests/target/mcs51/run_s51.cmake" 2>&1 |
