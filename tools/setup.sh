@@ -7,7 +7,7 @@ PACKAGES=(
 	# build
 	cmake ninja-build gcc g++ clang clang-format libclang-rt-14-dev pkg-config
 	# harness libraries
-	libbox2d-dev libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev
+	libbox2d-dev libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev libpng-dev
 	nlohmann-json3-dev libcli11-dev libgtest-dev libgmock-dev
 	# telemetry: LCM 1.3.1 (pkg-config needs glib's .pc), lcm-spy's chart library, Java
 	liblcm-dev liblcm-bin liblcm-java libglib2.0-dev libjchart2d-java default-jdk-headless
