@@ -197,45 +197,7 @@ std::uint8_t geometric_camera::code_level(double phase_px) const
 	return bar ? lv_.bright : lv_.dark;
 }
 
-bool geometric_camera::same_as_memo(const scene &s, const pose2d &pose, int rows_from,
-				    int rows_to) const
-{
-	const memo &m = memo_;
-	if (!m.valid || m.rows_from != rows_from || m.rows_to != rows_to || m.x_m != pose.x_m ||
-	    m.y_m != pose.y_m || m.heading_rad != pose.heading_rad ||
-	    m.footprints_m.size() != s.solids.size()) {
-		return false;
-	}
-	for (size_t k = 0; k < s.solids.size(); ++k) {
-		if (m.heights_m[k] != s.solids[k].height_m ||
-		    m.footprints_m[k] != s.solids[k].footprint_m) {
-			return false;
-		}
-	}
-	return true;
-}
-
-void geometric_camera::keep_memo(const scene &s, const pose2d &pose, int rows_from, int rows_to,
-				 const frame &out)
-{
-	memo &m = memo_;
-	m.valid = true;
-	m.x_m = pose.x_m;
-	m.y_m = pose.y_m;
-	m.heading_rad = pose.heading_rad;
-	m.rows_from = rows_from;
-	m.rows_to = rows_to;
-	m.footprints_m.resize(s.solids.size());
-	m.heights_m.resize(s.solids.size());
-	for (size_t k = 0; k < s.solids.size(); ++k) {
-		m.footprints_m[k] = s.solids[k].footprint_m;
-		m.heights_m[k] = s.solids[k].height_m;
-	}
-	m.px.assign(out.row(rows_from), out.row(rows_to) + frame_width_px);
-	m.lit_columns = last_lit_columns_;
-}
-
-void geometric_camera::render(const scene &s, const pose2d &pose, double t_s, int rows_from,
+void geometric_camera::render(const scene &s, const pose2d &pose, double /*t_s*/, int rows_from,
 			      int rows_to, frame &out)
 {
 	rows_from = std::max(0, rows_from);
@@ -243,18 +205,6 @@ void geometric_camera::render(const scene &s, const pose2d &pose, double t_s, in
 	if (rows_from > rows_to) {
 		return;
 	}
-	if (same_as_memo(s, pose, rows_from, rows_to)) {
-		std::copy(memo_.px.begin(), memo_.px.end(), out.row(rows_from));
-		last_lit_columns_ = memo_.lit_columns;
-		return;
-	}
-	cast(s, pose, t_s, rows_from, rows_to, out);
-	keep_memo(s, pose, rows_from, rows_to, out);
-}
-
-void geometric_camera::cast(const scene &s, const pose2d &pose, double /*t_s*/, int rows_from,
-			    int rows_to, frame &out)
-{
 	const int lb0 = o_.letterbox_row0;
 	const int lb1 = o_.letterbox_row0 + o_.letterbox_rows - 1;
 	const bool covers_letterbox = rows_from <= lb0 && rows_to >= lb1;

@@ -23,9 +23,7 @@
 
 #include "camera/camera.hpp"
 
-#include <array>
 #include <cstdint>
-#include <vector>
 
 namespace oa::sil {
 
@@ -59,28 +57,9 @@ public:
 	int last_lit_columns() const { return last_lit_columns_; }
 
 private:
-	// What the last render() saw and wrote: a render of the same pose, rows and solids (the
-	// only parts of the scene it reads) copies these rows instead of casting again, so that a
-	// vehicle standing still costs no rays and gets the identical frame.
-	struct memo {
-		bool valid = false;
-		double x_m = 0.0, y_m = 0.0, heading_rad = 0.0;
-		int rows_from = 0, rows_to = -1;
-		std::vector<std::vector<std::array<double, 2>>> footprints_m;
-		std::vector<double> heights_m;
-		std::vector<std::uint8_t> px; // rows rows_from..rows_to
-		int lit_columns = -1;
-	};
-	void cast(const scene &s, const pose2d &pose, double t_s, int rows_from, int rows_to,
-		  frame &out);
-	bool same_as_memo(const scene &s, const pose2d &pose, int rows_from, int rows_to) const;
-	void keep_memo(const scene &s, const pose2d &pose, int rows_from, int rows_to,
-		       const frame &out);
-
 	int last_lit_columns_ = -1;
 	optics o_;
 	geometric_levels lv_;
-	memo memo_;
 };
 
 // Casts the ray of pixel (row, col) into the scene.
