@@ -12,7 +12,7 @@ RUN_PACKAGES=(
 	# build
 	cmake ninja-build gcc g++ pkg-config git
 	# harness libraries
-	libbox2d-dev libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev
+	libbox2d-dev libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev libpng-dev
 	nlohmann-json3-dev libcli11-dev
 	# telemetry: LCM 1.3.1 (pkg-config needs glib's .pc) and lcm-gen
 	liblcm-dev liblcm-bin libglib2.0-dev

@@ -2,10 +2,10 @@
 // guide path) up, as a plan of the aisle is read.
 #include "report/trajectory.hpp"
 #include "common/units.hpp"
+#include "imageio/image_file.hpp"
 #include "report/summary.hpp"
 
 #include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
@@ -535,7 +535,7 @@ void write_trajectory_png(const scenario &sc, const run_result &r, const std::st
 
 	bool ok = false;
 	try {
-		ok = cv::imwrite(path, img);
+		ok = write_image_file(path, img);
 	} catch (const cv::Exception &) {
 		ok = false;
 	}
