@@ -1,6 +1,6 @@
 // libFuzzer target: the firmware's terminal key handling (fw/app: the boot dialogue, the
 // learning sequence, the key switch in every state) on the sil board with the motor-board
-// emulator behind the PIA, as tests/replay/record_vector.cpp wires it. Each input byte arrives
+// emulator behind the PIA, as the harness's rig (sil/sim/rig.hpp) wires it. Each input byte arrives
 // on the serial line and the firmware steps 1 ms (a frame every 25 ms: bare floor, or with
 // the obstacle code in mid view when the byte's top bit is set). Nothing may crash or trip
 // the sanitizers.
@@ -10,21 +10,12 @@ extern "C" {
 }
 
 #include "hw/motor_board.hpp"
+#include "hw/pia_adapter.hpp"
 
 #include <cstdint>
 #include <vector>
 
 namespace {
-
-void bus_write(void *ctx, enum oa_pia_port port, uint8_t value)
-{
-	static_cast<oa::sil::hw::motor_board *>(ctx)->cpu_write(static_cast<unsigned>(port), value);
-}
-
-uint8_t bus_read(void *ctx, enum oa_pia_port port)
-{
-	return static_cast<oa::sil::hw::motor_board *>(ctx)->cpu_read(static_cast<unsigned>(port));
-}
 
 const std::vector<uint8_t> &frame(bool obstacle)
 {
@@ -59,8 +50,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
 	}
 	oa::sil::hw::motor_board mb;
 	static oa_board_sil sb;
-	const oa_board_sil_bus bus{bus_write, bus_read, &mb};
-	if (oa_board_sil_init(&sb, &bus, nullptr, nullptr) != 0) {
+	const oa_pia downstream = oa::sil::hw::make_pia(mb);
+	if (oa_board_sil_init(&sb, &downstream, nullptr, nullptr) != 0) {
 		__builtin_trap();
 	}
 	static oa_app_cfg cfg;
