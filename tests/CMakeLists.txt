@@ -20,9 +20,9 @@ add_test(NAME docs_doxygen_no_warnings
 	 WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(docs_doxygen_no_warnings PROPERTIES LABELS docs)
 
-# Formatting of the firmware sources against the committed .clang-format.
+# Formatting of the C and C++ sources (fw, sil, tests, tools) against the committed .clang-format.
 find_program(CLANG_FORMAT clang-format REQUIRED)
-add_test(NAME format_fw_sources
+add_test(NAME format_sources
 	 COMMAND ${CMAKE_COMMAND} -DCLANG_FORMAT=${CLANG_FORMAT} -DROOT=${PROJECT_SOURCE_DIR}
 		 -P ${PROJECT_SOURCE_DIR}/tools/cmake/check_format.cmake)
-set_tests_properties(format_fw_sources PROPERTIES LABELS format)
+set_tests_properties(format_sources PROPERTIES LABELS format)

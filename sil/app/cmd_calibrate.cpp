@@ -32,7 +32,8 @@ extern "C" {
 #include <memory>
 #include <string>
 
-namespace {
+namespace
+{
 
 struct calibrate_options {
 	std::string scenario_path;
@@ -141,10 +142,10 @@ int run_calibrate(const calibrate_options &co)
 		}
 	}
 	if (result < 0) {
-		throw std::runtime_error("calibrate: the firmware's learning sequence did not finish "
-					 "within 30 s of simulated time (state " +
-					 std::string(oa_app_state_name(oa_app_get_state(app))) +
-					 ")");
+		throw std::runtime_error(
+		    "calibrate: the firmware's learning sequence did not finish "
+		    "within 30 s of simulated time (state " +
+		    std::string(oa_app_state_name(oa_app_get_state(app))) + ")");
 	}
 	const oa_vision_template &t = *oa_app_template(app);
 	if (co.json) {
@@ -176,7 +177,7 @@ OA_SIL_COMMAND([](CLI::App &app) {
 				       "Run the firmware's learning sequence on a plain board and "
 				       "print the learned template");
 	sub->add_option("scenario", co->scenario_path, "Scenario file (JSON): seed, start pose")
-		->required();
+	    ->required();
 	sub->add_option("--distance", co->distance_m,
 			"Board distance ahead of the camera, m (default 1.0)");
 	sub->add_option("--material", co->material, "Board material (default painted)");
@@ -184,15 +185,16 @@ OA_SIL_COMMAND([](CLI::App &app) {
 	sub->add_flag("--no-dialogue", co->hide_dialogue, "Do not print the terminal dialogue");
 	sub->footer("Exit codes: 0 template learned, 1 the firmware rejected the board, 2 bad "
 		    "input.\nExample: oa-sil calibrate sil/scenarios/default.json");
-	return oa::sil::command{sub, [co] {
-					try {
-						return run_calibrate(*co);
-					} catch (const std::runtime_error &e) {
-						if (dynamic_cast<const oa::sil::usage_error *>(&e)) {
-							throw;
-						}
-						std::cerr << "oa-sil: " << e.what() << "\n";
-						return 1;
-					}
-				}};
+	return oa::sil::command{
+	    sub, [co] {
+		    try {
+			    return run_calibrate(*co);
+		    } catch (const std::runtime_error &e) {
+			    if (dynamic_cast<const oa::sil::usage_error *>(&e)) {
+				    throw;
+			    }
+			    std::cerr << "oa-sil: " << e.what() << "\n";
+			    return 1;
+		    }
+	    }};
 });

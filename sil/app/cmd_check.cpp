@@ -8,7 +8,8 @@
 
 #include <iostream>
 
-namespace {
+namespace
+{
 
 int check_command(const std::vector<std::string> &files)
 {
@@ -36,7 +37,7 @@ OA_SIL_COMMAND([](CLI::App &app) {
 	auto files = std::make_shared<std::vector<std::string>>();
 	auto *sub = app.add_subcommand("check", "Validate scenario files without running them");
 	sub->add_option("files", *files, "Scenario files (JSON, sil/scenario/schema.json)")
-		->required();
+	    ->required();
 	sub->footer("Exit codes: 0 every file is good, 2 one or more bad (one line each, naming "
 		    "the file and the key).\nExample: oa-sil check sil/scenarios/*.json");
 	return oa::sil::command{sub, [files] { return check_command(*files); }};

@@ -14,7 +14,8 @@ extern "C" {
 #include <string>
 #include <vector>
 
-namespace {
+namespace
+{
 
 struct detect_options {
 	std::string frame_path;
@@ -32,16 +33,16 @@ oa_vision_cfg make_cfg(const detect_options &o)
 	oa_vision_cfg cfg;
 	oa_vision_cfg_default(&cfg);
 	cfg.grouping =
-		o.grouping == "listing" ? OA_VISION_GROUPING_LISTING : OA_VISION_GROUPING_SLIDING;
+	    o.grouping == "listing" ? OA_VISION_GROUPING_LISTING : OA_VISION_GROUPING_SLIDING;
 	if (o.rows < 1 || o.rows > 256 || (o.rows & (o.rows - 1)) != 0) {
 		throw usage_error("--rows " + std::to_string(o.rows) +
 				  ": the letterbox row count must be a power of two, 1..256");
 	}
 	if (o.row0 < 0 || o.row0 + o.rows > 256) {
-		throw usage_error("--row0 " + std::to_string(o.row0) + " --rows " +
-				  std::to_string(o.rows) + ": letterbox rows " +
-				  std::to_string(o.row0) + ".." + std::to_string(o.row0 + o.rows - 1) +
-				  " lie outside the frame's rows 0..255");
+		throw usage_error(
+		    "--row0 " + std::to_string(o.row0) + " --rows " + std::to_string(o.rows) +
+		    ": letterbox rows " + std::to_string(o.row0) + ".." +
+		    std::to_string(o.row0 + o.rows - 1) + " lie outside the frame's rows 0..255");
 	}
 	cfg.row0 = static_cast<uint16_t>(o.row0);
 	uint8_t log2 = 0;
@@ -73,7 +74,8 @@ oa_vision_cfg make_cfg(const detect_options &o)
 			if (o.tmpl[i] > o.tmpl[i + 1]) {
 				throw usage_error(std::string("--template: ") + names[i] + " " +
 						  std::to_string(o.tmpl[i]) + " is above " +
-						  names[i + 1] + " " + std::to_string(o.tmpl[i + 1]));
+						  names[i + 1] + " " +
+						  std::to_string(o.tmpl[i + 1]));
 			}
 		}
 		cfg.tmpl.t1_min_px = static_cast<uint8_t>(o.tmpl[0]);
@@ -130,14 +132,14 @@ OA_SIL_COMMAND([](CLI::App &app) {
 	auto *sub = app.add_subcommand("detect", "Run the firmware's vision pipeline on one frame "
 						 "and print its stages as JSON");
 	sub->add_option("frame", o->frame_path, "Camera frame: binary PGM (P5), 256x256, 8-bit")
-		->required();
+	    ->required();
 	sub->add_option("--template", o->tmpl,
 			"Code template T1MIN,T1MAX,T2MIN,T2MAX,T3MIN,T3MAX in pixels "
 			"(default 2,6,2,6,4,24)")
-		->delimiter(',');
+	    ->delimiter(',');
 	sub->add_option("--grouping", o->grouping,
 			"sliding (every maximum starts a group) or listing (the 8031's)")
-		->check(CLI::IsMember({"sliding", "listing"}));
+	    ->check(CLI::IsMember({"sliding", "listing"}));
 	sub->add_option("--row0", o->row0, "First letterbox row (default 246)");
 	sub->add_option("--rows", o->rows, "Letterbox rows, a power of two (default 8)");
 	sub->add_option("--min-contrast", o->min_contrast,

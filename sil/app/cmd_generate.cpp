@@ -11,7 +11,8 @@
 #include <iostream>
 #include <memory>
 
-namespace {
+namespace
+{
 
 struct generate_args {
 	oa::sil::generate_options g;
@@ -41,7 +42,8 @@ int generate_command(generate_args &a)
 			std::ofstream o(tmp);
 			o << f.second.dump(2) << "\n";
 			if (!o) {
-				throw usage_error("--out " + out + ": cannot write " + tmp.string());
+				throw usage_error("--out " + out + ": cannot write " +
+						  tmp.string());
 			}
 		}
 		fs::rename(tmp, dst);
@@ -60,14 +62,16 @@ OA_SIL_COMMAND([](CLI::App &app) {
 	sub->add_option("family", a->g.family,
 			"Family: single_clear wall_one_side staggered narrow_gap blocked "
 			"moving_into moving_away thin (or 'list')")
-		->required();
+	    ->required();
 	sub->add_option("--n", a->g.n, "Number of files (1..100000)")->default_val(1);
 	sub->add_option("--seed", a->seed, "Seed of the draws (default 1)");
 	sub->add_option("--out", a->out, "Output directory (default: out/generated/<family>)");
-	sub->add_option("--camera", a->g.camera, "camera of every file: geometric (default) or "
-						 "rendered");
-	sub->add_option("--noise", a->g.noise, "world.noise of every file: realistic (default) "
-					       "or none");
+	sub->add_option("--camera", a->g.camera,
+			"camera of every file: geometric (default) or "
+			"rendered");
+	sub->add_option("--noise", a->g.noise,
+			"world.noise of every file: realistic (default) "
+			"or none");
 	sub->footer("Exit codes: 0 the files were written, 2 bad input (an unknown family, --n "
 		    "outside 1..100000, an unknown camera or noise preset, an unwritable --out).\n"
 		    "Example: oa-sil generate thin --n 20 --seed 1 --out out/thin");

@@ -28,7 +28,8 @@ extern "C" {
 #include <string>
 #include <vector>
 
-namespace {
+namespace
+{
 
 struct render_options {
 	std::string scenario_path;
@@ -52,9 +53,12 @@ std::string num(double v)
 
 // Where the vehicle was at T in the run: the simulation runs (flat out, no outputs) to T and
 // stops; the last SIM_TRUTH pose at or before T (sampled every 1 ms).
-class pose_at_t final : public oa::sil::observer {
-public:
-	explicit pose_at_t(double t_s) : t_us_(std::llround(t_s * 1e6)) {}
+class pose_at_t final : public oa::sil::observer
+{
+      public:
+	explicit pose_at_t(double t_s) : t_us_(std::llround(t_s * 1e6))
+	{
+	}
 	void on_truth(const oa::sil::truth_sample &s) override
 	{
 		if (s.utime <= t_us_) {
@@ -69,7 +73,7 @@ public:
 	oa::sil::pose2d pose_{};
 	bool have_ = false;
 
-private:
+      private:
 	std::int64_t t_us_;
 };
 
@@ -78,9 +82,9 @@ std::string plot_path_for(const std::string &out)
 	const auto dot = out.find_last_of('.');
 	const auto slash = out.find_last_of('/');
 	const std::string stem =
-		(dot == std::string::npos || (slash != std::string::npos && dot < slash))
-			? out
-			: out.substr(0, dot);
+	    (dot == std::string::npos || (slash != std::string::npos && dot < slash))
+		? out
+		: out.substr(0, dot);
 	return stem + "_letterbox.png";
 }
 
@@ -88,8 +92,8 @@ int run_render(const render_options &ro)
 {
 	using oa::sil::usage_error;
 	if (ro.report && ro.scenario_path.empty()) {
-		std::cout << oa::sil::format_geometry_report(oa::sil::compute_geometry_report(
-			oa::sil::optics{}, oa::sil::render_params{}));
+		std::cout << oa::sil::format_geometry_report(
+		    oa::sil::compute_geometry_report(oa::sil::optics{}, oa::sil::render_params{}));
 		return 0;
 	}
 	if (ro.scenario_path.empty()) {
@@ -99,7 +103,8 @@ int run_render(const render_options &ro)
 	const oa::sil::optics o = oa::sil::scenario_optics(sc);
 	const oa::sil::render_params rp = oa::sil::scenario_render_params(sc);
 	if (ro.report) { // the scenario's optics (overrides.optics, overrides.render)
-		std::cout << oa::sil::format_geometry_report(oa::sil::compute_geometry_report(o, rp));
+		std::cout << oa::sil::format_geometry_report(
+		    oa::sil::compute_geometry_report(o, rp));
 		if (ro.out.empty()) {
 			return 0;
 		}
@@ -178,8 +183,8 @@ int run_render(const render_options &ro)
 		      r.detected ? "CODE" : "no code");
 	const int rows = 1 << cfg.rows_log2;
 	try {
-		oa::sil::write_image(ro.out,
-				     oa::sil::draw_marked_frame(f, cfg.row0, rows, sig.codes, caption));
+		oa::sil::write_image(
+		    ro.out, oa::sil::draw_marked_frame(f, cfg.row0, rows, sig.codes, caption));
 		const std::string plot = ro.plot.empty() ? plot_path_for(ro.out) : ro.plot;
 		oa::sil::write_image(plot, oa::sil::draw_letterbox_plot(sig, sc.name));
 		if (!ro.pgm.empty()) {
@@ -190,9 +195,10 @@ int run_render(const render_options &ro)
 		if (!ro.mask.empty()) {
 			cam.write_mask(ro.mask);
 		}
-		std::cout << "render: " << ro.out << " and " << plot << ": " << static_cast<int>(r.code_count)
-			  << " code columns, detected " << (r.detected ? "yes" : "no")
-			  << ", exposure " << cam.gain() << " grey/unit\n";
+		std::cout << "render: " << ro.out << " and " << plot << ": "
+			  << static_cast<int>(r.code_count) << " code columns, detected "
+			  << (r.detected ? "yes" : "no") << ", exposure " << cam.gain()
+			  << " grey/unit\n";
 	} catch (const std::runtime_error &e) {
 		throw usage_error(std::string("render: ") + e.what());
 	}
@@ -213,17 +219,19 @@ OA_SIL_COMMAND([](CLI::App &app) {
 			"Letterbox plot (PNG; default: FRAME_letterbox.png beside --out)");
 	sub->add_option("--pgm", ro->pgm, "Also write the raw 256 x 256 frame (PGM, for detect)");
 	sub->add_option("--mask", ro->mask, "Also write the projector mask (PNG)");
-	sub->add_option("--pose", ro->pose, "Vehicle pose X_M,Y_M,HEADING_DEG instead of the "
-					    "host's drive")
-		->delimiter(',')
-		->expected(3);
+	sub->add_option("--pose", ro->pose,
+			"Vehicle pose X_M,Y_M,HEADING_DEG instead of the "
+			"host's drive")
+	    ->delimiter(',')
+	    ->expected(3);
 	sub->add_option("--seed", ro->seed, "Noise seed (default: the scenario's)")
-		->type_name("UINT")
-		->check(CLI::Range(std::int64_t{0}, std::int64_t{4294967295}));
+	    ->type_name("UINT")
+	    ->check(CLI::Range(std::int64_t{0}, std::int64_t{4294967295}));
 	sub->add_flag("--report", ro->report, "Print the geometry report of the optics");
-	sub->add_flag("--host-drive", ro->host_drive,
-		      "Place the vehicle where the host alone would have driven it by --t, instead "
-		      "of running the simulation to --t (faster; wrong once the unit has moved it)");
+	sub->add_flag(
+	    "--host-drive", ro->host_drive,
+	    "Place the vehicle where the host alone would have driven it by --t, instead "
+	    "of running the simulation to --t (faster; wrong once the unit has moved it)");
 	sub->footer("Exit codes: 0 done, 2 bad input.\n"
 		    "Example: oa-sil render sil/scenarios/default.json --t 10 --out out/frame.png");
 	return oa::sil::command{sub, [ro] { return run_render(*ro); }};

@@ -15,12 +15,16 @@
 #include <memory>
 #include <sstream>
 
-namespace {
+namespace
+{
 
 // The firmware as a run binds it (sil/sim/firmware.hpp), configured from the logged scenario.
-class run_firmware final : public oa::telemetry::replay_target {
-public:
-	explicit run_firmware(const oa::sil::scenario &sc) : sc_(sc) {}
+class run_firmware final : public oa::telemetry::replay_target
+{
+      public:
+	explicit run_firmware(const oa::sil::scenario &sc) : sc_(sc)
+	{
+	}
 	void init(oa_board_sil *board) override
 	{
 		fw_ = oa::sil::make_firmware(board, sc_);
@@ -56,7 +60,7 @@ public:
 		return m;
 	}
 
-private:
+      private:
 	const oa::sil::scenario &sc_;
 	std::unique_ptr<oa::sil::firmware> fw_;
 	int32_t scans_ = 0;
@@ -80,7 +84,8 @@ oa::sil::scenario logged_scenario(const std::string &log_path, const std::string
 							 "OA_EVENT data is not an oa.event_t");
 		}
 		if (e.kind == oa::telemetry::event_kind_scenario) {
-			return oa::sil::parse_scenario_text(e.detail, log_path + " (logged scenario)");
+			return oa::sil::parse_scenario_text(e.detail,
+							    log_path + " (logged scenario)");
 		}
 	}
 	throw oa::sil::usage_error(log_path + ": no logged scenario (OA_EVENT kind \"scenario\"); "
@@ -110,8 +115,8 @@ int replay_command(const std::string &log_path, const std::string &scenario_path
 				  << " records before it)\n";
 		}
 		const double wall_s =
-			std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start)
-				.count();
+		    std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start)
+			.count();
 		if (res.first_difference) {
 			const auto &d = *res.first_difference;
 			std::cout << "replay: DIFFERENT at t=" << seconds(d.utime) << " s";
@@ -149,7 +154,6 @@ OA_SIL_COMMAND([](CLI::App &app) {
 	sub->add_flag("--allow-incomplete", *incomplete,
 		      "Replay a log without its end-of-run record or cut at its end (a killed "
 		      "run) with a warning, instead of rejecting it");
-	return oa::sil::command{sub, [log, sc, incomplete] {
-					return replay_command(*log, *sc, *incomplete);
-				}};
+	return oa::sil::command{
+	    sub, [log, sc, incomplete] { return replay_command(*log, *sc, *incomplete); }};
 });

@@ -17,7 +17,8 @@
 #include <fstream>
 #include <memory>
 
-namespace {
+namespace
+{
 
 struct run_args {
 	std::string scenario;
@@ -45,7 +46,8 @@ oa::sil::serial_input parse_serial(const std::string &spec)
 	const std::string t = spec.substr(0, colon);
 	in.t_s = std::strtod(t.c_str(), &end);
 	if (*end != '\0' || !std::isfinite(in.t_s) || in.t_s < 0.0) {
-		throw usage_error("--serial: time must be a number of seconds >= 0, got '" + t + "'");
+		throw usage_error("--serial: time must be a number of seconds >= 0, got '" + t +
+				  "'");
 	}
 	const std::string text = spec.substr(colon + 1);
 	for (std::size_t i = 0; i < text.size(); ++i) {
@@ -66,7 +68,8 @@ oa::sil::serial_input parse_serial(const std::string &spec)
 		} else if (e == 'x' && i + 2 < text.size() &&
 			   std::isxdigit(static_cast<unsigned char>(text[i + 1])) &&
 			   std::isxdigit(static_cast<unsigned char>(text[i + 2]))) {
-			in.bytes += static_cast<char>(std::stoi(text.substr(i + 1, 2), nullptr, 16));
+			in.bytes +=
+			    static_cast<char>(std::stoi(text.substr(i + 1, 2), nullptr, 16));
 			i += 2;
 		} else {
 			throw usage_error("--serial: unknown escape in '" + spec +
@@ -108,8 +111,9 @@ int run_command(const run_args &a)
 	for (const auto &spec : a.serial) {
 		opt.serial.push_back(parse_serial(spec));
 	}
-	std::stable_sort(opt.serial.begin(), opt.serial.end(),
-			 [](const serial_input &x, const serial_input &y) { return x.t_s < y.t_s; });
+	std::stable_sort(
+	    opt.serial.begin(), opt.serial.end(),
+	    [](const serial_input &x, const serial_input &y) { return x.t_s < y.t_s; });
 	opt.lcm_url = a.lcm;
 	opt.log_path = a.log;
 	const std::string out = a.out.empty() ? "out/" + sc.name : a.out;
@@ -121,7 +125,9 @@ int run_command(const run_args &a)
 	try {
 		sink = oa::telemetry::open_sinks(a.lcm, a.log);
 	} catch (const oa::telemetry::telemetry_error &e) {
-		throw usage_error(std::string(a.log.empty() ? "--lcm" : a.lcm.empty() ? "--log" : "--lcm/--log") +
+		throw usage_error(std::string(a.log.empty()   ? "--lcm"
+					      : a.lcm.empty() ? "--log"
+							      : "--lcm/--log") +
 				  ": " + e.what());
 	}
 	if (a.serial_pty) {
@@ -137,10 +143,12 @@ int run_command(const run_args &a)
 		obs = std::make_unique<oa::telemetry::lcm_observer>(*sink, oo);
 		opt.obs = obs.get();
 		try {
-			// The log starts with what made it (OA_EVENT "harness": version and commit) and
-			// the scenario, and ends with the outcome (OA_EVENT "outcome": the summary line).
+			// The log starts with what made it (OA_EVENT "harness": version and commit)
+			// and the scenario, and ends with the outcome (OA_EVENT "outcome": the
+			// summary line).
 			obs->on_event({0, "harness", version_line()});
-			obs->publish_scenario(a.scenario, opt.seed); /* what oa-sil replay configures from */
+			obs->publish_scenario(a.scenario,
+					      opt.seed); /* what oa-sil replay configures from */
 		} catch (const oa::telemetry::telemetry_error &e) {
 			throw usage_error(e.what());
 		}
@@ -168,10 +176,11 @@ int run_command(const run_args &a)
 		status->finish();
 	}
 	if (obs) {
-		// The summary line without its wall-clock part: the log stays the same at any pacing.
+		// The summary line without its wall-clock part: the log stays the same at any
+		// pacing.
 		std::string line = summary_line(r);
-		if (const auto cut = line.rfind(", "); cut != std::string::npos &&
-		    line.find("real time", cut) != std::string::npos) {
+		if (const auto cut = line.rfind(", ");
+		    cut != std::string::npos && line.find("real time", cut) != std::string::npos) {
 			line.erase(cut);
 		}
 		obs->on_event({std::llround(r.sim_time_s * 1e6), "outcome", line});
@@ -199,36 +208,39 @@ OA_SIL_COMMAND([](CLI::App &app) {
 	auto *sub = app.add_subcommand("run", "Run one scenario headless; write summary.json and "
 					      "trajectory.png");
 	sub->add_option("scenario", a->scenario, "Scenario file (JSON, sil/scenario/schema.json)")
-		->required();
+	    ->required();
 	sub->add_option("--out", a->out, "Output directory (default: out/<scenario name>)");
 	sub->add_option("--log", a->log, "Write the telemetry to this LCM log file");
 	sub->add_option("--lcm", a->lcm, "Publish the telemetry live on this LCM URL");
 	sub->add_option("--realtime", a->realtime,
 			"Pace the run to X times real time (default: flat out)")
-		->check(CLI::Validator(
-			[](std::string &v) -> std::string {
-				char *end = nullptr;
-				const double x = std::strtod(v.c_str(), &end);
-				if (v.empty() || *end != '\0' || !std::isfinite(x) || !(x > 0.0)) {
-					return "must be a positive factor of real time, got '" + v + "'";
-				}
-				return "";
-			},
-			"X>0"));
+	    ->check(CLI::Validator(
+		[](std::string &v) -> std::string {
+			char *end = nullptr;
+			const double x = std::strtod(v.c_str(), &end);
+			if (v.empty() || *end != '\0' || !std::isfinite(x) || !(x > 0.0)) {
+				return "must be a positive factor of real time, got '" + v + "'";
+			}
+			return "";
+		},
+		"X>0"));
 	sub->add_option("--seed", a->seed, "Override the scenario's seed")->type_name("UINT");
 	sub->add_flag("--serial-pty", a->serial_pty,
 		      "Connect the firmware's serial port to a new pseudo-terminal");
-	sub->add_option("--serial", a->serial,
-			"Type TEXT on the firmware's serial port at T_S seconds (T_S:TEXT, repeatable; "
-			"escapes \\r \\n \\t \\\\ \\xHH)");
-	sub->add_option("--markers", a->markers,
-			"Also write the picture's markers (first seen, drives taken/given, collision, "
-			"halt: kind, t_s, x_m, y_m) to this JSON file (oa-campaign's map)");
+	sub->add_option(
+	    "--serial", a->serial,
+	    "Type TEXT on the firmware's serial port at T_S seconds (T_S:TEXT, repeatable; "
+	    "escapes \\r \\n \\t \\\\ \\xHH)");
+	sub->add_option(
+	    "--markers", a->markers,
+	    "Also write the picture's markers (first seen, drives taken/given, collision, "
+	    "halt: kind, t_s, x_m, y_m) to this JSON file (oa-campaign's map)");
 	sub->add_flag("--frames", a->frames, "Also publish every camera frame (SIM_FRAME)");
-	sub->footer("Exit codes: 0 the run completed (whatever its outcome; also when only a "
-		    "known failure's expectations failed), 1 the scenario's expect block not met, 2 "
-		    "bad input, 130 interrupted (Ctrl-C: summary.json says interrupted, the log is "
-		    "closed).\n"
-		    "Example: oa-sil run sil/scenarios/default.json --out out/default");
+	sub->footer(
+	    "Exit codes: 0 the run completed (whatever its outcome; also when only a "
+	    "known failure's expectations failed), 1 the scenario's expect block not met, 2 "
+	    "bad input, 130 interrupted (Ctrl-C: summary.json says interrupted, the log is "
+	    "closed).\n"
+	    "Example: oa-sil run sil/scenarios/default.json --out out/default");
 	return oa::sil::command{sub, [a] { return run_command(*a); }};
 });

@@ -24,7 +24,8 @@
 #include <sstream>
 #include <thread>
 
-namespace {
+namespace
+{
 
 using namespace oa::sil;
 namespace fs = std::filesystem;
@@ -102,11 +103,13 @@ std::vector<std::string> collect_files(const std::vector<std::string> &paths)
 				}
 			}
 			if (ec) {
-				throw usage_error(p + ": cannot list the directory (" + ec.message() + ")");
+				throw usage_error(p + ": cannot list the directory (" +
+						  ec.message() + ")");
 			}
 			std::sort(here.begin(), here.end());
 			if (here.empty()) {
-				throw usage_error(p + ": no *.json scenario files in the directory");
+				throw usage_error(p +
+						  ": no *.json scenario files in the directory");
 			}
 			files.insert(files.end(), here.begin(), here.end());
 		} else if (fs::is_regular_file(p, ec)) {
@@ -135,9 +138,11 @@ std::vector<std::uint64_t> parse_seeds(const std::string &spec)
 	while (std::getline(in, part, ',')) {
 		const auto dash = part.find('-');
 		const std::uint64_t a = number(part.substr(0, dash));
-		const std::uint64_t b = dash == std::string::npos ? a : number(part.substr(dash + 1));
+		const std::uint64_t b =
+		    dash == std::string::npos ? a : number(part.substr(dash + 1));
 		if (b < a) {
-			throw usage_error("--seeds: '" + part + "': the range ends before it starts");
+			throw usage_error("--seeds: '" + part +
+					  "': the range ends before it starts");
 		}
 		if (b - a >= 100000 || seeds.size() + (b - a + 1) > 100000) {
 			throw usage_error("--seeds: '" + spec + "': more than 100000 seeds");
@@ -178,15 +183,17 @@ void apply_set(nlohmann::ordered_json &doc, const std::string &spec)
 		}
 		walked += (walked.empty() ? "" : ".") + key;
 		if (at->is_array()) {
-			if (key.find_first_not_of("0123456789") != std::string::npos || key.size() > 6 ||
-			    std::stoul(key) >= at->size()) {
-				throw usage_error("--set: '" + walked + "': no such element of the array");
+			if (key.find_first_not_of("0123456789") != std::string::npos ||
+			    key.size() > 6 || std::stoul(key) >= at->size()) {
+				throw usage_error("--set: '" + walked +
+						  "': no such element of the array");
 			}
 			at = &(*at)[std::stoul(key)];
 		} else if (at->is_object() || at->is_null()) {
 			at = &(*at)[key];
 		} else {
-			throw usage_error("--set: '" + walked + "': " + walked.substr(0, walked.rfind('.')) +
+			throw usage_error("--set: '" + walked +
+					  "': " + walked.substr(0, walked.rfind('.')) +
 					  " is not an object");
 		}
 	}
@@ -208,8 +215,8 @@ std::string read_text(const std::string &path)
 // sweep's own files.
 void check_run_name(const std::string &name, const std::string &file)
 {
-	static const std::set<std::string> reserved = {"results", "results.json", "results.md",
-						       "results.csv", "index.html", "index"};
+	static const std::set<std::string> reserved = {"results",     "results.json", "results.md",
+						       "results.csv", "index.html",   "index"};
 	if (name.empty() || name.front() == '.' || name.find('/') != std::string::npos ||
 	    name.find('\\') != std::string::npos) {
 		throw usage_error(file + ": name '" + name +
@@ -217,8 +224,9 @@ void check_run_name(const std::string &name, const std::string &file)
 				  "names) or hold a slash");
 	}
 	if (reserved.count(name) != 0) {
-		throw usage_error(file + ": name '" + name +
-				  "' is reserved in a sweep's output folder (results.*, index.html)");
+		throw usage_error(
+		    file + ": name '" + name +
+		    "' is reserved in a sweep's output folder (results.*, index.html)");
 	}
 }
 
@@ -271,7 +279,8 @@ std::string table(const std::vector<sweep_item> &items, bool interrupted)
 	for (const auto &it : items) {
 		s << "| " << it.name << " | ";
 		if (!it.result) {
-			s << to_string(it.st) << " | - | - | - | - | - | " << expect_text(it) << " |\n";
+			s << to_string(it.st) << " | - | - | - | - | - | " << expect_text(it)
+			  << " |\n";
 			continue;
 		}
 		const auto &r = *it.result;
@@ -314,12 +323,15 @@ std::string csv(const std::vector<sweep_item> &items)
 	for (const auto &it : items) {
 		const run_result *r = it.result ? &*it.result : nullptr;
 		s << csv_field(it.name) << ',' << csv_field(it.file) << ','
-		  << (r ? std::to_string(r->seed) : it.seed ? std::to_string(*it.seed) : "") << ','
-		  << to_string(it.st) << ',' << (r ? to_string(r->outcome) : "") << ','
+		  << (r		? std::to_string(r->seed)
+		      : it.seed ? std::to_string(*it.seed)
+				: "")
+		  << ',' << to_string(it.st) << ',' << (r ? to_string(r->outcome) : "") << ','
 		  << (r ? num(r->final_deviation_m, 1000.0, 1) : "") << ','
 		  << (r ? num(r->max_deviation_m, 1000.0, 1) : "") << ','
-		  << (r ? std::to_string(r->turns) : "") << ',' << (r ? std::to_string(r->advances) : "")
-		  << ',' << (r ? num(r->sim_time_s, 1.0, 3) : "") << ','
+		  << (r ? std::to_string(r->turns) : "") << ','
+		  << (r ? std::to_string(r->advances) : "") << ','
+		  << (r ? num(r->sim_time_s, 1.0, 3) : "") << ','
 		  << csv_field(it.sc.expect.known_failure.value_or("")) << ','
 		  << csv_field(it.st == status::met ? std::string() : expect_text(it)) << "\n";
 	}
@@ -370,11 +382,13 @@ std::string index_html(std::vector<const sweep_item *> order, const std::string 
 	     "figcaption{font-size:small}\n</style></head><body>\n"
 	     "<h1>oa-sil sweep</h1>\n";
 	if (interrupted) {
-		h << "<p id=\"interrupted\"><b>Interrupted</b>: only the runs finished before the sweep "
+		h << "<p id=\"interrupted\"><b>Interrupted</b>: only the runs finished before the "
+		     "sweep "
 		     "was stopped are in the table.</p>\n";
 	}
 	h << "<p id=\"totals\">" << html_escape(totals) << "</p>\n"
-	  << "<p><a href=\"results.csv\">results.csv</a> · <a href=\"results.json\">results.json</a>"
+	  << "<p><a href=\"results.csv\">results.csv</a> · <a "
+	     "href=\"results.json\">results.json</a>"
 	     " · <a href=\"results.md\">results.md</a></p>\n"
 	  << "<table id=\"results\"><thead><tr><th>scenario</th><th>status</th><th>outcome</th>"
 	     "<th>final dev (mm)</th><th>max dev (mm)</th><th>turns</th><th>advances</th>"
@@ -385,10 +399,11 @@ std::string index_html(std::vector<const sweep_item *> order, const std::string 
 		  << to_string(it->st) << "</td>";
 		if (it->result) {
 			const auto &r = *it->result;
-			h << "<td>" << to_string(r.outcome) << "</td><td>" << mm(r.final_deviation_m, 1)
-			  << "</td><td>" << mm(r.max_deviation_m, 0) << "</td><td>" << r.turns
-			  << "</td><td>" << r.advances << "</td><td>" << num(r.sim_time_s, 1.0, 1)
-			  << "</td><td>" << html_escape(expect_text(*it)) << "</td><td><a href=\"" << n
+			h << "<td>" << to_string(r.outcome) << "</td><td>"
+			  << mm(r.final_deviation_m, 1) << "</td><td>" << mm(r.max_deviation_m, 0)
+			  << "</td><td>" << r.turns << "</td><td>" << r.advances << "</td><td>"
+			  << num(r.sim_time_s, 1.0, 1) << "</td><td>"
+			  << html_escape(expect_text(*it)) << "</td><td><a href=\"" << n
 			  << "/summary.json\">summary</a> <a href=\"" << n
 			  << "/trajectory.png\">trajectory</a></td>";
 		} else {
@@ -405,7 +420,8 @@ std::string index_html(std::vector<const sweep_item *> order, const std::string 
 		const std::string n = html_escape(it->name);
 		h << "<figure class=\"" << to_string(it->st) << "\"><a href=\"" << n
 		  << "/trajectory.png\"><img src=\"" << n << "/trajectory.png\" alt=\"" << n
-		  << "\"></a><figcaption>" << n << ": " << to_string(it->st) << "</figcaption></figure>\n";
+		  << "\"></a><figcaption>" << n << ": " << to_string(it->st)
+		  << "</figcaption></figure>\n";
 	}
 	h << "</div>\n</body></html>\n";
 	return h.str();
@@ -445,9 +461,12 @@ void clear_previous(const fs::path &out, const std::vector<sweep_item> &items)
 	}
 }
 
-class progress {
-public:
-	explicit progress(std::size_t total) : total_(total), tty_(isatty(STDERR_FILENO) != 0) {}
+class progress
+{
+      public:
+	explicit progress(std::size_t total) : total_(total), tty_(isatty(STDERR_FILENO) != 0)
+	{
+	}
 	void done(const sweep_item &it)
 	{
 		std::lock_guard<std::mutex> lock(m_);
@@ -462,15 +481,15 @@ public:
 			const int width = 30;
 			const int filled = static_cast<int>(width * done_ / total_);
 			std::cerr << "\r[" << std::string(static_cast<std::size_t>(filled), '#')
-				  << std::string(static_cast<std::size_t>(width - filled), '.') << "] "
-				  << done_ << "/" << total_ << "  " << it.name << ": " << what << "\x1b[K"
-				  << std::flush;
+				  << std::string(static_cast<std::size_t>(width - filled), '.')
+				  << "] " << done_ << "/" << total_ << "  " << it.name << ": "
+				  << what << "\x1b[K" << std::flush;
 			if (done_ == total_) {
 				std::cerr << "\n";
 			}
 		} else {
-			std::cerr << "[" << done_ << "/" << total_ << "] " << it.name << ": " << what
-				  << "\n";
+			std::cerr << "[" << done_ << "/" << total_ << "] " << it.name << ": "
+				  << what << "\n";
 		}
 	}
 	void stopped()
@@ -481,7 +500,7 @@ public:
 		}
 	}
 
-private:
+      private:
 	std::mutex m_;
 	std::size_t total_;
 	std::size_t done_ = 0;
@@ -521,8 +540,9 @@ std::vector<sweep_item> load_items(const sweep_args &a)
 			it.name = seed ? sc.name + "_seed" + std::to_string(*seed) : sc.name;
 			check_run_name(it.name, f);
 			if (auto d = names.find(it.name); d != names.end()) {
-				throw usage_error(f + ": name '" + it.name + "' is also the name of " +
-						  d->second + " (outputs would collide)");
+				throw usage_error(f + ": name '" + it.name +
+						  "' is also the name of " + d->second +
+						  " (outputs would collide)");
 			}
 			names[it.name] = f;
 			items.push_back(std::move(it));
@@ -561,7 +581,7 @@ int sweep_command(const sweep_args &a)
 					it.st = status::interrupted;
 				} else {
 					it.failures = check_expect(it.sc.expect, *it.result);
-					it.st = it.failures.empty() ? status::met
+					it.st = it.failures.empty()	     ? status::met
 						: it.sc.expect.known_failure ? status::known_failure
 									     : status::not_met;
 				}
@@ -621,13 +641,13 @@ int sweep_command(const sweep_args &a)
 		}
 		j["expect_checked"] = !it.sc.expect.empty();
 		j["expect_met"] = it.st == status::met || it.st == status::not_met ||
-						  it.st == status::known_failure
-					  ? nlohmann::ordered_json(it.failures.empty())
-					  : nlohmann::ordered_json(nullptr);
+					  it.st == status::known_failure
+				      ? nlohmann::ordered_json(it.failures.empty())
+				      : nlohmann::ordered_json(nullptr);
 		j["expect_failures"] = it.failures;
 		j["known_failure"] = it.sc.expect.known_failure
-					     ? nlohmann::ordered_json(*it.sc.expect.known_failure)
-					     : nlohmann::ordered_json(nullptr);
+					 ? nlohmann::ordered_json(*it.sc.expect.known_failure)
+					 : nlohmann::ordered_json(nullptr);
 		results.push_back(std::move(j));
 	}
 	std::vector<const sweep_item *> order;
@@ -659,20 +679,21 @@ int sweep_command(const sweep_args &a)
 
 OA_SIL_COMMAND([](CLI::App &app) {
 	auto a = std::make_shared<sweep_args>();
-	auto *sub = app.add_subcommand("sweep", "Run many scenarios in parallel; write results.json, "
-						"results.csv, index.html and a table");
+	auto *sub =
+	    app.add_subcommand("sweep", "Run many scenarios in parallel; write results.json, "
+					"results.csv, index.html and a table");
 	sub->add_option("paths", a->paths, "Scenario files and directories (their *.json, sorted)")
-		->required();
+	    ->required();
 	sub->add_option("--out", a->out, "Output directory (default: out/sweep)");
 	sub->add_option("--jobs,-j", a->jobs, "Parallel runs (default: one per CPU core)")
-		->check(CLI::Range(1u, 256u));
+	    ->check(CLI::Range(1u, 256u));
 	sub->add_option("--seeds", a->seeds,
 			"Run every file once per seed: A-B, or A,B,C (runs named <name>_seed<N>)")
-		->type_name("UINT-UINT");
+	    ->type_name("UINT-UINT");
 	sub->add_option("--set", a->sets,
 			"Set a key of every file, KEY.PATH=VALUE (VALUE as JSON, else a string; "
 			"repeatable), e.g. overrides.vehicle.slip_sigma=0.02")
-		->type_name("KEY=VALUE");
+	    ->type_name("KEY=VALUE");
 	sub->footer("Exit codes: 0 every expectation met (or only known failures failed), 1 one or "
 		    "more not met, 2 bad input or a run the simulation rejected, 130 interrupted "
 		    "(Ctrl-C; the table so far is written).\n"

@@ -5,7 +5,8 @@
 
 #include <iostream>
 
-namespace oa::sil {
+namespace oa::sil
+{
 
 std::string version_line()
 {
@@ -32,7 +33,8 @@ OA_SIL_COMMAND([](CLI::App &app) {
 	return oa::sil::command{sub, [cmd, root] {
 					if (cmd->empty()) {
 						std::cout << root->get_formatter()->make_help(
-							root, root->get_name(), CLI::AppFormatMode::Normal);
+						    root, root->get_name(),
+						    CLI::AppFormatMode::Normal);
 						return 0;
 					}
 					for (const auto *s : root->get_subcommands({})) {

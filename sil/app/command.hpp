@@ -11,7 +11,8 @@
 #include <string>
 #include <vector>
 
-namespace oa::sil {
+namespace oa::sil
+{
 
 // Bad input throws usage_error (common/error.hpp): main prints "oa-sil: <message>", exits 2.
 
@@ -43,6 +44,6 @@ struct command_registry {
 } // namespace oa::sil
 
 #define OA_SIL_CONCAT2(a, b) a##b
-#define OA_SIL_CONCAT(a, b) OA_SIL_CONCAT2(a, b)
+#define OA_SIL_CONCAT(a, b)  OA_SIL_CONCAT2(a, b)
 #define OA_SIL_COMMAND(...)                                                                        \
 	static const oa::sil::command_registry OA_SIL_CONCAT(oa_sil_cmd_, __LINE__)(__VA_ARGS__)

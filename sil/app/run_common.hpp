@@ -16,7 +16,8 @@
 #include <system_error>
 #include <vector>
 
-namespace oa::sil {
+namespace oa::sil
+{
 
 // Creates `dir` (and its parents); usage_error naming the option when it cannot.
 inline void make_output_dir(const std::string &dir, const char *option)
@@ -24,7 +25,8 @@ inline void make_output_dir(const std::string &dir, const char *option)
 	std::error_code ec;
 	std::filesystem::create_directories(dir, ec);
 	if (ec || !std::filesystem::is_directory(dir)) {
-		throw usage_error(std::string(option) + " " + dir + ": cannot create the directory" +
+		throw usage_error(std::string(option) + " " + dir +
+				  ": cannot create the directory" +
 				  (ec ? " (" + ec.message() + ")" : std::string()));
 	}
 }
@@ -41,7 +43,8 @@ inline run_result run_checked(const scenario &sc, const run_options &opt)
 		}
 		throw usage_error(sc.source + ": " + msg);
 	} catch (const std::exception &e) {
-		throw usage_error(sc.source + ": the simulation rejected the scenario: " + e.what());
+		throw usage_error(sc.source +
+				  ": the simulation rejected the scenario: " + e.what());
 	}
 }
 
@@ -60,8 +63,9 @@ extern "C" inline void oa_sil_on_stop_signal(int)
 
 // Ctrl-C (and SIGTERM) request a clean stop for the lifetime of this object, then the
 // previous handlers come back.
-class stop_on_signals {
-public:
+class stop_on_signals
+{
+      public:
 	stop_on_signals()
 	{
 		stop_flag().store(false);
@@ -76,7 +80,7 @@ public:
 	stop_on_signals(const stop_on_signals &) = delete;
 	stop_on_signals &operator=(const stop_on_signals &) = delete;
 
-private:
+      private:
 	void (*old_int_)(int) = SIG_DFL;
 	void (*old_term_)(int) = SIG_DFL;
 };
@@ -111,8 +115,9 @@ inline void report_expect(const scenario &sc, const std::vector<std::string> &fa
 {
 	for (const auto &f : failed) {
 		err << "oa-sil: " << sc.name << ": expect not met"
-		    << (sc.expect.known_failure ? " (known failure: " + *sc.expect.known_failure + ")"
-						: std::string())
+		    << (sc.expect.known_failure
+			    ? " (known failure: " + *sc.expect.known_failure + ")"
+			    : std::string())
 		    << ": " << f << "\n";
 	}
 }

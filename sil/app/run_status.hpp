@@ -13,12 +13,19 @@
 #include <iostream>
 #include <string>
 
-namespace oa::sil {
+namespace oa::sil
+{
 
-class run_status final : public observer {
-public:
-	explicit run_status(observer *next) : next_(next), tty_(isatty(STDERR_FILENO) != 0) {}
-	~run_status() override { finish(); }
+class run_status final : public observer
+{
+      public:
+	explicit run_status(observer *next) : next_(next), tty_(isatty(STDERR_FILENO) != 0)
+	{
+	}
+	~run_status() override
+	{
+		finish();
+	}
 
 	// Ends the status line (on a terminal) so that what follows starts on its own line.
 	void finish()
@@ -90,15 +97,16 @@ public:
 		}
 	}
 
-private:
+      private:
 	void draw()
 	{
 		char line[160];
-		std::snprintf(line, sizeof line,
-			      "\r t %8.2f s  phase %-8s  deviation %+6.0f mm  turns %3d  advances %3d"
-			      "\x1b[K",
-			      static_cast<double>(utime_) * 1e-6, phase_.c_str(), dev_m_ * 1000.0,
-			      turns_, advances_);
+		std::snprintf(
+		    line, sizeof line,
+		    "\r t %8.2f s  phase %-8s  deviation %+6.0f mm  turns %3d  advances %3d"
+		    "\x1b[K",
+		    static_cast<double>(utime_) * 1e-6, phase_.c_str(), dev_m_ * 1000.0, turns_,
+		    advances_);
 		std::cerr << line << std::flush;
 		drawn_ = true;
 	}

@@ -13,7 +13,8 @@
 #include <string>
 #include <vector>
 
-namespace oa::sil {
+namespace oa::sil
+{
 
 constexpr int frame_width_px = 256;
 constexpr int frame_height_px = 256;
@@ -21,8 +22,14 @@ constexpr int frame_height_px = 256;
 // One camera frame, row-major, row 0 at the top.
 struct frame {
 	std::array<std::uint8_t, frame_width_px * frame_height_px> px{};
-	std::uint8_t *row(int r) { return px.data() + r * frame_width_px; }
-	const std::uint8_t *row(int r) const { return px.data() + r * frame_width_px; }
+	std::uint8_t *row(int r)
+	{
+		return px.data() + r * frame_width_px;
+	}
+	const std::uint8_t *row(int r) const
+	{
+		return px.data() + r * frame_width_px;
+	}
 };
 
 struct pose2d {
@@ -38,7 +45,7 @@ struct solid {
 	std::vector<std::array<double, 2>> footprint_m;
 	double height_m = 0.0;
 	std::string material = "painted"; // DESIGN.md section 5 materials
-	std::string texture = "none";     // none, uniform_bars, text
+	std::string texture = "none";	  // none, uniform_bars, text
 };
 
 // A flat patch on the floor (a white marking, spilt liquid): never an obstacle.
@@ -57,26 +64,27 @@ struct scene {
 // Camera and projector mounting and optics (defaults: DESIGN.md section 4). Positions are in
 // the vehicle frame; pitch is positive upwards.
 struct optics {
-	double mount_x_m = 0.5;             // both at the vehicle's front edge
+	double mount_x_m = 0.5; // both at the vehicle's front edge
 	double camera_z_m = 0.07;
 	// Pitched UP. 14.7 rather than DESIGN.md's "about 14": at 14.0 the lowest three letterbox
 	// rows meet the bare floor inside the projector's lit patch (oa-sil render --report).
 	double camera_pitch_deg = 14.7;
 	double camera_hfov_deg = 45.0;
 	double camera_vfov_deg = 35.0;
-	double projector_z_m = 1.0;         // vertically above the camera
+	double projector_z_m = 1.0;	    // vertically above the camera
 	double projector_pitch_deg = -45.0; // pitched down
 	double projector_vfov_deg = 20.0;   // +/- 10 degrees
 	double projector_hfov_deg = 45.0;
-	int letterbox_row0 = 246;           // the rows the firmware reads (row0 .. row0 + rows - 1)
+	int letterbox_row0 = 246; // the rows the firmware reads (row0 .. row0 + rows - 1)
 	int letterbox_rows = 8;
-	double code_period_px = 16.0;       // code period in the image at the detection range
+	double code_period_px = 16.0; // code period in the image at the detection range
 };
 
 // A camera renders the rows it is asked for (at least the letterbox) of the frame seen from
 // the vehicle at `pose` at simulated time t_s. Deterministic for a given seed and call sequence.
-class camera {
-public:
+class camera
+{
+      public:
 	virtual ~camera() = default;
 	// rows_from..rows_to (inclusive) are rendered; other rows of `out` are left as they are.
 	virtual void render(const scene &s, const pose2d &pose, double t_s, int rows_from,

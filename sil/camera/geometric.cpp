@@ -6,9 +6,11 @@
 #include <limits>
 #include <vector>
 
-namespace oa::sil {
+namespace oa::sil
+{
 
-namespace {
+namespace
+{
 
 using units::pi;
 constexpr double deg = pi / 180.0;
@@ -17,12 +19,12 @@ constexpr double far_m = 50.0; // nothing beyond is seen
 // Per-frame tables: row slopes, the projector's field as slopes, the solids worth testing.
 struct view {
 	const optics *o = nullptr;
-	double ox = 0.0, oy = 0.0;   // camera position, world
+	double ox = 0.0, oy = 0.0; // camera position, world
 	double heading = 0.0;
-	double cos_pitch = 0.0, sin_pitch = 0.0; // projector pitch (negative: down)
+	double cos_pitch = 0.0, sin_pitch = 0.0;   // projector pitch (negative: down)
 	double tan_half_v = 0.0, tan_half_h = 0.0; // projector half fields
-	double max_range_m = far_m;	   // nothing beyond is seen by the rows in use
-	std::vector<size_t> near;	   // solids within max_range_m of the camera
+	double max_range_m = far_m;		   // nothing beyond is seen by the rows in use
+	std::vector<size_t> near;		   // solids within max_range_m of the camera
 };
 
 double row_slope(const optics &o, int row)
@@ -75,8 +77,7 @@ struct column_ray {
 	std::vector<std::vector<std::pair<double, double>>> inside;
 };
 
-void make_column(const scene &s, const view &v, int col, column_ray &r,
-		 std::vector<double> &ts)
+void make_column(const scene &s, const view &v, int col, column_ray &r, std::vector<double> &ts)
 {
 	const optics &o = *v.o;
 	r.az_rad = (127.5 - col) * o.camera_hfov_deg / frame_width_px * deg;
@@ -227,7 +228,8 @@ void geometric_camera::render(const scene &s, const pose2d &pose, double /*t_s*/
 		make_column(s, v, c, r, ts);
 		bool lit_in_letterbox = false;
 		for (int row = rows_from; row <= rows_to; ++row) {
-			const pixel_hit h = cast_row(s, v, r, slope[static_cast<size_t>(row - rows_from)]);
+			const pixel_hit h =
+			    cast_row(s, v, r, slope[static_cast<size_t>(row - rows_from)]);
 			const bool lit = lit_solid(h);
 			out.row(row)[c] = lit ? code_level(h.code_phase_px) : lv_.dark;
 			lit_in_letterbox |= lit && row >= lb0 && row <= lb1;

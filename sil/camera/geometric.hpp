@@ -10,8 +10,8 @@
 // stands vertically above the camera at projector_z_m, a pinhole pitched projector_pitch_deg
 // with +/- projector_vfov_deg / 2 vertical and +/- projector_hfov_deg / 2 horizontal field; a
 // point is lit when it lies inside that frustum (whose edges are planes: the far edge of the
-// lit band on the floor is a straight line across the view). Because the projector is directly above
-// the camera, a point the camera sees on a face standing on the floor is never shadowed from
+// lit band on the floor is a straight line across the view). Because the projector is directly
+// above the camera, a point the camera sees on a face standing on the floor is never shadowed from
 // the projector by another such face, and the code's phase depends only on the azimuth: the
 // code stands at the same columns whatever the range (period code_period_px).
 //
@@ -25,7 +25,8 @@
 
 #include <cstdint>
 
-namespace oa::sil {
+namespace oa::sil
+{
 
 struct geometric_levels {
 	std::uint8_t bright = 200; // a lit bar on an obstacle
@@ -35,28 +36,35 @@ struct geometric_levels {
 // What one pixel's ray meets.
 struct pixel_hit {
 	enum kind_t { none, floor, face, top } kind = none;
-	int solid = -1;	     // index into scene::solids for face / top
-	double range_m = 0.0; // horizontal distance from the camera
-	double z_m = 0.0;     // height of the hit point
-	bool lit = false;     // inside the projector's field
+	int solid = -1;		    // index into scene::solids for face / top
+	double range_m = 0.0;	    // horizontal distance from the camera
+	double z_m = 0.0;	    // height of the hit point
+	bool lit = false;	    // inside the projector's field
 	double code_phase_px = 0.0; // position in the code period, 0 .. code_period_px
 };
 
-class geometric_camera : public camera {
-public:
+class geometric_camera : public camera
+{
+      public:
 	explicit geometric_camera(const optics &o = optics{}, const geometric_levels &lv = {});
 	void render(const scene &s, const pose2d &pose, double t_s, int rows_from, int rows_to,
 		    frame &out) override;
-	const optics &geometry() const { return o_; }
+	const optics &geometry() const
+	{
+		return o_;
+	}
 
 	// The code's intensity at phase p (0 <= p < code_period_px) on a lit obstacle.
 	std::uint8_t code_level(double phase_px) const;
 
 	// lit_letterbox_columns() of the view the last render() saw, as a by-product of it
 	// when it rendered at least the letterbox rows (else -1).
-	int last_lit_columns() const { return last_lit_columns_; }
+	int last_lit_columns() const
+	{
+		return last_lit_columns_;
+	}
 
-private:
+      private:
 	int last_lit_columns_ = -1;
 	optics o_;
 	geometric_levels lv_;

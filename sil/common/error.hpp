@@ -4,7 +4,8 @@
 
 #include <stdexcept>
 
-namespace oa::sil {
+namespace oa::sil
+{
 
 // Thrown for bad input (a file that cannot be read, a value out of range): oa-sil prints
 // "oa-sil: <message>" and exits 2.

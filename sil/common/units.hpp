@@ -2,7 +2,8 @@
 // firmware's interfaces use degrees; the simulation works in radians.
 #pragma once
 
-namespace oa::sil::units {
+namespace oa::sil::units
+{
 
 // pi to more digits than a double holds (the value of M_PI, which C++17 does not define).
 inline constexpr double pi = 3.14159265358979323846;

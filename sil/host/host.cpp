@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <cmath>
 
-namespace oa::sil {
+namespace oa::sil
+{
 
-namespace {
+namespace
+{
 // HCTL-1100 registers (shared reference hctl1100-8255.md, section 1.2)
 constexpr std::uint8_t reg_flags = 0x00;
 constexpr std::uint8_t reg_pc = 0x05;
@@ -145,10 +147,11 @@ host_event host_follower::step(std::int64_t now_us, bool host_has_bus, double pi
 		const int c = p_.chip_of_wheel[static_cast<size_t>(wheel)];
 		const auto i = static_cast<size_t>(c);
 		const std::int32_t pos = read_position(bus, c);
-		const double target = target_m_s[wheel] * p_.counts_per_m * sample_s; // counts/sample
+		const double target =
+		    target_m_s[wheel] * p_.counts_per_m * sample_s; // counts/sample
 		if (dt_s > 0.0) {
 			const double measured =
-				static_cast<double>(pos - last_pos_[i]) / (dt_s / sample_s);
+			    static_cast<double>(pos - last_pos_[i]) / (dt_s / sample_s);
 			trim_[i] += p_.speed_loop_gain * dt_s * (target - measured);
 			trim_[i] = std::max(-8.0, std::min(8.0, trim_[i]));
 		}

@@ -22,12 +22,14 @@
 #include <optional>
 #include <string>
 
-namespace oa::sil {
+namespace oa::sil
+{
 
 // The host's side of the motor-controller bus: register-level access to chip 0 (HCTL-1100
 // "A", the right wheel) and chip 1 ("B", the left wheel).
-class hctl_bus {
-public:
+class hctl_bus
+{
+      public:
 	virtual ~hctl_bus() = default;
 	virtual void write(int chip, std::uint8_t addr, std::uint8_t value) = 0;
 	virtual std::uint8_t read(int chip, std::uint8_t addr) = 0;
@@ -65,11 +67,11 @@ inline const char *to_string(host_event e)
 }
 
 struct host_params {
-	double speed_m_s = 0.1;	       // along the wire
-	double range_m = 0.1;	       // the pick-up sees the wire within +/- this
-	double pickup_x_m = 0.3;       // pick-up ahead of the drive axle
+	double speed_m_s = 0.1;	 // along the wire
+	double range_m = 0.1;	 // the pick-up sees the wire within +/- this
+	double pickup_x_m = 0.3; // pick-up ahead of the drive axle
 	double max_yaw_rate_rad_s = 0.5;
-	std::int64_t cycle_us = 20000; // host control period
+	std::int64_t cycle_us = 20000;		     // host control period
 	double counts_per_m = 10000.0 / 0.244140625; // quadrature counts per metre of wheel travel
 	double track_m = 0.367;
 	std::int64_t sample_period_ns = 264000; // HCTL-1100 sample time (T = 20h at 2 MHz)
@@ -84,8 +86,9 @@ struct host_params {
 	std::uint8_t sample_timer = 0x20;
 };
 
-class host_follower {
-public:
+class host_follower
+{
+      public:
 	enum class state { idle, following, handed_over, stranded };
 
 	explicit host_follower(const host_params &p);
@@ -100,13 +103,25 @@ public:
 	// when nothing did).
 	host_event step(std::int64_t now_us, bool host_has_bus, double pickup_y_m, hctl_bus &bus);
 
-	state current_state() const { return state_; }
-	std::int64_t reacquired_us() const { return reacquired_us_; }
-	const host_params &params() const { return p_; }
+	state current_state() const
+	{
+		return state_;
+	}
+	std::int64_t reacquired_us() const
+	{
+		return reacquired_us_;
+	}
+	const host_params &params() const
+	{
+		return p_;
+	}
 	// Velocity command last written to each chip (index: chip), 12.4 counts per sample.
-	std::array<int, 2> command_q4() const { return cmd_q4_; }
+	std::array<int, 2> command_q4() const
+	{
+		return cmd_q4_;
+	}
 
-private:
+      private:
 	void init_chips(hctl_bus &bus);
 	void write_velocity(hctl_bus &bus, int chip, int q4);
 	std::int32_t read_position(hctl_bus &bus, int chip);

@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <cstdlib>
 
-namespace oa::sil::hw {
+namespace oa::sil::hw
+{
 
-namespace {
+namespace
+{
 
 constexpr std::size_t max_events = 1000;
 
@@ -500,11 +502,13 @@ void hctl1100::advance_clock(std::uint64_t clocks)
 	while (clocks > 0) {
 		const std::uint32_t period = sample_period_clocks();
 		std::uint64_t step = clocks;
-		step = std::min<std::uint64_t>(step, period > sample_clock_ ? period - sample_clock_ : 1);
+		step = std::min<std::uint64_t>(step,
+					       period > sample_clock_ ? period - sample_clock_ : 1);
 		step = std::min<std::uint64_t>(step, pwm_period - pwm_clock_);
 		const bool enc_pending = enc_in_a_ != enc_a_ || enc_in_b_ != enc_b_;
 		if (enc_pending && enc_stable_ < params_.encoder_filter_clocks) {
-			step = std::min<std::uint64_t>(step, params_.encoder_filter_clocks - enc_stable_);
+			step = std::min<std::uint64_t>(step,
+						       params_.encoder_filter_clocks - enc_stable_);
 		}
 
 		// Pulse is high for the first pwm_duty_ clocks of each PWM period.
@@ -512,8 +516,8 @@ void hctl1100::advance_clock(std::uint64_t clocks)
 		const std::uint64_t to = from + step;
 		const std::uint64_t hi_end = std::min<std::uint64_t>(to, pwm_duty_);
 		const std::uint64_t high = hi_end > from ? hi_end - from : 0;
-		signed_pulse_clocks_ += sign_ ? -static_cast<std::int64_t>(high)
-					      : static_cast<std::int64_t>(high);
+		signed_pulse_clocks_ +=
+		    sign_ ? -static_cast<std::int64_t>(high) : static_cast<std::int64_t>(high);
 		pulse_ = to < pwm_duty_;
 
 		clock_ += step;
@@ -531,9 +535,9 @@ void hctl1100::advance_clock(std::uint64_t clocks)
 			pwm_clock_ = 0;
 			const bool neg = pwm_cmd_ < 0;
 			const std::uint32_t mag = std::min<std::uint32_t>(
-				static_cast<std::uint32_t>(std::abs(pwm_cmd_)), params_.pwm_full_scale);
+			    static_cast<std::uint32_t>(std::abs(pwm_cmd_)), params_.pwm_full_scale);
 			std::uint32_t duty = static_cast<std::uint32_t>(
-				std::uint64_t{mag} * pwm_period / params_.pwm_full_scale);
+			    std::uint64_t{mag} * pwm_period / params_.pwm_full_scale);
 			if (mag != 0 && neg != sign_) {
 				sign_ = neg;
 				if (status_low_ & 0x01u) {
@@ -603,20 +607,21 @@ void hctl1100::run_filter(std::int32_t x)
 	const std::int64_t num = k * (256 * std::int64_t{x} - a * x_prev_) - 4 * b * mc_prev_;
 	const std::int64_t mc = round_div(num, 1024);
 	x_prev_ = x;
-	mc_prev_ = params_.store_clamped_mc
-			   ? static_cast<std::int32_t>(std::clamp<std::int64_t>(mc, -128, 127))
-			   : static_cast<std::int32_t>(std::clamp<std::int64_t>(mc, -(1 << 24), 1 << 24));
+	mc_prev_ =
+	    params_.store_clamped_mc
+		? static_cast<std::int32_t>(std::clamp<std::int64_t>(mc, -128, 127))
+		: static_cast<std::int32_t>(std::clamp<std::int64_t>(mc, -(1 << 24), 1 << 24));
 	set_mc(mc);
 }
 
 void hctl1100::profile_step()
 {
 	const std::int64_t final_q8 =
-		std::int64_t{sext24(regs_[HCTL_REG_FINAL_MSB], regs_[HCTL_REG_FINAL_MID],
-				    regs_[HCTL_REG_FINAL_LSB])} *
-		256;
+	    std::int64_t{sext24(regs_[HCTL_REG_FINAL_MSB], regs_[HCTL_REG_FINAL_MID],
+				regs_[HCTL_REG_FINAL_LSB])} *
+	    256;
 	const std::int64_t acc =
-		(std::int64_t{regs_[HCTL_REG_ACCEL_MSB]} << 8) | regs_[HCTL_REG_ACCEL_LSB];
+	    (std::int64_t{regs_[HCTL_REG_ACCEL_MSB]} << 8) | regs_[HCTL_REG_ACCEL_LSB];
 	const std::int64_t vmax = std::int64_t{regs_[HCTL_REG_MAX_VEL] & 0x7F} << 8;
 	const std::int64_t dist = final_q8 - prof_pos_q8_;
 	const std::int64_t rem = dist < 0 ? -dist : dist;
@@ -644,9 +649,10 @@ void hctl1100::profile_step()
 
 void hctl1100::integral_step()
 {
-	const std::int64_t target = std::int64_t{static_cast<std::int8_t>(regs_[HCTL_REG_INT_VEL])} * 256;
+	const std::int64_t target =
+	    std::int64_t{static_cast<std::int8_t>(regs_[HCTL_REG_INT_VEL])} * 256;
 	const std::int64_t acc =
-		(std::int64_t{regs_[HCTL_REG_ACCEL_MSB]} << 8) | regs_[HCTL_REG_ACCEL_LSB];
+	    (std::int64_t{regs_[HCTL_REG_ACCEL_MSB]} << 8) | regs_[HCTL_REG_ACCEL_LSB];
 	if (prof_vel_q8_ < target) {
 		prof_vel_q8_ = std::min(prof_vel_q8_ + acc, target);
 	} else if (prof_vel_q8_ > target) {
@@ -667,8 +673,8 @@ void hctl1100::do_sample()
 	case state::init_idle:
 		break;
 	case state::align:
-		// Open loop PHA then the last phase; the commutator outputs are not emulated and the
-		// DC motor behind the PWM port gets no drive.
+		// Open loop PHA then the last phase; the commutator outputs are not emulated and
+		// the DC motor behind the PWM port gets no drive.
 		set_mc(0);
 		if (++align_count_ >= 2 * params_.align_samples_per_phase) {
 			state_ = state::control;
@@ -694,9 +700,10 @@ void hctl1100::do_sample()
 			run_filter(wrap24(std::int64_t{cmd_pos_} - actual_));
 			break;
 		case mode::prop_velocity: {
-			actual_vel_ = static_cast<std::int16_t>(std::clamp<std::int32_t>(diff, -32768, 32767));
+			actual_vel_ = static_cast<std::int16_t>(
+			    std::clamp<std::int32_t>(diff, -32768, 32767));
 			const std::int64_t cmd = static_cast<std::int16_t>(
-				(regs_[HCTL_REG_CMD_VEL_MSB] << 8) | regs_[HCTL_REG_CMD_VEL_LSB]);
+			    (regs_[HCTL_REG_CMD_VEL_MSB] << 8) | regs_[HCTL_REG_CMD_VEL_LSB]);
 			const std::int64_t k = regs_[HCTL_REG_FILTER_K];
 			if (params_.prop_velocity_uses_fraction) {
 				set_mc(round_div(k * (cmd - 16 * std::int64_t{actual_vel_}), 64));

@@ -32,7 +32,8 @@
 #include <string>
 #include <vector>
 
-namespace oa::sil::hw {
+namespace oa::sil::hw
+{
 
 // How the filter output is brought back to an integer [INF: the data sheet's word widths and
 // rounding are unconfirmed, reference section 5 item 7].
@@ -96,10 +97,17 @@ struct hctl1100_params {
 	std::uint32_t align_samples_per_phase = 2048;
 };
 
-class hctl1100 {
-public:
+class hctl1100
+{
+      public:
 	enum class state : std::uint8_t { reset = 0, init_idle = 1, align = 2, control = 3 };
-	enum class mode : std::uint8_t { none, position, prop_velocity, integral_velocity, trapezoid };
+	enum class mode : std::uint8_t {
+		none,
+		position,
+		prop_velocity,
+		integral_velocity,
+		trapezoid
+	};
 
 	struct event {
 		std::uint64_t clock;
@@ -125,9 +133,9 @@ public:
 	void bus_write(std::uint8_t addr, std::uint8_t value);
 	std::uint8_t bus_read(std::uint8_t addr);
 	// Pin level. Address latched on the falling edge of ALE [MEM]; a write is taken on the
-	// rising edge of CS with R/W low [MEM]; the register is fetched into the output latch on the
-	// rising edge of CS with R/W high, or when OE falls while CS is low and R/W high [INF: the
-	// listing pulses CS before OE]; while OE is low the chip drives AD0-7 with that latch.
+	// rising edge of CS with R/W low [MEM]; the register is fetched into the output latch on
+	// the rising edge of CS with R/W high, or when OE falls while CS is low and R/W high [INF:
+	// the listing pulses CS before OE]; while OE is low the chip drives AD0-7 with that latch.
 	void set_bus_pins(const bus_pins &pins);
 	// The byte the chip drives on AD0-7, or nothing when OE is high.
 	std::optional<std::uint8_t> ad_out() const
@@ -137,52 +145,121 @@ public:
 	// The bus pin levels of the last set_bus_pins(). Every pin action is taken on an edge of
 	// ALE, CS or OE, with the AD0-7 and R/W levels of that call: set_bus_pins() with the same
 	// ALE, CS, OE and R/W levels again changes nothing, whatever AD0-7 carry.
-	const bus_pins &bus_pin_levels() const { return pins_; }
+	const bus_pins &bus_pin_levels() const
+	{
+		return pins_;
+	}
 
 	// --- time -----------------------------------------------------------------------------
 	void advance_clock(std::uint64_t clocks);
 	// Advances to just after the next sample (at least one clock).
 	void step_samples(std::uint32_t n);
-	std::uint64_t clock() const { return clock_; }
-	std::uint32_t sample_period_clocks() const { return 16u * (sample_timer_ + 1u); }
-	std::uint64_t samples() const { return samples_; }
+	std::uint64_t clock() const
+	{
+		return clock_;
+	}
+	std::uint32_t sample_period_clocks() const
+	{
+		return 16u * (sample_timer_ + 1u);
+	}
+	std::uint64_t samples() const
+	{
+		return samples_;
+	}
 
 	// --- encoder and pins -----------------------------------------------------------------
 	void set_encoder(bool cha, bool chb);
 	// Adds counts straight to the counter (the harness's edge-count path, no filter).
 	void inject_counts(std::int32_t delta);
 	// Active-low LIMIT and STOP inputs (true = pin high = not triggered).
-	void set_limit_pin(bool level) { limit_pin_ = level; }
-	void set_stop_pin(bool level) { stop_pin_ = level; }
+	void set_limit_pin(bool level)
+	{
+		limit_pin_ = level;
+	}
+	void set_stop_pin(bool level)
+	{
+		stop_pin_ = level;
+	}
 
 	// --- outputs --------------------------------------------------------------------------
 	std::uint8_t motor_command_port() const; // MC0-MC7: internal MC + 80h (or unipolar)
-	std::int32_t motor_command() const { return mc_; }
-	bool pulse_pin() const { return pulse_; }
-	bool sign_pin() const { return sign_; } // high = negative command
-	bool profile_pin() const { return f0(); }
+	std::int32_t motor_command() const
+	{
+		return mc_;
+	}
+	bool pulse_pin() const
+	{
+		return pulse_;
+	}
+	bool sign_pin() const
+	{
+		return sign_;
+	} // high = negative command
+	bool profile_pin() const
+	{
+		return f0();
+	}
 	// Clocks with Pulse high since the last call, signed by Sign (+ when Sign low).
 	std::int64_t take_signed_pulse_clocks();
 
 	// --- inspection (tests, telemetry) ------------------------------------------------------
-	state current_state() const { return state_; }
+	state current_state() const
+	{
+		return state_;
+	}
 	mode current_mode() const;
-	std::uint8_t flags() const { return flags_; }
-	std::int32_t actual_position() const { return actual_; }
-	std::int32_t command_position() const { return cmd_pos_; }
+	std::uint8_t flags() const
+	{
+		return flags_;
+	}
+	std::int32_t actual_position() const
+	{
+		return actual_;
+	}
+	std::int32_t command_position() const
+	{
+		return cmd_pos_;
+	}
 	// Counts moved during the last sample period (kept in every mode, for telemetry); the
 	// chip's own R35H:R34H is computed only in proportional-velocity mode.
-	std::int32_t sample_velocity() const { return sample_vel_; }
-	std::int16_t actual_velocity_register() const { return actual_vel_; }
-	std::int32_t filter_x_prev() const { return x_prev_; }
-	std::int32_t filter_mc_prev() const { return mc_prev_; }
-	const std::vector<event> &events() const { return events_; }
-	unsigned illegal_accesses() const { return illegal_; }
-	unsigned encoder_errors() const { return encoder_errors_; }
-	const hctl1100_params &params() const { return params_; }
+	std::int32_t sample_velocity() const
+	{
+		return sample_vel_;
+	}
+	std::int16_t actual_velocity_register() const
+	{
+		return actual_vel_;
+	}
+	std::int32_t filter_x_prev() const
+	{
+		return x_prev_;
+	}
+	std::int32_t filter_mc_prev() const
+	{
+		return mc_prev_;
+	}
+	const std::vector<event> &events() const
+	{
+		return events_;
+	}
+	unsigned illegal_accesses() const
+	{
+		return illegal_;
+	}
+	unsigned encoder_errors() const
+	{
+		return encoder_errors_;
+	}
+	const hctl1100_params &params() const
+	{
+		return params_;
+	}
 
-private:
-	bool f0() const { return (flags_ & 0x01u) != 0; }
+      private:
+	bool f0() const
+	{
+		return (flags_ & 0x01u) != 0;
+	}
 	void log(const std::string &what);
 	void illegal(const std::string &what);
 	void load_reset_values();
@@ -238,7 +315,7 @@ private:
 	std::int64_t signed_pulse_clocks_ = 0;
 
 	// encoder
-	bool enc_a_ = false, enc_b_ = false;	 // accepted levels
+	bool enc_a_ = false, enc_b_ = false;	   // accepted levels
 	bool enc_in_a_ = false, enc_in_b_ = false; // pin levels
 	std::uint32_t enc_stable_ = 0;
 	bool limit_pin_ = true, stop_pin_ = true;

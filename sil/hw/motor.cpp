@@ -4,9 +4,11 @@
 #include <algorithm>
 #include <cmath>
 
-namespace oa::sil::hw {
+namespace oa::sil::hw
+{
 
-namespace {
+namespace
+{
 using units::two_pi;
 }
 
@@ -56,7 +58,8 @@ void dc_motor::step(double dt_s, double wheel_load_torque_nm)
 	current_ = mag * (v - ke * speed_) / p.resistance_ohm;
 
 	if (imposed_wheel_speed_) {
-		speed_ = std::isfinite(*imposed_wheel_speed_) ? *imposed_wheel_speed_ * p.gear_ratio : 0.0;
+		speed_ = std::isfinite(*imposed_wheel_speed_) ? *imposed_wheel_speed_ * p.gear_ratio
+							      : 0.0;
 		angle_ += speed_ * dt_s;
 		return;
 	}

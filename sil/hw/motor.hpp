@@ -24,7 +24,8 @@
 #include <cstdint>
 #include <optional>
 
-namespace oa::sil::hw {
+namespace oa::sil::hw
+{
 
 // Defaults: the thesis gives only "350 W DC motors", the 5:1 worm gearboxes, 500-line encoders
 // and an 80 kg vehicle (7.3, 7.4). The rest is chosen, not measured: a 24 V supply; Kt = Ke =
@@ -34,23 +35,27 @@ namespace oa::sil::hw {
 // 0.01 N m s/rad for the worm gear's losses. With these the listing's tuning gives the moves
 // the thesis calls "almost critically damped" (sil/README.md lists the benchmark's numbers).
 struct dc_motor_params {
-	double supply_v = 24.0;			      // H-bridge supply
-	double resistance_ohm = 0.3;		      // armature resistance
-	double torque_constant_nm_per_a = 0.15;	      // Kt; the back-EMF constant Ke (V s/rad) equals it
-	double inertia_kg_m2 = 2.7e-3;		      // at the motor shaft, including reflected load
-	double coulomb_friction_nm = 0.3;	      // at the motor shaft
+	double supply_v = 24.0;			// H-bridge supply
+	double resistance_ohm = 0.3;		// armature resistance
+	double torque_constant_nm_per_a = 0.15; // Kt; the back-EMF constant Ke (V s/rad) equals it
+	double inertia_kg_m2 = 2.7e-3;		// at the motor shaft, including reflected load
+	double coulomb_friction_nm = 0.3;	// at the motor shaft
 	double viscous_friction_nm_s_per_rad = 0.01; // at the motor shaft
-	double gear_ratio = 5.0;		      // motor revolutions per wheel revolution
-	int encoder_lines = 500;		      // lines per motor revolution (x4 counts)
+	double gear_ratio = 5.0;		     // motor revolutions per wheel revolution
+	int encoder_lines = 500;		     // lines per motor revolution (x4 counts)
 };
 
-class dc_motor {
-public:
+class dc_motor
+{
+      public:
 	explicit dc_motor(const dc_motor_params &p = {});
 
 	// Average signed duty of the H-bridge, -1..1 (clamped); + drives positive rotation.
 	void set_duty(double duty);
-	double duty() const { return duty_; }
+	double duty() const
+	{
+		return duty_;
+	}
 
 	// Advances the motor by dt_s seconds with @p wheel_load_torque_nm opposing positive wheel
 	// rotation (a torque the world applies at the wheel; 0 when the world simulates nothing).
@@ -58,20 +63,50 @@ public:
 
 	// Makes the wheel turn at @p rad_s whatever the torque (the world owns the motion);
 	// release_wheel_speed() hands the motion back to the motor's own dynamics.
-	void impose_wheel_speed(double rad_s) { imposed_wheel_speed_ = rad_s; }
-	void release_wheel_speed() { imposed_wheel_speed_.reset(); }
+	void impose_wheel_speed(double rad_s)
+	{
+		imposed_wheel_speed_ = rad_s;
+	}
+	void release_wheel_speed()
+	{
+		imposed_wheel_speed_.reset();
+	}
 
-	double shaft_angle_rad() const { return angle_; }
-	double shaft_speed_rad_s() const { return speed_; }
-	double wheel_angle_rad() const { return angle_ / params_.gear_ratio; }
-	double wheel_speed_rad_s() const { return speed_ / params_.gear_ratio; }
-	double current_a() const { return current_; }
+	double shaft_angle_rad() const
+	{
+		return angle_;
+	}
+	double shaft_speed_rad_s() const
+	{
+		return speed_;
+	}
+	double wheel_angle_rad() const
+	{
+		return angle_ / params_.gear_ratio;
+	}
+	double wheel_speed_rad_s() const
+	{
+		return speed_ / params_.gear_ratio;
+	}
+	double current_a() const
+	{
+		return current_;
+	}
 	// Electromagnetic torque at the motor shaft.
-	double motor_torque_nm() const { return current_ * params_.torque_constant_nm_per_a; }
+	double motor_torque_nm() const
+	{
+		return current_ * params_.torque_constant_nm_per_a;
+	}
 	// The drive torque the wheel receives (motor torque times the gear ratio, friction-free).
-	double wheel_drive_torque_nm() const { return motor_torque_nm() * params_.gear_ratio; }
+	double wheel_drive_torque_nm() const
+	{
+		return motor_torque_nm() * params_.gear_ratio;
+	}
 
-	int counts_per_motor_rev() const { return 4 * params_.encoder_lines; }
+	int counts_per_motor_rev() const
+	{
+		return 4 * params_.encoder_lines;
+	}
 	int counts_per_wheel_rev() const
 	{
 		return static_cast<int>(4 * params_.encoder_lines * params_.gear_ratio + 0.5);
@@ -79,10 +114,16 @@ public:
 	// Encoder position: floor(shaft angle / 2 pi * counts per revolution).
 	std::int64_t encoder_counts() const;
 
-	void set_shaft_angle(double rad) { angle_ = rad; }
-	const dc_motor_params &params() const { return params_; }
+	void set_shaft_angle(double rad)
+	{
+		angle_ = rad;
+	}
+	const dc_motor_params &params() const
+	{
+		return params_;
+	}
 
-private:
+      private:
 	dc_motor_params params_;
 	double duty_ = 0.0;
 	double angle_ = 0.0;

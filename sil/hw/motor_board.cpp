@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <cstdlib>
 
-namespace oa::sil::hw {
+namespace oa::sil::hw
+{
 
-namespace {
+namespace
+{
 
 // CHA/CHB levels of quadrature position p (0..3) for an encoder whose channel B leads A when
 // turning positively: 00, 01, 11, 10.
@@ -34,8 +36,9 @@ void levels_of(std::int64_t count, bool &a, bool &b)
 } // namespace
 
 motor_board::motor_board(const motor_board_params &p)
-    : params_(p), pia_(p.pia), chips_{hctl1100(p.chip), hctl1100(p.chip)},
-      motors_{dc_motor(p.motor), dc_motor(p.motor)}
+    : params_(p),
+      pia_(p.pia), chips_{hctl1100(p.chip), hctl1100(p.chip)}, motors_{dc_motor(p.motor),
+								       dc_motor(p.motor)}
 {
 	if (params_.chunk_clocks == 0) {
 		params_.chunk_clocks = 1;
@@ -170,8 +173,8 @@ void motor_board::advance_clock(std::uint64_t clocks)
 {
 	const double clk_hz = static_cast<double>(params_.chip.clock_hz);
 	while (clocks > 0) {
-		const std::uint32_t n =
-			static_cast<std::uint32_t>(std::min<std::uint64_t>(clocks, params_.chunk_clocks));
+		const std::uint32_t n = static_cast<std::uint32_t>(
+		    std::min<std::uint64_t>(clocks, params_.chunk_clocks));
 		for (unsigned i = 0; i < 2; ++i) {
 			if (!params_.simulate_motors) {
 				chips_[i].advance_clock(n);
@@ -179,7 +182,7 @@ void motor_board::advance_clock(std::uint64_t clocks)
 			}
 			feed_and_advance(i, n);
 			const double duty =
-				static_cast<double>(chips_[i].take_signed_pulse_clocks()) / n;
+			    static_cast<double>(chips_[i].take_signed_pulse_clocks()) / n;
 			motors_[i].set_duty(duty);
 			motors_[i].step(n / clk_hz, load_nm_[i]);
 		}

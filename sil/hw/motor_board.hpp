@@ -26,7 +26,8 @@
 #include "hw/motor.hpp"
 #include "hw/pia8255.hpp"
 
-namespace oa::sil::hw {
+namespace oa::sil::hw
+{
 
 // Port C bit of each motor-board line (0..7). Defaults: the listing's contword bits.
 struct board_wiring {
@@ -60,8 +61,9 @@ struct motor_board_params {
 	bool bus_fast_path = true;
 };
 
-class motor_board {
-public:
+class motor_board
+{
+      public:
 	static constexpr unsigned chip_a = 0;
 	static constexpr unsigned chip_b = 1;
 
@@ -78,23 +80,53 @@ public:
 	std::optional<std::uint8_t> host_read(unsigned chip, std::uint8_t reg);
 
 	void advance_clock(std::uint64_t clocks);
-	std::uint64_t clock() const { return chips_[0].clock(); }
+	std::uint64_t clock() const
+	{
+		return chips_[0].clock();
+	}
 
-	hctl1100 &chip(unsigned i) { return chips_[i & 1u]; }
-	const hctl1100 &chip(unsigned i) const { return chips_[i & 1u]; }
-	dc_motor &motor(unsigned i) { return motors_[i & 1u]; }
-	const dc_motor &motor(unsigned i) const { return motors_[i & 1u]; }
-	pia8255 &pia() { return pia_; }
+	hctl1100 &chip(unsigned i)
+	{
+		return chips_[i & 1u];
+	}
+	const hctl1100 &chip(unsigned i) const
+	{
+		return chips_[i & 1u];
+	}
+	dc_motor &motor(unsigned i)
+	{
+		return motors_[i & 1u];
+	}
+	const dc_motor &motor(unsigned i) const
+	{
+		return motors_[i & 1u];
+	}
+	pia8255 &pia()
+	{
+		return pia_;
+	}
 	// Load torque the world applies at wheel i (N m, opposing positive rotation).
-	void set_wheel_load_torque(unsigned i, double nm) { load_nm_[i & 1u] = nm; }
+	void set_wheel_load_torque(unsigned i, double nm)
+	{
+		load_nm_[i & 1u] = nm;
+	}
 	// Times both a chip and the port B buffer (or both chips) drove AD0-7 at once.
-	unsigned bus_contentions() const { return contentions_; }
+	unsigned bus_contentions() const
+	{
+		return contentions_;
+	}
 	// Encoder edges the chip's filter could not have seen (too fast for chunk_clocks) and that
 	// were therefore injected as counts.
-	std::uint64_t encoder_overruns() const { return overruns_; }
+	std::uint64_t encoder_overruns() const
+	{
+		return overruns_;
+	}
 
-private:
-	bool pc_bit(std::uint8_t pc, unsigned bit) const { return ((pc >> (bit & 7u)) & 1u) != 0; }
+      private:
+	bool pc_bit(std::uint8_t pc, unsigned bit) const
+	{
+		return ((pc >> (bit & 7u)) & 1u) != 0;
+	}
 	void update_bus();
 	void drive_chip(unsigned i, const hctl1100::bus_pins &pins);
 	void feed_and_advance(unsigned i, std::uint32_t clocks);

@@ -1,6 +1,7 @@
 #include "hw/pia8255.hpp"
 
-namespace oa::sil::hw {
+namespace oa::sil::hw
+{
 
 pia8255::pia8255(const pia8255_params &p) : params_(p)
 {

@@ -22,7 +22,8 @@
 
 #include <cstdint>
 
-namespace oa::sil::hw {
+namespace oa::sil::hw
+{
 
 struct pia8255_params {
 	// [INF] 82C55A (true): a control-register read returns the last mode word with D7 = 1.
@@ -33,8 +34,9 @@ struct pia8255_params {
 	std::uint8_t undriven_level = 0xFF;
 };
 
-class pia8255 {
-public:
+class pia8255
+{
+      public:
 	enum port : unsigned { port_a = 0, port_b = 1, port_c = 2, control = 3 };
 
 	explicit pia8255(const pia8255_params &p = {});
@@ -55,7 +57,8 @@ public:
 			return params_.undriven_level;
 		}
 		const unsigned out = output_mask(p);
-		return static_cast<std::uint8_t>((latch_[p] & out) | (params_.undriven_level & ~out));
+		return static_cast<std::uint8_t>((latch_[p] & out) |
+						 (params_.undriven_level & ~out));
 	}
 	// Mask of the bits of port @p p that are outputs (1 = output).
 	std::uint8_t output_mask(unsigned p) const
@@ -77,14 +80,29 @@ public:
 	// Stops the board driving port @p p: its input bits float to the undriven level.
 	void release_input_pins(unsigned p);
 
-	std::uint8_t latch(unsigned p) const { return latch_[p & 3u]; }
-	std::uint8_t mode_word() const { return mode_; }
-	unsigned unsupported_mode_words() const { return unsupported_modes_; }
-	unsigned illegal_reads() const { return illegal_reads_; }
+	std::uint8_t latch(unsigned p) const
+	{
+		return latch_[p & 3u];
+	}
+	std::uint8_t mode_word() const
+	{
+		return mode_;
+	}
+	unsigned unsupported_mode_words() const
+	{
+		return unsupported_modes_;
+	}
+	unsigned illegal_reads() const
+	{
+		return illegal_reads_;
+	}
 	// Incremented by every change of a latch or mode: lets a board tell when to re-evaluate.
-	std::uint64_t generation() const { return generation_; }
+	std::uint64_t generation() const
+	{
+		return generation_;
+	}
 
-private:
+      private:
 	pia8255_params params_;
 	std::uint8_t mode_ = 0x9B;
 	std::uint8_t latch_[3] = {0, 0, 0};

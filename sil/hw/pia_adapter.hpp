@@ -9,7 +9,8 @@ extern "C" {
 
 #include "hw/motor_board.hpp"
 
-namespace oa::sil::hw {
+namespace oa::sil::hw
+{
 
 inline void pia_adapter_write(void *ctx, enum oa_pia_port port, std::uint8_t value)
 {

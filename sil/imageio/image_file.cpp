@@ -8,9 +8,11 @@
 #include <memory>
 #include <vector>
 
-namespace oa::sil {
+namespace oa::sil
+{
 
-namespace {
+namespace
+{
 
 std::string extension_of(const std::string &path)
 {
@@ -26,7 +28,10 @@ std::string extension_of(const std::string &path)
 }
 
 struct file_closer {
-	void operator()(std::FILE *f) const { std::fclose(f); }
+	void operator()(std::FILE *f) const
+	{
+		std::fclose(f);
+	}
 };
 using file_ptr = std::unique_ptr<std::FILE, file_closer>;
 
@@ -63,7 +68,7 @@ bool write_png(std::FILE *f, const cv::Mat &img)
 	}
 	png_init_io(png, f);
 	const int ch = img.channels();
-	const int type = ch == 1 ? PNG_COLOR_TYPE_GRAY
+	const int type = ch == 1   ? PNG_COLOR_TYPE_GRAY
 			 : ch == 3 ? PNG_COLOR_TYPE_RGB
 				   : PNG_COLOR_TYPE_RGB_ALPHA;
 	png_set_IHDR(png, info, static_cast<png_uint_32>(img.cols),
@@ -105,7 +110,8 @@ bool write_image_file(const std::string &path, const cv::Mat &img)
 	}
 	const std::string ext = extension_of(path);
 	const bool png = ext == "png";
-	const bool pnm = (ext == "pgm" && img.channels() == 1) || (ext == "ppm" && img.channels() == 3);
+	const bool pnm =
+	    (ext == "pgm" && img.channels() == 1) || (ext == "ppm" && img.channels() == 3);
 	if (!png && !pnm) {
 		return false;
 	}

@@ -8,7 +8,8 @@
 
 #include <string>
 
-namespace oa::sil {
+namespace oa::sil
+{
 
 // Writes @p img (8-bit, 1 channel grey, 3 channels BGR or 4 channels BGRA, as cv::imwrite
 // takes them) to @p path, the format chosen by the extension: .png, .pgm (grey), .ppm (BGR).

@@ -7,8 +7,10 @@
 #include <fstream>
 #include <iterator>
 
-namespace oa::sil {
-namespace {
+namespace oa::sil
+{
+namespace
+{
 
 constexpr std::size_t pixel_count = static_cast<std::size_t>(frame_width_px) * frame_height_px;
 
@@ -21,9 +23,14 @@ bool is_space(std::uint8_t c)
 class header_reader
 {
       public:
-	header_reader(const std::uint8_t *data, std::size_t size) : data_(data), size_(size) {}
+	header_reader(const std::uint8_t *data, std::size_t size) : data_(data), size_(size)
+	{
+	}
 
-	std::size_t pos() const { return pos_; }
+	std::size_t pos() const
+	{
+		return pos_;
+	}
 
 	void skip_space_and_comments()
 	{
@@ -54,7 +61,8 @@ class header_reader
 		int digits = 0;
 		while (pos_ < size_ && data_[pos_] >= '0' && data_[pos_] <= '9') {
 			if (++digits > 9) {
-				throw pgm_error(std::string("bad header: ") + what + " is too large");
+				throw pgm_error(std::string("bad header: ") + what +
+						" is too large");
 			}
 			v = v * 10u + static_cast<unsigned long>(data_[pos_] - '0');
 			pos_++;

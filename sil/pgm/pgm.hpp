@@ -14,7 +14,8 @@
 #include <string>
 #include <vector>
 
-namespace oa::sil {
+namespace oa::sil
+{
 
 // Bad PGM input; what() is one line without a trailing newline.
 struct pgm_error : std::runtime_error {

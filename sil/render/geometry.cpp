@@ -4,9 +4,11 @@
 #include <algorithm>
 #include <limits>
 
-namespace oa::sil::render_geom {
+namespace oa::sil::render_geom
+{
 
-namespace {
+namespace
+{
 
 constexpr double deg = units::pi / 180.0;
 
@@ -159,7 +161,7 @@ ray unit_geometry::camera_ray(double u, double v) const
 }
 
 std::optional<std::array<double, 2>> unit_geometry::projector_pixel(vec3 p, int width,
-								   int height) const
+								    int height) const
 {
 	const vec3 d = to_vehicle(p - proj_);
 	const double a = dot(d, p_fwd_);

@@ -12,16 +12,32 @@
 #include <cmath>
 #include <optional>
 
-namespace oa::sil::render_geom {
+namespace oa::sil::render_geom
+{
 
 struct vec3 {
 	double x = 0.0, y = 0.0, z = 0.0;
 };
-inline vec3 operator+(vec3 a, vec3 b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
-inline vec3 operator-(vec3 a, vec3 b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
-inline vec3 operator*(double k, vec3 a) { return {k * a.x, k * a.y, k * a.z}; }
-inline double dot(vec3 a, vec3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-inline double norm(vec3 a) { return std::sqrt(dot(a, a)); }
+inline vec3 operator+(vec3 a, vec3 b)
+{
+	return {a.x + b.x, a.y + b.y, a.z + b.z};
+}
+inline vec3 operator-(vec3 a, vec3 b)
+{
+	return {a.x - b.x, a.y - b.y, a.z - b.z};
+}
+inline vec3 operator*(double k, vec3 a)
+{
+	return {k * a.x, k * a.y, k * a.z};
+}
+inline double dot(vec3 a, vec3 b)
+{
+	return a.x * b.x + a.y * b.y + a.z * b.z;
+}
+inline double norm(vec3 a)
+{
+	return std::sqrt(dot(a, a));
+}
 inline vec3 unit(vec3 a)
 {
 	const double n = norm(a);
@@ -39,26 +55,39 @@ enum class hit_kind { none, floor, side, top };
 
 struct hit {
 	hit_kind kind = hit_kind::none;
-	double t_m = 0.0; // distance along the ray
-	vec3 p;		  // the point
-	vec3 n;		  // unit normal, facing the ray
-	int index = -1;	  // solid index (side, top) or marking index (floor, -1: bare floor)
+	double t_m = 0.0;      // distance along the ray
+	vec3 p;		       // the point
+	vec3 n;		       // unit normal, facing the ray
+	int index = -1;	       // solid index (side, top) or marking index (floor, -1: bare floor)
 	double face_s_m = 0.0; // side: distance along the footprint's perimeter from vertex 0
 };
 
 // The pinhole model of one unit mounted on a vehicle at a pose.
-class unit_geometry {
-public:
+class unit_geometry
+{
+      public:
 	explicit unit_geometry(const optics &o);
 
 	void set_pose(const pose2d &pose);
 
 	// Camera focal lengths, pixels.
-	double fx() const { return fx_; }
-	double fy() const { return fy_; }
+	double fx() const
+	{
+		return fx_;
+	}
+	double fy() const
+	{
+		return fy_;
+	}
 
-	vec3 camera_pos() const { return cam_; }
-	vec3 projector_pos() const { return proj_; }
+	vec3 camera_pos() const
+	{
+		return cam_;
+	}
+	vec3 projector_pos() const
+	{
+		return proj_;
+	}
 
 	// The camera ray through image point (u, v) (pixel units, continuous: pixel centres at
 	// integer + 0.5).
@@ -68,9 +97,12 @@ public:
 	// same convention) if p is inside its frustum, otherwise nothing. width/height: the mask.
 	std::optional<std::array<double, 2>> projector_pixel(vec3 p, int width, int height) const;
 
-	const optics &cfg() const { return o_; }
+	const optics &cfg() const
+	{
+		return o_;
+	}
 
-private:
+      private:
 	optics o_;
 	double fx_, fy_, fxp_, fyp_;
 	double cos_h_ = 1.0, sin_h_ = 0.0;

@@ -5,9 +5,11 @@
 
 #include <stdexcept>
 
-namespace oa::sil {
+namespace oa::sil
+{
 
-namespace {
+namespace
+{
 
 const cv::Scalar black(0, 0, 0);
 const cv::Scalar grey(150, 150, 150);
@@ -30,7 +32,8 @@ int col_x(double c)
 
 int grey_y(double g)
 {
-	return margin_t + static_cast<int>((255.0 - g) * (panel_h - margin_t - margin_b) / 255.0 + 0.5);
+	return margin_t +
+	       static_cast<int>((255.0 - g) * (panel_h - margin_t - margin_b) / 255.0 + 0.5);
 }
 
 void axes(cv::Mat &p, const std::string &label)
@@ -43,7 +46,8 @@ void axes(cv::Mat &p, const std::string &label)
 			    cv::FONT_HERSHEY_PLAIN, 0.9, black);
 	}
 	for (int g : {0, 128, 255}) {
-		cv::line(p, cv::Point(col_x(0), grey_y(g)), cv::Point(col_x(255), grey_y(g)), light);
+		cv::line(p, cv::Point(col_x(0), grey_y(g)), cv::Point(col_x(255), grey_y(g)),
+			 light);
 		cv::putText(p, std::to_string(g), cv::Point(8, grey_y(g) + 4),
 			    cv::FONT_HERSHEY_PLAIN, 0.9, black);
 	}

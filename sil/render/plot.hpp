@@ -12,14 +12,15 @@
 #include <string>
 #include <vector>
 
-namespace oa::sil {
+namespace oa::sil
+{
 
 // The firmware's view of one frame (filled from struct oa_vision_result by the caller).
 struct scan_signals {
 	std::array<std::uint8_t, frame_width_px> average{};
 	std::array<std::uint8_t, frame_width_px> filtered{};
 	std::array<std::uint8_t, frame_width_px> turning{}; // 0 none, 1 minimum, 2 maximum
-	std::vector<int> codes;				     // columns
+	std::vector<int> codes;				    // columns
 	bool left = false, centre = false, right = false, detected = false;
 };
 

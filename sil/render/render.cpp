@@ -14,11 +14,13 @@
 #include <map>
 #include <stdexcept>
 
-namespace oa::sil {
+namespace oa::sil
+{
 
 using namespace render_geom;
 
-namespace {
+namespace
+{
 
 const std::map<std::string, material_props> &materials()
 {
@@ -26,10 +28,10 @@ const std::map<std::string, material_props> &materials()
 	// shiny ones. matt_black is the thesis' lustreless radiator part (about 3 %), gloss_white
 	// its gloss white board.
 	static const std::map<std::string, material_props> m = {
-		{"matt_black", {0.03, 0.0, 1.0}}, {"cardboard", {0.45, 0.0, 1.0}},
-		{"wood", {0.35, 0.02, 5.0}},	  {"steel", {0.45, 0.35, 12.0}},
-		{"copper", {0.40, 0.30, 10.0}},	  {"plastic", {0.55, 0.08, 20.0}},
-		{"painted", {0.60, 0.04, 15.0}},  {"gloss_white", {0.85, 0.50, 40.0}},
+	    {"matt_black", {0.03, 0.0, 1.0}}, {"cardboard", {0.45, 0.0, 1.0}},
+	    {"wood", {0.35, 0.02, 5.0}},      {"steel", {0.45, 0.35, 12.0}},
+	    {"copper", {0.40, 0.30, 10.0}},   {"plastic", {0.55, 0.08, 20.0}},
+	    {"painted", {0.60, 0.04, 15.0}},  {"gloss_white", {0.85, 0.50, 40.0}},
 	};
 	return m;
 }
@@ -135,7 +137,7 @@ struct rendered_camera::impl {
 	double last_mean = 0.0;
 
 	impl(const optics &o_, const render_params &p_, std::uint64_t seed_)
-		: o(o_), p(p_), seed(seed_), geom(o_)
+	    : o(o_), p(p_), seed(seed_), geom(o_)
 	{
 		validate();
 		period_px = compute_mask_period();
@@ -171,11 +173,11 @@ struct rendered_camera::impl {
 			if (ph < 0.0) {
 				ph += 1.0;
 			}
-			const bool bright = ph < p.mask_bar_frac ||
-					    (ph >= p.mask_bar_frac + p.mask_gap_frac &&
-					     ph < 2.0 * p.mask_bar_frac + p.mask_gap_frac);
+			const bool bright =
+			    ph < p.mask_bar_frac || (ph >= p.mask_bar_frac + p.mask_gap_frac &&
+						     ph < 2.0 * p.mask_bar_frac + p.mask_gap_frac);
 			hi.at<float>(0, i) =
-				bright ? 1.0f : static_cast<float>(p.mask_dark_transmission);
+			    bright ? 1.0f : static_cast<float>(p.mask_dark_transmission);
 		}
 		cv::Mat row;
 		cv::resize(hi, row, cv::Size(w, 1), 0, 0, cv::INTER_AREA);
@@ -234,9 +236,9 @@ struct rendered_camera::impl {
 			const int c = std::clamp(static_cast<int>(s / text_tex_w_m * text_tex.cols),
 						 0, text_tex.cols - 1);
 			// Texture row 0 is the top of a tile.
-			const int r = std::clamp(
-				static_cast<int>((1.0 - z / text_tex_h_m) * text_tex.rows), 0,
-				text_tex.rows - 1);
+			const int r =
+			    std::clamp(static_cast<int>((1.0 - z / text_tex_h_m) * text_tex.rows),
+				       0, text_tex.rows - 1);
 			return 1.0 - 0.92 * text_tex.at<float>(r, c);
 		}
 		return 1.0;
@@ -290,7 +292,8 @@ struct rendered_camera::impl {
 			const double d2 = dot(to_p, to_p);
 			l = (1.0 / std::sqrt(d2)) * to_p;
 			if (dot(h.n, l) > 0.0 && !occluded(fs.ps, pp, h.p)) {
-				e_proj = p.projector_irradiance_1m * mask_at((*px)[0], (*px)[1]) / d2;
+				e_proj =
+				    p.projector_irradiance_1m * mask_at((*px)[0], (*px)[1]) / d2;
 			}
 		}
 		const double cos_i = e_proj > 0.0 ? dot(h.n, l) : 0.0;
@@ -302,7 +305,8 @@ struct rendered_camera::impl {
 			out += mp.specular * e_proj * std::pow(c, mp.specular_exponent);
 		}
 		if (mirror && depth == 0) {
-			// Spilt liquid: a film that mirrors the scene, Fresnel-weighted (water, F0 2 %).
+			// Spilt liquid: a film that mirrors the scene, Fresnel-weighted (water, F0
+			// 2 %).
 			const double fr = schlick(-r.dir.z, 0.02);
 			ray rr{h.p, {r.dir.x, r.dir.y, -r.dir.z}};
 			rr.origin.z = 1e-7;
@@ -329,9 +333,8 @@ struct rendered_camera::impl {
 		const double mean_rad = sum / n;
 		if (!started) {
 			started = true;
-			gain = p.iris_start_settled
-				       ? p.iris_target_grey / std::max(mean_rad, 1e-9)
-				       : p.iris_initial_gain;
+			gain = p.iris_start_settled ? p.iris_target_grey / std::max(mean_rad, 1e-9)
+						    : p.iris_initial_gain;
 			gain = std::clamp(gain, p.iris_gain_min, p.iris_gain_max);
 		} else if (t_s > last_t_s) {
 			const double tau = p.iris_settle_s / 4.0;
@@ -367,7 +370,7 @@ struct rendered_camera::impl {
 		std::uint8_t *dst = out.row(v);
 		for (int u = 0; u < frame_width_px; ++u) {
 			const std::uint64_t key =
-				mix64(frame_key ^ static_cast<std::uint64_t>(v * frame_width_px + u));
+			    mix64(frame_key ^ static_cast<std::uint64_t>(v * frame_width_px + u));
 			const double g = gain * row.at<double>(0, u) + p.noise_grey * gauss(key);
 			dst[u] = static_cast<std::uint8_t>(std::clamp(std::lround(g), 0L, 255L));
 		}
@@ -375,7 +378,7 @@ struct rendered_camera::impl {
 };
 
 rendered_camera::rendered_camera(const optics &o, const render_params &p, std::uint64_t seed)
-	: d_(std::make_unique<impl>(o, p, seed))
+    : d_(std::make_unique<impl>(o, p, seed))
 {
 }
 

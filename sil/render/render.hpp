@@ -20,7 +20,8 @@
 #include <memory>
 #include <string>
 
-namespace oa::sil {
+namespace oa::sil
+{
 
 struct render_params {
 	// Light.
@@ -32,8 +33,8 @@ struct render_params {
 	// (thesis figure 3.4.8). Fractions of one period; the rest of the period is the wide gap.
 	int projector_width_px = 1024;
 	int projector_height_px = 256;
-	double mask_bar_frac = 0.1875;	 // each bright bar (3 px of a 16 px period)
-	double mask_gap_frac = 0.1875;	 // the narrow dark gap between the two bars
+	double mask_bar_frac = 0.1875;	      // each bright bar (3 px of a 16 px period)
+	double mask_gap_frac = 0.1875;	      // the narrow dark gap between the two bars
 	double mask_dark_transmission = 0.03; // the dark parts of the slide are not opaque
 	double projector_blur_px = 1.0;	      // defocus of the projector, mask pixels (sigma)
 	// Distance (m, from the camera) of the face square to the view at which the code period
@@ -41,26 +42,26 @@ struct render_params {
 	double period_reference_m = 1.0;
 
 	// Camera.
-	int supersample = 2;	      // sub-rays per pixel along each axis (box filtered)
-	double optics_blur_px = 0.6;  // horizontal lens blur, camera pixels (sigma); 0 for none
-	double noise_grey = 1.5;      // sensor noise, grey levels (standard deviation)
+	int supersample = 2;		// sub-rays per pixel along each axis (box filtered)
+	double optics_blur_px = 0.6;	// horizontal lens blur, camera pixels (sigma); 0 for none
+	double noise_grey = 1.5;	// sensor noise, grey levels (standard deviation)
 	double iris_target_grey = 80.0; // the mean grey the auto-iris holds
-	double iris_settle_s = 0.25;  // auto-iris: a 30x light step settles within 5 % (9.2)
-	double iris_gain_min = 1.0;   // grey levels per unit radiance, fully closed
-	double iris_gain_max = 4000.0; // fully open (darkness)
+	double iris_settle_s = 0.25;	// auto-iris: a 30x light step settles within 5 % (9.2)
+	double iris_gain_min = 1.0;	// grey levels per unit radiance, fully closed
+	double iris_gain_max = 4000.0;	// fully open (darkness)
 	bool iris_start_settled = true; // the first frame is rendered at the settled exposure
 	double iris_initial_gain = 4000.0; // used when iris_start_settled is false
 
 	// Textures (DESIGN.md section 5: none, uniform_bars, text).
-	double bars_period_m = 0.04;  // uniform_bars: one bright + one dark bar
-	double bars_contrast = 0.8;   // dark bar albedo = (1 - contrast) * bright
-	double text_height_m = 0.05;  // printed text: cap height
+	double bars_period_m = 0.04; // uniform_bars: one bright + one dark bar
+	double bars_contrast = 0.8;  // dark bar albedo = (1 - contrast) * bright
+	double text_height_m = 0.05; // printed text: cap height
 };
 
 // Optical properties of a material of DESIGN.md section 5.
 struct material_props {
-	double albedo = 0.5;	       // Lambertian reflectance, 0..1
-	double specular = 0.0;	       // Phong lobe weight (0: none)
+	double albedo = 0.5;		// Lambertian reflectance, 0..1
+	double specular = 0.0;		// Phong lobe weight (0: none)
 	double specular_exponent = 1.0; // Phong lobe sharpness
 };
 
@@ -76,8 +77,9 @@ double code_mask_period_px(const optics &o, const render_params &p);
 
 // The renderer, as the harness's camera (sil/camera/camera.hpp). Use make_rendered_camera()
 // unless the extra read-outs are needed.
-class rendered_camera : public camera {
-public:
+class rendered_camera : public camera
+{
+      public:
 	rendered_camera(const optics &o, const render_params &p, std::uint64_t seed);
 	~rendered_camera() override;
 	rendered_camera(const rendered_camera &) = delete;
@@ -97,7 +99,7 @@ public:
 	// std::runtime_error if it cannot be written.
 	void write_mask(const std::string &path) const;
 
-private:
+      private:
 	struct impl;
 	std::unique_ptr<impl> d_;
 };

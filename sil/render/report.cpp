@@ -9,11 +9,13 @@
 #include <limits>
 #include <vector>
 
-namespace oa::sil {
+namespace oa::sil
+{
 
 using namespace render_geom;
 
-namespace {
+namespace
+{
 
 constexpr double rad_to_deg = 180.0 / units::pi;
 
@@ -84,9 +86,8 @@ geometry_report compute_geometry_report(const optics &o, const render_params &p)
 	bool in = false;
 	for (double d = 0.0; d < 10.0; d += 0.001) {
 		const vec3 pt{o.mount_x_m + d, 0.0, 0.0};
-		const bool lit = g.projector_pixel(pt, p.projector_width_px,
-						   p.projector_height_px)
-					 .has_value();
+		const bool lit =
+		    g.projector_pixel(pt, p.projector_width_px, p.projector_height_px).has_value();
 		if (lit && !in) {
 			rep.floor_lit.from_m = d;
 			in = true;
@@ -168,10 +169,11 @@ std::string format_geometry_report(const geometry_report &r)
 	std::string s;
 	char b[512];
 	auto line = [&](const char *text) { s += text; };
-	std::snprintf(b, sizeof b,
-		      "camera     %.3f m above the floor, pitch %+.1f deg, %.1f x %.1f deg, %d x %d px\n",
-		      o.camera_z_m, o.camera_pitch_deg, o.camera_hfov_deg, o.camera_vfov_deg,
-		      frame_width_px, frame_height_px);
+	std::snprintf(
+	    b, sizeof b,
+	    "camera     %.3f m above the floor, pitch %+.1f deg, %.1f x %.1f deg, %d x %d px\n",
+	    o.camera_z_m, o.camera_pitch_deg, o.camera_hfov_deg, o.camera_vfov_deg, frame_width_px,
+	    frame_height_px);
 	line(b);
 	std::snprintf(b, sizeof b,
 		      "projector  %.3f m above the floor, pitch %+.1f deg, %.1f x %.1f deg, code "
@@ -188,17 +190,18 @@ std::string format_geometry_report(const geometry_report &r)
 	std::snprintf(b, sizeof b, "floor lit  from %.2f to %.2f m ahead of the camera\n",
 		      r.floor_lit.from_m, r.floor_lit.to_m);
 	line(b);
-	std::snprintf(b, sizeof b,
-		      "bare floor shows the code in the letterbox: %s (%d of %d letterbox pixels lit)\n",
-		      r.bare_floor_shows_code() ? "YES - flat things would be seen as obstacles"
-						: "no",
-		      r.floor_lit_pixels, r.letterbox_pixels);
+	std::snprintf(
+	    b, sizeof b,
+	    "bare floor shows the code in the letterbox: %s (%d of %d letterbox pixels lit)\n",
+	    r.bare_floor_shows_code() ? "YES - flat things would be seen as obstacles" : "no",
+	    r.floor_lit_pixels, r.letterbox_pixels);
 	line(b);
 	if (r.band_all_rows) {
-		std::snprintf(b, sizeof b,
-			      "detection  a tall obstacle lights all %d letterbox rows from %.2f to "
-			      "%.2f m",
-			      o.letterbox_rows, r.band_all_rows->from_m, r.band_all_rows->to_m);
+		std::snprintf(
+		    b, sizeof b,
+		    "detection  a tall obstacle lights all %d letterbox rows from %.2f to "
+		    "%.2f m",
+		    o.letterbox_rows, r.band_all_rows->from_m, r.band_all_rows->to_m);
 		line(b);
 	} else {
 		line("detection  a tall obstacle never lights all the letterbox rows");

@@ -10,7 +10,8 @@
 #include <optional>
 #include <string>
 
-namespace oa::sil {
+namespace oa::sil
+{
 
 struct range_m {
 	double from_m = 0.0;
@@ -19,7 +20,8 @@ struct range_m {
 
 struct geometry_report {
 	optics o;
-	// Letterbox rows at the centre column: angle below horizontal, degrees (top row, bottom row).
+	// Letterbox rows at the centre column: angle below horizontal, degrees (top row, bottom
+	// row).
 	double top_row_down_deg = 0.0;
 	double bottom_row_down_deg = 0.0;
 	// Where the letterbox rows meet the bare floor (bottom row .. top row); to_m is infinite
@@ -30,7 +32,10 @@ struct geometry_report {
 	// Letterbox pixels (every column and row) that see lit bare floor, and how many there are.
 	int floor_lit_pixels = 0;
 	int letterbox_pixels = 0;
-	bool bare_floor_shows_code() const { return floor_lit_pixels > 0; }
+	bool bare_floor_shows_code() const
+	{
+		return floor_lit_pixels > 0;
+	}
 	// A tall face square to the view: distances at which the code lights every letterbox row,
 	// and at least one of them (nullopt: never).
 	std::optional<range_m> band_all_rows;

@@ -6,9 +6,11 @@
 #include <sstream>
 #include <vector>
 
-namespace oa::sil {
+namespace oa::sil
+{
 
-namespace {
+namespace
+{
 
 // One settable field: its name, range (lo < v <= hi when lo_open, else lo <= v <= hi), whether
 // it must be an integer, and how to set it.
@@ -46,8 +48,8 @@ void apply(T &target, const override_map &m, const std::vector<field<T>> &fields
 		const double v = kv.second;
 		const bool low_ok = f->lo_open ? v > f->lo : v >= f->lo;
 		if (!std::isfinite(v) || !low_ok || v > f->hi) {
-			msg << "must be " << (f->lo_open ? "> " : ">= ") << f->lo << " and <= " << f->hi
-			    << ", got " << v;
+			msg << "must be " << (f->lo_open ? "> " : ">= ") << f->lo
+			    << " and <= " << f->hi << ", got " << v;
 			throw scenario_error(msg.str());
 		}
 		if (f->integer && v != std::floor(v)) {
@@ -61,9 +63,9 @@ void apply(T &target, const override_map &m, const std::vector<field<T>> &fields
 #define OA_FIELD(T, member, lo, hi, lo_open, integer, doc)                                         \
 	field<T>                                                                                   \
 	{                                                                                          \
-		#member, lo, hi, lo_open, integer,                                                 \
+#member, lo, hi, lo_open, integer,                                                 \
 			[](T &t, double v) { t.member = static_cast<decltype(t.member)>(v); },     \
-			[](const T &t) { return static_cast<double>(t.member); }, doc              \
+			[](const T &t) { return static_cast<double>(t.member); }, doc               \
 	}
 
 template <class T> std::vector<override_field_info> infos(const std::vector<field<T>> &fields)
@@ -79,30 +81,29 @@ template <class T> std::vector<override_field_info> infos(const std::vector<fiel
 const std::vector<field<optics>> &optics_fields()
 {
 	static const std::vector<field<optics>> fields = {
-		OA_FIELD(optics, mount_x_m, 0.0, 2.0, false, false,
-			 "camera and projector ahead of the vehicle centre, m"),
-		OA_FIELD(optics, camera_z_m, 0.0, 2.0, true, false,
-			 "camera height above the floor, m"),
-		OA_FIELD(optics, camera_pitch_deg, -45.0, 45.0, false, false,
-			 "camera pitch, degrees, positive up"),
-		OA_FIELD(optics, camera_hfov_deg, 5.0, 120.0, true, false,
-			 "camera horizontal field of view, degrees"),
-		OA_FIELD(optics, camera_vfov_deg, 5.0, 120.0, true, false,
-			 "camera vertical field of view, degrees"),
-		OA_FIELD(optics, projector_z_m, 0.0, 3.0, true, false,
-			 "projector height above the floor (above the camera), m"),
-		OA_FIELD(optics, projector_pitch_deg, -89.0, 0.0, false, false,
-			 "projector pitch, degrees, negative down"),
-		OA_FIELD(optics, projector_vfov_deg, 1.0, 90.0, true, false,
-			 "projector vertical beam angle, degrees"),
-		OA_FIELD(optics, projector_hfov_deg, 5.0, 120.0, true, false,
-			 "projector horizontal beam angle, degrees"),
-		OA_FIELD(optics, letterbox_row0, 0.0, 255.0, false, true,
-			 "first frame row the firmware reads, px"),
-		OA_FIELD(optics, letterbox_rows, 1.0, 256.0, false, true,
-			 "letterbox rows the firmware reads, px"),
-		OA_FIELD(optics, code_period_px, 2.0, 64.0, true, false,
-			 "code period in the image at the detection range, px"),
+	    OA_FIELD(optics, mount_x_m, 0.0, 2.0, false, false,
+		     "camera and projector ahead of the vehicle centre, m"),
+	    OA_FIELD(optics, camera_z_m, 0.0, 2.0, true, false, "camera height above the floor, m"),
+	    OA_FIELD(optics, camera_pitch_deg, -45.0, 45.0, false, false,
+		     "camera pitch, degrees, positive up"),
+	    OA_FIELD(optics, camera_hfov_deg, 5.0, 120.0, true, false,
+		     "camera horizontal field of view, degrees"),
+	    OA_FIELD(optics, camera_vfov_deg, 5.0, 120.0, true, false,
+		     "camera vertical field of view, degrees"),
+	    OA_FIELD(optics, projector_z_m, 0.0, 3.0, true, false,
+		     "projector height above the floor (above the camera), m"),
+	    OA_FIELD(optics, projector_pitch_deg, -89.0, 0.0, false, false,
+		     "projector pitch, degrees, negative down"),
+	    OA_FIELD(optics, projector_vfov_deg, 1.0, 90.0, true, false,
+		     "projector vertical beam angle, degrees"),
+	    OA_FIELD(optics, projector_hfov_deg, 5.0, 120.0, true, false,
+		     "projector horizontal beam angle, degrees"),
+	    OA_FIELD(optics, letterbox_row0, 0.0, 255.0, false, true,
+		     "first frame row the firmware reads, px"),
+	    OA_FIELD(optics, letterbox_rows, 1.0, 256.0, false, true,
+		     "letterbox rows the firmware reads, px"),
+	    OA_FIELD(optics, code_period_px, 2.0, 64.0, true, false,
+		     "code period in the image at the detection range, px"),
 	};
 	return fields;
 }
@@ -128,56 +129,56 @@ optics scenario_optics(const scenario &sc)
 	return o;
 }
 
-namespace {
+namespace
+{
 
 const std::vector<field<render_params>> &render_fields()
 {
 	using R = render_params;
 	static const std::vector<field<R>> fields = {
-		OA_FIELD(R, ambient, 0.0, 100.0, false, false,
-			 "ambient irradiance, relative units"),
-		OA_FIELD(R, projector_irradiance_1m, 0.0, 1000.0, false, false,
-			 "projector irradiance at 1 m, clear mask, square to the beam, relative units"),
-		OA_FIELD(R, background_albedo, 0.0, 1.0, false, false,
-			 "what a ray that hits nothing sees (far walls), albedo 0..1"),
-		OA_FIELD(R, projector_width_px, 16.0, 8192.0, false, true,
-			 "projector mask width, mask px"),
-		OA_FIELD(R, projector_height_px, 2.0, 4096.0, false, true,
-			 "projector mask height, mask px"),
-		OA_FIELD(R, mask_bar_frac, 0.0, 0.45, true, false,
-			 "each bright bar of the code, fraction of a period"),
-		OA_FIELD(R, mask_gap_frac, 0.0, 0.45, true, false,
-			 "narrow dark gap between the two bars, fraction of a period"),
-		OA_FIELD(R, mask_dark_transmission, 0.0, 1.0, false, false,
-			 "transmission of the dark parts of the slide, 0..1"),
-		OA_FIELD(R, projector_blur_px, 0.0, 20.0, false, false,
-			 "projector defocus (sigma), mask px"),
-		OA_FIELD(R, period_reference_m, 0.1, 5.0, false, false,
-			 "distance at which the code period is code_period_px in the image, m"),
-		OA_FIELD(R, supersample, 1.0, 8.0, false, true,
-			 "sub-rays per pixel along each axis (box filtered), count"),
-		OA_FIELD(R, optics_blur_px, 0.0, 10.0, false, false,
-			 "horizontal lens blur (sigma), camera px; 0 for none"),
-		OA_FIELD(R, noise_grey, 0.0, 50.0, false, false,
-			 "sensor noise (standard deviation), grey levels"),
-		OA_FIELD(R, iris_target_grey, 0.0, 255.0, true, false,
-			 "mean grey the auto-iris holds, grey levels"),
-		OA_FIELD(R, iris_settle_s, 0.0, 10.0, true, false,
-			 "auto-iris settling time (30x light step to 5 %), s"),
-		OA_FIELD(R, iris_gain_min, 0.0, 1e6, true, false,
-			 "auto-iris gain fully closed, grey levels per unit radiance"),
-		OA_FIELD(R, iris_gain_max, 0.0, 1e6, true, false,
-			 "auto-iris gain fully open (darkness), grey levels per unit radiance"),
-		OA_FIELD(R, iris_start_settled, 0.0, 1.0, false, true,
-			 "1: the first frame at the settled exposure, 0: at iris_initial_gain, bool"),
-		OA_FIELD(R, iris_initial_gain, 0.0, 1e6, true, false,
-			 "auto-iris gain of the first frame when not settled, grey levels per unit radiance"),
-		OA_FIELD(R, bars_period_m, 0.001, 1.0, false, false,
-			 "uniform_bars texture: one bright + one dark bar, m"),
-		OA_FIELD(R, bars_contrast, 0.0, 1.0, false, false,
-			 "uniform_bars: dark bar albedo = (1 - contrast) * bright, 0..1"),
-		OA_FIELD(R, text_height_m, 0.005, 1.0, false, false,
-			 "text texture: cap height, m"),
+	    OA_FIELD(R, ambient, 0.0, 100.0, false, false, "ambient irradiance, relative units"),
+	    OA_FIELD(R, projector_irradiance_1m, 0.0, 1000.0, false, false,
+		     "projector irradiance at 1 m, clear mask, square to the beam, relative units"),
+	    OA_FIELD(R, background_albedo, 0.0, 1.0, false, false,
+		     "what a ray that hits nothing sees (far walls), albedo 0..1"),
+	    OA_FIELD(R, projector_width_px, 16.0, 8192.0, false, true,
+		     "projector mask width, mask px"),
+	    OA_FIELD(R, projector_height_px, 2.0, 4096.0, false, true,
+		     "projector mask height, mask px"),
+	    OA_FIELD(R, mask_bar_frac, 0.0, 0.45, true, false,
+		     "each bright bar of the code, fraction of a period"),
+	    OA_FIELD(R, mask_gap_frac, 0.0, 0.45, true, false,
+		     "narrow dark gap between the two bars, fraction of a period"),
+	    OA_FIELD(R, mask_dark_transmission, 0.0, 1.0, false, false,
+		     "transmission of the dark parts of the slide, 0..1"),
+	    OA_FIELD(R, projector_blur_px, 0.0, 20.0, false, false,
+		     "projector defocus (sigma), mask px"),
+	    OA_FIELD(R, period_reference_m, 0.1, 5.0, false, false,
+		     "distance at which the code period is code_period_px in the image, m"),
+	    OA_FIELD(R, supersample, 1.0, 8.0, false, true,
+		     "sub-rays per pixel along each axis (box filtered), count"),
+	    OA_FIELD(R, optics_blur_px, 0.0, 10.0, false, false,
+		     "horizontal lens blur (sigma), camera px; 0 for none"),
+	    OA_FIELD(R, noise_grey, 0.0, 50.0, false, false,
+		     "sensor noise (standard deviation), grey levels"),
+	    OA_FIELD(R, iris_target_grey, 0.0, 255.0, true, false,
+		     "mean grey the auto-iris holds, grey levels"),
+	    OA_FIELD(R, iris_settle_s, 0.0, 10.0, true, false,
+		     "auto-iris settling time (30x light step to 5 %), s"),
+	    OA_FIELD(R, iris_gain_min, 0.0, 1e6, true, false,
+		     "auto-iris gain fully closed, grey levels per unit radiance"),
+	    OA_FIELD(R, iris_gain_max, 0.0, 1e6, true, false,
+		     "auto-iris gain fully open (darkness), grey levels per unit radiance"),
+	    OA_FIELD(R, iris_start_settled, 0.0, 1.0, false, true,
+		     "1: the first frame at the settled exposure, 0: at iris_initial_gain, bool"),
+	    OA_FIELD(R, iris_initial_gain, 0.0, 1e6, true, false,
+		     "auto-iris gain of the first frame when not settled, grey levels per unit "
+		     "radiance"),
+	    OA_FIELD(R, bars_period_m, 0.001, 1.0, false, false,
+		     "uniform_bars texture: one bright + one dark bar, m"),
+	    OA_FIELD(R, bars_contrast, 0.0, 1.0, false, false,
+		     "uniform_bars: dark bar albedo = (1 - contrast) * bright, 0..1"),
+	    OA_FIELD(R, text_height_m, 0.005, 1.0, false, false, "text texture: cap height, m"),
 	};
 	return fields;
 }
@@ -200,7 +201,8 @@ render_params scenario_render_params(const scenario &sc)
 				     ": overrides.render.iris_gain_max: must be >= iris_gain_min");
 	}
 	if (2.0 * p.mask_bar_frac + p.mask_gap_frac >= 1.0) {
-		throw scenario_error(sc.source + ": overrides.render.mask_gap_frac: two bars and the gap must "
+		throw scenario_error(sc.source +
+				     ": overrides.render.mask_gap_frac: two bars and the gap must "
 				     "leave room for the wide gap (2 bar + gap < 1)");
 	}
 	return p;

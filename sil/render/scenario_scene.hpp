@@ -11,7 +11,8 @@
 #include <string>
 #include <vector>
 
-namespace oa::sil {
+namespace oa::sil
+{
 
 // scenario_scene(sc, t_s): scenario/scene.hpp.
 

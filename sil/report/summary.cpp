@@ -6,8 +6,10 @@
 #include <fstream>
 #include <sstream>
 
-namespace oa::sil {
-namespace {
+namespace oa::sil
+{
+namespace
+{
 
 using ojson = nlohmann::ordered_json;
 
@@ -64,7 +66,8 @@ nlohmann::ordered_json summary_json(const run_result &r)
 	j["sim_time_s"] = round_to(r.sim_time_s, us);
 	ojson ev = ojson::array();
 	for (const auto &e : r.events) {
-		ev.push_back({{"t_s", round_to(e.t_s, us)}, {"kind", e.kind}, {"detail", e.detail}});
+		ev.push_back(
+		    {{"t_s", round_to(e.t_s, us)}, {"kind", e.kind}, {"detail", e.detail}});
 	}
 	j["events"] = ev;
 	j["wall_time_s"] = round_to(r.wall_time_s, us);
@@ -117,7 +120,7 @@ std::vector<std::string> check_expect(const expectation &e, const run_result &r)
 		bad.push_back(std::string("detected: expected ") +
 			      (*e.detected ? "a detection, got none"
 					   : "no detection, got one at " +
-						     fixed(*r.first_detection_s, 3) + " s"));
+						 fixed(*r.first_detection_s, 3) + " s"));
 	}
 	if (e.max_final_deviation_m) {
 		if (!r.final_deviation_m) {
@@ -148,18 +151,18 @@ std::vector<std::string> check_expect(const expectation &e, const run_result &r)
 		}
 	}
 	if (e.max_false_detections && r.false_detections > *e.max_false_detections) {
-		bad.push_back("max_false_detections: expected <= " +
-			      std::to_string(*e.max_false_detections) + ", got " +
-			      std::to_string(r.false_detections));
+		bad.push_back(
+		    "max_false_detections: expected <= " + std::to_string(*e.max_false_detections) +
+		    ", got " + std::to_string(r.false_detections));
 	}
 	if (e.max_rejoin_time_s) {
 		if (!r.rejoin_time_s) {
 			bad.push_back("max_rejoin_time_s: expected a rejoin within " +
 				      fixed(*e.max_rejoin_time_s, 1) + " s, got none");
 		} else if (*r.rejoin_time_s > *e.max_rejoin_time_s) {
-			bad.push_back("max_rejoin_time_s: expected <= " +
-				      fixed(*e.max_rejoin_time_s, 1) + " s, got " +
-				      fixed(*r.rejoin_time_s, 1) + " s");
+			bad.push_back(
+			    "max_rejoin_time_s: expected <= " + fixed(*e.max_rejoin_time_s, 1) +
+			    " s, got " + fixed(*r.rejoin_time_s, 1) + " s");
 		}
 	}
 	return bad;

@@ -9,7 +9,8 @@
 #include <string>
 #include <vector>
 
-namespace oa::sil {
+namespace oa::sil
+{
 
 // The summary as JSON, keys in the order DESIGN.md lists them, except that the two fields that
 // depend on the wall clock (wall_time_s, realtime_factor) come last, after events, so that the

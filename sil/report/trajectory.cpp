@@ -13,8 +13,10 @@
 #include <cstdio>
 #include <limits>
 
-namespace oa::sil {
-namespace {
+namespace oa::sil
+{
+namespace
+{
 
 constexpr int shift_bits = 4; // sub-pixel precision of the drawing calls
 constexpr double sub = 1 << shift_bits;
@@ -159,11 +161,12 @@ std::string fmt(const char *f, double v)
 	return buf;
 }
 
-class canvas {
-public:
+class canvas
+{
+      public:
 	canvas(const bounds &b, double scale, int left, int top, int width, int height)
-		: b_(b), s_(scale), left_(left), top_(top),
-		  img_(height, width, CV_8UC3, cv::Scalar(255, 255, 255))
+	    : b_(b), s_(scale), left_(left), top_(top),
+	      img_(height, width, CV_8UC3, cv::Scalar(255, 255, 255))
 	{
 	}
 
@@ -188,7 +191,8 @@ public:
 	void fill(const std::vector<point2> &p, const cv::Scalar &c)
 	{
 		const auto q = poly(p);
-		cv::fillPoly(img_, std::vector<std::vector<cv::Point>>{q}, c, cv::LINE_AA, shift_bits);
+		cv::fillPoly(img_, std::vector<std::vector<cv::Point>>{q}, c, cv::LINE_AA,
+			     shift_bits);
 	}
 	void outline(const std::vector<point2> &p, const cv::Scalar &c, int thickness = 1)
 	{
@@ -196,7 +200,8 @@ public:
 		cv::polylines(img_, std::vector<std::vector<cv::Point>>{q}, true, c, thickness,
 			      cv::LINE_AA, shift_bits);
 	}
-	void line(double xa, double ya, double xb, double yb, const cv::Scalar &c, int thickness = 1)
+	void line(double xa, double ya, double xb, double yb, const cv::Scalar &c,
+		  int thickness = 1)
 	{
 		cv::line(img_, at(xa, ya), at(xb, yb), c, thickness, cv::LINE_AA, shift_bits);
 	}
@@ -212,16 +217,29 @@ public:
 			     ya + f1 * (yb - ya), c, thickness);
 		}
 	}
-	void text(const std::string &t, cv::Point p, double size, const cv::Scalar &c, int thick = 1)
+	void text(const std::string &t, cv::Point p, double size, const cv::Scalar &c,
+		  int thick = 1)
 	{
 		cv::putText(img_, t, p, font, size, c, thick, cv::LINE_AA);
 	}
-	cv::Mat &img() { return img_; }
-	double scale() const { return s_; }
-	int left() const { return left_; }
-	int top() const { return top_; }
+	cv::Mat &img()
+	{
+		return img_;
+	}
+	double scale() const
+	{
+		return s_;
+	}
+	int left() const
+	{
+		return left_;
+	}
+	int top() const
+	{
+		return top_;
+	}
 
-private:
+      private:
 	bounds b_;
 	double s_;
 	int left_, top_;
@@ -250,14 +268,17 @@ void draw_marker(cv::Mat &img, marker_kind k, cv::Point p)
 		break;
 	}
 	case marker_kind::host_reacquired: {
-		std::vector<cv::Point> d = {{p.x, p.y - r}, {p.x + r, p.y}, {p.x, p.y + r}, {p.x - r, p.y}};
+		std::vector<cv::Point> d = {
+		    {p.x, p.y - r}, {p.x + r, p.y}, {p.x, p.y + r}, {p.x - r, p.y}};
 		cv::fillConvexPoly(img, d, cv::Scalar(200, 110, 20), cv::LINE_AA);
 		cv::polylines(img, d, true, cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
 		break;
 	}
 	case marker_kind::collision:
-		cv::line(img, {p.x - r, p.y - r}, {p.x + r, p.y + r}, cv::Scalar(0, 0, 230), 3, cv::LINE_AA);
-		cv::line(img, {p.x - r, p.y + r}, {p.x + r, p.y - r}, cv::Scalar(0, 0, 230), 3, cv::LINE_AA);
+		cv::line(img, {p.x - r, p.y - r}, {p.x + r, p.y + r}, cv::Scalar(0, 0, 230), 3,
+			 cv::LINE_AA);
+		cv::line(img, {p.x - r, p.y + r}, {p.x + r, p.y - r}, cv::Scalar(0, 0, 230), 3,
+			 cv::LINE_AA);
 		break;
 	case marker_kind::halted:
 		cv::rectangle(img, {p.x - r + 1, p.y - r + 1}, {p.x + r - 1, p.y + r - 1},
@@ -344,7 +365,9 @@ void write_trajectory_png(const scenario &sc, const run_result &r, const std::st
 
 	// plot area: outside the aisle, then the aisle band
 	cv::rectangle(img, {left, top}, {left + plot_w, top + plot_h}, outside_aisle, cv::FILLED);
-	cv_.fill({{b.x0, sc.aisle_right_m}, {b.x1, sc.aisle_right_m}, {b.x1, sc.aisle_left_m},
+	cv_.fill({{b.x0, sc.aisle_right_m},
+		  {b.x1, sc.aisle_right_m},
+		  {b.x1, sc.aisle_left_m},
 		  {b.x0, sc.aisle_left_m}},
 		 aisle_fill);
 
@@ -366,7 +389,8 @@ void write_trajectory_png(const scenario &sc, const run_result &r, const std::st
 		const auto sz = cv::getTextSize(lbl, font, 0.45, 1, &base);
 		cv_.text(lbl, {p.x - sz.width - 8, p.y + sz.height / 2}, 0.45, ink);
 	}
-	cv_.text("x along the guide path (m)", {left + plot_w / 2 - 100, top + plot_h + 38}, 0.5, ink);
+	cv_.text("x along the guide path (m)", {left + plot_w / 2 - 100, top + plot_h + 38}, 0.5,
+		 ink);
 	cv_.text("y (m), + left", {4, top - 8}, 0.45, ink);
 
 	// aisle edges and guide path
@@ -396,7 +420,8 @@ void write_trajectory_png(const scenario &sc, const run_result &r, const std::st
 		if (!o.motion.empty()) {
 			const auto f1 = obstacle_footprint(o, t_end);
 			cv_.outline(f1, col, 2);
-			point2 prev = o.shape == shape_kind::polygon ? o.points_m[0] : point2{o.x_m, o.y_m};
+			point2 prev =
+			    o.shape == shape_kind::polygon ? o.points_m[0] : point2{o.x_m, o.y_m};
 			for (const auto &w : o.motion) {
 				cv_.dashed(prev[0], prev[1], w.x_m, w.y_m, col, 0.05);
 				prev = {w.x_m, w.y_m};
@@ -426,11 +451,14 @@ void write_trajectory_png(const scenario &sc, const run_result &r, const std::st
 		const auto &e = r.trail.back();
 		// translucent, so that the trail and markers under the body stay visible
 		cv::Mat under = img.clone();
-		cv_.fill(body(e.x_m, e.y_m, e.heading_rad, veh_len, veh_wid), cv::Scalar(200, 170, 140));
+		cv_.fill(body(e.x_m, e.y_m, e.heading_rad, veh_len, veh_wid),
+			 cv::Scalar(200, 170, 140));
 		cv::addWeighted(img, 0.3, under, 0.7, 0.0, img);
-		cv_.outline(body(e.x_m, e.y_m, e.heading_rad, veh_len, veh_wid), cv::Scalar(120, 80, 40), 2);
+		cv_.outline(body(e.x_m, e.y_m, e.heading_rad, veh_len, veh_wid),
+			    cv::Scalar(120, 80, 40), 2);
 		cv_.line(e.x_m, e.y_m, e.x_m + 0.5 * veh_len * std::cos(e.heading_rad),
-			 e.y_m + 0.5 * veh_len * std::sin(e.heading_rad), cv::Scalar(120, 80, 40), 2);
+			 e.y_m + 0.5 * veh_len * std::sin(e.heading_rad), cv::Scalar(120, 80, 40),
+			 2);
 	}
 
 	// the trail, one polyline per run of the same phase
@@ -479,20 +507,21 @@ void write_trajectory_png(const scenario &sc, const run_result &r, const std::st
 	}
 
 	// plot frame
-	cv::rectangle(img, {left, top}, {left + plot_w, top + plot_h}, cv::Scalar(120, 120, 120), 1);
+	cv::rectangle(img, {left, top}, {left + plot_w, top + plot_h}, cv::Scalar(120, 120, 120),
+		      1);
 
 	// title
 	const std::string title = sc.name + "  -  " + to_string(r.outcome);
 	cv_.text(title, {left, 30}, 0.8, ink, 2);
-	std::string sub_title = "final deviation " +
-				(r.final_deviation_m ? fmt("%.1f mm", *r.final_deviation_m * 1000.0)
-						     : std::string("-")) +
-				"   max " +
-				(r.max_deviation_m ? fmt("%.0f mm", *r.max_deviation_m * 1000.0)
-						   : std::string("-")) +
-				"   turns " + std::to_string(r.turns) + "   advances " +
-				std::to_string(r.advances) + "   sim " + fmt("%.1f s", r.sim_time_s) +
-				"   seed " + std::to_string(r.seed) + "   camera " + sc.camera;
+	std::string sub_title =
+	    "final deviation " +
+	    (r.final_deviation_m ? fmt("%.1f mm", *r.final_deviation_m * 1000.0)
+				 : std::string("-")) +
+	    "   max " +
+	    (r.max_deviation_m ? fmt("%.0f mm", *r.max_deviation_m * 1000.0) : std::string("-")) +
+	    "   turns " + std::to_string(r.turns) + "   advances " + std::to_string(r.advances) +
+	    "   sim " + fmt("%.1f s", r.sim_time_s) + "   seed " + std::to_string(r.seed) +
+	    "   camera " + sc.camera;
 	if (r.collision) {
 		sub_title += "   COLLISION";
 	}
@@ -515,14 +544,16 @@ void write_trajectory_png(const scenario &sc, const run_result &r, const std::st
 		if (phase_seen[p]) {
 			const auto ph = static_cast<drive_phase>(p);
 			legend_item(phase_label(ph), [&](cv::Point c) {
-				cv::line(img, {c.x - 11, c.y}, {c.x + 11, c.y}, phase_colour(ph), 3, cv::LINE_AA);
+				cv::line(img, {c.x - 11, c.y}, {c.x + 11, c.y}, phase_colour(ph), 3,
+					 cv::LINE_AA);
 			});
 		}
 	}
 	for (int k = 0; k < 6; ++k) {
 		if (marker_seen[k]) {
 			const auto mk = static_cast<marker_kind>(k);
-			legend_item(marker_label(mk), [&](cv::Point c) { draw_marker(img, mk, c); });
+			legend_item(marker_label(mk),
+				    [&](cv::Point c) { draw_marker(img, mk, c); });
 		}
 	}
 	if (!sc.obstacles.empty()) {

@@ -10,7 +10,8 @@
 
 #include <string>
 
-namespace oa::sil {
+namespace oa::sil
+{
 
 // Draws and writes the PNG. Throws usage_error when the file cannot be written.
 void write_trajectory_png(const scenario &sc, const run_result &r, const std::string &path);

@@ -10,14 +10,16 @@
 #include <cstdio>
 #include <limits>
 
-namespace oa::sil {
+namespace oa::sil
+{
 
-namespace {
+namespace
+{
 
 using ojson = nlohmann::ordered_json;
 
-const std::vector<std::string> materials = {"matt_black", "cardboard", "wood",    "steel",
-					    "copper",     "plastic",   "painted", "gloss_white"};
+const std::vector<std::string> materials = {"matt_black", "cardboard", "wood",	  "steel",
+					    "copper",	  "plastic",   "painted", "gloss_white"};
 
 // Values in the files are rounded to 0.1 mm (or 0.01 degree / 1 mm/s): readable, and exactly
 // what is run.
@@ -26,16 +28,34 @@ double r4(double v)
 	return std::round(v * 1e4) / 1e4;
 }
 
-class drawer {
-public:
-	explicit drawer(std::uint64_t seed) : rng_(seed) {}
-	double u(double lo, double hi) { return lo + (hi - lo) * rng_.uniform(); }
-	int pick(int n) { return static_cast<int>(rng_.uniform() * n); }
-	double sign() { return rng_.uniform() < 0.5 ? -1.0 : 1.0; }
-	std::uint64_t seed32() { return rng_.next() >> 32; }
-	const std::string &material() { return materials[static_cast<size_t>(pick(8))]; }
+class drawer
+{
+      public:
+	explicit drawer(std::uint64_t seed) : rng_(seed)
+	{
+	}
+	double u(double lo, double hi)
+	{
+		return lo + (hi - lo) * rng_.uniform();
+	}
+	int pick(int n)
+	{
+		return static_cast<int>(rng_.uniform() * n);
+	}
+	double sign()
+	{
+		return rng_.uniform() < 0.5 ? -1.0 : 1.0;
+	}
+	std::uint64_t seed32()
+	{
+		return rng_.next() >> 32;
+	}
+	const std::string &material()
+	{
+		return materials[static_cast<size_t>(pick(8))];
+	}
 
-private:
+      private:
 	noise_rng rng_;
 };
 
@@ -117,7 +137,8 @@ ojson draw_family(const std::string &family, drawer &d, const vehicle_params &vp
 		obstacles.push_back(ordinary(d, x1, s * d.u(0.05, 0.25)));
 		obstacles.push_back(ordinary(d, x1 + d.u(1.2, 2.5), -s * d.u(0.05, 0.25)));
 	} else if (family == "narrow_gap") {
-		// a gap narrower than the vehicle, no way round: boxes from the gap to the aisle edges
+		// a gap narrower than the vehicle, no way round: boxes from the gap to the aisle
+		// edges
 		left = d.u(0.8, 1.5);
 		right = -d.u(0.8, 1.5);
 		const double gap = d.u(0.15, vp.width_m - 0.05);
@@ -125,8 +146,10 @@ ojson draw_family(const std::string &family, drawer &d, const vehicle_params &vp
 		const double x = d.u(2.0, 3.5), len = d.u(0.2, 0.5), h = d.u(0.3, 1.0);
 		const double l_in = c + 0.5 * gap, l_out = left + 0.05;
 		const double r_in = c - 0.5 * gap, r_out = right - 0.05;
-		obstacles.push_back(box(x, 0.5 * (l_in + l_out), len, l_out - l_in, h, 0.0, d.material()));
-		obstacles.push_back(box(x, 0.5 * (r_in + r_out), len, r_in - r_out, h, 0.0, d.material()));
+		obstacles.push_back(
+		    box(x, 0.5 * (l_in + l_out), len, l_out - l_in, h, 0.0, d.material()));
+		obstacles.push_back(
+		    box(x, 0.5 * (r_in + r_out), len, r_in - r_out, h, 0.0, d.material()));
 	} else if (family == "blocked") {
 		// the aisle blocked edge to edge: a wall, or a row of boxes that touch
 		const double x = d.u(2.0, 3.5);
@@ -138,17 +161,18 @@ ojson draw_family(const std::string &family, drawer &d, const vehicle_params &vp
 			const double w = span / k;
 			const double len = d.u(0.2, 0.5), h = d.u(0.3, 1.0);
 			for (int i = 0; i < k; ++i) {
-				obstacles.push_back(box(x, right - 0.05 + w * (i + 0.5), len, w + 0.01, h,
-							0.0, d.material()));
+				obstacles.push_back(box(x, right - 0.05 + w * (i + 0.5), len,
+							w + 0.01, h, 0.0, d.material()));
 			}
 		}
 	} else if (family == "moving_into") {
 		// thesis 9.3.6: partly in the path, so the unit sees it and starts to turn; about a
-		// second after it is seen (it lights the code at ~1.4 m ahead of the front) it slides
-		// further into the path, slowly, while the vehicle turns in front of it
+		// second after it is seen (it lights the code at ~1.4 m ahead of the front) it
+		// slides further into the path, slowly, while the vehicle turns in front of it
 		const double s = d.sign();
 		const double x = d.u(2.5, 3.5);
-		ojson o = box(x, 0.0, d.u(0.1, 0.4), d.u(0.2, 0.4), d.u(0.3, 1.0), 0.0, d.material());
+		ojson o =
+		    box(x, 0.0, d.u(0.1, 0.4), d.u(0.2, 0.4), d.u(0.3, 1.0), 0.0, d.material());
 		const double half_len = 0.5 * o["length_m"].get<double>();
 		const double half_wid = 0.5 * o["width_m"].get<double>();
 		// inner edge 0.05..0.15 m inside the vehicle's swept band
@@ -172,7 +196,8 @@ ojson draw_family(const std::string &family, drawer &d, const vehicle_params &vp
 		const double y1 = s * (edge - 0.35);
 		const double t0 = d.u(0.0, std::max(0.5, (x - 1.5) / v));
 		const double speed = d.u(0.05, 0.15);
-		ojson o = box(x, y0, d.u(0.1, 0.4), d.u(0.1, 0.4), d.u(0.3, 1.0), 0.0, d.material());
+		ojson o =
+		    box(x, y0, d.u(0.1, 0.4), d.u(0.1, 0.4), d.u(0.3, 1.0), 0.0, d.material());
 		o["motion"] = ojson::array({{{"t_s", r4(t0)}, {"x_m", r4(x)}, {"y_m", r4(y0)}},
 					    {{"t_s", r4(t0 + std::fabs(y1 - y0) / speed)},
 					     {"x_m", r4(x)},
@@ -184,8 +209,8 @@ ojson draw_family(const std::string &family, drawer &d, const vehicle_params &vp
 		if (d.u(0.0, 1.0) < 0.3) {
 			obstacles.push_back(cylinder(x, y, d.u(0.01, 0.025), h, d.material()));
 		} else {
-			obstacles.push_back(
-				box(x, y, d.u(0.02, 0.04), d.u(0.05, 0.1), h, d.u(-10.0, 10.0), d.material()));
+			obstacles.push_back(box(x, y, d.u(0.02, 0.04), d.u(0.05, 0.1), h,
+						d.u(-10.0, 10.0), d.material()));
 		}
 	}
 	doc["aisle"] = {{"left_m", r4(left)}, {"right_m", r4(right)}};
@@ -288,13 +313,15 @@ generate_family(const generate_options &opt)
 		for (const auto &f : fams) {
 			list += (list.empty() ? "" : ", ") + f;
 		}
-		throw usage_error("FAMILY: unknown family '" + opt.family + "' (one of " + list + ")");
+		throw usage_error("FAMILY: unknown family '" + opt.family + "' (one of " + list +
+				  ")");
 	}
 	if (opt.n < 1 || opt.n > 100000) {
 		throw usage_error("--n: must be in 1..100000, got " + std::to_string(opt.n));
 	}
 	if (opt.camera != "geometric" && opt.camera != "rendered") {
-		throw usage_error("--camera: must be geometric or rendered, got '" + opt.camera + "'");
+		throw usage_error("--camera: must be geometric or rendered, got '" + opt.camera +
+				  "'");
 	}
 	if (opt.noise != "none" && opt.noise != "realistic") {
 		throw usage_error("--noise: must be none or realistic, got '" + opt.noise + "'");
@@ -312,8 +339,8 @@ generate_family(const generate_options &opt)
 			ojson body = draw_family(opt.family, d, vp);
 			ojson doc;
 			doc["name"] = id;
-			doc["description"] = "generated: oa-sil generate " + opt.family + " (file " +
-					     std::to_string(i) + " of seed " +
+			doc["description"] = "generated: oa-sil generate " + opt.family +
+					     " (file " + std::to_string(i) + " of seed " +
 					     std::to_string(opt.seed) + ")";
 			doc["seed"] = d.seed32();
 			doc["camera"] = opt.camera;
@@ -322,16 +349,19 @@ generate_family(const generate_options &opt)
 				doc[it.key()] = it.value();
 			}
 			const scenario sc = parse_scenario(doc, id);
-			// judged with the noise's obstacle jitter as extra margin (3 sigma each side)
+			// judged with the noise's obstacle jitter as extra margin (3 sigma each
+			// side)
 			const double jitter = opt.noise == "realistic" ? 0.03 : 0.0;
 			const geometry_verdict g =
-				judge_geometry(sc, vp.width_m, generator_margin_m + jitter);
+			    judge_geometry(sc, vp.width_m, generator_margin_m + jitter);
 			// the family's intent: no way round for narrow_gap and blocked, a way round
 			// for the others; a draw the rule cannot decide is drawn again
-			const bool want_blocked = opt.family == "narrow_gap" || opt.family == "blocked";
-			const bool ok = want_blocked ? g.verdict == geometry_verdict::kind::blocked &&
-							       g.narrowest_widest_gap_m < vp.width_m - 2.0 * jitter
-						     : g.verdict == geometry_verdict::kind::pass;
+			const bool want_blocked =
+			    opt.family == "narrow_gap" || opt.family == "blocked";
+			const bool ok =
+			    want_blocked ? g.verdict == geometry_verdict::kind::blocked &&
+					       g.narrowest_widest_gap_m < vp.width_m - 2.0 * jitter
+					 : g.verdict == geometry_verdict::kind::pass;
 			if (!ok) {
 				continue;
 			}

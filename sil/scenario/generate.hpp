@@ -13,7 +13,8 @@
 #include <utility>
 #include <vector>
 
-namespace oa::sil {
+namespace oa::sil
+{
 
 // The families, in the order oa-sil generate lists them.
 const std::vector<std::string> &generator_families();

@@ -11,11 +11,13 @@
 #include <sstream>
 #include <unordered_set>
 
-namespace oa::sil {
+namespace oa::sil
+{
 
 extern const char *const scenario_schema_text; // schema_text.cpp, generated from schema.json
 
-namespace {
+namespace
+{
 
 using ojson = nlohmann::ordered_json;
 using units::pi;
@@ -97,9 +99,10 @@ std::vector<waypoint> to_motion(const ojson &o, const std::string &source, const
 				   w["y_m"].get<double>()};
 			if (!m.empty() && !(p.t_s > m.back().t_s)) {
 				std::ostringstream s;
-				s << json_path_key(json_path_index(json_path_key(path, "motion"), i), "t_s")
-				  << ": must be greater than the previous waypoint's " << m.back().t_s
-				  << ", got " << p.t_s;
+				s << json_path_key(
+					 json_path_index(json_path_key(path, "motion"), i), "t_s")
+				  << ": must be greater than the previous waypoint's "
+				  << m.back().t_s << ", got " << p.t_s;
 				fail(source, s.str());
 			}
 			m.push_back(p);
@@ -200,8 +203,9 @@ bool circle_overlap(double cx, double cy, double r, const std::vector<point2> &p
 		const auto &w = p[(i + 1) % p.size()];
 		const double ex = w[0] - u[0], ey = w[1] - u[1];
 		const double l2 = ex * ex + ey * ey;
-		const double t = l2 > 0.0 ? std::clamp(((cx - u[0]) * ex + (cy - u[1]) * ey) / l2, 0.0, 1.0)
-					  : 0.0;
+		const double t =
+		    l2 > 0.0 ? std::clamp(((cx - u[0]) * ex + (cy - u[1]) * ey) / l2, 0.0, 1.0)
+			     : 0.0;
 		dmin = std::min(dmin, std::hypot(cx - u[0] - t * ex, cy - u[1] - t * ey));
 		inside = inside && ex * (cy - u[1]) - ey * (cx - u[0]) >= 0.0;
 	}
@@ -223,9 +227,11 @@ double override_or(const override_map &m, const char *name, double fallback)
 // clear of every obstacle (at t = 0) and wall. Throws scenario_error naming what it overlaps.
 void check_start_clear(const scenario &sc)
 {
-	const double length = override_or(sc.overrides_vehicle, "length_m", default_vehicle_length_m);
+	const double length =
+	    override_or(sc.overrides_vehicle, "length_m", default_vehicle_length_m);
 	const double width = override_or(sc.overrides_vehicle, "width_m", default_vehicle_width_m);
-	const auto body = rect(sc.vehicle_x_m, sc.vehicle_y_m, length, width, sc.vehicle_heading_deg);
+	const auto body =
+	    rect(sc.vehicle_x_m, sc.vehicle_y_m, length, width, sc.vehicle_heading_deg);
 	const std::string pose = "the vehicle's start (" + format_number(length) + " x " +
 				 format_number(width) + " m at x " + format_number(sc.vehicle_x_m) +
 				 ", y " + format_number(sc.vehicle_y_m) + ", heading " +
@@ -233,25 +239,26 @@ void check_start_clear(const scenario &sc)
 	for (const auto &c : body) {
 		if (c[1] > sc.aisle_left_m + 1e-9 || c[1] < sc.aisle_right_m - 1e-9) {
 			fail(sc.source, "vehicle: " + pose + " reaches y " + format_number(c[1]) +
-						" m, outside the aisle [" + format_number(sc.aisle_right_m) +
-						", " + format_number(sc.aisle_left_m) + "]");
+					    " m, outside the aisle [" +
+					    format_number(sc.aisle_right_m) + ", " +
+					    format_number(sc.aisle_left_m) + "]");
 		}
 	}
 	for (std::size_t i = 0; i < sc.obstacles.size(); ++i) {
 		const auto &o = sc.obstacles[i];
 		const point2 d = obstacle_offset_at(o, 0.0);
 		const bool hit = o.shape == shape_kind::cylinder
-					 ? circle_overlap(o.x_m + d[0], o.y_m + d[1], o.radius_m, body)
-					 : convex_overlap(body, obstacle_footprint(o, 0.0));
+				     ? circle_overlap(o.x_m + d[0], o.y_m + d[1], o.radius_m, body)
+				     : convex_overlap(body, obstacle_footprint(o, 0.0));
 		if (hit) {
 			fail(sc.source, json_path_index("obstacles", i) + ": " + pose +
-						" overlaps this obstacle");
+					    " overlaps this obstacle");
 		}
 	}
 	for (std::size_t i = 0; i < sc.walls.size(); ++i) {
 		if (convex_overlap(body, wall_footprint(sc.walls[i]))) {
-			fail(sc.source, json_path_index("walls", i) + ": " + pose +
-						" overlaps this wall");
+			fail(sc.source,
+			     json_path_index("walls", i) + ": " + pose + " overlaps this wall");
 		}
 	}
 }
@@ -303,9 +310,9 @@ scenario parse_scenario(const nlohmann::ordered_json &doc, const std::string &so
 	}
 	if (sc.vehicle_y_m > sc.aisle_left_m || sc.vehicle_y_m < sc.aisle_right_m) {
 		fail(source_name, "vehicle.y_m: must lie inside the aisle [" +
-					  format_number(sc.aisle_right_m) + ", " +
-					  format_number(sc.aisle_left_m) + "], got " +
-					  format_number(sc.vehicle_y_m));
+				      format_number(sc.aisle_right_m) + ", " +
+				      format_number(sc.aisle_left_m) + "], got " +
+				      format_number(sc.vehicle_y_m));
 	}
 	if (auto it = doc.find("obstacles"); it != doc.end()) {
 		for (std::size_t i = 0; i < it->size(); ++i) {
@@ -325,8 +332,9 @@ scenario parse_scenario(const nlohmann::ordered_json &doc, const std::string &so
 			if (ob.shape == shape_kind::polygon) {
 				ob.points_m = to_points(o["points_m"]);
 				if (!is_convex(ob.points_m)) {
-					fail(source_name, path + ".points_m: must be a convex polygon "
-								 "without repeated or collinear vertices");
+					fail(source_name,
+					     path + ".points_m: must be a convex polygon "
+						    "without repeated or collinear vertices");
 				}
 			}
 			ob.motion = to_motion(o, source_name, path);
@@ -343,9 +351,11 @@ scenario parse_scenario(const nlohmann::ordered_json &doc, const std::string &so
 			wl.thickness_m = value_or(w, "thickness_m", wl.thickness_m);
 			wl.material = value_or<std::string>(w, "material", wl.material);
 			wl.texture = value_or<std::string>(w, "texture", wl.texture);
-			if (std::hypot(wl.to_m[0] - wl.from_m[0], wl.to_m[1] - wl.from_m[1]) < 1e-3) {
-				fail(source_name, json_path_index("walls", i) +
-							  ": from_m and to_m must be at least 1 mm apart");
+			if (std::hypot(wl.to_m[0] - wl.from_m[0], wl.to_m[1] - wl.from_m[1]) <
+			    1e-3) {
+				fail(source_name,
+				     json_path_index("walls", i) +
+					 ": from_m and to_m must be at least 1 mm apart");
 			}
 			sc.walls.push_back(wl);
 		}
@@ -366,7 +376,7 @@ scenario parse_scenario(const nlohmann::ordered_json &doc, const std::string &so
 				m.points_m = to_points(f["points_m"]);
 				if (std::abs(signed_area(m.points_m)) < 1e-9) {
 					fail(source_name, json_path_index("floor_markings", i) +
-								  ".points_m: polygon has zero area");
+							      ".points_m: polygon has zero area");
 				}
 			}
 			sc.floor_markings.push_back(std::move(m));
@@ -374,9 +384,10 @@ scenario parse_scenario(const nlohmann::ordered_json &doc, const std::string &so
 	}
 	if (auto it = doc.find("faults"); it != doc.end() && !it->empty()) {
 		const auto kind = (*it)[0]["kind"].get<std::string>();
-		fail(source_name, "faults[0].kind: fault kind '" + printable(kind) +
-					  "' is not supported yet (fault injection arrives with a later "
-					  "issue; remove the faults entry)");
+		fail(source_name,
+		     "faults[0].kind: fault kind '" + printable(kind) +
+			 "' is not supported yet (fault injection arrives with a later "
+			 "issue; remove the faults entry)");
 	}
 	if (auto it = doc.find("overrides"); it != doc.end()) {
 		if (auto f = it->find("fw"); f != it->end()) {
@@ -441,28 +452,65 @@ scenario parse_scenario(const nlohmann::json &doc, const std::string &source_nam
 	return parse_scenario(ojson::parse(doc.dump()), source_name);
 }
 
-namespace {
+namespace
+{
 
 // Builds the document from nlohmann's SAX events, in one pass and linear time (the callback
 // parser of nlohmann json 3.11 rescans the parent container at the end of every object: a
 // file with n obstacles took O(n^2)). It keeps the JSON path of the value being parsed, so that
 // a duplicate key, a number too large for a double ("1e999") or a syntax error is named by its
 // path, and it refuses nesting deeper than max_scenario_depth.
-class scenario_sax final : public nlohmann::json_sax<ojson> {
-public:
-	explicit scenario_sax(ojson &root) : root_(root) {}
+class scenario_sax final : public nlohmann::json_sax<ojson>
+{
+      public:
+	explicit scenario_sax(ojson &root) : root_(root)
+	{
+	}
 
-	bool null() override { return put(nullptr); }
-	bool boolean(bool v) override { return put(v); }
-	bool number_integer(number_integer_t v) override { return put(v); }
-	bool number_unsigned(number_unsigned_t v) override { return put(v); }
-	bool number_float(number_float_t v, const string_t &) override { return put(v); }
-	bool string(string_t &v) override { return put(std::move(v)); }
-	bool binary(binary_t &) override { return put(nullptr); /* not produced by JSON text */ }
-	bool start_object(std::size_t) override { return open(ojson::object()); }
-	bool start_array(std::size_t) override { return open(ojson::array()); }
-	bool end_object() override { return close(); }
-	bool end_array() override { return close(); }
+	bool null() override
+	{
+		return put(nullptr);
+	}
+	bool boolean(bool v) override
+	{
+		return put(v);
+	}
+	bool number_integer(number_integer_t v) override
+	{
+		return put(v);
+	}
+	bool number_unsigned(number_unsigned_t v) override
+	{
+		return put(v);
+	}
+	bool number_float(number_float_t v, const string_t &) override
+	{
+		return put(v);
+	}
+	bool string(string_t &v) override
+	{
+		return put(std::move(v));
+	}
+	bool binary(binary_t &) override
+	{
+		return put(nullptr); /* not produced by JSON text */
+	}
+	bool start_object(std::size_t) override
+	{
+		return open(ojson::object());
+	}
+	bool start_array(std::size_t) override
+	{
+		return open(ojson::array());
+	}
+	bool end_object() override
+	{
+		return close();
+	}
+	bool end_array() override
+	{
+		return close();
+	}
 	bool key(string_t &k) override
 	{
 		auto &top = stack_.back();
@@ -473,9 +521,10 @@ public:
 					    (p.empty() ? std::string("top level") : p);
 			}
 		} else {
-			/* the key is new (checked above): append without ordered_map's linear search */
+			/* the key is new (checked above): append without ordered_map's linear
+			 * search */
 			auto &members = static_cast<ojson::object_t::Container &>(
-				top.value->get_ref<ojson::object_t &>());
+			    top.value->get_ref<ojson::object_t &>());
 			members.emplace_back(k, nullptr);
 			top.slot = &members.back().second;
 		}
@@ -502,7 +551,7 @@ public:
 	std::string duplicate; // the first duplicate key, with its path
 	std::string error;     // a syntax error or a number overflow
 
-private:
+      private:
 	struct level {
 		ojson *value = nullptr;
 		std::size_t count = 0; // arrays: elements so far
@@ -541,8 +590,9 @@ private:
 	{
 		if (stack_.size() >= max_scenario_depth) {
 			const auto p = value_path();
-			error = (p.empty() ? std::string("top level") : p) + ": nested deeper than " +
-				std::to_string(max_scenario_depth) + " levels";
+			error = (p.empty() ? std::string("top level") : p) +
+				": nested deeper than " + std::to_string(max_scenario_depth) +
+				" levels";
 			return false;
 		}
 		ojson *s = slot();
@@ -588,7 +638,7 @@ scenario parse_scenario_text(const std::string &text, const std::string &source_
 {
 	if (text.size() > max_scenario_bytes) {
 		fail(source_name, "larger than " + std::to_string(max_scenario_bytes) +
-					  " bytes, the limit of a scenario");
+				      " bytes, the limit of a scenario");
 	}
 	ojson doc;
 	scenario_sax sax(doc);
@@ -627,8 +677,8 @@ point2 obstacle_offset_at(const obstacle &o, double t_s)
 		return {0.0, 0.0};
 	}
 	const point2 ref = o.shape == shape_kind::polygon && !o.points_m.empty()
-				   ? o.points_m[0]
-				   : point2{o.x_m, o.y_m};
+			       ? o.points_m[0]
+			       : point2{o.x_m, o.y_m};
 	// The declared position is where the obstacle stands at t = 0 (and until the first
 	// waypoint when that is at t = 0 itself); from there it moves linearly in time through
 	// the waypoints and stays at the last.
@@ -639,7 +689,8 @@ point2 obstacle_offset_at(const obstacle &o, double t_s)
 		if (t_s < w.t_s) {
 			const double span = w.t_s - t0;
 			const double f = span > 0.0 ? std::clamp((t_s - t0) / span, 0.0, 1.0) : 1.0;
-			return {p0[0] + f * (p1[0] - p0[0]) - ref[0], p0[1] + f * (p1[1] - p0[1]) - ref[1]};
+			return {p0[0] + f * (p1[0] - p0[0]) - ref[0],
+				p0[1] + f * (p1[1] - p0[1]) - ref[1]};
 		}
 		t0 = w.t_s;
 		p0 = p1;
@@ -696,8 +747,8 @@ point2 obstacle_position_at(const obstacle &o, double t_s)
 {
 	const point2 d = obstacle_offset_at(o, t_s);
 	const point2 ref = o.shape == shape_kind::polygon && !o.points_m.empty()
-				   ? o.points_m[0]
-				   : point2{o.x_m, o.y_m};
+			       ? o.points_m[0]
+			       : point2{o.x_m, o.y_m};
 	return {ref[0] + d[0], ref[1] + d[1]};
 }
 

@@ -21,7 +21,8 @@
 #include <utility>
 #include <vector>
 
-namespace oa::sil {
+namespace oa::sil
+{
 
 // Bad scenario input throws scenario_error (common/error.hpp), naming the file and JSON path.
 
@@ -43,15 +44,16 @@ struct obstacle {
 	// box and cylinder: centre; polygon: unused (points_m are absolute at t = 0).
 	double x_m = 0.0;
 	double y_m = 0.0;
-	double length_m = 0.0;  // box: along its yaw
-	double width_m = 0.0;   // box: across its yaw
-	double radius_m = 0.0;  // cylinder
+	double length_m = 0.0;	      // box: along its yaw
+	double width_m = 0.0;	      // box: across its yaw
+	double radius_m = 0.0;	      // cylinder
 	std::vector<point2> points_m; // polygon: 3..64 vertices, any winding, simple
-	double height_m = 0.0;  // > 0, for the camera
-	double yaw_deg = 0.0;   // box only: anticlockwise rotation of its length from world x
-	std::string material = "painted"; // matt_black cardboard wood steel copper plastic painted gloss_white
-	std::string texture = "none";     // none uniform_bars text
-	std::vector<waypoint> motion;     // empty: static; otherwise a kinematic body, t_s increasing
+	double height_m = 0.0;	      // > 0, for the camera
+	double yaw_deg = 0.0;	      // box only: anticlockwise rotation of its length from world x
+	std::string material =
+	    "painted"; // matt_black cardboard wood steel copper plastic painted gloss_white
+	std::string texture = "none"; // none uniform_bars text
+	std::vector<waypoint> motion; // empty: static; otherwise a kinematic body, t_s increasing
 };
 
 struct wall {
@@ -89,15 +91,15 @@ struct fault {
 // What a run is expected to give; each item unset is not checked. Checked by check_expect()
 // (sil/report/expect.hpp) against the run's summary.
 struct expectation {
-	std::optional<std::string> outcome;          // one of the summary outcomes
+	std::optional<std::string> outcome; // one of the summary outcomes
 	std::optional<bool> collision;
 	std::optional<bool> host_reacquired;
-	std::optional<bool> detected;                // first_detection_s is (not) null
+	std::optional<bool> detected;		     // first_detection_s is (not) null
 	std::optional<double> max_final_deviation_m; // |final_deviation_m| <= this
 	std::optional<double> max_abs_deviation_m;   // |max_deviation_m| <= this
-	std::optional<std::string> avoid_side;       // "left" (max_deviation_m > 0) or "right" (< 0)
-	std::optional<int> max_false_detections;     // false_detections <= this
-	std::optional<double> max_rejoin_time_s;     // rejoin_time_s not null and <= this
+	std::optional<std::string> avoid_side;	 // "left" (max_deviation_m > 0) or "right" (< 0)
+	std::optional<int> max_false_detections; // false_detections <= this
+	std::optional<double> max_rejoin_time_s; // rejoin_time_s not null and <= this
 	// A recorded expected failure and its reason ("thesis 9.2: ..."): the expectations are
 	// still checked and reported, but a failure does not fail run or sweep (counted apart).
 	std::optional<std::string> known_failure;
@@ -121,16 +123,16 @@ inline constexpr double default_vehicle_length_m = 1.0;
 inline constexpr double default_vehicle_width_m = 0.5;
 
 struct scenario {
-	std::string source;       // the file it came from (or the name given to parse_scenario)
-	std::string name;         // required; [A-Za-z0-9_.-]+, used as the default output folder
-	std::uint64_t seed = 1;   // every random source of the run derives from it
+	std::string source;	   // the file it came from (or the name given to parse_scenario)
+	std::string name;	   // required; [A-Za-z0-9_.-]+, used as the default output folder
+	std::uint64_t seed = 1;	   // every random source of the run derives from it
 	double duration_s = 120.0; // simulated time limit: (0, 3600]
 	double vehicle_x_m = 0.0;
 	double vehicle_y_m = 0.0;
 	double vehicle_heading_deg = 0.0;
-	double host_speed_m_s = 0.1; // [0, 2]
+	double host_speed_m_s = 0.1;	 // [0, 2]
 	std::string camera = "rendered"; // "rendered" or "geometric"
-	double aisle_left_m = 1.5;   // > aisle_right_m
+	double aisle_left_m = 1.5;	 // > aisle_right_m
 	double aisle_right_m = -1.5;
 	std::vector<obstacle> obstacles;
 	std::vector<wall> walls;
@@ -140,7 +142,7 @@ struct scenario {
 	override_map overrides_vehicle;
 	override_map overrides_optics; // overrides.optics: struct optics fields (sil/render checks)
 	override_map overrides_render; // overrides.render: struct render_params fields
-	std::string world_noise = "none"; // world.noise: preset of sil/world/noise.hpp
+	std::string world_noise = "none";   // world.noise: preset of sil/world/noise.hpp
 	override_map world_noise_overrides; // world.noise_overrides, in file order
 	expectation expect;
 };

@@ -4,7 +4,8 @@
 #include <utility>
 #include <vector>
 
-namespace oa::sil {
+namespace oa::sil
+{
 
 scene scenario_scene(const scenario &sc, double t_s)
 {

@@ -7,7 +7,8 @@
 #include "camera/camera.hpp"
 #include "scenario/scenario.hpp"
 
-namespace oa::sil {
+namespace oa::sil
+{
 
 // The scene of `sc` at t_s: obstacle_footprint(o, t_s), wall_footprint(), marking_footprint()
 // (scenario.hpp), in scenario order: obstacles first, then walls.

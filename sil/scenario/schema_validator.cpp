@@ -5,16 +5,35 @@
 #include <set>
 #include <stdexcept>
 
-namespace oa::sil {
-namespace {
+namespace oa::sil
+{
+namespace
+{
 
 using json = nlohmann::ordered_json;
 
-const std::set<std::string> known_keywords = {
-	"$schema", "$id",	"$defs",     "title",	"description", "default", "$ref",
-	"type",	   "properties", "required", "additionalProperties",	      "minimum",
-	"maximum", "exclusiveMinimum",	     "exclusiveMaximum",	      "enum",
-	"const",   "pattern",	 "items",    "minItems", "maxItems",     "oneOf"};
+const std::set<std::string> known_keywords = {"$schema",
+					      "$id",
+					      "$defs",
+					      "title",
+					      "description",
+					      "default",
+					      "$ref",
+					      "type",
+					      "properties",
+					      "required",
+					      "additionalProperties",
+					      "minimum",
+					      "maximum",
+					      "exclusiveMinimum",
+					      "exclusiveMaximum",
+					      "enum",
+					      "const",
+					      "pattern",
+					      "items",
+					      "minItems",
+					      "maxItems",
+					      "oneOf"};
 
 std::string where(const std::string &path)
 {
@@ -112,9 +131,12 @@ std::string join_values(const json &arr)
 	return s;
 }
 
-class validator {
-public:
-	explicit validator(const json &root) : root_(root) {}
+class validator
+{
+      public:
+	explicit validator(const json &root) : root_(root)
+	{
+	}
 
 	std::optional<std::string> check(const json &schema, const json &v, const std::string &path)
 	{
@@ -145,8 +167,8 @@ public:
 				found = found || e == v;
 			}
 			if (!found) {
-				return prefix(path) + "must be one of " + join_values(*it) + ", got " +
-				       show(v);
+				return prefix(path) + "must be one of " + join_values(*it) +
+				       ", got " + show(v);
 			}
 		}
 		if (v.is_number()) {
@@ -158,8 +180,8 @@ public:
 			if (auto it = schema.find("pattern"); it != schema.end()) {
 				const std::regex re(it->get<std::string>(), std::regex::ECMAScript);
 				if (!std::regex_search(v.get<std::string>(), re)) {
-					return prefix(path) + "must match " + it->get<std::string>() +
-					       ", got " + show(v);
+					return prefix(path) + "must match " +
+					       it->get<std::string>() + ", got " + show(v);
 				}
 			}
 		}
@@ -179,7 +201,7 @@ public:
 		return std::nullopt;
 	}
 
-private:
+      private:
 	const json &resolve(const std::string &ref) const
 	{
 		if (ref.empty() || ref[0] != '#') {
@@ -198,10 +220,10 @@ private:
 			bool (*ok)(double, double);
 		};
 		static const bound bounds[] = {
-			{"minimum", ">=", [](double a, double b) { return a >= b; }},
-			{"maximum", "<=", [](double a, double b) { return a <= b; }},
-			{"exclusiveMinimum", ">", [](double a, double b) { return a > b; }},
-			{"exclusiveMaximum", "<", [](double a, double b) { return a < b; }},
+		    {"minimum", ">=", [](double a, double b) { return a >= b; }},
+		    {"maximum", "<=", [](double a, double b) { return a <= b; }},
+		    {"exclusiveMinimum", ">", [](double a, double b) { return a > b; }},
+		    {"exclusiveMaximum", "<", [](double a, double b) { return a < b; }},
 		};
 		for (const auto &b : bounds) {
 			if (auto it = schema.find(b.keyword); it != schema.end()) {
@@ -233,7 +255,8 @@ private:
 				for (const auto &p : props.items()) {
 					allowed += (allowed.empty() ? "" : ", ") + p.key();
 				}
-				return "unknown key '" + printable(kv.key()) + "' at " + where(path) +
+				return "unknown key '" + printable(kv.key()) + "' at " +
+				       where(path) +
 				       (allowed.empty() ? "" : " (allowed: " + allowed + ")");
 			}
 		}
@@ -261,13 +284,15 @@ private:
 	}
 
 	std::optional<std::string> check_array(const json &schema, const json &v,
-						const std::string &path)
+					       const std::string &path)
 	{
-		if (auto it = schema.find("minItems"); it != schema.end() && v.size() < it->get<std::size_t>()) {
+		if (auto it = schema.find("minItems");
+		    it != schema.end() && v.size() < it->get<std::size_t>()) {
 			return prefix(path) + "must have at least " + it->dump() + " items, got " +
 			       std::to_string(v.size());
 		}
-		if (auto it = schema.find("maxItems"); it != schema.end() && v.size() > it->get<std::size_t>()) {
+		if (auto it = schema.find("maxItems");
+		    it != schema.end() && v.size() > it->get<std::size_t>()) {
 			return prefix(path) + "must have at most " + it->dump() + " items, got " +
 			       std::to_string(v.size());
 		}
@@ -284,8 +309,8 @@ private:
 	// The property a branch fixes with const, and its value; empty when none.
 	std::pair<std::string, const json *> discriminator(const json &branch) const
 	{
-		const json &b = branch.contains("$ref") ? resolve(branch["$ref"].get<std::string>())
-							: branch;
+		const json &b =
+		    branch.contains("$ref") ? resolve(branch["$ref"].get<std::string>()) : branch;
 		if (auto pit = b.find("properties"); pit != b.end()) {
 			for (const auto &p : pit->items()) {
 				if (p.value().contains("const")) {
@@ -322,8 +347,8 @@ private:
 					return check(b, v, path);
 				}
 			}
-			return json_path_key(path, key) + ": must be one of " + join_values(values) +
-			       ", got " + show(v[key]);
+			return json_path_key(path, key) + ": must be one of " +
+			       join_values(values) + ", got " + show(v[key]);
 		}
 		int matches = 0;
 		for (const auto &b : branches) {

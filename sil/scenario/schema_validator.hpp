@@ -13,7 +13,8 @@
 #include <optional>
 #include <string>
 
-namespace oa::sil {
+namespace oa::sil
+{
 
 // Validates `instance` against `schema`, resolving $ref against `root`. Returns the first
 // violation as a one-line message naming the JSON path ("obstacles[1].height_m: must be > 0,

@@ -14,14 +14,17 @@ extern "C" {
 #include <cmath>
 #include <sstream>
 
-namespace oa::sil {
+namespace oa::sil
+{
 
-namespace {
+namespace
+{
 
 constexpr double metres_per_u = 0.05 / 256.0; // 1 u = ADVANCE / 256
 
-class app_firmware : public firmware {
-public:
+class app_firmware : public firmware
+{
+      public:
 	app_firmware(oa_board_sil *board, const firmware_config &cfg)
 	{
 		oa_app_cfg_default(&cfg_);
@@ -29,9 +32,9 @@ public:
 			set(kv.first, kv.second, cfg.source);
 		}
 		if (oa_app_cfg_check(&cfg_) != 0) {
-			throw scenario_error(cfg.source +
-					     ": overrides.fw: the firmware rejects this combination "
-					     "of configuration values");
+			throw scenario_error(
+			    cfg.source + ": overrides.fw: the firmware rejects this combination "
+					 "of configuration values");
 		}
 		const oa_app_board hw = {oa_board_sil_pia(board), oa_board_sil_framestore(board),
 					 oa_board_sil_serial(board)};
@@ -43,7 +46,10 @@ public:
 		(void)oa_app_use_nvpage(&app_, &nv);
 	}
 
-	void step(std::uint32_t now_us) override { oa_app_step(&app_, now_us); }
+	void step(std::uint32_t now_us) override
+	{
+		oa_app_step(&app_, now_us);
+	}
 
 	fw_status status() const override
 	{
@@ -67,8 +73,9 @@ public:
 		if (s.halted_cannot_pass) {
 			s.fail_reason = oa_avoid_fail_name(av->fail);
 		} else if (s.halted_fault) {
-			s.fail_reason = std::string(oa_app_event_text(oa_app_last_event(&app_, nullptr))) +
-					" (" + oa_strerror(oa_app_last_fault(&app_)) + ")";
+			s.fail_reason =
+			    std::string(oa_app_event_text(oa_app_last_event(&app_, nullptr))) +
+			    " (" + oa_strerror(oa_app_last_fault(&app_)) + ")";
 		}
 		return s;
 	}
@@ -117,9 +124,12 @@ public:
 		return true;
 	}
 
-	const oa_app &app() const override { return app_; }
+	const oa_app &app() const override
+	{
+		return app_;
+	}
 
-private:
+      private:
 	void set(const std::string &name, double value, const std::string &source)
 	{
 		const std::string key = source + ": overrides.fw." + name;

@@ -16,27 +16,29 @@ struct oa_app;
 #include <utility>
 #include <vector>
 
-namespace oa::sil {
+namespace oa::sil
+{
 
 // What the firmware reports about itself (its telemetry accessors), sampled after each step.
 struct fw_status {
-	bool present = false;	   // false: no firmware linked (the host drives alone)
-	int turns = 0;		   // TURN moves completed
-	int advances = 0;	   // ADVANCE moves completed
-	int scans = 0;		   // frames the vision processed
+	bool present = false;		 // false: no firmware linked (the host drives alone)
+	int turns = 0;			 // TURN moves completed
+	int advances = 0;		 // ADVANCE moves completed
+	int scans = 0;			 // frames the vision processed
 	bool halted_cannot_pass = false; // FAILED: cannot pass / aisle limit, keeps the drives
 	bool halted_fault = false;	 // a safe stop on a fault, keeps the drives
 	std::string phase = "idle";	 // the avoidance phase name
 	std::string fail_reason;	 // why it halted, for the event detail
 	int turnslog_steps = 0;
 	int deviation_u = 0;
-	bool poll_active = false;	 // confirming (majority poll), vehicle stopped
-	bool recovering = false;	 // RECOVER
-	bool avoiding = false;		 // TURNAGV / ADVANCEAGV
+	bool poll_active = false; // confirming (majority poll), vehicle stopped
+	bool recovering = false;  // RECOVER
+	bool avoiding = false;	  // TURNAGV / ADVANCEAGV
 };
 
-class firmware {
-public:
+class firmware
+{
+      public:
 	virtual ~firmware() = default;
 	virtual void step(std::uint32_t now_us) = 0;
 	virtual fw_status status() const = 0;

@@ -6,9 +6,11 @@
 #include <cmath>
 #include <sstream>
 
-namespace oa::sil {
+namespace oa::sil
+{
 
-namespace {
+namespace
+{
 
 constexpr std::int64_t settle_after_rejoin_us = 3'000'000;
 constexpr std::int64_t halt_confirm_us = 2'000'000;
@@ -26,7 +28,7 @@ std::string fmt(double v, int prec = 3)
 
 referee::referee(const scenario &sc, const world &w, double front_m, double host_range_m,
 		 observer *obs)
-	: sc_(sc), w_(w), front_m_(front_m), host_range_m_(host_range_m), obs_(obs)
+    : sc_(sc), w_(w), front_m_(front_m), host_range_m_(host_range_m), obs_(obs)
 {
 }
 
@@ -83,7 +85,8 @@ void referee::on_light(std::int64_t t_us, int lit_columns, const pose2d &pose)
 	const bool now_in_light = lit_columns > 0;
 	if (now_in_light && t_in_light_ < 0) {
 		t_in_light_ = t_us;
-		emit(t_us, "obstacle_in_light", std::to_string(lit_columns) + " letterbox columns lit");
+		emit(t_us, "obstacle_in_light",
+		     std::to_string(lit_columns) + " letterbox columns lit");
 		add_marker(marker_kind::first_seen, t_us, pose.x_m, pose.y_m);
 	}
 	in_light_ = now_in_light;
@@ -100,7 +103,8 @@ void referee::on_drives(std::int64_t t_us, bool host_bus_now, const std::array<b
 		if (!in_light_) {
 			++res_.false_detections;
 		}
-		emit(t_us, "drives_taken", in_light_ ? "obstacle in the light" : "no obstacle in the light");
+		emit(t_us, "drives_taken",
+		     in_light_ ? "obstacle in the light" : "no obstacle in the light");
 		add_marker(marker_kind::drives_taken, t_us, pose.x_m, pose.y_m);
 	} else if (!host_had_bus_ && host_bus_now && fw_holds_) {
 		fw_holds_ = false;
@@ -134,8 +138,8 @@ void referee::on_host(std::int64_t t_us, host_event ev, const pose2d &pose, doub
 	case host_event::lost_wire:
 		stranded_ = true;
 		emit(t_us, to_string(ev),
-		     "pick-up " + fmt(pickup_y_m) + " m from the wire (range " + fmt(host_range_m_, 2) +
-			     " m)");
+		     "pick-up " + fmt(pickup_y_m) + " m from the wire (range " +
+			 fmt(host_range_m_, 2) + " m)");
 		add_marker(marker_kind::halted, t_us, pose.x_m, pose.y_m);
 		return;
 	case host_event::started:
@@ -151,8 +155,8 @@ void referee::on_pose(std::int64_t t_us, const pose2d &p, bool trail_sample)
 		max_dev_ = p.y_m;
 	}
 	if (trail_sample) {
-		res_.trail.push_back({static_cast<double>(t_us) * 1e-6, p.x_m, p.y_m, p.heading_rad,
-				      phase_now()});
+		res_.trail.push_back(
+		    {static_cast<double>(t_us) * 1e-6, p.x_m, p.y_m, p.heading_rad, phase_now()});
 	}
 }
 
@@ -170,7 +174,8 @@ bool referee::decide(std::int64_t t_us, const pose2d &p, bool host_following)
 	if (fw_holds_ && (st_.halted_cannot_pass || st_.halted_fault)) {
 		if (halted_since_ < 0) {
 			halted_since_ = t_us;
-			emit(t_us, st_.halted_cannot_pass ? "cannot_pass" : "fault", st_.fail_reason);
+			emit(t_us, st_.halted_cannot_pass ? "cannot_pass" : "fault",
+			     st_.fail_reason);
 			add_marker(marker_kind::halted, t_us, p.x_m, p.y_m);
 		} else if (t_us - halted_since_ >= halt_confirm_us) {
 			outcome_ = st_.halted_cannot_pass ? run_outcome::halted_cannot_pass

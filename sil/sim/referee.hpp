@@ -19,12 +19,14 @@
 #include <optional>
 #include <string>
 
-namespace oa::sil {
+namespace oa::sil
+{
 
 class world;
 
-class referee {
-public:
+class referee
+{
+      public:
 	// `sc` is the run's scenario (where its obstacles are at a time), `w` its world (the
 	// clock and the contacts), `front_m` half the vehicle's length, `host_range_m` the host
 	// pick-up's range (for event details). `obs` (may be null) gets every event.
@@ -35,7 +37,10 @@ public:
 	// truth, in the model of the camera in use) with the vehicle at `pose`.
 	void on_light(std::int64_t t_us, int lit_columns, const pose2d &pose);
 	// After the firmware step: what the firmware reports about itself.
-	void on_firmware(const fw_status &st) { st_ = st; }
+	void on_firmware(const fw_status &st)
+	{
+		st_ = st;
+	}
 	// After the firmware step: who holds the drives, and each chip's PROF pin (a profiled
 	// move running).
 	void on_drives(std::int64_t t_us, bool host_owns_bus, const std::array<bool, 2> &profile,
@@ -57,9 +62,12 @@ public:
 	// The result at the end of the run (t_us the last instant, `pose` the vehicle's there).
 	run_result finish(std::int64_t t_us, const pose2d &pose);
 
-	bool obstacle_in_light() const { return in_light_; }
+	bool obstacle_in_light() const
+	{
+		return in_light_;
+	}
 
-private:
+      private:
 	void emit(std::int64_t t_us, const std::string &kind, const std::string &detail);
 	void add_marker(marker_kind k, std::int64_t t_us, double x, double y);
 	drive_phase phase_now() const;

@@ -6,9 +6,11 @@
 
 #include <stdexcept>
 
-namespace oa::sil {
+namespace oa::sil
+{
 
-namespace {
+namespace
+{
 constexpr std::uint32_t motor_chunk_clocks = 100; // one PWM period of the HCTL-1100
 } // namespace
 
@@ -23,7 +25,7 @@ hw::motor_board_params rig_motor_board_params(const vehicle_params &vp)
 
 rig::rig(const hw::motor_board_params &mbp, const firmware_config &cfg, oa_board_sil_tap_fn tap,
 	 void *tap_ctx)
-	: mb_(std::make_unique<hw::motor_board>(mbp)), board_(std::make_unique<oa_board_sil>())
+    : mb_(std::make_unique<hw::motor_board>(mbp)), board_(std::make_unique<oa_board_sil>())
 {
 	const oa_pia downstream = hw::make_pia(*mb_);
 	if (oa_board_sil_init(board_.get(), &downstream, tap, tap_ctx) != 0) {

@@ -21,15 +21,17 @@ extern "C" {
 #include <memory>
 #include <string>
 
-namespace oa::sil {
+namespace oa::sil
+{
 
 // The motor board of a vehicle of the scenario's kind: motors stepped once per PWM period
 // (the duty then averages exactly over each step), the gear ratio and encoder of `vp`.
 struct vehicle_params;
 hw::motor_board_params rig_motor_board_params(const vehicle_params &vp);
 
-class rig {
-public:
+class rig
+{
+      public:
 	// The firmware, configured by `cfg` (firmware_config(); errors name `cfg.source`), on a
 	// sil board wired to a motor board built from `mbp`. `tap` (may be null) receives every
 	// record of the board's I/O tap, with `tap_ctx`.
@@ -52,12 +54,24 @@ public:
 	bool serial_feed(std::uint8_t byte);
 	int serial_take();
 
-	hw::motor_board &motors() { return *mb_; }
-	const hw::motor_board &motors() const { return *mb_; }
-	firmware &fw() { return *fw_; }
-	const firmware &fw() const { return *fw_; }
+	hw::motor_board &motors()
+	{
+		return *mb_;
+	}
+	const hw::motor_board &motors() const
+	{
+		return *mb_;
+	}
+	firmware &fw()
+	{
+		return *fw_;
+	}
+	const firmware &fw() const
+	{
+		return *fw_;
+	}
 
-private:
+      private:
 	std::unique_ptr<hw::motor_board> mb_;
 	std::unique_ptr<oa_board_sil> board_; // 66 KB, mostly the frame store
 	std::unique_ptr<firmware> fw_;

@@ -34,7 +34,8 @@
 #include <string>
 #include <vector>
 
-namespace oa::sil {
+namespace oa::sil
+{
 
 // interrupted: run_options::stop was set (Ctrl-C on oa-sil run or sweep) before the end.
 enum class run_outcome {
@@ -80,11 +81,11 @@ struct run_event {
 
 // Who drives the vehicle at a trail sample (colours the trail in trajectory.png).
 enum class drive_phase {
-	host,     // host line follower on the wire
-	polling,  // firmware holds the drives, vehicle stopped, confirming
-	avoiding, // TURNAGV / ADVANCEAGV
+	host,	    // host line follower on the wire
+	polling,    // firmware holds the drives, vehicle stopped, confirming
+	avoiding,   // TURNAGV / ADVANCEAGV
 	recovering, // RECOVER
-	stopped,  // halted (cannot pass, fault) or stranded host
+	stopped,    // halted (cannot pass, fault) or stranded host
 };
 
 struct trail_sample {
@@ -101,7 +102,7 @@ enum class marker_kind {
 	drives_taken, // the firmware took the drives from the host
 	drives_given, // the firmware gave them back
 	host_reacquired,
-	collision,    // the contact point
+	collision, // the contact point
 	halted,
 };
 

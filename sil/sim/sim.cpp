@@ -35,9 +35,11 @@
 #include <stdexcept>
 #include <thread>
 
-namespace oa::sil {
+namespace oa::sil
+{
 
-namespace {
+namespace
+{
 
 constexpr std::int64_t tick_us = 1000;		// firmware and physics
 constexpr std::int64_t frame_us = 25000;	// 40 frames/s
@@ -46,9 +48,12 @@ constexpr std::uint64_t clocks_per_tick = 2000; // 2 MHz
 // World wheel 0 is the left wheel; the listing's motor A (chip 0) drives the right wheel.
 constexpr unsigned chip_of_wheel[2] = {1, 0};
 
-class board_host_bus : public hctl_bus {
-public:
-	explicit board_host_bus(hw::motor_board &b) : b_(b) {}
+class board_host_bus : public hctl_bus
+{
+      public:
+	explicit board_host_bus(hw::motor_board &b) : b_(b)
+	{
+	}
 	void write(int chip, std::uint8_t addr, std::uint8_t value) override
 	{
 		b_.host_write(static_cast<unsigned>(chip), addr, value);
@@ -58,7 +63,7 @@ public:
 		return b_.host_read(static_cast<unsigned>(chip), addr).value_or(0xFF);
 	}
 
-private:
+      private:
 	hw::motor_board &b_;
 };
 
@@ -85,7 +90,8 @@ sim_camera make_camera(const scenario &sc, const optics &o, std::uint64_t seed)
 		auto geo = std::make_unique<geometric_camera>(o);
 		const geometric_camera *g = geo.get();
 		return {std::move(geo), [g, o](const scene &s, const pose2d &p, bool rendered) {
-				return rendered ? g->last_lit_columns() : lit_letterbox_columns(s, p, o);
+				return rendered ? g->last_lit_columns()
+						: lit_letterbox_columns(s, p, o);
 			}};
 	}
 	if (sc.camera == "rendered") {
@@ -109,7 +115,8 @@ vehicle_params scenario_vehicle(const scenario &sc)
 		}
 	}
 	if (vp.width_m <= vp.track_m) {
-		throw scenario_error(sc.source + ": overrides.vehicle.width_m: must exceed track_m");
+		throw scenario_error(sc.source +
+				     ": overrides.vehicle.width_m: must exceed track_m");
 	}
 	return vp;
 }
@@ -124,19 +131,18 @@ host_params scenario_host(const scenario &sc, const vehicle_params &vp)
 }
 
 // One run: the rig, the world, the host and the camera on the one clock.
-class lock_step {
-public:
+class lock_step
+{
+      public:
 	// `sc`: the scenario as the noise model perturbed it; `nz` that model (the identity
 	// unless the scenario opts in, sil/world/noise.hpp).
-	lock_step(const scenario &sc, const run_options &opt, std::uint64_t seed,
-		  noise_model &nz)
-		: sc_(sc), opt_(opt), nz_(nz), vp_(noisy_vehicle(sc, nz)),
-		  optic_(scenario_optics(sc)), cam_(make_camera(sc, optic_, seed)),
-		  w_(make_world(vp_, sc, nz.world_seed(seed))),
-		  rig_(rig_motor_board_params(vp_), firmware_config_of(sc),
-		       opt.obs != nullptr ? tap_to_observer : nullptr, opt.obs),
-		  host_bus_(rig_.motors()), hp_(noisy_host(sc, vp_, nz)), host_(hp_),
-		  ref_(sc, *w_, 0.5 * vp_.length_m, hp_.range_m, opt.obs)
+	lock_step(const scenario &sc, const run_options &opt, std::uint64_t seed, noise_model &nz)
+	    : sc_(sc), opt_(opt), nz_(nz), vp_(noisy_vehicle(sc, nz)), optic_(scenario_optics(sc)),
+	      cam_(make_camera(sc, optic_, seed)), w_(make_world(vp_, sc, nz.world_seed(seed))),
+	      rig_(rig_motor_board_params(vp_), firmware_config_of(sc),
+		   opt.obs != nullptr ? tap_to_observer : nullptr, opt.obs),
+	      host_bus_(rig_.motors()), hp_(noisy_host(sc, vp_, nz)), host_(hp_),
+	      ref_(sc, *w_, 0.5 * vp_.length_m, hp_.range_m, opt.obs)
 	{
 		fr_.px.fill(0);
 	}
@@ -179,15 +185,15 @@ public:
 		run_result res = ref_.finish(t_us_, w_->pose());
 		res.scenario = sc_.name;
 		res.seed = opt_.seed.value_or(sc_.seed);
-		const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() -
-								  wall_start)
-					    .count();
+		const double wall =
+		    std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start)
+			.count();
 		res.wall_time_s = wall;
 		res.realtime_factor = wall > 0.0 ? res.sim_time_s / wall : 0.0;
 		return res;
 	}
 
-private:
+      private:
 	static vehicle_params noisy_vehicle(const scenario &sc, const noise_model &nz)
 	{
 		vehicle_params vp = scenario_vehicle(sc);
@@ -289,8 +295,8 @@ private:
 	{
 		const hw::motor_board &mb = rig_.motors();
 		const bool host_bus_now = mb.host_owns_bus();
-		ref_.on_drives(t_us_, host_bus_now, {mb.chip(0).profile_pin(), mb.chip(1).profile_pin()},
-			       pose);
+		ref_.on_drives(t_us_, host_bus_now,
+			       {mb.chip(0).profile_pin(), mb.chip(1).profile_pin()}, pose);
 		return host_bus_now;
 	}
 
@@ -308,11 +314,13 @@ private:
 	{
 		hw::motor_board &mb = rig_.motors();
 		for (int wheel = 0; wheel < 2; ++wheel) {
-			mb.set_wheel_load_torque(chip_of_wheel[wheel], w_->wheel_load_torque_nm(wheel));
+			mb.set_wheel_load_torque(chip_of_wheel[wheel],
+						 w_->wheel_load_torque_nm(wheel));
 		}
 		mb.advance_clock(clocks_per_tick);
 		for (int wheel = 0; wheel < 2; ++wheel) {
-			w_->set_wheel_speed(wheel, mb.motor(chip_of_wheel[wheel]).wheel_speed_rad_s());
+			w_->set_wheel_speed(wheel,
+					    mb.motor(chip_of_wheel[wheel]).wheel_speed_rad_s());
 		}
 		w_->step();
 	}
@@ -330,7 +338,8 @@ private:
 			ts.speed_m_s = w_->forward_speed_m_s();
 			ts.yaw_rate_rad_s = w_->yaw_rate_rad_s();
 			for (int i = 0; i < 2; ++i) {
-				ts.wheel_speed_m_s[static_cast<size_t>(i)] = w_->wheel_ground_speed_m_s(i);
+				ts.wheel_speed_m_s[static_cast<size_t>(i)] =
+				    w_->wheel_ground_speed_m_s(i);
 			}
 			ts.contact = w_->in_contact();
 			ts.obstacle_in_light = ref_.obstacle_in_light();
@@ -348,12 +357,14 @@ private:
 				ms.flags = c.flags();
 				ms.command_pos_counts = c.command_position();
 				ms.actual_pos_counts = c.actual_position();
-				// measured velocity over the sample period, counts per chip sample, 12.4
-				// (a position reset by the driver shows as one spike)
-				const double samples = static_cast<double>(opt_.motor_period_us) * 2.0 /
-						       static_cast<double>(c.sample_period_clocks());
-				ms.velocity_counts_per_sample_q4 = static_cast<std::int32_t>(std::lround(
-					16.0 * (c.actual_position() - last_motor_pos_[i]) / samples));
+				// measured velocity over the sample period, counts per chip
+				// sample, 12.4 (a position reset by the driver shows as one spike)
+				const double samples =
+				    static_cast<double>(opt_.motor_period_us) * 2.0 /
+				    static_cast<double>(c.sample_period_clocks());
+				ms.velocity_counts_per_sample_q4 = static_cast<std::int32_t>(
+				    std::lround(16.0 * (c.actual_position() - last_motor_pos_[i]) /
+						samples));
 				last_motor_pos_[i] = c.actual_position();
 				ms.motor_command = c.motor_command();
 				ms.host_master = mb.host_owns_bus();
@@ -364,9 +375,10 @@ private:
 
 	void pace(std::chrono::steady_clock::time_point wall_start) const
 	{
-		const auto due = wall_start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-						      std::chrono::duration<double>(
-							      static_cast<double>(t_us_) * 1e-6 / opt_.realtime));
+		const auto due =
+		    wall_start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+				     std::chrono::duration<double>(static_cast<double>(t_us_) *
+								   1e-6 / opt_.realtime));
 		std::this_thread::sleep_until(due);
 	}
 

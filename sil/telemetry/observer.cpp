@@ -9,9 +9,11 @@
 #include <sstream>
 #include <cmath>
 
-namespace oa::telemetry {
+namespace oa::telemetry
+{
 
-namespace {
+namespace
+{
 
 constexpr double rad_to_deg = 180.0 / oa::sil::units::pi;
 

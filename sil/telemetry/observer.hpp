@@ -20,7 +20,8 @@
 #include <optional>
 #include <string>
 
-namespace oa::telemetry {
+namespace oa::telemetry
+{
 
 // Sample -> message conversions (pure; also used by tests and replay).
 oa::scan_t to_msg(const oa::sil::scan_sample &s, int32_t scan_count);
@@ -50,10 +51,13 @@ struct observer_options {
 
 // Scan and avoidance samples that come without a time (utime 0) are stamped with the time of
 // the firmware step they came from, known from the I/O tap's TICK record.
-class lcm_observer final : public oa::sil::observer {
-public:
+class lcm_observer final : public oa::sil::observer
+{
+      public:
 	// Publishes to out (not owned; must outlive the observer).
-	explicit lcm_observer(sink &out, observer_options opt = {}) : out_(out), opt_(opt) {}
+	explicit lcm_observer(sink &out, observer_options opt = {}) : out_(out), opt_(opt)
+	{
+	}
 	void on_scan(const oa::sil::scan_sample &s) override;
 	void on_avoid(const oa::sil::avoid_sample &s) override;
 	void on_motor(const oa::sil::motor_sample &s) override;
@@ -77,7 +81,7 @@ public:
 	void publish_end_of_run();
 	~lcm_observer() override;
 
-private:
+      private:
 	template <typename Msg> void send(const char *channel, const Msg &m)
 	{
 		out_.publish(channel, m);

@@ -15,9 +15,11 @@ extern "C" {
 #include <memory>
 #include <sstream>
 
-namespace oa::telemetry {
+namespace oa::telemetry
+{
 
-namespace {
+namespace
+{
 
 const char *port_name(int port)
 {
@@ -57,7 +59,8 @@ std::string describe(const oa::fw_io_record_t &r)
 	}
 }
 
-namespace {
+namespace
+{
 
 template <typename T> std::string first_diff(const char *name, const T *a, const T *b, int n)
 {
@@ -86,9 +89,10 @@ std::string compare(const oa::scan_t &logged, const oa::scan_t &replayed)
 {
 	OA_CMP(utime);
 	OA_CMP(scan_count);
-	for (auto d : {first_diff("average_grey", logged.average_grey, replayed.average_grey, 256),
-		       first_diff("filtered_grey", logged.filtered_grey, replayed.filtered_grey, 256),
-		       first_diff("turning", logged.turning, replayed.turning, 256)}) {
+	for (auto d :
+	     {first_diff("average_grey", logged.average_grey, replayed.average_grey, 256),
+	      first_diff("filtered_grey", logged.filtered_grey, replayed.filtered_grey, 256),
+	      first_diff("turning", logged.turning, replayed.turning, 256)}) {
 		if (!d.empty()) {
 			return d;
 		}
@@ -114,7 +118,8 @@ std::string compare(const oa::avoid_t &logged, const oa::avoid_t &replayed)
 {
 	OA_CMP(utime);
 	if (logged.phase != replayed.phase) {
-		return "phase: logged \"" + logged.phase + "\", firmware \"" + replayed.phase + "\"";
+		return "phase: logged \"" + logged.phase + "\", firmware \"" + replayed.phase +
+		       "\"";
 	}
 	OA_CMP(turnslog_steps);
 	OA_CMP(deverror_u);
@@ -128,13 +133,15 @@ std::string compare(const oa::avoid_t &logged, const oa::avoid_t &replayed)
 
 #undef OA_CMP
 
-namespace {
+namespace
+{
 
 // Serves a logged step to the board and compares every record the board's tap reports with
 // the logged one at the same position. Behind the board's PIA stands the log: a read returns
 // the logged byte, a write goes nowhere (the tap checks both).
-class board_replayer {
-public:
+class board_replayer
+{
+      public:
 	board_replayer() : board_(std::make_unique<oa_board_sil>())
 	{
 		const oa_pia logged_bus{&logged_bus_ops, this};
@@ -189,7 +196,7 @@ public:
 		return diff_;
 	}
 
-private:
+      private:
 	const oa::fw_io_record_t *logged_next() const
 	{
 		return step_ != nullptr && next_ < step_->records.size() ? &step_->records[next_]
@@ -226,7 +233,8 @@ private:
 			return;
 		}
 		if (step_ == nullptr) {
-			differ("the firmware made a HAL call (" + describe(made) + ") outside a step");
+			differ("the firmware made a HAL call (" + describe(made) +
+			       ") outside a step");
 			return;
 		}
 		const auto *r = logged_next();
@@ -269,7 +277,8 @@ private:
 
 } // namespace
 
-namespace {
+namespace
+{
 
 template <typename Msg>
 std::optional<replay_difference> match(std::deque<Msg> &logged, std::deque<Msg> &replayed,
@@ -303,14 +312,16 @@ log_check verify_log(const std::string &path, const replay_options &opt)
 	int32_t next_scan = 0;
 	std::optional<int64_t> end_at;
 	std::string end_detail;
-	auto damaged = [&](int64_t at, const std::string &why) { return log_damaged(path, at, why); };
+	auto damaged = [&](int64_t at, const std::string &why) {
+		return log_damaged(path, at, why);
+	};
 	try {
 		while (auto ev = log.next()) {
 			const int64_t n = log.records() - 1;
 			if (end_at) {
 				throw damaged(n, "a record on " + ev->channel +
-							 " after the end-of-run record (record " +
-							 std::to_string(*end_at) + ")");
+						     " after the end-of-run record (record " +
+						     std::to_string(*end_at) + ")");
 			}
 			if (ev->channel == chan_fw_io) {
 				oa::fw_io_t msg;
@@ -322,12 +333,15 @@ log_check verify_log(const std::string &path, const replay_options &opt)
 				} catch (const telemetry_error &e) {
 					throw damaged(n, e.what());
 				}
-				const int32_t want = last_step ? *last_step + 1 : msg.step_count < 0 ? -1 : 0;
+				const int32_t want = last_step		  ? *last_step + 1
+						     : msg.step_count < 0 ? -1
+									  : 0;
 				if (msg.step_count != want) {
-					throw damaged(n, "OA_FW_IO step " + std::to_string(msg.step_count) +
-								 ", expected step " + std::to_string(want) +
-								 (msg.step_count < want ? " (a step repeated)"
-											: " (steps missing)"));
+					throw damaged(
+					    n, "OA_FW_IO step " + std::to_string(msg.step_count) +
+						   ", expected step " + std::to_string(want) +
+						   (msg.step_count < want ? " (a step repeated)"
+									  : " (steps missing)"));
 				}
 				last_step = msg.step_count;
 			} else if (ev->channel == chan_scan) {
@@ -336,10 +350,12 @@ log_check verify_log(const std::string &path, const replay_options &opt)
 					throw damaged(n, "OA_SCAN data is not an oa.scan_t");
 				}
 				if (m.scan_count != next_scan) {
-					throw damaged(n, "OA_SCAN scan_count " + std::to_string(m.scan_count) +
-								 ", expected " + std::to_string(next_scan) +
-								 (m.scan_count < next_scan ? " (a scan repeated)"
-											   : " (scans missing)"));
+					throw damaged(
+					    n, "OA_SCAN scan_count " +
+						   std::to_string(m.scan_count) + ", expected " +
+						   std::to_string(next_scan) +
+						   (m.scan_count < next_scan ? " (a scan repeated)"
+									     : " (scans missing)"));
 				}
 				++next_scan;
 			} else if (ev->channel == chan_avoid) {
@@ -371,8 +387,8 @@ log_check verify_log(const std::string &path, const replay_options &opt)
 	chk.records = log.records();
 	if (!end_at) {
 		const std::string why =
-			"no end-of-run record after the last one (the run was killed, or failed, or "
-			"the log was cut or written before end-of-run records existed)";
+		    "no end-of-run record after the last one (the run was killed, or failed, or "
+		    "the log was cut or written before end-of-run records existed)";
 		if (!opt.allow_incomplete) {
 			throw damaged(log.records(), why);
 		}
@@ -391,12 +407,13 @@ log_check verify_log(const std::string &path, const replay_options &opt)
 				       "\"channels\": {...}}");
 	}
 	for (const auto &kv : d["channels"].items()) {
-		const uint64_t want = kv.value().is_number_unsigned() ? kv.value().get<uint64_t>() : 0;
+		const uint64_t want =
+		    kv.value().is_number_unsigned() ? kv.value().get<uint64_t>() : 0;
 		const uint64_t have = counts.count(kv.key()) ? counts[kv.key()] : 0;
 		if (want != have) {
 			throw damaged(*end_at, "the run published " + std::to_string(want) + " " +
-						       kv.key() + " messages, the log holds " +
-						       std::to_string(have) + " (messages lost)");
+						   kv.key() + " messages, the log holds " +
+						   std::to_string(have) + " (messages lost)");
 		}
 	}
 	/* channels the run did not publish (other traffic in a live capture) are not counted;
@@ -432,15 +449,17 @@ replay_result replay_log(const std::string &path, replay_target &fw, const repla
 		if (ev->channel == chan_fw_io) {
 			oa::fw_io_t msg;
 			if (!decode(ev->data, msg)) {
-				throw telemetry_error("event " + std::to_string(ev->eventnum) + " of '" +
-						      path + "' on OA_FW_IO is not an oa.fw_io_t");
+				throw telemetry_error("event " + std::to_string(ev->eventnum) +
+						      " of '" + path +
+						      "' on OA_FW_IO is not an oa.fw_io_t");
 			}
 			const fw_io_step io = decode_fw_io(msg);
 			any_io = true;
 			res.records += io.records.size();
 			if (io.step_count < 0) {
 				if (inited) {
-					throw telemetry_error("'" + path + "' holds two initialisations");
+					throw telemetry_error("'" + path +
+							      "' holds two initialisations");
 				}
 				hal.begin(io);
 				fw.init(hal.board());
@@ -489,27 +508,28 @@ replay_result replay_log(const std::string &path, replay_target &fw, const repla
 		}
 	}
 	if (!any_io) {
-		throw telemetry_error("'" + path +
-				      "' holds no OA_FW_IO channel: record the run with oa-sil run --log");
+		throw telemetry_error(
+		    "'" + path +
+		    "' holds no OA_FW_IO channel: record the run with oa-sil run --log");
 	}
 	auto leftover = [&](std::size_t n_log, std::size_t n_fw, const char *ch, int64_t utime) {
 		replay_difference d;
 		d.step_count = -2;
 		d.utime = utime;
 		d.what = n_log > 0 ? "the log holds " + std::to_string(n_log) + " more " + ch +
-					     " messages than the firmware produced"
-				   : "the firmware produced " + std::to_string(n_fw) + " more " + ch +
-					     " messages than the log holds";
+					 " messages than the firmware produced"
+				   : "the firmware produced " + std::to_string(n_fw) + " more " +
+					 ch + " messages than the log holds";
 		return d;
 	};
 	if (!logged_scans.empty() || !fw_scans.empty()) {
-		const int64_t t = !logged_scans.empty() ? logged_scans.front().utime
-							 : fw_scans.front().utime;
+		const int64_t t =
+		    !logged_scans.empty() ? logged_scans.front().utime : fw_scans.front().utime;
 		return finish(leftover(logged_scans.size(), fw_scans.size(), chan_scan, t));
 	}
 	if (!logged_avoids.empty() || !fw_avoids.empty()) {
-		const int64_t t = !logged_avoids.empty() ? logged_avoids.front().utime
-							  : fw_avoids.front().utime;
+		const int64_t t =
+		    !logged_avoids.empty() ? logged_avoids.front().utime : fw_avoids.front().utime;
 		return finish(leftover(logged_avoids.size(), fw_avoids.size(), chan_avoid, t));
 	}
 	return finish(std::nullopt);

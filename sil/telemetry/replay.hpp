@@ -20,12 +20,14 @@ extern "C" {
 #include <optional>
 #include <string>
 
-namespace oa::telemetry {
+namespace oa::telemetry
+{
 
 // The firmware under replay, on a sil board (fw/boards/sil) whose inputs the replay serves
 // from the log: the same firmware binding as in a run, without the simulator.
-class replay_target {
-public:
+class replay_target
+{
+      public:
 	virtual ~replay_target() = default;
 	// Start the firmware on this board (its HAL calls are checked against the log's
 	// initialisation, OA_FW_IO step -1). The board outlives the target's use of it.
@@ -71,7 +73,7 @@ struct replay_result {
 	uint64_t records = 0;
 	uint64_t scans = 0;
 	uint64_t avoids = 0;
-	log_check log;	// what verify_log found
+	log_check log; // what verify_log found
 };
 
 // Describes a tap record the way differences are reported ("PIA write port B 0x12").

@@ -10,7 +10,8 @@
 #include <termios.h>
 #include <unistd.h>
 
-namespace oa::telemetry {
+namespace oa::telemetry
+{
 
 pty_serial_link::pty_serial_link()
 {

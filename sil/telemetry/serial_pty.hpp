@@ -11,10 +11,12 @@
 #include <cstdint>
 #include <string>
 
-namespace oa::telemetry {
+namespace oa::telemetry
+{
 
-class pty_serial_link final : public oa::sil::serial_link {
-public:
+class pty_serial_link final : public oa::sil::serial_link
+{
+      public:
 	// Opens a new pty; throws telemetry_error (telemetry.hpp) when the system has none left.
 	pty_serial_link();
 	~pty_serial_link() override;
@@ -36,7 +38,7 @@ public:
 		return dropped_;
 	}
 
-private:
+      private:
 	int master_ = -1;
 	int slave_ = -1; // held open so the master never sees a hang-up
 	std::string path_;

@@ -8,7 +8,8 @@
 
 #include <sys/stat.h>
 
-namespace oa::telemetry {
+namespace oa::telemetry
+{
 
 lcm_sink::lcm_sink(const std::string &url) : own_(std::make_unique<lcm::LCM>(url))
 {
@@ -39,8 +40,8 @@ log_sink::log_sink(const std::string &path) : path_(path)
 {
 	log_ = lcm_eventlog_create(path.c_str(), "w");
 	if (log_ == nullptr) {
-		throw telemetry_error("cannot write log file '" + path + "': " +
-				      std::strerror(errno));
+		throw telemetry_error("cannot write log file '" + path +
+				      "': " + std::strerror(errno));
 	}
 }
 
@@ -96,7 +97,8 @@ std::unique_ptr<sink> open_sinks(const std::string &lcm_url, const std::string &
 	return all;
 }
 
-namespace {
+namespace
+{
 
 constexpr uint32_t lcm_event_magic = 0xEDA1DA01u;
 constexpr std::size_t lcm_event_header_bytes = 4 + 8 + 8 + 4 + 4;
@@ -119,10 +121,11 @@ log_reader::log_reader(const std::string &path) : path_(path)
 {
 	f_ = std::fopen(path.c_str(), "rb");
 	if (f_ == nullptr) {
-		throw telemetry_error("cannot read log file '" + path + "': " +
-				      std::strerror(errno));
+		throw telemetry_error("cannot read log file '" + path +
+				      "': " + std::strerror(errno));
 	}
-	struct stat st {};
+	struct stat st {
+	};
 	if (fstat(fileno(f_), &st) == 0 && S_ISREG(st.st_mode)) {
 		size_ = static_cast<uint64_t>(st.st_size);
 	} else if (fstat(fileno(f_), &st) == 0 && S_ISDIR(st.st_mode)) {
@@ -150,12 +153,12 @@ std::optional<log_event> log_reader::next()
 	if (got < sizeof h) {
 		throw log_damaged(path_, records_,
 				  "cut short in its header" + at + ": " + std::to_string(got) +
-					  " of " + std::to_string(sizeof h) + " bytes");
+				      " of " + std::to_string(sizeof h) + " bytes");
 	}
 	if (be(h, 4) != lcm_event_magic) {
 		throw log_damaged(path_, records_,
 				  "no LCM event starts where it should" + at +
-					  " (overwritten, or not an LCM log)");
+				      " (overwritten, or not an LCM log)");
 	}
 	const auto eventnum = static_cast<int64_t>(be(h + 4, 8));
 	const auto channellen = static_cast<int32_t>(be(h + 20, 4));
@@ -163,15 +166,15 @@ std::optional<log_event> log_reader::next()
 	if (eventnum != records_) {
 		throw log_damaged(path_, records_,
 				  "numbered " + std::to_string(eventnum) + at +
-					  " (records lost, duplicated or out of order)");
+				      " (records lost, duplicated or out of order)");
 	}
 	if (channellen <= 0 || channellen > max_channel_bytes) {
 		throw log_damaged(path_, records_,
 				  "channel name length " + std::to_string(channellen) + at +
-					  " outside 1.." + std::to_string(max_channel_bytes));
+				      " outside 1.." + std::to_string(max_channel_bytes));
 	}
-	const uint64_t body = static_cast<uint64_t>(channellen) +
-			      static_cast<uint64_t>(datalen < 0 ? 0 : datalen);
+	const uint64_t body =
+	    static_cast<uint64_t>(channellen) + static_cast<uint64_t>(datalen < 0 ? 0 : datalen);
 	const uint64_t pos = offset_ + sizeof h;
 	const uint64_t left = size_ ? (*size_ > pos ? *size_ - pos : 0)
 				    : static_cast<uint64_t>(max_record_bytes_unsized);
@@ -182,8 +185,8 @@ std::optional<log_event> log_reader::next()
 	if (body > left) {
 		throw log_damaged(path_, records_,
 				  "cut short" + at + ": it needs " + std::to_string(body) +
-					  " bytes after its header, the file holds " +
-					  std::to_string(left));
+				      " bytes after its header, the file holds " +
+				      std::to_string(left));
 	}
 	log_event out;
 	out.eventnum = eventnum;
@@ -191,7 +194,8 @@ std::optional<log_event> log_reader::next()
 	out.channel.resize(static_cast<std::size_t>(channellen));
 	out.data.resize(static_cast<std::size_t>(datalen));
 	if (std::fread(&out.channel[0], 1, out.channel.size(), f_) != out.channel.size() ||
-	    (datalen > 0 && std::fread(out.data.data(), 1, out.data.size(), f_) != out.data.size())) {
+	    (datalen > 0 &&
+	     std::fread(out.data.data(), 1, out.data.size(), f_) != out.data.size())) {
 		throw log_damaged(path_, records_, "cut short" + at + " in its channel or data");
 	}
 	offset_ = pos + body;
@@ -199,7 +203,8 @@ std::optional<log_event> log_reader::next()
 	return out;
 }
 
-namespace {
+namespace
+{
 
 // The int16/int32 length at `at` of a message (big-endian), or nothing when the data is
 // shorter than that.
@@ -249,7 +254,8 @@ bool array_lengths_fit(const std::vector<uint8_t> &d, const oa::sim_frame_t *)
 	return fits(d, hash_bytes + 8 + 4 + 2 + 2, 4, 1); /* ... height_px | npixels */
 }
 
-namespace {
+namespace
+{
 
 void put16(std::vector<uint8_t> &b, int v)
 {
@@ -315,12 +321,14 @@ fw_io_step decode_fw_io(const oa::fw_io_t &msg)
 	auto need = [&](std::size_t n) {
 		if (b.size() - at < n) {
 			throw telemetry_error("malformed OA_FW_IO message (step " +
-					      std::to_string(msg.step_count) + "): record cut short");
+					      std::to_string(msg.step_count) +
+					      "): record cut short");
 		}
 	};
 	auto u8 = [&]() { return b[at++]; };
 	auto s16 = [&]() {
-		const auto v = static_cast<int16_t>(static_cast<uint16_t>((b[at] << 8) | b[at + 1]));
+		const auto v =
+		    static_cast<int16_t>(static_cast<uint16_t>((b[at] << 8) | b[at + 1]));
 		at += 2;
 		return v;
 	};
@@ -350,12 +358,12 @@ fw_io_step decode_fw_io(const oa::fw_io_t &msg)
 			const uint16_t len = u16();
 			if (row > 0x7FFF || len > 0x7FFF) {
 				/* fw_io_record_t holds them as int16: 0x8000.. would be negative */
-				throw telemetry_error("malformed OA_FW_IO message (step " +
-						      std::to_string(msg.step_count) + "): record #" +
-						      std::to_string(s.records.size() + 1) +
-						      ", a frame-store line of row " + std::to_string(row) +
-						      " length " + std::to_string(len) +
-						      ": outside 0..32767");
+				throw telemetry_error(
+				    "malformed OA_FW_IO message (step " +
+				    std::to_string(msg.step_count) + "): record #" +
+				    std::to_string(s.records.size() + 1) +
+				    ", a frame-store line of row " + std::to_string(row) +
+				    " length " + std::to_string(len) + ": outside 0..32767");
 			}
 			r.row = static_cast<int16_t>(row);
 			r.len = static_cast<int16_t>(len);
@@ -363,7 +371,8 @@ fw_io_step decode_fw_io(const oa::fw_io_t &msg)
 			if (r.result == 0) {
 				need(static_cast<std::size_t>(static_cast<uint16_t>(r.len)));
 				r.data.assign(b.begin() + static_cast<std::ptrdiff_t>(at),
-					      b.begin() + static_cast<std::ptrdiff_t>(at) + static_cast<uint16_t>(r.len));
+					      b.begin() + static_cast<std::ptrdiff_t>(at) +
+						  static_cast<uint16_t>(r.len));
 				at += static_cast<uint16_t>(r.len);
 				r.ndata = r.len;
 			}
@@ -379,16 +388,16 @@ fw_io_step decode_fw_io(const oa::fw_io_t &msg)
 			break;
 		default:
 			throw telemetry_error("malformed OA_FW_IO message (step " +
-					      std::to_string(msg.step_count) + "): unknown record op " +
-					      std::to_string(r.op));
+					      std::to_string(msg.step_count) +
+					      "): unknown record op " + std::to_string(r.op));
 		}
 		s.records.push_back(std::move(r));
 	}
 	if (static_cast<int32_t>(s.records.size()) != msg.nrecords) {
 		throw telemetry_error("malformed OA_FW_IO message (step " +
-				      std::to_string(msg.step_count) + "): " +
-				      std::to_string(s.records.size()) + " records, header says " +
-				      std::to_string(msg.nrecords));
+				      std::to_string(msg.step_count) +
+				      "): " + std::to_string(s.records.size()) +
+				      " records, header says " + std::to_string(msg.nrecords));
 	}
 	return s;
 }

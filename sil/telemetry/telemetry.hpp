@@ -25,7 +25,8 @@
 #include <string>
 #include <vector>
 
-namespace oa::telemetry {
+namespace oa::telemetry
+{
 
 // Channel names: DESIGN.md section 5. OA_FW_IO carries the firmware's hardware-boundary
 // traffic (inputs for replay); SIM_* is ground truth that the firmware never sees.
@@ -43,8 +44,9 @@ struct telemetry_error : std::runtime_error {
 };
 
 // Where encoded messages go. utime is the message's simulated time in microseconds.
-class sink {
-public:
+class sink
+{
+      public:
 	virtual ~sink() = default;
 	virtual void publish_raw(const std::string &channel, int64_t utime, const void *data,
 				 std::size_t len) = 0;
@@ -65,13 +67,14 @@ public:
 		return count_;
 	}
 
-protected:
+      protected:
 	uint64_t count_ = 0;
 };
 
 // Publishes live on an LCM URL (memq://, udpm://239.255.76.67:7667?ttl=0, ...).
-class lcm_sink final : public sink {
-public:
+class lcm_sink final : public sink
+{
+      public:
 	// Opens its own LCM instance on url; throws telemetry_error naming the URL if it fails.
 	explicit lcm_sink(const std::string &url);
 	// Publishes on an LCM instance the caller owns (a test that also subscribes on memq://).
@@ -79,15 +82,16 @@ public:
 	void publish_raw(const std::string &channel, int64_t utime, const void *data,
 			 std::size_t len) override;
 
-private:
+      private:
 	std::unique_ptr<lcm::LCM> own_;
 	lcm::LCM *lcm_;
 };
 
 // Writes an LCM event log (the format lcm-logger writes and lcm-logplayer plays). Event
 // timestamps are the simulated utime, so logs are reproducible.
-class log_sink final : public sink {
-public:
+class log_sink final : public sink
+{
+      public:
 	// Creates or truncates path; throws telemetry_error naming the file if it cannot.
 	explicit log_sink(const std::string &path);
 	~log_sink() override;
@@ -98,14 +102,15 @@ public:
 	// Flushes to the file.
 	void flush();
 
-private:
+      private:
 	lcm_eventlog_t *log_;
 	std::string path_;
 };
 
 // Sends every message to each of its sinks.
-class multi_sink final : public sink {
-public:
+class multi_sink final : public sink
+{
+      public:
 	void add(std::unique_ptr<sink> s)
 	{
 		sinks_.push_back(std::move(s));
@@ -117,7 +122,7 @@ public:
 	void publish_raw(const std::string &channel, int64_t utime, const void *data,
 			 std::size_t len) override;
 
-private:
+      private:
 	std::vector<std::unique_ptr<sink>> sinks_;
 };
 
@@ -152,8 +157,9 @@ struct log_damaged : telemetry_error {
 // rest of the file holds; the file must end at a record's end. Anything else throws
 // log_damaged naming the record (LCM's own reader skips to the next magic and stops quietly at
 // a cut, so a damaged log read as a shorter whole one). Memory is bounded by the file's size.
-class log_reader {
-public:
+class log_reader
+{
+      public:
 	// Opens path; throws telemetry_error naming the file if it cannot.
 	explicit log_reader(const std::string &path);
 	~log_reader();
@@ -171,7 +177,7 @@ public:
 		return path_;
 	}
 
-private:
+      private:
 	std::FILE *f_ = nullptr;
 	std::string path_;
 	int64_t records_ = 0;
@@ -209,7 +215,7 @@ template <typename Msg> bool decode(const std::vector<uint8_t> &data, Msg &msg)
 
 // One firmware step's HAL records, unpacked (OA_FW_IO carries them packed: fw_io_t.lcm).
 struct fw_io_step {
-	int64_t utime = 0;	 // now_us of the step
+	int64_t utime = 0;	// now_us of the step
 	int32_t step_count = 0; // -1: initialisation
 	std::vector<oa::fw_io_record_t> records;
 };

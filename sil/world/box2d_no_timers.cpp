@@ -6,9 +6,13 @@
 // library's (ELF symbol interposition); the profile then reads 0 ms everywhere.
 #include <box2d/b2_timer.h>
 
-b2Timer::b2Timer() : m_start_sec(0), m_start_usec(0) {}
+b2Timer::b2Timer() : m_start_sec(0), m_start_usec(0)
+{
+}
 
-void b2Timer::Reset() {}
+void b2Timer::Reset()
+{
+}
 
 float b2Timer::GetMilliseconds() const
 {

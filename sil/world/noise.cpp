@@ -6,7 +6,8 @@
 #include <cmath>
 #include <sstream>
 
-namespace oa::sil {
+namespace oa::sil
+{
 
 std::uint64_t splitmix64(std::uint64_t x)
 {
@@ -54,18 +55,18 @@ const std::vector<noise_param_field> &noise_param_fields()
 {
 	using p = noise_params;
 	static const std::vector<noise_param_field> fields = {
-		{"wheel_diameter_ratio_sigma", &p::wheel_diameter_ratio_sigma, 0.0, 0.05, 0.001},
-		{"slip_sigma", &p::slip_sigma, 0.0, 0.2, 0.003},
-		{"slip_tau_s", &p::slip_tau_s, 0.001, 60.0, 0.5},
-		{"lateral_mu_sigma", &p::lateral_mu_sigma, 0.0, 0.5, 0.15},
-		{"caster_drag_sigma", &p::caster_drag_sigma, 0.0, 0.9, 0.25},
-		{"host_pickup_noise_m", &p::host_pickup_noise_m, 0.0, 0.05, 0.002},
-		{"host_pickup_bias_m", &p::host_pickup_bias_m, 0.0, 0.05, 0.002},
-		{"host_speed_sigma", &p::host_speed_sigma, 0.0, 0.3, 0.02},
-		{"camera_noise_grey", &p::camera_noise_grey, 0.0, 50.0, 2.0},
-		{"camera_gain_sigma", &p::camera_gain_sigma, 0.0, 0.5, 0.05},
-		{"obstacle_xy_sigma_m", &p::obstacle_xy_sigma_m, 0.0, 0.5, 0.01},
-		{"obstacle_yaw_sigma_deg", &p::obstacle_yaw_sigma_deg, 0.0, 45.0, 2.0},
+	    {"wheel_diameter_ratio_sigma", &p::wheel_diameter_ratio_sigma, 0.0, 0.05, 0.001},
+	    {"slip_sigma", &p::slip_sigma, 0.0, 0.2, 0.003},
+	    {"slip_tau_s", &p::slip_tau_s, 0.001, 60.0, 0.5},
+	    {"lateral_mu_sigma", &p::lateral_mu_sigma, 0.0, 0.5, 0.15},
+	    {"caster_drag_sigma", &p::caster_drag_sigma, 0.0, 0.9, 0.25},
+	    {"host_pickup_noise_m", &p::host_pickup_noise_m, 0.0, 0.05, 0.002},
+	    {"host_pickup_bias_m", &p::host_pickup_bias_m, 0.0, 0.05, 0.002},
+	    {"host_speed_sigma", &p::host_speed_sigma, 0.0, 0.3, 0.02},
+	    {"camera_noise_grey", &p::camera_noise_grey, 0.0, 50.0, 2.0},
+	    {"camera_gain_sigma", &p::camera_gain_sigma, 0.0, 0.5, 0.05},
+	    {"obstacle_xy_sigma_m", &p::obstacle_xy_sigma_m, 0.0, 0.5, 0.01},
+	    {"obstacle_yaw_sigma_deg", &p::obstacle_yaw_sigma_deg, 0.0, 45.0, 2.0},
 	};
 	return fields;
 }
@@ -79,14 +80,13 @@ noise_params make_noise_params(const std::string &preset, const override_map &ov
 			p.*f.member = f.realistic;
 		}
 	} else if (preset != "none") {
-		throw scenario_error(source + ": world.noise: must be one of none, realistic, got '" +
-				     preset + "'");
+		throw scenario_error(
+		    source + ": world.noise: must be one of none, realistic, got '" + preset + "'");
 	}
 	for (const auto &kv : overrides) {
 		const auto &fields = noise_param_fields();
-		const auto it = std::find_if(fields.begin(), fields.end(), [&](const auto &f) {
-			return kv.first == f.name;
-		});
+		const auto it = std::find_if(fields.begin(), fields.end(),
+					     [&](const auto &f) { return kv.first == f.name; });
 		if (it == fields.end()) {
 			throw scenario_error(source + ": world.noise_overrides." + kv.first +
 					     ": unknown noise parameter");
@@ -102,7 +102,8 @@ noise_params make_noise_params(const std::string &preset, const override_map &ov
 	return p;
 }
 
-namespace {
+namespace
+{
 
 // One draw of a stream: the first normal deviate of stream `name`.
 double draw(std::uint64_t run_seed, const std::string &name)
@@ -124,9 +125,9 @@ double factor(std::uint64_t run_seed, const std::string &name, double sigma)
 } // namespace
 
 noise_model::noise_model(const scenario &sc, std::uint64_t run_seed)
-	: p_(make_noise_params(sc.world_noise, sc.world_noise_overrides, sc.source)),
-	  seed_(run_seed), pickup_rng_(noise_stream_seed(run_seed, "host_pickup_noise")),
-	  camera_rng_(noise_stream_seed(run_seed, "camera_noise"))
+    : p_(make_noise_params(sc.world_noise, sc.world_noise_overrides, sc.source)), seed_(run_seed),
+      pickup_rng_(noise_stream_seed(run_seed, "host_pickup_noise")),
+      camera_rng_(noise_stream_seed(run_seed, "camera_noise"))
 {
 	for (const auto &f : noise_param_fields()) {
 		if (f.member != &noise_params::slip_tau_s && p_.*f.member != 0.0) {

@@ -22,7 +22,8 @@
 #include <string>
 #include <vector>
 
-namespace oa::sil {
+namespace oa::sil
+{
 
 // splitmix64's output function applied to x (a bijective 64-bit mix).
 std::uint64_t splitmix64(std::uint64_t x);
@@ -32,29 +33,33 @@ std::uint64_t fnv1a64(const std::string &name);
 std::uint64_t noise_stream_seed(std::uint64_t run_seed, const std::string &name);
 
 // A splitmix64 random stream.
-class noise_rng {
-public:
-	explicit noise_rng(std::uint64_t seed) : state_(seed) {}
+class noise_rng
+{
+      public:
+	explicit noise_rng(std::uint64_t seed) : state_(seed)
+	{
+	}
 	std::uint64_t next();
 	double uniform(); // [0, 1)
 	double normal();  // standard normal deviate
 
-private:
+      private:
 	std::uint64_t state_;
 };
 
 // Every parameter is a standard deviation (or a fraction) and 0 means "off".
 struct noise_params {
-	double wheel_diameter_ratio_sigma = 0.0; // right/left diameter ratio - 1, std dev (one draw)
-	double slip_sigma = 0.0;        // per-wheel slip fraction std dev (Gauss-Markov process)
-	double slip_tau_s = 0.5;        // its correlation time
-	double lateral_mu_sigma = 0.0;  // floor friction: relative std dev of lateral_mu (one draw)
+	double wheel_diameter_ratio_sigma =
+	    0.0;			// right/left diameter ratio - 1, std dev (one draw)
+	double slip_sigma = 0.0;	// per-wheel slip fraction std dev (Gauss-Markov process)
+	double slip_tau_s = 0.5;	// its correlation time
+	double lateral_mu_sigma = 0.0;	// floor friction: relative std dev of lateral_mu (one draw)
 	double caster_drag_sigma = 0.0; // relative std dev of both caster drags (one draw)
 	double host_pickup_noise_m = 0.0; // wire pick-up white noise per host cycle, std dev
 	double host_pickup_bias_m = 0.0;  // wire pick-up offset (mounting), std dev (one draw)
-	double host_speed_sigma = 0.0;    // relative std dev of the host's speed (one draw)
-	double camera_noise_grey = 0.0;   // added sensor noise, grey levels std dev, per pixel
-	double camera_gain_sigma = 0.0;   // relative std dev of the camera gain (one draw)
+	double host_speed_sigma = 0.0;	  // relative std dev of the host's speed (one draw)
+	double camera_noise_grey = 0.0;	  // added sensor noise, grey levels std dev, per pixel
+	double camera_gain_sigma = 0.0;	  // relative std dev of the camera gain (one draw)
 	double obstacle_xy_sigma_m = 0.0; // obstacle placement std dev, each axis (one draw each)
 	double obstacle_yaw_sigma_deg = 0.0; // box yaw std dev (one draw each)
 };
@@ -78,13 +83,20 @@ noise_params make_noise_params(const std::string &preset, const override_map &ov
 
 // The noise of one run: draws the constant perturbations from the run seed at construction;
 // the processes (pick-up noise, camera noise) advance their own streams on each call.
-class noise_model {
-public:
+class noise_model
+{
+      public:
 	noise_model(const scenario &sc, std::uint64_t run_seed);
 
 	// Whether any parameter is non-zero (if not, every method below is the identity).
-	bool active() const { return active_; }
-	const noise_params &params() const { return p_; }
+	bool active() const
+	{
+		return active_;
+	}
+	const noise_params &params() const
+	{
+		return p_;
+	}
 
 	// The scenario with the obstacles jittered (x, y of every obstacle and its motion; box
 	// yaw). The identity when obstacle jitter is off.
@@ -102,7 +114,7 @@ public:
 	// Applies gain and sensor noise to rows row0..row1 (inclusive) of a camera frame.
 	void apply_camera(frame &f, int row0, int row1);
 
-private:
+      private:
 	noise_params p_;
 	bool active_ = false;
 	std::uint64_t seed_;

@@ -10,9 +10,11 @@
 #include <random>
 #include <stdexcept>
 
-namespace oa::sil {
+namespace oa::sil
+{
 
-namespace {
+namespace
+{
 
 using units::pi;
 constexpr double deg = pi / 180.0;
@@ -81,7 +83,6 @@ double normal(std::mt19937_64 &rng)
 	return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * pi * u2);
 }
 
-
 } // namespace
 
 struct world::impl : b2ContactListener {
@@ -109,17 +110,17 @@ struct world::impl : b2ContactListener {
 		r.t_ns = w.t_ns_;
 		b2WorldManifold m;
 		c->GetWorldManifold(&m);
-		const b2Vec2 p = c->GetManifold()->pointCount > 0 ? m.points[0]
-								   : vehicle->GetPosition();
+		const b2Vec2 p =
+		    c->GetManifold()->pointCount > 0 ? m.points[0] : vehicle->GetPosition();
 		r.where_m = {static_cast<double>(p.x), static_cast<double>(p.y)};
 		if (other >= tag_wall) {
 			r.wall = static_cast<int>(other - tag_wall);
 			r.detail = "walls[" + std::to_string(r.wall) + "]";
 		} else {
 			r.obstacle = static_cast<int>(other - tag_obstacle);
-			r.detail = "obstacles[" + std::to_string(r.obstacle) + "] (" +
-				   to_string(w.sc_.obstacles[static_cast<size_t>(r.obstacle)].shape) +
-				   ")";
+			r.detail =
+			    "obstacles[" + std::to_string(r.obstacle) + "] (" +
+			    to_string(w.sc_.obstacles[static_cast<size_t>(r.obstacle)].shape) + ")";
 		}
 		w.contacts_.push_back(r);
 	}
@@ -145,9 +146,8 @@ struct world::impl : b2ContactListener {
 	}
 };
 
-world::world(const vehicle_params &vp, const scenario &sc, std::uint64_t seed,
-	     std::int64_t step_ns)
-	: impl_(std::make_unique<impl>(*this, seed)), vp_(vp), sc_(sc), step_ns_(step_ns)
+world::world(const vehicle_params &vp, const scenario &sc, std::uint64_t seed, std::int64_t step_ns)
+    : impl_(std::make_unique<impl>(*this, seed)), vp_(vp), sc_(sc), step_ns_(step_ns)
 {
 	if (step_ns_ <= 0) {
 		throw std::invalid_argument("world: physics step must be > 0");
@@ -197,9 +197,9 @@ world::world(const vehicle_params &vp, const scenario &sc, std::uint64_t seed,
 		// body origin = offset of the reference point from its declared place
 		const pt d0 = obstacle_offset_at(o, 0.0);
 		const pt dm = obstacle_offset_at(o, -1e9);
-		body->SetTransform(b2Vec2(static_cast<float>(d0[0] - dm[0]),
-					  static_cast<float>(d0[1] - dm[1])),
-				   0.0f);
+		body->SetTransform(
+		    b2Vec2(static_cast<float>(d0[0] - dm[0]), static_cast<float>(d0[1] - dm[1])),
+		    0.0f);
 		impl_->obstacles.push_back(body);
 	}
 	for (size_t i = 0; i < sc.walls.size(); ++i) {
@@ -230,7 +230,8 @@ void world::set_wheel_speed(int w, double omega_rad_s)
 
 double world::wheel_load_torque_nm(int w) const
 {
-	const double radius = 0.5 * vp_.wheel_diameter_m * (w == 1 ? vp_.wheel_diameter_ratio : 1.0);
+	const double radius =
+	    0.5 * vp_.wheel_diameter_m * (w == 1 ? vp_.wheel_diameter_ratio : 1.0);
 	return 0.5 * vp_.caster_drag_n_s_m * wheel_ground_speed_m_s(w) * radius;
 }
 
@@ -258,8 +259,8 @@ void world::step()
 		const pt d = obstacle_offset_at(o, t_next);
 		const b2Vec2 now = b->GetPosition();
 		b->SetLinearVelocity(
-			b2Vec2(static_cast<float>((d[0] - dm[0] - static_cast<double>(now.x)) / dt),
-			       static_cast<float>((d[1] - dm[1] - static_cast<double>(now.y)) / dt)));
+		    b2Vec2(static_cast<float>((d[0] - dm[0] - static_cast<double>(now.x)) / dt),
+			   static_cast<float>((d[1] - dm[1] - static_cast<double>(now.y)) / dt)));
 	}
 
 	const double radius[2] = {0.5 * vp_.wheel_diameter_m,
@@ -304,7 +305,7 @@ void world::step()
 	for (int w = 0; w < 2; ++w) {
 		const auto p = wheel_position_m(w);
 		const b2Vec2 vp = v->GetLinearVelocityFromWorldPoint(
-			b2Vec2(static_cast<float>(p[0]), static_cast<float>(p[1])));
+		    b2Vec2(static_cast<float>(p[0]), static_cast<float>(p[1])));
 		const double ground = static_cast<double>(b2Dot(vp, fwd2));
 		auto &s = slip_[static_cast<size_t>(w)];
 		if (vp_.slip_sigma > 0.0) {
@@ -356,14 +357,14 @@ double world::forward_speed_m_s() const
 {
 	const b2Body *v = impl_->vehicle;
 	return static_cast<double>(
-		b2Dot(v->GetLinearVelocity(), v->GetWorldVector(b2Vec2(1.0f, 0.0f))));
+	    b2Dot(v->GetLinearVelocity(), v->GetWorldVector(b2Vec2(1.0f, 0.0f))));
 }
 
 double world::lateral_speed_m_s() const
 {
 	const b2Body *v = impl_->vehicle;
 	return static_cast<double>(
-		b2Dot(v->GetLinearVelocity(), v->GetWorldVector(b2Vec2(0.0f, 1.0f))));
+	    b2Dot(v->GetLinearVelocity(), v->GetWorldVector(b2Vec2(0.0f, 1.0f))));
 }
 
 double world::yaw_rate_rad_s() const

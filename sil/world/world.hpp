@@ -22,22 +22,24 @@
 #include <string>
 #include <vector>
 
-namespace oa::sil {
+namespace oa::sil
+{
 
 // A touch between the vehicle and something else.
 struct contact_record {
 	std::int64_t t_ns = 0;
-	int obstacle = -1;     // index into scenario obstacles, or -1 for a wall
-	int wall = -1;	       // index into scenario walls, or -1
+	int obstacle = -1;		 // index into scenario obstacles, or -1 for a wall
+	int wall = -1;			 // index into scenario walls, or -1
 	std::array<double, 2> where_m{}; // world contact point
-	std::string detail;    // "obstacles[0] (box)", "walls[1]"
+	std::string detail;		 // "obstacles[0] (box)", "walls[1]"
 };
 
 // Scene geometry (footprints, motion) comes from the scenario: obstacle_footprint(),
 // obstacle_offset_at(), wall_footprint() (scenario.hpp) and scenario_scene() (scene.hpp).
 
-class world {
-public:
+class world
+{
+      public:
 	// Builds the world at t = 0 with the vehicle at the scenario's start pose. Throws
 	// std::invalid_argument for geometry Box2D cannot hold (a degenerate polygon).
 	world(const vehicle_params &vp, const scenario &sc, std::uint64_t seed,
@@ -60,23 +62,44 @@ public:
 	// Advances one physics step.
 	void step();
 
-	std::int64_t time_ns() const { return t_ns_; }
-	std::int64_t step_ns() const { return step_ns_; }
+	std::int64_t time_ns() const
+	{
+		return t_ns_;
+	}
+	std::int64_t step_ns() const
+	{
+		return step_ns_;
+	}
 	pose2d pose() const;
 	double forward_speed_m_s() const;
 	double lateral_speed_m_s() const;
 	double yaw_rate_rad_s() const;
 	// Wheel rotation as its encoder sees it (slip included), radians since t = 0, + forward.
-	double wheel_angle_rad(int w) const { return wheel_angle_rad_[static_cast<size_t>(w)]; }
+	double wheel_angle_rad(int w) const
+	{
+		return wheel_angle_rad_[static_cast<size_t>(w)];
+	}
 	// Its rate over the last step, rad/s (what the motor's back-EMF sees, times gear_ratio).
-	double wheel_omega_rad_s(int w) const { return wheel_omega_[static_cast<size_t>(w)]; }
+	double wheel_omega_rad_s(int w) const
+	{
+		return wheel_omega_[static_cast<size_t>(w)];
+	}
 	// Ground speed at the wheel's contact point, m/s, + forward.
-	double wheel_ground_speed_m_s(int w) const { return wheel_ground_[static_cast<size_t>(w)]; }
+	double wheel_ground_speed_m_s(int w) const
+	{
+		return wheel_ground_[static_cast<size_t>(w)];
+	}
 	// Position of wheel w's contact point in the world.
 	std::array<double, 2> wheel_position_m(int w) const;
 
-	bool in_contact() const { return !contacts_.empty(); }
-	const std::vector<contact_record> &contacts() const { return contacts_; }
+	bool in_contact() const
+	{
+		return !contacts_.empty();
+	}
+	const std::vector<contact_record> &contacts() const
+	{
+		return contacts_;
+	}
 
 	// What the camera sees now: every obstacle (at its current place) and wall as a prism,
 	// the floor markings as patches.
@@ -84,9 +107,12 @@ public:
 	// Each obstacle's reference point now (DESIGN.md SIM_TRUTH "obstacle poses").
 	std::vector<pose2d> obstacle_poses() const;
 
-	const vehicle_params &params() const { return vp_; }
+	const vehicle_params &params() const
+	{
+		return vp_;
+	}
 
-private:
+      private:
 	void step_speed_drive(double dt, const double radius[2]);
 	struct impl;
 	std::unique_ptr<impl> impl_;

@@ -19,11 +19,15 @@
 #include <memory>
 #include <string>
 
-namespace {
+namespace
+{
 
-class fw_target final : public oa::telemetry::replay_target {
-public:
-	explicit fw_target(const oa::sil::scenario &sc) : sc_(sc) {}
+class fw_target final : public oa::telemetry::replay_target
+{
+      public:
+	explicit fw_target(const oa::sil::scenario &sc) : sc_(sc)
+	{
+	}
 	void init(oa_board_sil *board) override
 	{
 		fw_ = oa::sil::make_firmware(board, sc_);
@@ -50,7 +54,7 @@ public:
 		return oa::telemetry::to_msg(a);
 	}
 
-private:
+      private:
 	const oa::sil::scenario &sc_;
 	std::unique_ptr<oa::sil::firmware> fw_;
 	int32_t scans_ = 0;
@@ -74,7 +78,7 @@ template <typename Msg> void try_decode(const std::vector<uint8_t> &d)
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size)
 {
 	static const oa::sil::scenario sc =
-		oa::sil::parse_scenario_text(R"({"name": "fuzz", "camera": "geometric"})", "fuzz");
+	    oa::sil::parse_scenario_text(R"({"name": "fuzz", "camera": "geometric"})", "fuzz");
 	static int fd = memfd_create("fuzz_replay", 0);
 	static const std::string path = "/proc/self/fd/" + std::to_string(fd);
 	if (fd < 0 || ftruncate(fd, 0) != 0 || lseek(fd, 0, SEEK_SET) != 0 ||

@@ -15,7 +15,8 @@ extern "C" {
 #include <cstdint>
 #include <vector>
 
-namespace {
+namespace
+{
 
 const std::vector<uint8_t> &frame(bool obstacle)
 {
@@ -29,12 +30,11 @@ const std::vector<uint8_t> &frame(bool obstacle)
 				bare[r * 256u + c] = v;
 				const unsigned ph = (c - 96u) % 16u;
 				code[r * 256u + c] =
-					r >= 200 && c >= 96 && c < 160
-						? static_cast<uint8_t>(
-							  60 + ((ph == 0 || ph == 1 || ph == 5 || ph == 6)
-									? 150
-									: 0))
-						: v;
+				    r >= 200 && c >= 96 && c < 160
+					? static_cast<uint8_t>(
+					      60 + ((ph == 0 || ph == 1 || ph == 5 || ph == 6) ? 150
+											       : 0))
+					: v;
 			}
 		}
 	}

@@ -80,7 +80,8 @@ static void check_result(const struct oa_vision_cfg *cfg, const struct oa_vision
 		CHECK(r->left || r->right || r->centre);
 		CHECK(r->leftmost_col <= r->rightmost_col);
 		if (r->centre) {
-			CHECK(r->leftmost_col >= cfg->left_col && r->rightmost_col < cfg->right_col);
+			CHECK(r->leftmost_col >= cfg->left_col &&
+			      r->rightmost_col < cfg->right_col);
 		}
 	} else {
 		CHECK(!r->left && !r->right && !r->centre);

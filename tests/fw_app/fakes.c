@@ -112,7 +112,8 @@ uint8_t fake_view_px(enum fake_view v, uint16_t col)
 		break;
 	case VIEW_BOARD:
 		/* the coded pattern: two narrow bars then a long gap, period 16 */
-		return (uint8_t)((col % 16u < 3u || (col % 16u >= 6u && col % 16u < 9u)) ? 220 : 30);
+		return (uint8_t)((col % 16u < 3u || (col % 16u >= 6u && col % 16u < 9u)) ? 220
+											 : 30);
 	case VIEW_CLEAR:
 	default:
 		return 30;

@@ -37,10 +37,10 @@ enum fake_view {
 };
 
 struct fake_fs {
-	bool ready;	    /* a new frame waits to be frozen */
-	bool frozen;	    /* frozen, not yet released */
+	bool ready;  /* a new frame waits to be frozen */
+	bool frozen; /* frozen, not yet released */
 	enum fake_view view;
-	int freeze_err;	    /* returned by freeze when a frame is ready and this is non-zero */
+	int freeze_err; /* returned by freeze when a frame is ready and this is non-zero */
 	int freezes, releases, reads;
 };
 

@@ -462,18 +462,18 @@ static void app_avoidance_done_stops_and_gives_drives_back(void)
 	cfg.avoid.enough_advances = 1;
 	cfg.avoid.margin_turns = 0;
 	boot_running();
-	start_avoiding();		 /* TURN right */
-	after_move(VIEW_CLEAR);		 /* -> ADVANCE */
+	start_avoiding();	/* TURN right */
+	after_move(VIEW_CLEAR); /* -> ADVANCE */
 	OA_CHECK_EQ(final_pos(0), 0x800);
 	OA_CHECK_EQ(final_pos(1), 0x800);
-	after_move(VIEW_CLEAR);		 /* passed: RECOVER turns left (err 10 deg) */
+	after_move(VIEW_CLEAR); /* passed: RECOVER turns left (err 10 deg) */
 	OA_CHECK_EQ(final_pos(0), 0x290);
 	OA_CHECK_EQ(final_pos(1), -0x290);
-	after_move(VIEW_CLEAR);		 /* -> ADVANCE */
+	after_move(VIEW_CLEAR); /* -> ADVANCE */
 	OA_CHECK_EQ(final_pos(0), 0x800);
 	fake_serial_clear_tx(&ser);
 	pia.n_tx = 0;
-	after_move(VIEW_CLEAR);		 /* heading 0, |deviation| 22 u < 80: DONE */
+	after_move(VIEW_CLEAR); /* heading 0, |deviation| 22 u < 80: DONE */
 	OA_CHECK_EQ(oa_app_last_event(&app, NULL), OA_APP_EVENT_DONE);
 	OA_CHECK(host_has_drives());
 	OA_CHECK(stopped_both());
@@ -651,8 +651,8 @@ static void app_telemetry_accessors_follow_the_avoidance(void)
 	finish_move();
 	OA_CHECK_EQ(oa_app_avoid(&app)->turns, 1);
 	OA_CHECK(strcmp(oa_app_state_name(oa_app_get_state(&app)), "settle") == 0);
-	OA_CHECK(strcmp(oa_app_event_text(OA_APP_EVENT_DONE), "back on the path, drives given back") ==
-		 0);
+	OA_CHECK(strcmp(oa_app_event_text(OA_APP_EVENT_DONE),
+			"back on the path, drives given back") == 0);
 }
 
 /* --- configuration by name -------------------------------------------------------------- */
@@ -792,47 +792,50 @@ static void app_init_rejects_bad_arguments(void)
 	OA_CHECK_EQ(oa_app_step(NULL, 0), -OA_EINVAL);
 }
 
-#define CASE(fn) {#fn, fn}
+#define CASE(fn)                                                                                   \
+	{                                                                                          \
+#fn, fn                                                                            \
+	}
 
 int main(void)
 {
 	static const struct oa_test_case cases[] = {
-		CASE(app_reset_offers_the_learning_sequence),
-		CASE(app_q_keeps_defaults_and_asks_for_c),
-		CASE(app_c_resets_controllers_and_hands_drives_to_host),
-		CASE(app_other_key_than_c_reinitialises),
-		CASE(app_learning_sequence_learns_and_reports_the_template),
-		CASE(app_learning_on_a_blank_view_keeps_defaults),
-		CASE(app_no_c_at_position_prompt_aborts_learning),
-		CASE(app_without_boot_dialogue_runs_at_once),
-		CASE(app_serial_output_never_blocks),
-		CASE(app_garbage_on_the_line_is_ignored),
-		CASE(app_r_prints_the_status_report),
-		CASE(app_clear_scans_leave_the_host_driving),
-		CASE(app_first_positive_scan_takes_drives_and_stops),
-		CASE(app_poll_positive_then_two_negatives_gives_drives_back),
-		CASE(app_poll_positive_negative_positive_avoids),
-		CASE(app_poll_positive_positive_negative_avoids),
-		CASE(app_poll_three_positives_avoids),
-		CASE(app_poll_early_exit_needs_two_frames),
-		CASE(app_turn_right_is_the_listings_corrected_move),
-		CASE(app_turn_left_has_no_correction),
-		CASE(app_move_waits_for_the_driver_to_report_finished),
-		CASE(app_avoidance_done_stops_and_gives_drives_back),
-		CASE(app_failed_during_turn_stops_and_keeps_drives),
-		CASE(app_failed_during_advance_reports_it),
-		CASE(app_move_timeout_is_a_fault_that_keeps_drives),
-		CASE(app_timeouts_survive_the_clock_wrap),
-		CASE(app_frame_store_silence_is_a_fault),
-		CASE(app_frame_store_error_is_a_fault),
-		CASE(app_corrupt_state_is_a_recorded_fault),
-		CASE(app_telemetry_accessors_follow_the_avoidance),
-		CASE(app_cfg_fields_set_and_get_by_name),
-		CASE(app_cfg_rejects_unknown_names_and_bad_values),
-		CASE(app_cfg_table_names_are_unique_and_defaults_in_range),
-		CASE(app_learned_template_survives_a_power_cycle),
-		CASE(app_hand_over_order_on_the_pia),
-		CASE(app_init_rejects_bad_arguments),
+	    CASE(app_reset_offers_the_learning_sequence),
+	    CASE(app_q_keeps_defaults_and_asks_for_c),
+	    CASE(app_c_resets_controllers_and_hands_drives_to_host),
+	    CASE(app_other_key_than_c_reinitialises),
+	    CASE(app_learning_sequence_learns_and_reports_the_template),
+	    CASE(app_learning_on_a_blank_view_keeps_defaults),
+	    CASE(app_no_c_at_position_prompt_aborts_learning),
+	    CASE(app_without_boot_dialogue_runs_at_once),
+	    CASE(app_serial_output_never_blocks),
+	    CASE(app_garbage_on_the_line_is_ignored),
+	    CASE(app_r_prints_the_status_report),
+	    CASE(app_clear_scans_leave_the_host_driving),
+	    CASE(app_first_positive_scan_takes_drives_and_stops),
+	    CASE(app_poll_positive_then_two_negatives_gives_drives_back),
+	    CASE(app_poll_positive_negative_positive_avoids),
+	    CASE(app_poll_positive_positive_negative_avoids),
+	    CASE(app_poll_three_positives_avoids),
+	    CASE(app_poll_early_exit_needs_two_frames),
+	    CASE(app_turn_right_is_the_listings_corrected_move),
+	    CASE(app_turn_left_has_no_correction),
+	    CASE(app_move_waits_for_the_driver_to_report_finished),
+	    CASE(app_avoidance_done_stops_and_gives_drives_back),
+	    CASE(app_failed_during_turn_stops_and_keeps_drives),
+	    CASE(app_failed_during_advance_reports_it),
+	    CASE(app_move_timeout_is_a_fault_that_keeps_drives),
+	    CASE(app_timeouts_survive_the_clock_wrap),
+	    CASE(app_frame_store_silence_is_a_fault),
+	    CASE(app_frame_store_error_is_a_fault),
+	    CASE(app_corrupt_state_is_a_recorded_fault),
+	    CASE(app_telemetry_accessors_follow_the_avoidance),
+	    CASE(app_cfg_fields_set_and_get_by_name),
+	    CASE(app_cfg_rejects_unknown_names_and_bad_values),
+	    CASE(app_cfg_table_names_are_unique_and_defaults_in_range),
+	    CASE(app_learned_template_survives_a_power_cycle),
+	    CASE(app_hand_over_order_on_the_pia),
+	    CASE(app_init_rejects_bad_arguments),
 	};
 	return oa_test_run("app", cases, OA_TEST_COUNT(cases));
 }

@@ -105,18 +105,19 @@ static void app_soak_keeps_the_safety_rules(void)
 	OA_CHECK(oa_app_get_counts(&app)->turns > 10u);
 	OA_CHECK(oa_app_get_counts(&app)->advances > 10u);
 	OA_CHECK(events > 50u);
-	printf("soak: %u scans, %u avoidances, %u turns, %u advances, %u rejected polls, "
-	       "%u faults, %u events\n",
-	       (unsigned)oa_app_get_counts(&app)->scans, (unsigned)oa_app_get_counts(&app)->avoidances,
-	       (unsigned)oa_app_get_counts(&app)->turns, (unsigned)oa_app_get_counts(&app)->advances,
-	       (unsigned)oa_app_get_counts(&app)->polls_rejected,
-	       (unsigned)oa_app_get_counts(&app)->faults, (unsigned)events);
+	printf(
+	    "soak: %u scans, %u avoidances, %u turns, %u advances, %u rejected polls, "
+	    "%u faults, %u events\n",
+	    (unsigned)oa_app_get_counts(&app)->scans, (unsigned)oa_app_get_counts(&app)->avoidances,
+	    (unsigned)oa_app_get_counts(&app)->turns, (unsigned)oa_app_get_counts(&app)->advances,
+	    (unsigned)oa_app_get_counts(&app)->polls_rejected,
+	    (unsigned)oa_app_get_counts(&app)->faults, (unsigned)events);
 }
 
 int main(void)
 {
 	static const struct oa_test_case cases[] = {
-		{"app_soak_keeps_the_safety_rules", app_soak_keeps_the_safety_rules},
+	    {"app_soak_keeps_the_safety_rules", app_soak_keeps_the_safety_rules},
 	};
 	return oa_test_run("app_soak", cases, OA_TEST_COUNT(cases));
 }

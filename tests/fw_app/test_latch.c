@@ -286,7 +286,8 @@ static void latch_random_byte_streams_never_leave(void)
 			int prev = -1;
 
 			for (i = 0; i < len; i++) {
-				char c = rnd(2u) == 0u ? keys[rnd(sizeof(keys) - 1u)] : (char)rnd(256u);
+				char c =
+				    rnd(2u) == 0u ? keys[rnd(sizeof(keys) - 1u)] : (char)rnd(256u);
 
 				ry_pairs += (prev == 'R' && c == 'Y') ? 1u : 0u;
 				prev = (unsigned char)c;
@@ -295,7 +296,8 @@ static void latch_random_byte_streams_never_leave(void)
 					step_us(rnd(3001u));
 				}
 				if (!latched() || host_has_drives()) {
-					printf("  stream %d byte %u left the latch\n", stream, (unsigned)i);
+					printf("  stream %d byte %u left the latch\n", stream,
+					       (unsigned)i);
 					oa_test_failures++;
 					return;
 				}
@@ -483,23 +485,26 @@ static void latch_step_watchdog_trips_on_a_stalled_loop(void)
 	OA_CHECK_EQ(oa_app_get_counts(&app)->faults, 1);
 }
 
-#define CASE(fn) {#fn, fn}
+#define CASE(fn)                                                                                   \
+	{                                                                                          \
+#fn, fn                                                                            \
+	}
 
 int main(void)
 {
 	static const struct oa_test_case cases[] = {
-		CASE(latch_ff_00_13_43_does_not_restart_a_faulted_unit),
-		CASE(latch_ff_00_13_43_does_not_restart_a_halted_unit),
-		CASE(latch_single_bytes_never_clear),
-		CASE(latch_operator_sequence_clears_and_names_the_cause),
-		CASE(latch_halt_is_cleared_by_the_same_sequence),
-		CASE(latch_any_other_byte_cancels_the_prompt),
-		CASE(latch_random_byte_streams_never_leave),
-		CASE(latch_stop_is_read_back_as_a_state),
-		CASE(latch_a_drive_still_moving_is_a_stop_fault),
-		CASE(latch_stop_write_is_read_back),
-		CASE(latch_bumper_stops_within_one_step),
-		CASE(latch_step_watchdog_trips_on_a_stalled_loop),
+	    CASE(latch_ff_00_13_43_does_not_restart_a_faulted_unit),
+	    CASE(latch_ff_00_13_43_does_not_restart_a_halted_unit),
+	    CASE(latch_single_bytes_never_clear),
+	    CASE(latch_operator_sequence_clears_and_names_the_cause),
+	    CASE(latch_halt_is_cleared_by_the_same_sequence),
+	    CASE(latch_any_other_byte_cancels_the_prompt),
+	    CASE(latch_random_byte_streams_never_leave),
+	    CASE(latch_stop_is_read_back_as_a_state),
+	    CASE(latch_a_drive_still_moving_is_a_stop_fault),
+	    CASE(latch_stop_write_is_read_back),
+	    CASE(latch_bumper_stops_within_one_step),
+	    CASE(latch_step_watchdog_trips_on_a_stalled_loop),
 	};
 	return oa_test_run("latch", cases, OA_TEST_COUNT(cases));
 }

@@ -320,18 +320,21 @@ static void nv_learned_template_survives_a_reset(void)
 	OA_CHECK_EQ(oa_app_template(&app)->t1_min_px, 1);
 }
 
-#define CASE(fn) {#fn, fn}
+#define CASE(fn)                                                                                   \
+	{                                                                                          \
+#fn, fn                                                                            \
+	}
 
 int main(void)
 {
 	static const struct oa_test_case cases[] = {
-		CASE(nv_pack_writes_the_documented_layout),
-		CASE(nv_every_single_bit_flip_is_rejected),
-		CASE(nv_erased_and_older_pages_are_told_apart),
-		CASE(nv_reset_mid_avoidance_keeps_the_vehicle_stopped_and_latched),
-		CASE(nv_reset_mid_avoidance_latches_with_the_boot_dialogue_too),
-		CASE(nv_corrupt_or_older_page_gives_defaults_with_a_warning),
-		CASE(nv_learned_template_survives_a_reset),
+	    CASE(nv_pack_writes_the_documented_layout),
+	    CASE(nv_every_single_bit_flip_is_rejected),
+	    CASE(nv_erased_and_older_pages_are_told_apart),
+	    CASE(nv_reset_mid_avoidance_keeps_the_vehicle_stopped_and_latched),
+	    CASE(nv_reset_mid_avoidance_latches_with_the_boot_dialogue_too),
+	    CASE(nv_corrupt_or_older_page_gives_defaults_with_a_warning),
+	    CASE(nv_learned_template_survives_a_reset),
 	};
 	return oa_test_run("nv", cases, OA_TEST_COUNT(cases));
 }

@@ -90,10 +90,10 @@ static void poll_reports_flags_of_last_positive_scan(void)
 int main(void)
 {
 	static const struct oa_test_case cases[] = {
-		{"poll_two_of_three_for_all_eight_patterns", poll_two_of_three_for_all_eight_patterns},
-		{"poll_early_exit_decides_when_two_agree", poll_early_exit_decides_when_two_agree},
-		{"poll_after_decision_ignores_more_scans", poll_after_decision_ignores_more_scans},
-		{"poll_reports_flags_of_last_positive_scan", poll_reports_flags_of_last_positive_scan},
+	    {"poll_two_of_three_for_all_eight_patterns", poll_two_of_three_for_all_eight_patterns},
+	    {"poll_early_exit_decides_when_two_agree", poll_early_exit_decides_when_two_agree},
+	    {"poll_after_decision_ignores_more_scans", poll_after_decision_ignores_more_scans},
+	    {"poll_reports_flags_of_last_positive_scan", poll_reports_flags_of_last_positive_scan},
 	};
 	return oa_test_run("poll", cases, OA_TEST_COUNT(cases));
 }

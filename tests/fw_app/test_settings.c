@@ -85,15 +85,15 @@ static void settings_record_with_a_good_crc_but_a_bad_template_is_rejected(void)
 int main(void)
 {
 	static const struct oa_test_case cases[] = {
-		{"settings_crc_matches_the_ccitt_false_check_value",
-		 settings_crc_matches_the_ccitt_false_check_value},
-		{"settings_round_trip_keeps_the_template", settings_round_trip_keeps_the_template},
-		{"settings_any_flipped_bit_is_rejected", settings_any_flipped_bit_is_rejected},
-		{"settings_erased_or_short_storage_is_rejected",
-		 settings_erased_or_short_storage_is_rejected},
-		{"settings_invalid_template_is_not_packed", settings_invalid_template_is_not_packed},
-		{"settings_record_with_a_good_crc_but_a_bad_template_is_rejected",
-		 settings_record_with_a_good_crc_but_a_bad_template_is_rejected},
+	    {"settings_crc_matches_the_ccitt_false_check_value",
+	     settings_crc_matches_the_ccitt_false_check_value},
+	    {"settings_round_trip_keeps_the_template", settings_round_trip_keeps_the_template},
+	    {"settings_any_flipped_bit_is_rejected", settings_any_flipped_bit_is_rejected},
+	    {"settings_erased_or_short_storage_is_rejected",
+	     settings_erased_or_short_storage_is_rejected},
+	    {"settings_invalid_template_is_not_packed", settings_invalid_template_is_not_packed},
+	    {"settings_record_with_a_good_crc_but_a_bad_template_is_rejected",
+	     settings_record_with_a_good_crc_but_a_bad_template_is_rejected},
 	};
 	return oa_test_run("settings", cases, OA_TEST_COUNT(cases));
 }

@@ -58,8 +58,8 @@ static void term_listing_messages_are_byte_exact(void)
 	OA_CHECK(strcmp(oa_term_text(OA_TERM_MSG_PRESS_C),
 			"\r\n\r\n Press 'C' to continue, any other key will re-initialise the "
 			"system\r\n\r\n") == 0);
-	OA_CHECK(strcmp(oa_term_text(OA_TERM_MSG_RUNNING), "\r\n\r\n\r\n System is Now Running\r\n") ==
-		 0);
+	OA_CHECK(strcmp(oa_term_text(OA_TERM_MSG_RUNNING),
+			"\r\n\r\n\r\n System is Now Running\r\n") == 0);
 	OA_CHECK(strcmp(oa_term_text(OA_TERM_MSG_REPORT_TITLE),
 			"\f\r\nAGV STATUS REPORT\r\n\r\nTurns made so far: ") == 0);
 	OA_CHECK(strcmp(oa_term_text(OA_TERM_MSG_OBST_CODE), "\r\nObstacle Detected Code : ") == 0);
@@ -146,19 +146,20 @@ static void term_getc_passes_bytes_and_eagain(void)
 int main(void)
 {
 	static const struct oa_test_case cases[] = {
-		{"term_hex_is_dollar_two_digits_space", term_hex_is_dollar_two_digits_space},
-		{"term_message_ends_with_the_listings_zero_byte",
-		 term_message_ends_with_the_listings_zero_byte},
-		{"term_message_without_delimiter_when_configured",
-		 term_message_without_delimiter_when_configured},
-		{"term_listing_messages_are_byte_exact", term_listing_messages_are_byte_exact},
-		{"term_status_report_is_the_listings_sequence",
-		 term_status_report_is_the_listings_sequence},
-		{"term_learned_parameters_are_the_listings_sequence",
-		 term_learned_parameters_are_the_listings_sequence},
-		{"term_flush_sends_only_what_the_port_takes", term_flush_sends_only_what_the_port_takes},
-		{"term_full_queue_drops_and_counts", term_full_queue_drops_and_counts},
-		{"term_getc_passes_bytes_and_eagain", term_getc_passes_bytes_and_eagain},
+	    {"term_hex_is_dollar_two_digits_space", term_hex_is_dollar_two_digits_space},
+	    {"term_message_ends_with_the_listings_zero_byte",
+	     term_message_ends_with_the_listings_zero_byte},
+	    {"term_message_without_delimiter_when_configured",
+	     term_message_without_delimiter_when_configured},
+	    {"term_listing_messages_are_byte_exact", term_listing_messages_are_byte_exact},
+	    {"term_status_report_is_the_listings_sequence",
+	     term_status_report_is_the_listings_sequence},
+	    {"term_learned_parameters_are_the_listings_sequence",
+	     term_learned_parameters_are_the_listings_sequence},
+	    {"term_flush_sends_only_what_the_port_takes",
+	     term_flush_sends_only_what_the_port_takes},
+	    {"term_full_queue_drops_and_counts", term_full_queue_drops_and_counts},
+	    {"term_getc_passes_bytes_and_eagain", term_getc_passes_bytes_and_eagain},
 	};
 	return oa_test_run("terminal", cases, OA_TEST_COUNT(cases));
 }

@@ -49,8 +49,8 @@ int main(void)
 	while (fgets(line, sizeof(line), stdin) != NULL) {
 		if (line[0] == 'C') {
 			int v[9];
-			if (sscanf(line + 1, "%d %d %d %d %d %d %d %d %d", &v[0], &v[1], &v[2], &v[3],
-				   &v[4], &v[5], &v[6], &v[7], &v[8]) != 9) {
+			if (sscanf(line + 1, "%d %d %d %d %d %d %d %d %d", &v[0], &v[1], &v[2],
+				   &v[3], &v[4], &v[5], &v[6], &v[7], &v[8]) != 9) {
 				printf("C -22\n");
 				continue;
 			}

@@ -159,7 +159,7 @@ static void safe_aisle_limit_is_per_side(void)
 	reach_advance(&LEFT);
 	OA_CHECK_EQ(cmd(CLEAR), OA_AVOID_CMD_ADVANCE); /* -22 */
 	OA_CHECK_EQ(cmd(CLEAR), OA_AVOID_CMD_ADVANCE); /* -44 */
-	out = step(CLEAR, true);			 /* -66 */
+	out = step(CLEAR, true);		       /* -66 */
 	OA_CHECK_EQ(sm.nav.deviation_u, -66);
 	OA_CHECK_EQ(out.cmd, OA_AVOID_CMD_FAILED);
 	OA_CHECK_EQ(out.fail, OA_AVOID_FAIL_AISLE_LIMIT);
@@ -223,7 +223,7 @@ static void safe_other_side_is_tried_once(void)
 	setup(OA_AVOID_MODE_SAFE);
 	begin();
 	OA_CHECK_EQ(step(CENTRE, false).cmd, OA_AVOID_CMD_TURN_RIGHT);
-	OA_CHECK_EQ(cmd(RIGHT), OA_AVOID_CMD_TURN_LEFT); /* -1 -> 0 */
+	OA_CHECK_EQ(cmd(RIGHT), OA_AVOID_CMD_TURN_LEFT);  /* -1 -> 0 */
 	OA_CHECK_EQ(cmd(CENTRE), OA_AVOID_CMD_TURN_LEFT); /* 0 -> +1 */
 	/* +1, on the left: a new obstacle from the left: both sides blocked, halt */
 	out = step(LEFT, true);
@@ -285,7 +285,7 @@ static void safe_side_without_room_is_not_entered(void)
 	OA_CHECK_EQ(cmd(CLEAR), OA_AVOID_CMD_TURN_LEFT); /* -1: no room on the right */
 	OA_CHECK(sm.other_side);
 	OA_CHECK_EQ(cmd(CLEAR), OA_AVOID_CMD_TURN_LEFT); /* 0 -> +1 */
-	OA_CHECK_EQ(cmd(CLEAR), OA_AVOID_CMD_ADVANCE);	/* +1 on the left, clear */
+	OA_CHECK_EQ(cmd(CLEAR), OA_AVOID_CMD_ADVANCE);	 /* +1 on the left, clear */
 	OA_CHECK_EQ(sm.nav.heading_steps, 1);
 	/* no room on either side: halts before any advance */
 	setup(OA_AVOID_MODE_SAFE);
@@ -312,21 +312,24 @@ static void safe_side_without_room_is_not_entered(void)
 	OA_CHECK_EQ(cmd(CLEAR), OA_AVOID_CMD_ADVANCE);
 }
 
-#define CASE(fn) {#fn, fn}
+#define CASE(fn)                                                                                   \
+	{                                                                                          \
+#fn, fn                                                                            \
+	}
 
 int main(void)
 {
 	static const struct oa_test_case cases[] = {
-		CASE(safe_is_the_default_and_its_fields_are_checked),
-		CASE(side_limit_is_per_side_in_safe_and_common_in_thesis),
-		CASE(choose_side_by_aisle_then_extent_then_apriori),
-		CASE(safe_first_turn_goes_to_the_roomier_side),
-		CASE(safe_aisle_limit_is_per_side),
-		CASE(safe_turn_blocked_tries_the_other_side),
-		CASE(safe_other_side_is_tried_once),
-		CASE(safe_no_other_side_after_an_advance),
-		CASE(safe_turn_limit_tries_the_other_side),
-		CASE(safe_side_without_room_is_not_entered),
+	    CASE(safe_is_the_default_and_its_fields_are_checked),
+	    CASE(side_limit_is_per_side_in_safe_and_common_in_thesis),
+	    CASE(choose_side_by_aisle_then_extent_then_apriori),
+	    CASE(safe_first_turn_goes_to_the_roomier_side),
+	    CASE(safe_aisle_limit_is_per_side),
+	    CASE(safe_turn_blocked_tries_the_other_side),
+	    CASE(safe_other_side_is_tried_once),
+	    CASE(safe_no_other_side_after_an_advance),
+	    CASE(safe_turn_limit_tries_the_other_side),
+	    CASE(safe_side_without_room_is_not_entered),
 	};
 	return oa_test_run("avoid_safe", cases, OA_TEST_COUNT(cases));
 }

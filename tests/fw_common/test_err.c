@@ -18,8 +18,8 @@ static void err_unknown_code_is_named_unknown(void)
 int main(void)
 {
 	static const struct oa_test_case cases[] = {
-		{"err_names_each_code", err_names_each_code},
-		{"err_unknown_code_is_named_unknown", err_unknown_code_is_named_unknown},
+	    {"err_names_each_code", err_names_each_code},
+	    {"err_unknown_code_is_named_unknown", err_unknown_code_is_named_unknown},
 	};
 	return oa_test_run("err", cases, OA_TEST_COUNT(cases));
 }

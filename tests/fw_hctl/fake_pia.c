@@ -34,8 +34,8 @@ static void port_c_changed(struct fake_pia *f, uint8_t nv)
 	if ((nv & (FK_CSA | FK_CSB)) == 0u) {
 		f->both_cs_low++;
 	}
-	if ((nv & FK_HOST) != 0u && ((nv & (FK_CSA | FK_CSB | FK_OEA | FK_OEB)) !=
-				     (FK_CSA | FK_CSB | FK_OEA | FK_OEB))) {
+	if ((nv & FK_HOST) != 0u &&
+	    ((nv & (FK_CSA | FK_CSB | FK_OEA | FK_OEB)) != (FK_CSA | FK_CSB | FK_OEA | FK_OEB))) {
 		f->access_while_host++;
 	}
 	if ((old & FK_ALE) != 0u && (nv & FK_ALE) == 0u) {

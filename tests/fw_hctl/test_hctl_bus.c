@@ -35,8 +35,8 @@ static void check_ops(const struct fake_op *want, int n)
 	for (i = 0; i < n && i < fake.n_ops; i++) {
 		if (fake.ops[i].is_read != want[i].is_read || fake.ops[i].port != want[i].port ||
 		    (!want[i].is_read && fake.ops[i].value != want[i].value)) {
-			printf("  op %d: got %s port %d value %02X, want %s port %d value %02X\n", i,
-			       fake.ops[i].is_read ? "read" : "write", (int)fake.ops[i].port,
+			printf("  op %d: got %s port %d value %02X, want %s port %d value %02X\n",
+			       i, fake.ops[i].is_read ? "read" : "write", (int)fake.ops[i].port,
 			       fake.ops[i].value, want[i].is_read ? "read" : "write",
 			       (int)want[i].port, want[i].value);
 			oa_test_failures++;
@@ -44,16 +44,30 @@ static void check_ops(const struct fake_op *want, int n)
 	}
 }
 
-#define W(p, v) {false, OA_PIA_PORT_##p, (v)}
-#define R(p)	{true, OA_PIA_PORT_##p, 0}
+#define W(p, v)                                                                                    \
+	{                                                                                          \
+		false, OA_PIA_PORT_##p, (v)                                                        \
+	}
+#define R(p)                                                                                       \
+	{                                                                                          \
+		true, OA_PIA_PORT_##p, 0                                                           \
+	}
 
 static void write_cycle_is_the_listings_setregmc_then_writemc(void)
 {
 	static const struct fake_op want[] = {
-		/* setregmc: strobes idle, HOST/8031 low; address on B; ALE low, ALE high */
-		W(C, 0xFD), W(B, 0x22), W(C, 0xED), W(C, 0xFD),
-		/* writemc: R/W high; data on B; CS A low; R/W low; CS A high; R/W high */
-		W(C, 0xFD), W(B, 0x05), W(C, 0xBD), W(C, 0xB5), W(C, 0xF5), W(C, 0xFD),
+	    /* setregmc: strobes idle, HOST/8031 low; address on B; ALE low, ALE high */
+	    W(C, 0xFD),
+	    W(B, 0x22),
+	    W(C, 0xED),
+	    W(C, 0xFD),
+	    /* writemc: R/W high; data on B; CS A low; R/W low; CS A high; R/W high */
+	    W(C, 0xFD),
+	    W(B, 0x05),
+	    W(C, 0xBD),
+	    W(C, 0xB5),
+	    W(C, 0xF5),
+	    W(C, 0xFD),
 	};
 
 	setup(true);
@@ -68,11 +82,20 @@ static void write_cycle_is_the_listings_setregmc_then_writemc(void)
 static void read_cycle_is_the_listings_setregmc_then_readmc(void)
 {
 	static const struct fake_op want[] = {
-		W(C, 0xFD), W(B, 0x14), W(C, 0xED), W(C, 0xFD),
-		/* readmc: DDRWR low; CS B low; R/W high; CS B high; R/W low; OE B low; read A;
-		   OE B high */
-		W(C, 0xF9), W(C, 0xD9), W(C, 0xD9), W(C, 0xF9), W(C, 0xF1), W(C, 0xF0), R(A),
-		W(C, 0xF1),
+	    W(C, 0xFD),
+	    W(B, 0x14),
+	    W(C, 0xED),
+	    W(C, 0xFD),
+	    /* readmc: DDRWR low; CS B low; R/W high; CS B high; R/W low; OE B low; read A;
+	       OE B high */
+	    W(C, 0xF9),
+	    W(C, 0xD9),
+	    W(C, 0xD9),
+	    W(C, 0xF9),
+	    W(C, 0xF1),
+	    W(C, 0xF0),
+	    R(A),
+	    W(C, 0xF1),
 	};
 	uint8_t v = 0;
 
@@ -149,10 +172,12 @@ static void check_writes(int from, int chip, const uint8_t (*want)[2], int n)
 	for (i = 0; i < n && from + i < fake.n_tx; i++) {
 		const struct fake_tx *t = &fake.tx[from + i];
 
-		if (t->is_read || t->chip != chip || t->reg != want[i][0] || t->value != want[i][1]) {
-			printf("  tx %d: got %s chip %d R%02XH=%02X, want write chip %d R%02XH=%02X\n",
-			       from + i, t->is_read ? "read" : "write", t->chip, t->reg, t->value,
-			       chip, want[i][0], want[i][1]);
+		if (t->is_read || t->chip != chip || t->reg != want[i][0] ||
+		    t->value != want[i][1]) {
+			printf(
+			    "  tx %d: got %s chip %d R%02XH=%02X, want write chip %d R%02XH=%02X\n",
+			    from + i, t->is_read ? "read" : "write", t->chip, t->reg, t->value,
+			    chip, want[i][0], want[i][1]);
 			oa_test_failures++;
 		}
 	}
@@ -219,10 +244,10 @@ static void velocity_accel_and_small_registers_have_the_data_sheet_layout(void)
 
 static void flags_and_program_counter_use_the_flag_write_format(void)
 {
-	static const uint8_t want[][2] = {{0x00, 0x0B}, {0x00, 0x03}, {0x05, 0x00}, {0x05, 0x01},
-					  {0x05, 0x02}, {0x05, 0x03}};
+	static const uint8_t want[][2] = {{0x00, 0x0B}, {0x00, 0x03}, {0x05, 0x00},
+					  {0x05, 0x01}, {0x05, 0x02}, {0x05, 0x03}};
 	static const uint8_t clear[][2] = {
-		{0x00, 0x00}, {0x00, 0x02}, {0x00, 0x03}, {0x00, 0x04}, {0x00, 0x05}};
+	    {0x00, 0x00}, {0x00, 0x02}, {0x00, 0x03}, {0x00, 0x04}, {0x00, 0x05}};
 
 	setup(true);
 	OA_CHECK_EQ(oa_hctl_set_flag(&hctl, OA_HCTL_MOTOR_B, OA_HCTL_F3_PROP_VEL, true), 0);
@@ -235,8 +260,10 @@ static void flags_and_program_counter_use_the_flag_write_format(void)
 	fake.n_tx = 0;
 	OA_CHECK_EQ(oa_hctl_clear_flags(&hctl, OA_HCTL_MOTOR_B), 0);
 	check_writes(0, 1, clear, OA_TEST_COUNT(clear));
-	OA_CHECK_EQ(oa_hctl_set_flag(&hctl, OA_HCTL_MOTOR_B, OA_HCTL_F1_INIT_IDLE, true), -OA_EINVAL);
-	OA_CHECK_EQ(oa_hctl_set_flag(&hctl, OA_HCTL_MOTOR_B, (enum oa_hctl_flag)6, true), -OA_EINVAL);
+	OA_CHECK_EQ(oa_hctl_set_flag(&hctl, OA_HCTL_MOTOR_B, OA_HCTL_F1_INIT_IDLE, true),
+		    -OA_EINVAL);
+	OA_CHECK_EQ(oa_hctl_set_flag(&hctl, OA_HCTL_MOTOR_B, (enum oa_hctl_flag)6, true),
+		    -OA_EINVAL);
 }
 
 static void actual_position_is_read_r14_first_and_sign_extended(void)
@@ -361,15 +388,15 @@ static void bad_arguments_are_refused_before_the_bus(void)
 static void trapezoid_move_follows_init_clear_zero_profile_start(void)
 {
 	static const uint8_t want_a[][2] = {
-		{0x05, 0x01},				     /* Init/Idle */
-		{0x00, 0x00}, {0x00, 0x02}, {0x00, 0x03}, {0x00, 0x04}, {0x00, 0x05}, /* flags */
-		{0x13, 0x00},				     /* clear actual position */
-		{0x0C, 0x00}, {0x0D, 0x00}, {0x0E, 0x00},    /* command position 0 */
-		{0x27, 0x00}, {0x26, 0x01},		     /* acceleration 0001h */
-		{0x28, 0x01},				     /* maximum velocity */
-		{0x2B, 0x00}, {0x2A, 0x02}, {0x29, 0x90},    /* final position 000290h */
-		{0x05, 0x03},				     /* control: position */
-		{0x00, 0x08},				     /* F0: start the profile */
+	    {0x05, 0x01},							  /* Init/Idle */
+	    {0x00, 0x00}, {0x00, 0x02}, {0x00, 0x03}, {0x00, 0x04}, {0x00, 0x05}, /* flags */
+	    {0x13, 0x00},			      /* clear actual position */
+	    {0x0C, 0x00}, {0x0D, 0x00}, {0x0E, 0x00}, /* command position 0 */
+	    {0x27, 0x00}, {0x26, 0x01},		      /* acceleration 0001h */
+	    {0x28, 0x01},			      /* maximum velocity */
+	    {0x2B, 0x00}, {0x2A, 0x02}, {0x29, 0x90}, /* final position 000290h */
+	    {0x05, 0x03},			      /* control: position */
+	    {0x00, 0x08},			      /* F0: start the profile */
 	};
 	static const uint8_t want_b_final[][2] = {{0x2B, 0xFF}, {0x2A, 0xFD}, {0x29, 0x70}};
 	int n = OA_TEST_COUNT(want_a);
@@ -442,8 +469,8 @@ static void clear_positions_writes_r13h_on_both_chips(void)
 static void stop_puts_both_in_proportional_velocity_at_zero(void)
 {
 	static const uint8_t want[][2] = {
-		{0x05, 0x01}, {0x00, 0x00}, {0x00, 0x02}, {0x00, 0x03}, {0x00, 0x04},
-		{0x00, 0x05}, {0x24, 0x00}, {0x23, 0x00}, {0x00, 0x0B}, {0x05, 0x03},
+	    {0x05, 0x01}, {0x00, 0x00}, {0x00, 0x02}, {0x00, 0x03}, {0x00, 0x04},
+	    {0x00, 0x05}, {0x24, 0x00}, {0x23, 0x00}, {0x00, 0x0B}, {0x05, 0x03},
 	};
 	int n = OA_TEST_COUNT(want);
 
@@ -457,41 +484,42 @@ static void stop_puts_both_in_proportional_velocity_at_zero(void)
 int main(void)
 {
 	static const struct oa_test_case cases[] = {
-		{"write_cycle_is_the_listings_setregmc_then_writemc",
-		 write_cycle_is_the_listings_setregmc_then_writemc},
-		{"read_cycle_is_the_listings_setregmc_then_readmc",
-		 read_cycle_is_the_listings_setregmc_then_readmc},
-		{"every_call_keeps_the_bus_rules", every_call_keeps_the_bus_rules},
-		{"command_position_is_written_msb_first_r0c_r0d_r0e",
-		 command_position_is_written_msb_first_r0c_r0d_r0e},
-		{"final_position_is_written_r2b_r2a_r29_as_the_listing",
-		 final_position_is_written_r2b_r2a_r29_as_the_listing},
-		{"preset_is_written_r15_r16_then_r17", preset_is_written_r15_r16_then_r17},
-		{"velocity_accel_and_small_registers_have_the_data_sheet_layout",
-		 velocity_accel_and_small_registers_have_the_data_sheet_layout},
-		{"flags_and_program_counter_use_the_flag_write_format",
-		 flags_and_program_counter_use_the_flag_write_format},
-		{"actual_position_is_read_r14_first_and_sign_extended",
-		 actual_position_is_read_r14_first_and_sign_extended},
-		{"velocity_and_motor_command_reads_decode_their_formats",
-		 velocity_and_motor_command_reads_decode_their_formats},
-		{"init_sets_mode_90h_and_leaves_the_host_the_drives",
-		 init_sets_mode_90h_and_leaves_the_host_the_drives},
-		{"take_and_give_back_toggle_only_host8031", take_and_give_back_toggle_only_host8031},
-		{"give_back_after_a_read_leaves_host8031_high",
-		 give_back_after_a_read_leaves_host8031_high},
-		{"access_without_the_drives_is_refused_and_silent",
-		 access_without_the_drives_is_refused_and_silent},
-		{"bad_arguments_are_refused_before_the_bus", bad_arguments_are_refused_before_the_bus},
-		{"trapezoid_move_follows_init_clear_zero_profile_start",
-		 trapezoid_move_follows_init_clear_zero_profile_start},
-		{"move_is_finished_only_with_f0_clear_and_both_errors_below_40h",
-		 move_is_finished_only_with_f0_clear_and_both_errors_below_40h},
-		{"commutator_registers_are_written_r18_to_r1f",
-		 commutator_registers_are_written_r18_to_r1f},
-		{"clear_positions_writes_r13h_on_both_chips", clear_positions_writes_r13h_on_both_chips},
-		{"stop_puts_both_in_proportional_velocity_at_zero",
-		 stop_puts_both_in_proportional_velocity_at_zero},
+	    {"write_cycle_is_the_listings_setregmc_then_writemc",
+	     write_cycle_is_the_listings_setregmc_then_writemc},
+	    {"read_cycle_is_the_listings_setregmc_then_readmc",
+	     read_cycle_is_the_listings_setregmc_then_readmc},
+	    {"every_call_keeps_the_bus_rules", every_call_keeps_the_bus_rules},
+	    {"command_position_is_written_msb_first_r0c_r0d_r0e",
+	     command_position_is_written_msb_first_r0c_r0d_r0e},
+	    {"final_position_is_written_r2b_r2a_r29_as_the_listing",
+	     final_position_is_written_r2b_r2a_r29_as_the_listing},
+	    {"preset_is_written_r15_r16_then_r17", preset_is_written_r15_r16_then_r17},
+	    {"velocity_accel_and_small_registers_have_the_data_sheet_layout",
+	     velocity_accel_and_small_registers_have_the_data_sheet_layout},
+	    {"flags_and_program_counter_use_the_flag_write_format",
+	     flags_and_program_counter_use_the_flag_write_format},
+	    {"actual_position_is_read_r14_first_and_sign_extended",
+	     actual_position_is_read_r14_first_and_sign_extended},
+	    {"velocity_and_motor_command_reads_decode_their_formats",
+	     velocity_and_motor_command_reads_decode_their_formats},
+	    {"init_sets_mode_90h_and_leaves_the_host_the_drives",
+	     init_sets_mode_90h_and_leaves_the_host_the_drives},
+	    {"take_and_give_back_toggle_only_host8031", take_and_give_back_toggle_only_host8031},
+	    {"give_back_after_a_read_leaves_host8031_high",
+	     give_back_after_a_read_leaves_host8031_high},
+	    {"access_without_the_drives_is_refused_and_silent",
+	     access_without_the_drives_is_refused_and_silent},
+	    {"bad_arguments_are_refused_before_the_bus", bad_arguments_are_refused_before_the_bus},
+	    {"trapezoid_move_follows_init_clear_zero_profile_start",
+	     trapezoid_move_follows_init_clear_zero_profile_start},
+	    {"move_is_finished_only_with_f0_clear_and_both_errors_below_40h",
+	     move_is_finished_only_with_f0_clear_and_both_errors_below_40h},
+	    {"commutator_registers_are_written_r18_to_r1f",
+	     commutator_registers_are_written_r18_to_r1f},
+	    {"clear_positions_writes_r13h_on_both_chips",
+	     clear_positions_writes_r13h_on_both_chips},
+	    {"stop_puts_both_in_proportional_velocity_at_zero",
+	     stop_puts_both_in_proportional_velocity_at_zero},
 	};
 	return oa_test_run("fw_hctl_bus", cases, OA_TEST_COUNT(cases));
 }

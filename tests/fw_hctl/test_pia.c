@@ -53,11 +53,10 @@ static void port_calls_reach_the_ops_and_bad_ones_do_not(void)
 int main(void)
 {
 	static const struct oa_test_case cases[] = {
-		{"mode0_words_match_the_data_sheet_table", mode0_words_match_the_data_sheet_table},
-		{"bit_set_reset_words_encode_bit_and_value",
-		 bit_set_reset_words_encode_bit_and_value},
-		{"port_calls_reach_the_ops_and_bad_ones_do_not",
-		 port_calls_reach_the_ops_and_bad_ones_do_not},
+	    {"mode0_words_match_the_data_sheet_table", mode0_words_match_the_data_sheet_table},
+	    {"bit_set_reset_words_encode_bit_and_value", bit_set_reset_words_encode_bit_and_value},
+	    {"port_calls_reach_the_ops_and_bad_ones_do_not",
+	     port_calls_reach_the_ops_and_bad_ones_do_not},
 	};
 	return oa_test_run("fw_pia", cases, OA_TEST_COUNT(cases));
 }

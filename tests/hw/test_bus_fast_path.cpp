@@ -14,7 +14,8 @@ using oa::sil::hw::hctl1100;
 using oa::sil::hw::motor_board;
 using oa::sil::hw::motor_board_params;
 
-namespace {
+namespace
+{
 
 void expect_same_chip(const hctl1100 &a, const hctl1100 &b, int step)
 {
@@ -48,9 +49,9 @@ constexpr std::uint8_t listing_pc[] = {0xFD, 0xED, 0xBD, 0xDD, 0xB5, 0xD5, 0xF5,
 // A register the firmware drives, or any address now and then.
 std::uint8_t random_reg(std::mt19937 &g)
 {
-	constexpr std::uint8_t regs[] = {0x00, 0x05, 0x07, 0x08, 0x09, 0x0C, 0x0D, 0x0E,
-					 0x0F, 0x12, 0x13, 0x14, 0x17, 0x20, 0x21, 0x22,
-					 0x23, 0x24, 0x26, 0x27, 0x28, 0x29, 0x2A, 0x2B, 0x3C};
+	constexpr std::uint8_t regs[] = {0x00, 0x05, 0x07, 0x08, 0x09, 0x0C, 0x0D, 0x0E, 0x0F,
+					 0x12, 0x13, 0x14, 0x17, 0x20, 0x21, 0x22, 0x23, 0x24,
+					 0x26, 0x27, 0x28, 0x29, 0x2A, 0x2B, 0x3C};
 	if (g() % 8 == 0) {
 		return static_cast<std::uint8_t>(g());
 	}
@@ -73,12 +74,14 @@ void run_sequence(std::uint32_t seed, int steps, bool motors)
 	for (int s = 0; s < steps; ++s) {
 		const unsigned what = g() % 100;
 		if (what < 45) {
-			const std::uint8_t pc = g() % 4 == 0 ? static_cast<std::uint8_t>(g())
-							     : listing_pc[g() % (sizeof listing_pc)];
+			const std::uint8_t pc = g() % 4 == 0
+						    ? static_cast<std::uint8_t>(g())
+						    : listing_pc[g() % (sizeof listing_pc)];
 			f.cpu_write(2, pc);
 			p.cpu_write(2, pc);
 		} else if (what < 70) {
-			const std::uint8_t v = g() % 2 ? random_reg(g) : static_cast<std::uint8_t>(g());
+			const std::uint8_t v =
+			    g() % 2 ? random_reg(g) : static_cast<std::uint8_t>(g());
 			f.cpu_write(1, v);
 			p.cpu_write(1, v);
 		} else if (what < 85) {
@@ -86,8 +89,9 @@ void run_sequence(std::uint32_t seed, int steps, bool motors)
 			ASSERT_EQ(f.cpu_read(port), p.cpu_read(port)) << "step " << s;
 		} else if (what < 88) {
 			// a bit set/reset or, rarely, a new mode word
-			const std::uint8_t c = g() % 16 == 0 ? static_cast<std::uint8_t>(0x80 | (g() & 0x1B))
-							     : static_cast<std::uint8_t>(g() & 0x0F);
+			const std::uint8_t c = g() % 16 == 0
+						   ? static_cast<std::uint8_t>(0x80 | (g() & 0x1B))
+						   : static_cast<std::uint8_t>(g() & 0x0F);
 			f.cpu_write(3, c);
 			p.cpu_write(3, c);
 		} else if (what < 95) {

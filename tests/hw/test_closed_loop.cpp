@@ -15,7 +15,8 @@ extern "C" {
 
 namespace hw = oa::sil::hw;
 
-namespace {
+namespace
+{
 
 constexpr std::uint64_t clocks_per_ms = 2000;
 
@@ -32,8 +33,9 @@ struct rig {
 	{
 		const oa_pia pia = hw::make_pia(board);
 		EXPECT_EQ(oa_hctl_init(&drv, &pia, &cfg), 0);
-		// The PIA mode word clears port C, so for one write every strobe is active: the chips
-		// see one stray cycle (a read of R0FFh) and both drive the bus. Count from here.
+		// The PIA mode word clears port C, so for one write every strobe is active: the
+		// chips see one stray cycle (a read of R0FFh) and both drive the bus. Count from
+		// here.
 		illegal_after_init[0] = board.chip(0).illegal_accesses();
 		illegal_after_init[1] = board.chip(1).illegal_accesses();
 		contentions_after_init = board.bus_contentions();

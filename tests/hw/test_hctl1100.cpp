@@ -13,7 +13,8 @@
 using oa::sil::hw::hctl1100;
 using oa::sil::hw::hctl1100_params;
 
-namespace {
+namespace
+{
 
 void write24(hctl1100 &c, std::uint8_t r_hi, std::uint8_t r_mid, std::uint8_t r_lo, std::int32_t v)
 {
@@ -288,7 +289,8 @@ TEST(Hctl1100, PositionFilterFollowsTheDifferenceEquationOfDz)
 	double x_prev = 0.0, mc_prev = 0.0;
 	for (int n = 0; n < 12; ++n) {
 		const double x = 100.0 - c.actual_position();
-		double mc = (k / 4.0) * x - (a / 256.0) * (k / 4.0) * x_prev - (b / 256.0) * mc_prev;
+		double mc =
+		    (k / 4.0) * x - (a / 256.0) * (k / 4.0) * x_prev - (b / 256.0) * mc_prev;
 		mc = std::trunc(mc);
 		mc = std::fmin(127.0, std::fmax(-128.0, mc));
 		c.step_samples(1);
@@ -330,7 +332,8 @@ TEST(Hctl1100, EnteringInitIdleClearsTheFilterHistory)
 	EXPECT_EQ(c.motor_command(), 125); // (K/4) * 100 with no history
 }
 
-namespace {
+namespace
+{
 
 // Runs a trapezoid of @p dist counts from 0 and returns the command position of every sample
 // until F0 clears (at most 10000 samples).
@@ -377,7 +380,8 @@ TEST(Hctl1100, TrapezoidCruisesAtMaximumVelocityAndEndsOnTheFinalPosition)
 	EXPECT_GE(cmd.size(), 27u);
 	EXPECT_LE(cmd.size(), 31u);
 	for (std::size_t i = 0; i + 1 < cmd.size(); ++i) {
-		EXPECT_LT(cmd[i], 100) << "F0 must clear with the last command position, sample " << i;
+		EXPECT_LT(cmd[i], 100)
+		    << "F0 must clear with the last command position, sample " << i;
 	}
 }
 
@@ -416,8 +420,8 @@ TEST(Hctl1100, IntegralVelocityRampsAtTheAccelerationToTheCommand)
 	const std::int32_t p0 = c.command_position();
 	c.step_samples(1);
 	EXPECT_EQ(c.command_position() - p0, 10);
-	c.bus_write(0x3C, 0x64);  // +100
-	c.bus_write(0x3C, 0x9C);  // -100: a step of 200 > 127, refused
+	c.bus_write(0x3C, 0x64); // +100
+	c.bus_write(0x3C, 0x9C); // -100: a step of 200 > 127, refused
 	EXPECT_EQ(c.bus_read(0x3C), 0x64);
 	EXPECT_EQ(c.illegal_accesses(), 1u);
 }
@@ -470,7 +474,8 @@ TEST(Hctl1100, SignReversalInhibitSkipsOnePulseAfterASignChange)
 		c.advance_clock(200);
 		c.bus_write(0x09, 0xCE); // -50
 		c.take_signed_pulse_clocks();
-		c.advance_clock(100); // finishes the present +50 period... and the next starts with -50
+		c.advance_clock(
+		    100); // finishes the present +50 period... and the next starts with -50
 		c.take_signed_pulse_clocks();
 		c.advance_clock(100);
 		const std::int64_t first = c.take_signed_pulse_clocks();

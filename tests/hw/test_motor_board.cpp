@@ -11,7 +11,8 @@
 using oa::sil::hw::motor_board;
 using oa::sil::hw::motor_board_params;
 
-namespace {
+namespace
+{
 
 // The listing's cycles, by hand, on port C bits OEB 0, HOST 1, DDRWR 2, RW 3, ALE 4, CSB 5,
 // CSA 6, OEA 7.

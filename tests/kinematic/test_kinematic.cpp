@@ -10,7 +10,8 @@
 
 using namespace oa::kinematic;
 
-namespace {
+namespace
+{
 
 constexpr double U_M = 0.05 / 256.0; // 1 u in metres
 
@@ -37,7 +38,9 @@ void report(const std::string &name, const world &w, const outcome &r)
 	std::printf("%-28s avoidances %d turns %d advances %d end %s fail %s  pose x %.3f y %.4f "
 		    "heading %.1f deg  fw dev %d u heading %d\n",
 		    name.c_str(), r.avoidances, r.turns, r.advances,
-		    r.end == OA_AVOID_CMD_DONE ? "DONE" : r.end == OA_AVOID_CMD_FAILED ? "FAILED" : "-",
+		    r.end == OA_AVOID_CMD_DONE	   ? "DONE"
+		    : r.end == OA_AVOID_CMD_FAILED ? "FAILED"
+						   : "-",
 		    oa_avoid_fail_name(r.fail), w.vehicle.x, w.vehicle.y,
 		    w.vehicle.heading * 180.0 / M_PI, r.final_nav.deviation_u,
 		    r.final_nav.heading_steps);
@@ -66,7 +69,7 @@ void expect_rejoined(const world &w, const outcome &r, const oa_avoid_cfg &cfg)
 	for (size_t i = 0; i < r.displacement_m.size(); i++) {
 		EXPECT_LT(std::abs(r.displacement_m[i]),
 			  (cfg.allowable_u + 0.5 * r.advances_each[i]) * U_M)
-			<< "avoidance " << i;
+		    << "avoidance " << i;
 	}
 }
 
@@ -82,7 +85,8 @@ struct figure_cfg : avoid_cfg {
 	}
 };
 
-class fig_8_3_2 : public ::testing::TestWithParam<enum oa_avoid_policy> {
+class fig_8_3_2 : public ::testing::TestWithParam<enum oa_avoid_policy>
+{
 };
 
 } // namespace
@@ -202,10 +206,12 @@ TEST(kinematic, enveloping_obstacle_stops_at_the_90_degree_limit)
 	polygon ring;
 	const double cx = 3.0, r_in = 0.95, r_out = 1.05;
 	for (int a = -150; a <= 150; a += 5) {
-		ring.push_back({cx + r_out * std::cos(a * M_PI / 180), r_out * std::sin(a * M_PI / 180)});
+		ring.push_back(
+		    {cx + r_out * std::cos(a * M_PI / 180), r_out * std::sin(a * M_PI / 180)});
 	}
 	for (int a = 150; a >= -150; a -= 5) {
-		ring.push_back({cx + r_in * std::cos(a * M_PI / 180), r_in * std::sin(a * M_PI / 180)});
+		ring.push_back(
+		    {cx + r_in * std::cos(a * M_PI / 180), r_in * std::sin(a * M_PI / 180)});
 	}
 	// shift the ring so that the vehicle meets it at x = cx - 0.0 with its pattern
 	w.obstacles.push_back(ring);

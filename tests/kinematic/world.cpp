@@ -5,9 +5,11 @@
 #include <fstream>
 #include <sstream>
 
-namespace oa::kinematic {
+namespace oa::kinematic
+{
 
-namespace {
+namespace
+{
 
 point to_world(const pose &p, double fx, double fy)
 {
@@ -193,12 +195,13 @@ outcome world::run(const struct oa_avoid_cfg &cfg, double end_x_m, int max_moves
 				break;
 			}
 			if (verbose) {
-				std::printf("phase %-8s cmd %d scan %d%d%d%d head %3d dev %6d des %4d "
-					    "err %4d n %u\n",
-					    oa_avoid_phase_name(sm.phase), out.cmd, in.scan.detected,
-					    in.scan.left, in.scan.centre, in.scan.right,
-					    sm.nav.heading_steps, sm.nav.deviation_u, sm.destheta_deg,
-					    sm.errtheta_deg, sm.howmanysofar);
+				std::printf(
+				    "phase %-8s cmd %d scan %d%d%d%d head %3d dev %6d des %4d "
+				    "err %4d n %u\n",
+				    oa_avoid_phase_name(sm.phase), out.cmd, in.scan.detected,
+				    in.scan.left, in.scan.centre, in.scan.right,
+				    sm.nav.heading_steps, sm.nav.deviation_u, sm.destheta_deg,
+				    sm.errtheta_deg, sm.howmanysofar);
 			}
 			move(out.cmd);
 			check_collision();

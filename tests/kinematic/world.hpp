@@ -19,7 +19,8 @@ extern "C" {
 #include "oa/avoid.h"
 }
 
-namespace oa::kinematic {
+namespace oa::kinematic
+{
 
 struct point {
 	double x, y;
@@ -32,13 +33,13 @@ struct pose {
 };
 
 struct geometry {
-	double length_m = 1.0;	      // body, thesis section 7.3
-	double width_m = 0.5;	      // body and light pattern width
+	double length_m = 1.0;			 // body, thesis section 7.3
+	double width_m = 0.5;			 // body and light pattern width
 	double pattern_near_m = 0.5 + 1.0 / 3.0; // pattern from the centre, the model's 50/60
 	double pattern_far_m = 0.5 + 2.0 / 3.0;	 // and 70/60 of the body length
 	double advance_m = 0.05;		 // one ADVANCE
 	double turn_rad = 5.0 * 3.14159265358979323846 / 180.0;
-	double road_left_m = 2.0;  // road edges (obstacle colour in the model)
+	double road_left_m = 2.0; // road edges (obstacle colour in the model)
 	double road_right_m = -2.0;
 };
 
@@ -68,8 +69,9 @@ struct outcome {
 	std::vector<int> advances_each;
 };
 
-class world {
-public:
+class world
+{
+      public:
 	world(geometry g, std::vector<polygon> obstacles);
 
 	// Scan the light pattern at the current pose, as the model's detectcollision does.
@@ -93,7 +95,7 @@ public:
 	// Write the road, obstacles, trail and outlines of the vehicle as an SVG file.
 	void write_svg(const std::string &path, const std::string &title) const;
 
-private:
+      private:
 	bool sees(point q) const;
 	void move(enum oa_avoid_cmd cmd);
 };

@@ -14,7 +14,8 @@
 
 using namespace oa::sil;
 
-namespace {
+namespace
+{
 
 solid box(double x, double y, double l, double w, double h, const std::string &mat,
 	  const std::string &tex = "none")

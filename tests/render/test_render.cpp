@@ -22,7 +22,8 @@ extern "C" {
 
 using namespace oa::sil;
 
-namespace {
+namespace
+{
 
 using oa::sil::units::pi;
 
@@ -52,7 +53,8 @@ scan run_vision(const frame &f, const oa_vision_template *tmpl = nullptr)
 	oa_vision_cfg cfg{};
 	oa_vision_cfg_default(&cfg);
 	scan s;
-	const int rc = oa_vision_process_lines(&cfg, tmpl ? tmpl : &cfg.tmpl, f.row(cfg.row0), &s.r);
+	const int rc =
+	    oa_vision_process_lines(&cfg, tmpl ? tmpl : &cfg.tmpl, f.row(cfg.row0), &s.r);
 	EXPECT_EQ(rc, 0);
 	s.detected = s.r.detected;
 	return s;
@@ -193,7 +195,8 @@ TEST(RenderVision, CodeDetectedAcrossTheBandAndNotOutsideIt)
 		s.solids.push_back(box_ahead(o, d, 0.5, "painted"));
 		EXPECT_TRUE(run_vision(render_once(s)).detected) << d << " m";
 	}
-	for (double d : {0.45, 1.8}) { // nearer than the band: lit above the letterbox; beyond: unlit
+	for (double d :
+	     {0.45, 1.8}) { // nearer than the band: lit above the letterbox; beyond: unlit
 		scene s;
 		s.solids.push_back(box_ahead(o, d, 0.5, "painted"));
 		EXPECT_FALSE(run_vision(render_once(s)).detected) << d << " m";
@@ -219,7 +222,8 @@ TEST(RenderVision, FlatMarkingsAndSpiltLiquidAreNeverDetected)
 		white.albedo = 0.95;
 		s.markings.push_back(white);
 		floor_marking spill = white;
-		spill.footprint_m = {{x0 + 0.3, -0.2}, {x0 + 0.8, -0.2}, {x0 + 0.8, 0.3}, {x0 + 0.3, 0.3}};
+		spill.footprint_m = {
+		    {x0 + 0.3, -0.2}, {x0 + 0.8, -0.2}, {x0 + 0.8, 0.3}, {x0 + 0.3, 0.3}};
 		spill.albedo = 0.2;
 		spill.specular = true;
 		s.markings.push_back(spill);
@@ -290,12 +294,13 @@ TEST(RenderIris, SettlesInAboutAQuarterSecond)
 		if (k == 1) {
 			EXPECT_GT(cam.metered_grey(), 2.0 * p.iris_target_grey);
 		}
-		if (settled_at < 0.0 &&
-		    std::fabs(cam.metered_grey() - p.iris_target_grey) < 0.05 * p.iris_target_grey) {
+		if (settled_at < 0.0 && std::fabs(cam.metered_grey() - p.iris_target_grey) <
+					    0.05 * p.iris_target_grey) {
 			settled_at = t - 0.025; // time since the light changed
 		}
 	}
-	std::printf("    auto-iris within 5 %% of the target %.3f s after the change\n", settled_at);
+	std::printf("    auto-iris within 5 %% of the target %.3f s after the change\n",
+		    settled_at);
 	EXPECT_GT(settled_at, 0.15);
 	EXPECT_LT(settled_at, 0.35);
 }

@@ -16,14 +16,18 @@ extern "C" {
 
 using namespace oa::sil;
 
-namespace {
+namespace
+{
 
 struct approach_result {
 	int frames = 0;
 	int detected = 0;
 	double first_detect_m = -1.0; // camera-to-object distance at the first detection
 	int saturated_px = 0;	      // letterbox pixels at 255 over all frames
-	double rate() const { return frames ? static_cast<double>(detected) / frames : 0.0; }
+	double rate() const
+	{
+		return frames ? static_cast<double>(detected) / frames : 0.0;
+	}
 };
 
 // The installer's calibration (thesis 6.2) at the renderer level: a plain painted board

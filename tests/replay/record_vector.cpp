@@ -33,10 +33,11 @@ extern "C" {
 
 #include "sim/rig.hpp"
 
-namespace {
+namespace
+{
 
-constexpr uint32_t step_us = 10000;	  // firmware step period (100 Hz main loop)
-constexpr uint32_t frame_us = 25000;	  // digitiser frame period
+constexpr uint32_t step_us = 10000;	   // firmware step period (100 Hz main loop)
+constexpr uint32_t frame_us = 25000;	   // digitiser frame period
 constexpr uint32_t chip_clocks_per_us = 2; // HCTL-1100 clock 2 MHz
 
 struct recorder {
@@ -73,7 +74,9 @@ void make_frame(std::vector<uint8_t> &px, bool obstacle, uint32_t &seed)
 			int v = 40 + static_cast<int>((c * 30u) / 256u);
 			if (obstacle && r >= 200 && c >= 96 && c < 160) {
 				unsigned phase = (c - 96u) % 16u;
-				v = 60 + ((phase == 0 || phase == 1 || phase == 5 || phase == 6) ? 150 : 0);
+				v = 60 + ((phase == 0 || phase == 1 || phase == 5 || phase == 6)
+					      ? 150
+					      : 0);
 			}
 			seed = seed * 1103515245u + 12345u;
 			v += static_cast<int>((seed >> 16) % 13u) - 6;
@@ -111,7 +114,8 @@ int main(int argc, char **argv)
 	// The firmware on the sil board over the motor-board emulator (the harness's rig).
 	std::unique_ptr<oa::sil::rig> rig;
 	try {
-		rig = std::make_unique<oa::sil::rig>(oa::sil::hw::motor_board_params{}, cfg, tap, &rec);
+		rig = std::make_unique<oa::sil::rig>(oa::sil::hw::motor_board_params{}, cfg, tap,
+						     &rec);
 	} catch (const std::exception &e) {
 		std::cerr << e.what() << "\n";
 		return 2;
@@ -172,8 +176,9 @@ int main(int argc, char **argv)
 	std::cout << "recorded " << rec.records << " records, " << rec.bytes.size() << " bytes, "
 		  << now / 1000u << " ms; scans " << c->scans << " detections " << c->detections
 		  << " turns " << c->turns << " advances " << c->advances << " faults " << c->faults
-		  << "; final state " << oa_app_state_name(oa_app_get_state(&app)) << ", last event: "
-		  << oa_app_event_text(oa_app_last_event(&app, nullptr)) << "\n";
+		  << "; final state " << oa_app_state_name(oa_app_get_state(&app))
+		  << ", last event: " << oa_app_event_text(oa_app_last_event(&app, nullptr))
+		  << "\n";
 	// The vector is useful when it reaches the avoidance: detection, poll, turns, advances.
 	return c->detections > 0 && c->turns > 0 && c->advances > 0 ? 0 : 1;
 }

@@ -32,7 +32,8 @@ extern "C" {
 #include <oa/event_t.hpp>
 #include <oa/fw_io_t.hpp>
 
-namespace {
+namespace
+{
 
 void put_record(std::vector<uint8_t> &out, const oa_vector_record &r, const uint8_t *line)
 {
@@ -65,15 +66,18 @@ int main(int argc, char **argv)
 				    e.kind != oa::telemetry::event_kind_scenario) {
 					continue;
 				}
-				const auto sc = oa::sil::parse_scenario_text(e.detail, "logged scenario");
+				const auto sc =
+				    oa::sil::parse_scenario_text(e.detail, "logged scenario");
 				for (const auto &kv : oa::sil::firmware_overrides(sc)) {
-					overrides.emplace_back(kv.first, static_cast<int32_t>(kv.second));
+					overrides.emplace_back(kv.first,
+							       static_cast<int32_t>(kv.second));
 				}
 				break;
 			}
 		}
 		if (overrides.empty()) {
-			std::cerr << argv[1] << ": no logged scenario (OA_EVENT kind \"scenario\")\n";
+			std::cerr << argv[1]
+				  << ": no logged scenario (OA_EVENT kind \"scenario\")\n";
 			return 2;
 		}
 		if (overrides.size() > OA_VECTOR_MAX_OVERRIDES) {
@@ -86,7 +90,8 @@ int main(int argc, char **argv)
 		out.insert(out.end(), n, n + 4);
 		for (const auto &[name, value] : overrides) {
 			uint8_t ov[OA_VECTOR_NAME_LEN + 4] = {};
-			std::memcpy(ov, name.c_str(), std::min<size_t>(name.size(), OA_VECTOR_NAME_LEN));
+			std::memcpy(ov, name.c_str(),
+				    std::min<size_t>(name.size(), OA_VECTOR_NAME_LEN));
 			oa_vector_put_u32(ov + OA_VECTOR_NAME_LEN, static_cast<uint32_t>(value));
 			out.insert(out.end(), ov, ov + sizeof(ov));
 		}
@@ -95,7 +100,8 @@ int main(int argc, char **argv)
 		long steps = 0, records = 0;
 		while (auto ev = log.next()) {
 			oa::fw_io_t io;
-			if (ev->channel != oa::telemetry::chan_fw_io || !oa::telemetry::decode(ev->data, io)) {
+			if (ev->channel != oa::telemetry::chan_fw_io ||
+			    !oa::telemetry::decode(ev->data, io)) {
 				continue;
 			}
 			if (static_cast<double>(io.utime) > max_s * 1e6) {
@@ -118,8 +124,9 @@ int main(int argc, char **argv)
 				r.result = rec.result;
 				const bool line = rec.op == OA_VECTOR_FS_LINE && rec.result == 0;
 				if (line && rec.ndata != rec.len) {
-					std::cerr << "step " << io.step_count << ": line of " << rec.ndata
-						  << " bytes for " << rec.len << " pixels\n";
+					std::cerr << "step " << io.step_count << ": line of "
+						  << rec.ndata << " bytes for " << rec.len
+						  << " pixels\n";
 					return 2;
 				}
 				put_record(out, r, line ? rec.data.data() : nullptr);
@@ -127,13 +134,14 @@ int main(int argc, char **argv)
 			}
 		}
 		std::ofstream f(argv[2], std::ios::binary);
-		f.write(reinterpret_cast<const char *>(out.data()), static_cast<std::streamsize>(out.size()));
+		f.write(reinterpret_cast<const char *>(out.data()),
+			static_cast<std::streamsize>(out.size()));
 		if (!f) {
 			std::cerr << argv[2] << ": cannot write\n";
 			return 2;
 		}
-		std::cout << "vector: " << steps << " steps, " << records << " records, " << out.size()
-			  << " bytes\n";
+		std::cout << "vector: " << steps << " steps, " << records << " records, "
+			  << out.size() << " bytes\n";
 	} catch (const std::exception &e) {
 		std::cerr << e.what() << "\n";
 		return 2;

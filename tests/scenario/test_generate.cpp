@@ -6,7 +6,8 @@
 
 using namespace oa::sil;
 
-namespace {
+namespace
+{
 
 obstacle box_at(double x, double y, double length, double width)
 {
@@ -106,7 +107,8 @@ TEST(Generate, DeterministicValidAndFollowingTheRule)
 		for (size_t i = 0; i < a.size(); ++i) {
 			EXPECT_EQ(a[i].second.dump(), b[i].second.dump()) << fam;
 			EXPECT_NE(a[i].second.dump(), c[i].second.dump()) << fam;
-			const scenario sc = parse_scenario(a[i].second, a[i].first); // throws if invalid
+			const scenario sc =
+			    parse_scenario(a[i].second, a[i].first); // throws if invalid
 			EXPECT_EQ(sc.world_noise, "realistic");
 			const auto g = judge_geometry(sc, 0.5, generator_margin_m);
 			if (fam == "moving_away") {

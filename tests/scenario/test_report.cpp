@@ -13,7 +13,8 @@
 
 using namespace oa::sil;
 
-namespace {
+namespace
+{
 
 run_result fake_run()
 {
@@ -42,8 +43,12 @@ run_result fake_run()
 		s.t_s = t;
 		s.x_m = 0.1 * t;
 		const double x = s.x_m;
-		s.y_m = x < 1.5 ? 0.0 : x < 3.0 ? -0.6 * (x - 1.5) / 1.5 : x < 4.0 ? -0.6 : x < 7.0 ? -0.6 * (7.0 - x) / 3.0 : -0.0123;
-		s.phase = x < 1.5 ? drive_phase::host
+		s.y_m = x < 1.5	  ? 0.0
+			: x < 3.0 ? -0.6 * (x - 1.5) / 1.5
+			: x < 4.0 ? -0.6
+			: x < 7.0 ? -0.6 * (7.0 - x) / 3.0
+				  : -0.0123;
+		s.phase = x < 1.5   ? drive_phase::host
 			  : x < 1.6 ? drive_phase::polling
 			  : x < 4.0 ? drive_phase::avoiding
 			  : x < 7.0 ? drive_phase::recovering
@@ -66,11 +71,25 @@ TEST(Summary, HasEveryDesignFieldInOrderWithWallFieldsLast)
 	for (const auto &kv : j.items()) {
 		keys.push_back(kv.key());
 	}
-	const std::vector<std::string> want = {
-		"scenario", "seed", "outcome", "collision", "host_reacquired", "first_detection_s",
-		"detection_response_s", "avoidance_response_s", "final_deviation_m",
-		"max_deviation_m", "rejoin_time_s", "turns", "advances", "scans", "false_detections",
-		"sim_time_s", "events", "wall_time_s", "realtime_factor"};
+	const std::vector<std::string> want = {"scenario",
+					       "seed",
+					       "outcome",
+					       "collision",
+					       "host_reacquired",
+					       "first_detection_s",
+					       "detection_response_s",
+					       "avoidance_response_s",
+					       "final_deviation_m",
+					       "max_deviation_m",
+					       "rejoin_time_s",
+					       "turns",
+					       "advances",
+					       "scans",
+					       "false_detections",
+					       "sim_time_s",
+					       "events",
+					       "wall_time_s",
+					       "realtime_factor"};
 	EXPECT_EQ(keys, want);
 	EXPECT_EQ(j["outcome"], "rejoined");
 	EXPECT_DOUBLE_EQ(j["first_detection_s"].get<double>(), 12.345679); // rounded to 1 us
@@ -126,7 +145,8 @@ TEST(Expect, EachFailureIsNamed)
 	EXPECT_EQ(bad[0], "outcome: expected halted_cannot_pass, got rejoined");
 	EXPECT_EQ(bad[1], "collision: expected true, got false");
 	EXPECT_EQ(bad[2], "detected: expected no detection, got one at 12.346 s");
-	EXPECT_EQ(bad[3], "max_final_deviation_m: expected |final_deviation_m| <= 0.0100 m, got -0.0123 m");
+	EXPECT_EQ(bad[3],
+		  "max_final_deviation_m: expected |final_deviation_m| <= 0.0100 m, got -0.0123 m");
 	EXPECT_EQ(bad[4], "avoid_side: expected left, got right (max_deviation_m -0.6100 m)");
 }
 
@@ -138,7 +158,8 @@ TEST(Expect, NullMetricFailsABound)
 	run_result r;
 	const auto bad = check_expect(e, r);
 	ASSERT_EQ(bad.size(), 2u);
-	EXPECT_EQ(bad[0], "max_final_deviation_m: expected |final_deviation_m| <= 0.0200 m, got null");
+	EXPECT_EQ(bad[0],
+		  "max_final_deviation_m: expected |final_deviation_m| <= 0.0200 m, got null");
 	EXPECT_EQ(bad[1], "max_rejoin_time_s: expected a rejoin within 50.0 s, got none");
 }
 

@@ -11,7 +11,8 @@ using oa::sil::parse_scenario_text;
 using oa::sil::scenario;
 using oa::sil::scenario_error;
 
-namespace {
+namespace
+{
 
 // The message parse_scenario_text throws for `text`, or "" when it loads.
 std::string error_of(const std::string &text)
@@ -103,10 +104,13 @@ TEST(Scenario, OmittedKeysTakeTheSchemaDefaults)
 	const auto &d = oa::sil::scenario_schema()["properties"];
 	EXPECT_EQ(sc.seed, d["seed"]["default"].get<std::uint64_t>());
 	EXPECT_DOUBLE_EQ(sc.duration_s, d["duration_s"]["default"].get<double>());
-	EXPECT_DOUBLE_EQ(sc.host_speed_m_s, d["host"]["properties"]["speed_m_s"]["default"].get<double>());
+	EXPECT_DOUBLE_EQ(sc.host_speed_m_s,
+			 d["host"]["properties"]["speed_m_s"]["default"].get<double>());
 	EXPECT_EQ(sc.camera, d["camera"]["default"].get<std::string>());
-	EXPECT_DOUBLE_EQ(sc.aisle_left_m, d["aisle"]["properties"]["left_m"]["default"].get<double>());
-	EXPECT_DOUBLE_EQ(sc.aisle_right_m, d["aisle"]["properties"]["right_m"]["default"].get<double>());
+	EXPECT_DOUBLE_EQ(sc.aisle_left_m,
+			 d["aisle"]["properties"]["left_m"]["default"].get<double>());
+	EXPECT_DOUBLE_EQ(sc.aisle_right_m,
+			 d["aisle"]["properties"]["right_m"]["default"].get<double>());
 	const auto &w = d["walls"]["items"]["properties"];
 	EXPECT_DOUBLE_EQ(oa::sil::wall{}.height_m, w["height_m"]["default"].get<double>());
 	EXPECT_DOUBLE_EQ(oa::sil::wall{}.thickness_m, w["thickness_m"]["default"].get<double>());
@@ -121,18 +125,20 @@ TEST(Scenario, OmittedKeysTakeTheSchemaDefaults)
 
 TEST(Scenario, UnknownKeyIsNamedWithItsPath)
 {
-	EXPECT_EQ(error_of(R"({"name": "a", "obstacles": [{"shape": "box", "x_m": 1, "y_m": 0,
+	EXPECT_EQ(
+	    error_of(R"({"name": "a", "obstacles": [{"shape": "box", "x_m": 1, "y_m": 0,
 		"length_m": 0.2, "width_m": 0.2, "height_m": 0.3, "colour": "red"}]})"),
-		  "t.json: unknown key 'colour' at obstacles[0] (allowed: shape, x_m, y_m, length_m, "
-		  "width_m, height_m, yaw_deg, material, texture, motion)");
+	    "t.json: unknown key 'colour' at obstacles[0] (allowed: shape, x_m, y_m, length_m, "
+	    "width_m, height_m, yaw_deg, material, texture, motion)");
 	EXPECT_NE(error_of(R"({"name": "a", "speed": 1})").find("unknown key 'speed' at top level"),
 		  std::string::npos);
-	EXPECT_NE(error_of(R"({"name": "a", "host": {"speed": 1}})").find("unknown key 'speed' at host"),
-		  std::string::npos);
+	EXPECT_NE(
+	    error_of(R"({"name": "a", "host": {"speed": 1}})").find("unknown key 'speed' at host"),
+	    std::string::npos);
 	// a key of another shape is unknown for this shape
 	EXPECT_NE(error_of(R"({"name": "a", "obstacles": [{"shape": "cylinder", "x_m": 1, "y_m": 0,
 		"radius_m": 0.2, "height_m": 0.3, "yaw_deg": 10}]})")
-			  .find("unknown key 'yaw_deg' at obstacles[0]"),
+		      .find("unknown key 'yaw_deg' at obstacles[0]"),
 		  std::string::npos);
 }
 
@@ -175,11 +181,12 @@ TEST(Scenario, ChecksBeyondTheSchemaNameTheirPath)
 {
 	EXPECT_EQ(error_of(R"({"name": "a", "vehicle": {"y_m": 2}})"),
 		  "t.json: vehicle.y_m: must lie inside the aisle [-1.5, 1.5], got 2");
-	EXPECT_EQ(error_of(R"({"name": "a", "obstacles": [{"shape": "box", "x_m": 1, "y_m": 0,
+	EXPECT_EQ(
+	    error_of(R"({"name": "a", "obstacles": [{"shape": "box", "x_m": 1, "y_m": 0,
 		"length_m": 0.2, "width_m": 0.2, "height_m": 0.3,
 		"motion": [{"t_s": 20, "x_m": 1, "y_m": 1}, {"t_s": 10, "x_m": 1, "y_m": 0}]}]})"),
-		  "t.json: obstacles[0].motion[1].t_s: must be greater than the previous waypoint's "
-		  "20, got 10");
+	    "t.json: obstacles[0].motion[1].t_s: must be greater than the previous waypoint's "
+	    "20, got 10");
 	EXPECT_EQ(error_of(R"({"name": "a", "obstacles": [{"shape": "polygon",
 		"points_m": [[0, 0], [1, 0], [0, 1], [1, 1]], "height_m": 1}]})"),
 		  "t.json: obstacles[0].points_m: must be a convex polygon without repeated or "
@@ -206,13 +213,15 @@ TEST(Scenario, BadEnumListsTheAllowedValues)
 		  "t.json: camera: must be one of rendered, geometric, got 'fisheye'");
 	EXPECT_EQ(error_of(R"({"name": "a", "obstacles": [{"shape": "cone"}]})"),
 		  "t.json: obstacles[0].shape: must be one of box, cylinder, polygon, got 'cone'");
-	EXPECT_EQ(error_of(R"({"name": "a", "obstacles": [{"shape": "cylinder", "x_m": 1, "y_m": 0,
+	EXPECT_EQ(
+	    error_of(R"({"name": "a", "obstacles": [{"shape": "cylinder", "x_m": 1, "y_m": 0,
 		"radius_m": 0.2, "height_m": 0.3, "material": "velvet"}]})"),
-		  "t.json: obstacles[0].material: must be one of matt_black, cardboard, wood, steel, "
-		  "copper, plastic, painted, gloss_white, got 'velvet'");
-	EXPECT_EQ(error_of(R"({"name": "a", "expect": {"outcome": "won"}})"),
-		  "t.json: expect.outcome: must be one of no_obstacle, rejoined, halted_cannot_pass, "
-		  "halted_fault, collision, timeout, got 'won'");
+	    "t.json: obstacles[0].material: must be one of matt_black, cardboard, wood, steel, "
+	    "copper, plastic, painted, gloss_white, got 'velvet'");
+	EXPECT_EQ(
+	    error_of(R"({"name": "a", "expect": {"outcome": "won"}})"),
+	    "t.json: expect.outcome: must be one of no_obstacle, rejoined, halted_cannot_pass, "
+	    "halted_fault, collision, timeout, got 'won'");
 	EXPECT_EQ(error_of(R"({"name": "has space"})"),
 		  "t.json: name: must match ^[A-Za-z0-9_.-]{1,64}$, got 'has space'");
 }
@@ -220,8 +229,9 @@ TEST(Scenario, BadEnumListsTheAllowedValues)
 TEST(Scenario, MalformedJsonGivesLineAndColumn)
 {
 	const auto e = error_of("{\n  \"name\": \"a\",\n  \"seed\": ,\n}");
-	EXPECT_TRUE(std::regex_search(e, std::regex("^t\\.json: malformed JSON: .*line 3, column 11")))
-		<< e;
+	EXPECT_TRUE(
+	    std::regex_search(e, std::regex("^t\\.json: malformed JSON: .*line 3, column 11")))
+	    << e;
 	EXPECT_NE(error_of("").find("malformed JSON"), std::string::npos);
 	EXPECT_NE(error_of("{\"name\": \"a\"} trailing").find("malformed JSON"), std::string::npos);
 }
@@ -232,16 +242,18 @@ TEST(Scenario, DuplicateKeyIsAnErrorNamingItsPath)
 		  "t.json: duplicate key 'speed_m_s' at host");
 	EXPECT_EQ(error_of(R"({"name": "a", "obstacles": [{}, {"x_m": 1, "x_m": 2}]})"),
 		  "t.json: duplicate key 'x_m' at obstacles[1]");
-	EXPECT_EQ(error_of(R"({"name": "a", "name": "b"})"), "t.json: duplicate key 'name' at top level");
+	EXPECT_EQ(error_of(R"({"name": "a", "name": "b"})"),
+		  "t.json: duplicate key 'name' at top level");
 }
 
 TEST(Scenario, FaultKindsAreRejectedAsNotSupportedYet)
 {
 	const auto e = error_of(R"({"name": "a", "faults": [{"t_s": 12, "kind": "camera_freeze",
 		"duration_s": 2.0}]})");
-	EXPECT_EQ(e.rfind("t.json: faults[0].kind: fault kind 'camera_freeze' is not supported yet", 0),
-		  0u)
-		<< e;
+	EXPECT_EQ(
+	    e.rfind("t.json: faults[0].kind: fault kind 'camera_freeze' is not supported yet", 0),
+	    0u)
+	    << e;
 	EXPECT_EQ(error_of(R"({"name": "a", "faults": []})"), "");
 }
 

@@ -16,7 +16,8 @@
 using oa::sil::parse_scenario_text;
 using oa::sil::scenario_error;
 
-namespace {
+namespace
+{
 
 std::string error_of(const std::string &text)
 {
@@ -48,7 +49,8 @@ double seconds_to_parse(const std::string &text)
 {
 	const auto t0 = std::chrono::steady_clock::now();
 	const std::string e = error_of(text);
-	const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+	const double s =
+	    std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 	EXPECT_NE(e.find("obstacles: must have at most 64 items"), std::string::npos) << e;
 	return s;
 }
@@ -64,7 +66,8 @@ TEST(ScenarioLimits, ANumberTooLargeForADoubleNamesItsPath)
 		  "t.json: obstacles[0].y_m: number too large for a double, got '-1e400'");
 	EXPECT_EQ(error_of(R"({"name": "a", "walls": [{"from_m": [0, 1], "to_m": [1, 1e999]}]})"),
 		  "t.json: walls[0].to_m[1]: number too large for a double, got '1e999'");
-	EXPECT_EQ(error_of("1e999"), "t.json: top level: number too large for a double, got '1e999'");
+	EXPECT_EQ(error_of("1e999"),
+		  "t.json: top level: number too large for a double, got '1e999'");
 	// an integer too long for 64 bits is a double (then out of the schema's range)
 	EXPECT_EQ(error_of(R"({"name": "a", "seed": 123456789012345678901234567890})"),
 		  "t.json: seed: must be <= 4294967295, got 1.2345678901234568e+29");
@@ -75,9 +78,12 @@ TEST(ScenarioLimits, MalformedJsonAndDuplicateKeysStillNameWhere)
 	EXPECT_EQ(error_of("{\"name\": \"a\",\n \"seed\" 1}"),
 		  "t.json: malformed JSON: parse error at line 2, column 9: syntax error while "
 		  "parsing object separator - unexpected number literal; expected ':'");
-	EXPECT_EQ(error_of(R"({"name": "a", "obstacles": [{"shape": "box"}, {"shape": "box", "x_m": 1, "x_m": 2}]})"),
-		  "t.json: duplicate key 'x_m' at obstacles[1]");
-	EXPECT_EQ(error_of(R"({"name": "a", "name": "b"})"), "t.json: duplicate key 'name' at top level");
+	EXPECT_EQ(
+	    error_of(
+		R"({"name": "a", "obstacles": [{"shape": "box"}, {"shape": "box", "x_m": 1, "x_m": 2}]})"),
+	    "t.json: duplicate key 'x_m' at obstacles[1]");
+	EXPECT_EQ(error_of(R"({"name": "a", "name": "b"})"),
+		  "t.json: duplicate key 'name' at top level");
 }
 
 TEST(ScenarioLimits, DeepNestingIsRejectedWithItsPath)
@@ -96,8 +102,8 @@ TEST(ScenarioLimits, TextLargerThanTheBoundIsRejectedBeforeParsing)
 	const std::string path = ::testing::TempDir() + "oa_scenario_big.json";
 	{
 		std::ofstream f(path, std::ios::binary);
-		f << R"({"name": "a", "description": ")" << std::string(oa::sil::max_scenario_bytes, 'x')
-		  << "\"}";
+		f << R"({"name": "a", "description": ")"
+		  << std::string(oa::sil::max_scenario_bytes, 'x') << "\"}";
 	}
 	try {
 		oa::sil::load_scenario(path);
@@ -116,10 +122,12 @@ TEST(ScenarioLimits, AnEndlessFileIsRejectedPromptly)
 		oa::sil::load_scenario("/dev/zero");
 		FAIL() << "/dev/zero loaded";
 	} catch (const scenario_error &e) {
-		EXPECT_NE(std::string(e.what()).find("larger than 4194304 bytes"), std::string::npos)
-			<< e.what();
+		EXPECT_NE(std::string(e.what()).find("larger than 4194304 bytes"),
+			  std::string::npos)
+		    << e.what();
 	}
-	EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 5.0);
+	EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
+		  5.0);
 }
 
 // Parsing is linear in the number of obstacles. nlohmann json's callback parser, used before,
@@ -145,8 +153,8 @@ TEST(ScenarioLimits, ParsingTimeIsLinearInTheNumberOfObstacles)
 				parsed = doc["obstacles"].size();
 			} /* destroyed inside the timing, as the scenario parser's document is */
 			plain = std::min(plain, std::chrono::duration<double>(
-							std::chrono::steady_clock::now() - t0)
-							.count());
+						    std::chrono::steady_clock::now() - t0)
+						    .count());
 			ASSERT_EQ(parsed, n);
 		}
 		std::printf("%zu obstacles: %.4f s, nlohmann's DOM parse %.4f s, ratio %.1f\n", n,
@@ -164,38 +172,44 @@ TEST(ScenarioLimits, AVehicleStartingInsideAnObstacleIsRejected)
 			  "heading 0 deg) overlaps this obstacle",
 			  0),
 		  0u)
-		<< e;
+	    << e;
 	// the second obstacle is the one named
 	const std::string clear = R"({"shape": "box", "x_m": 3, "y_m": 0, "length_m": 0.3,
 		"width_m": 0.3, "height_m": 0.5})";
 	EXPECT_NE(error_of(with_obstacle(clear + "," + R"({"shape": "cylinder", "x_m": -0.6,
 		"y_m": 0.2, "radius_m": 0.15, "height_m": 0.5})"))
-			  .find("obstacles[1]: the vehicle's start"),
+		      .find("obstacles[1]: the vehicle's start"),
 		  std::string::npos);
 	EXPECT_NE(error_of(with_obstacle(R"({"shape": "polygon", "points_m": [[0.4, 0.2],
 		[0.7, 0.2], [0.6, 0.5]], "height_m": 0.5})"))
-			  .find("obstacles[0]: the vehicle's start"),
+		      .find("obstacles[0]: the vehicle's start"),
 		  std::string::npos);
 	// a wall across the vehicle
 	EXPECT_NE(error_of(R"({"name": "a", "walls": [{"from_m": [0.2, -1], "to_m": [0.2, 1]}]})")
-			  .find("walls[0]: the vehicle's start"),
+		      .find("walls[0]: the vehicle's start"),
 		  std::string::npos);
 	// clear: just ahead of the front (x 0.5), beside the side (y 0.25), a cylinder off the
 	// corner (its bounding square would touch the body, the circle does not)
 	EXPECT_EQ(error_of(with_obstacle(R"({"shape": "box", "x_m": 0.66, "y_m": 0, "length_m": 0.3,
-		"width_m": 0.3, "height_m": 0.5})")), "");
-	EXPECT_EQ(error_of(with_obstacle(R"({"shape": "box", "x_m": 0, "y_m": -0.41, "length_m": 0.3,
-		"width_m": 0.3, "height_m": 0.5})")), "");
+		"width_m": 0.3, "height_m": 0.5})")),
+		  "");
+	EXPECT_EQ(
+	    error_of(with_obstacle(R"({"shape": "box", "x_m": 0, "y_m": -0.41, "length_m": 0.3,
+		"width_m": 0.3, "height_m": 0.5})")),
+	    "");
 	EXPECT_EQ(error_of(with_obstacle(R"({"shape": "cylinder", "x_m": 0.6, "y_m": 0.35,
-		"radius_m": 0.13, "height_m": 0.5})")), "");
+		"radius_m": 0.13, "height_m": 0.5})")),
+		  "");
 	// an obstacle that moves in later is not in the way at the start
 	EXPECT_EQ(error_of(with_obstacle(R"({"shape": "box", "x_m": 3, "y_m": 0, "length_m": 0.3,
-		"width_m": 0.3, "height_m": 0.5, "motion": [{"t_s": 10, "x_m": 0, "y_m": 0}]})")), "");
+		"width_m": 0.3, "height_m": 0.5, "motion": [{"t_s": 10, "x_m": 0, "y_m": 0}]})")),
+		  "");
 	// a smaller vehicle (overrides.vehicle) clears what the default one hits
 	const std::string near = R"({"shape": "box", "x_m": 0.55, "y_m": 0, "length_m": 0.3,
 		"width_m": 0.3, "height_m": 0.5})";
 	EXPECT_NE(error_of(with_obstacle(near)), "");
-	EXPECT_EQ(error_of(with_obstacle(near, R"(, "overrides": {"vehicle": {"length_m": 0.6}})")), "");
+	EXPECT_EQ(error_of(with_obstacle(near, R"(, "overrides": {"vehicle": {"length_m": 0.6}})")),
+		  "");
 }
 
 TEST(ScenarioLimits, AVehicleWhoseBodyLeavesTheAisleIsRejected)
@@ -204,7 +218,7 @@ TEST(ScenarioLimits, AVehicleWhoseBodyLeavesTheAisleIsRejected)
 		  "t.json: vehicle: the vehicle's start (1 x 0.5 m at x 0, y 1.4, heading 0 deg) "
 		  "reaches y 1.65 m, outside the aisle [-1.5, 1.5]");
 	EXPECT_NE(error_of(R"({"name": "a", "vehicle": {"y_m": -1.1, "heading_deg": 90}})")
-			  .find("outside the aisle"),
+		      .find("outside the aisle"),
 		  std::string::npos);
 	EXPECT_EQ(error_of(R"({"name": "a", "vehicle": {"y_m": 1.25}})"), "");
 	EXPECT_EQ(error_of(R"({"name": "a", "vehicle": {"y_m": 0.5, "heading_deg": 90}})"), "");
@@ -223,8 +237,8 @@ TEST(ScenarioLimits, StringsInMessagesStayOnOneLine)
 {
 	EXPECT_EQ(error_of("\"A{ax\\n1\\n11\\\"fw\""),
 		  "t.json: must be an object, got a string 'A{ax\\n1\\n11\"fw'");
-	EXPECT_EQ(error_of("{\"name\": \"a\", \"co\\nlour\\u0001\": 1}").rfind(
-			  "t.json: unknown key 'co\\nlour\\u0001' at top level", 0),
+	EXPECT_EQ(error_of("{\"name\": \"a\", \"co\\nlour\\u0001\": 1}")
+		      .rfind("t.json: unknown key 'co\\nlour\\u0001' at top level", 0),
 		  0u);
 	EXPECT_EQ(error_of("{\"name\": \"a\", \"host\": {\"x\\ty\": 1, \"x\\ty\": 2}}"),
 		  "t.json: duplicate key 'x\\ty' at host");

@@ -15,7 +15,8 @@
 #include <string>
 #include <vector>
 
-namespace {
+namespace
+{
 
 using namespace oa::telemetry;
 using bytes = std::vector<uint8_t>;
@@ -35,7 +36,8 @@ bytes record(int64_t num, const std::string &chan, const bytes &data, int64_t da
 	put_be(b, static_cast<uint64_t>(num), 8);
 	put_be(b, 1000, 8);
 	put_be(b, chan.size(), 4);
-	put_be(b, static_cast<uint64_t>(datalen < 0 ? static_cast<int64_t>(data.size()) : datalen), 4);
+	put_be(b, static_cast<uint64_t>(datalen < 0 ? static_cast<int64_t>(data.size()) : datalen),
+	       4);
 	b.insert(b.end(), chan.begin(), chan.end());
 	b.insert(b.end(), data.begin(), data.end());
 	return b;
@@ -97,9 +99,10 @@ bytes whole_log(int steps, bool with_end = true)
 		b.insert(b.end(), r.begin(), r.end());
 	}
 	if (with_end) {
-		const auto r = record(n, chan_event,
-				      encoded(end_of_run_event(1000 * steps, static_cast<uint64_t>(n),
-							       {{chan_fw_io, static_cast<uint64_t>(steps)}})));
+		const auto r =
+		    record(n, chan_event,
+			   encoded(end_of_run_event(1000 * steps, static_cast<uint64_t>(n),
+						    {{chan_fw_io, static_cast<uint64_t>(steps)}})));
 		b.insert(b.end(), r.begin(), r.end());
 	}
 	return b;
@@ -137,11 +140,13 @@ TEST(LogReader, EveryFramingDamageNamesTheRecord)
 	EXPECT_TRUE(has(read_error(write_file("cut", cut), &at), "at record 1: cut short"));
 	EXPECT_EQ(at, 1);
 	bytes cut_header(good.begin(), good.begin() + static_cast<long>(a.size()) + 10);
-	EXPECT_TRUE(has(read_error(write_file("cuthdr", cut_header)), "at record 1: cut short in its header"));
+	EXPECT_TRUE(has(read_error(write_file("cuthdr", cut_header)),
+			"at record 1: cut short in its header"));
 
 	bytes zeroed = good;
 	std::fill(zeroed.begin() + static_cast<long>(a.size()), zeroed.end(), 0);
-	EXPECT_TRUE(has(read_error(write_file("zero", zeroed)), "at record 1: no LCM event starts"));
+	EXPECT_TRUE(
+	    has(read_error(write_file("zero", zeroed)), "at record 1: no LCM event starts"));
 
 	bytes gap = a;
 	const bytes c = record(2, "A", bytes(10, 3));
@@ -170,7 +175,8 @@ TEST(LogDecode, NegativeOrHugeArrayLengthsAreRejectedWithoutAllocating)
 	for (uint32_t nbytes : {0x7FFFFFFFu, 0x80000000u, 0xFFFFFFFFu, 3u}) {
 		bytes bad = io;
 		for (int i = 0; i < 4; ++i) {
-			bad[24 + static_cast<std::size_t>(i)] = static_cast<uint8_t>(nbytes >> (24 - 8 * i));
+			bad[24 + static_cast<std::size_t>(i)] =
+			    static_cast<uint8_t>(nbytes >> (24 - 8 * i));
 		}
 		EXPECT_FALSE(decode(bad, m)) << std::hex << nbytes;
 	}
@@ -187,7 +193,8 @@ TEST(LogDecode, NegativeOrHugeArrayLengthsAreRejectedWithoutAllocating)
 	e.detail = "{}";
 	bytes eb = encoded(e);
 	ASSERT_TRUE(decode(eb, e));
-	for (uint8_t len_byte : {0xFB, 0x00}) { /* a negative kind length, and 0 (not even the NUL) */
+	for (uint8_t len_byte :
+	     {0xFB, 0x00}) { /* a negative kind length, and 0 (not even the NUL) */
 		bytes bad = eb;
 		bad[16] = bad[17] = bad[18] = len_byte;
 		bad[19] = len_byte;
@@ -201,16 +208,18 @@ TEST(LogDecode, AFrameStoreLineLongerThanInt16IsMalformed)
 		oa::fw_io_t m{};
 		m.step_count = 7;
 		m.nrecords = 1;
-		m.io = {0x30, 0x00, 0xF6, static_cast<uint8_t>(len >> 8), static_cast<uint8_t>(len), 0, 0};
+		m.io = {0x30, 0x00, 0xF6, static_cast<uint8_t>(len >> 8), static_cast<uint8_t>(len),
+			0,    0};
 		m.io.resize(7 + len, 0x55);
 		m.nbytes = static_cast<int32_t>(m.io.size());
 		try {
 			(void)decode_fw_io(m);
 			FAIL() << "a line of length " << len << " decoded";
 		} catch (const telemetry_error &e) {
-			EXPECT_TRUE(has(e.what(), "step 7): record #1, a frame-store line of row 246 length " +
-							  std::to_string(len)))
-				<< e.what();
+			EXPECT_TRUE(has(
+			    e.what(), "step 7): record #1, a frame-store line of row 246 length " +
+					  std::to_string(len)))
+			    << e.what();
 		}
 	}
 }
@@ -219,8 +228,8 @@ TEST(VerifyLog, AWholeLogPassesAndEveryIncompletenessIsNamed)
 {
 	EXPECT_EQ(verify_error(whole_log(5), "whole"), "");
 	// without its end-of-run record (a killed run, an old log)
-	EXPECT_TRUE(has(verify_error(whole_log(5, false), "noend"),
-			"at record 5: no end-of-run record"));
+	EXPECT_TRUE(
+	    has(verify_error(whole_log(5, false), "noend"), "at record 5: no end-of-run record"));
 	EXPECT_TRUE(has(verify_error(whole_log(5, false), "noend_ok", true), "warning: "));
 	// a step lost or repeated, numbering contiguous (only the step counter shows it)
 	bytes lost, again;
@@ -229,13 +238,15 @@ TEST(VerifyLog, AWholeLogPassesAndEveryIncompletenessIsNamed)
 		const auto r = record(n++, chan_fw_io, encoded(step_msg(step)));
 		lost.insert(lost.end(), r.begin(), r.end());
 	}
-	EXPECT_TRUE(has(verify_error(lost, "lost"), "at record 2: OA_FW_IO step 3, expected step 2"));
+	EXPECT_TRUE(
+	    has(verify_error(lost, "lost"), "at record 2: OA_FW_IO step 3, expected step 2"));
 	n = 0;
 	for (int step : {0, 1, 1}) {
 		const auto r = record(n++, chan_fw_io, encoded(step_msg(step)));
 		again.insert(again.end(), r.begin(), r.end());
 	}
-	EXPECT_TRUE(has(verify_error(again, "again"), "at record 2: OA_FW_IO step 1, expected step 2"));
+	EXPECT_TRUE(
+	    has(verify_error(again, "again"), "at record 2: OA_FW_IO step 1, expected step 2"));
 	// a message lost from a channel the end-of-run record counts (UDP loss in a capture)
 	bytes short_count;
 	n = 0;
@@ -243,7 +254,8 @@ TEST(VerifyLog, AWholeLogPassesAndEveryIncompletenessIsNamed)
 		const auto r = record(n++, chan_fw_io, encoded(step_msg(step)));
 		short_count.insert(short_count.end(), r.begin(), r.end());
 	}
-	const auto end = record(n, chan_event, encoded(end_of_run_event(0, 2, {{chan_fw_io, 2}, {chan_scan, 1}})));
+	const auto end = record(n, chan_event,
+				encoded(end_of_run_event(0, 2, {{chan_fw_io, 2}, {chan_scan, 1}})));
 	short_count.insert(short_count.end(), end.begin(), end.end());
 	EXPECT_TRUE(has(verify_error(short_count, "count"),
 			"at record 2: the run published 1 OA_SCAN messages, the log holds 0"));
@@ -251,7 +263,8 @@ TEST(VerifyLog, AWholeLogPassesAndEveryIncompletenessIsNamed)
 	bytes after = whole_log(2);
 	const auto extra = record(3, chan_fw_io, encoded(step_msg(2)));
 	after.insert(after.end(), extra.begin(), extra.end());
-	EXPECT_TRUE(has(verify_error(after, "after"), "at record 3: a record on OA_FW_IO after the end-of-run"));
+	EXPECT_TRUE(has(verify_error(after, "after"),
+			"at record 3: a record on OA_FW_IO after the end-of-run"));
 	// cut at its end: lenient replays what is there with a warning; damage inside never
 	bytes cut = whole_log(5);
 	cut.pop_back();
@@ -262,11 +275,13 @@ TEST(VerifyLog, AWholeLogPassesAndEveryIncompletenessIsNamed)
 	EXPECT_TRUE(has(verify_error(zeroed, "zero_ok", true), "log damaged/incomplete at record"));
 }
 
-namespace {
+namespace
+{
 
 // A firmware that reads one frame-store line of 4 pixels a step (as the toy of test_replay).
-class line_reader final : public replay_target {
-public:
+class line_reader final : public replay_target
+{
+      public:
 	void init(oa_board_sil *board) override
 	{
 		fs_ = oa_board_sil_framestore(board);
@@ -277,7 +292,7 @@ public:
 		(void)fs_.ops->read_line(fs_.ctx, 246, line, 4);
 	}
 
-private:
+      private:
 	oa_framestore fs_{};
 };
 
@@ -294,7 +309,8 @@ TEST(VerifyLog, ANegativeLineLengthIsDamageNotACrash)
 	m.io.resize(7 + 0xFFFF, 0x55);
 	m.nbytes = static_cast<int32_t>(m.io.size());
 	bytes log = record(0, chan_fw_io, encoded(m));
-	const auto end = record(1, chan_event, encoded(end_of_run_event(1000, 1, {{chan_fw_io, 1}})));
+	const auto end =
+	    record(1, chan_event, encoded(end_of_run_event(1000, 1, {{chan_fw_io, 1}})));
 	log.insert(log.end(), end.begin(), end.end());
 	line_reader fw;
 	try {

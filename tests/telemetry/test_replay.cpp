@@ -9,16 +9,18 @@
 #include <cstdio>
 #include <functional>
 
-namespace {
+namespace
+{
 
 using namespace oa::telemetry;
 using rec = oa::fw_io_record_t;
 
-// Stand-in firmware on the sil board's ops: init writes mode word 0x82 to the control port; each step reads port A,
-// writes A + 1 to port B, takes a frame if there is one (line 246, 4 pixels) and reports it as
-// a scan, and echoes one received serial byte.
-class toy_fw final : public replay_target {
-public:
+// Stand-in firmware on the sil board's ops: init writes mode word 0x82 to the control port; each
+// step reads port A, writes A + 1 to port B, takes a frame if there is one (line 246, 4 pixels) and
+// reports it as a scan, and echoes one received serial byte.
+class toy_fw final : public replay_target
+{
+      public:
 	int extra_writes = 0;
 	void init(oa_board_sil *board) override
 	{
@@ -60,7 +62,7 @@ public:
 		return s;
 	}
 
-private:
+      private:
 	oa_pia pia_{};
 	oa_framestore fs_{};
 	oa_serial ser_{};
@@ -100,13 +102,15 @@ fw_io_step step(int32_t n, int64_t utime, std::vector<rec> rs)
 struct toy_log {
 	fw_io_step init = step(-1, 0, {r(rec::OP_PIA_WRITE, 3, 0x82)});
 	// step 0: port A reads 0x10 -> B 0x11; no frame yet; 'Q' arrives and is echoed
-	fw_io_step s0 = step(0, 264, {r(rec::OP_PIA_READ, 0, 0x10), r(rec::OP_PIA_WRITE, 1, 0x11),
-				       r(rec::OP_FS_FREEZE, 0, 0, -11), r(rec::OP_SERIAL_RX, 0, 'Q', 'Q'),
-				       r(rec::OP_SERIAL_TX, 0, 'Q', 0)});
+	fw_io_step s0 = step(0, 264,
+			     {r(rec::OP_PIA_READ, 0, 0x10), r(rec::OP_PIA_WRITE, 1, 0x11),
+			      r(rec::OP_FS_FREEZE, 0, 0, -11), r(rec::OP_SERIAL_RX, 0, 'Q', 'Q'),
+			      r(rec::OP_SERIAL_TX, 0, 'Q', 0)});
 	// step 1: port A 0xFF -> B 0x00; a frame: line 246 = 9 8 7 6; no serial byte
-	fw_io_step s1 = step(1, 528, {r(rec::OP_PIA_READ, 0, 0xFF), r(rec::OP_PIA_WRITE, 1, 0x00),
-				       r(rec::OP_FS_FREEZE), line(246, {9, 8, 7, 6}),
-				       r(rec::OP_FS_RELEASE), r(rec::OP_SERIAL_RX, 0, 0, -11)});
+	fw_io_step s1 =
+	    step(1, 528,
+		 {r(rec::OP_PIA_READ, 0, 0xFF), r(rec::OP_PIA_WRITE, 1, 0x00), r(rec::OP_FS_FREEZE),
+		  line(246, {9, 8, 7, 6}), r(rec::OP_FS_RELEASE), r(rec::OP_SERIAL_RX, 0, 0, -11)});
 	oa::scan_t scan{};
 	toy_log()
 	{
@@ -126,7 +130,8 @@ struct toy_log {
 		log.publish(chan_fw_io, encode_fw_io(s0));
 		log.publish(chan_fw_io, encode_fw_io(s1));
 		/* a complete log ends with its end-of-run record (verify_log checks it) */
-		log.publish(chan_event, end_of_run_event(528, 4, {{chan_fw_io, 3}, {chan_scan, 1}}));
+		log.publish(chan_event,
+			    end_of_run_event(528, 4, {{chan_fw_io, 3}, {chan_scan, 1}}));
 		return path;
 	}
 };
@@ -176,7 +181,7 @@ TEST(Replay, AMissingHalCallIsADifference)
 	ASSERT_TRUE(res.first_difference);
 	EXPECT_EQ(res.first_difference->step_count, 0);
 	EXPECT_NE(res.first_difference->what.find("stopped after 5 HAL calls"), std::string::npos)
-		<< res.first_difference->what;
+	    << res.first_difference->what;
 }
 
 TEST(Replay, ADifferentScanNamesTheField)

@@ -14,7 +14,8 @@
 #include <string>
 #include <vector>
 
-namespace {
+namespace
+{
 
 using namespace oa::telemetry;
 
@@ -121,9 +122,10 @@ TEST(TelemetryLog, ReaderReportsATruncatedLastEventAsDamage)
 		FAIL() << "a cut record read as the end of the log";
 	} catch (const log_damaged &e) {
 		EXPECT_EQ(e.record, 1);
-		EXPECT_NE(std::string(e.what()).find("log damaged/incomplete at record 1: cut short"),
-			  std::string::npos)
-			<< e.what();
+		EXPECT_NE(
+		    std::string(e.what()).find("log damaged/incomplete at record 1: cut short"),
+		    std::string::npos)
+		    << e.what();
 	}
 	std::remove(path.c_str());
 }
@@ -134,7 +136,8 @@ TEST(TelemetrySinks, UnwritableLogFileIsAnErrorNamingTheFile)
 		open_sinks("", "/nonexistent-dir/x.lcmlog");
 		FAIL() << "no error";
 	} catch (const telemetry_error &e) {
-		EXPECT_NE(std::string(e.what()).find("/nonexistent-dir/x.lcmlog"), std::string::npos);
+		EXPECT_NE(std::string(e.what()).find("/nonexistent-dir/x.lcmlog"),
+			  std::string::npos);
 	}
 	EXPECT_THROW(log_reader("/nonexistent-dir/x.lcmlog"), telemetry_error);
 }
@@ -355,13 +358,14 @@ TEST(TelemetryFwIo, PackedLayoutIsTheDocumentedOne)
 	st.records.push_back(rec_of(R::OP_SERIAL_TX, 0, 0x0D, -11));
 	const oa::fw_io_t m = encode_fw_io(st);
 	/* by hand from fw_io_t.lcm: header op << 4 | port, then the big-endian fields */
-	const std::vector<uint8_t> want = {0x02, 0xFC,			 /* PIA write C FC */
-					   0x20, 0xFF, 0xF5,			 /* freeze -11 */
-					   0x30, 0x00, 0xF6, 0x00, 0x02, 0x00, 0x00, 7, 9, /* line */
+	const std::vector<uint8_t> want = {0x02, 0xFC,	     /* PIA write C FC */
+					   0x20, 0xFF, 0xF5, /* freeze -11 */
+					   0x30, 0x00, 0xF6, 0x00, 0x02, 0x00, 0x00,
+					   7,	 9,				     /* line */
 					   0x30, 0x01, 0x2C, 0x01, 0x00, 0xFF, 0xFB, /* line -5 */
-					   0x40,				 /* release */
-					   0x50, 'Q', 0x00, 'Q',		 /* rx */
-					   0x60, 0x0D, 0xFF, 0xF5};		 /* tx -11 */
+					   0x40,				     /* release */
+					   0x50, 'Q',  0x00, 'Q',		     /* rx */
+					   0x60, 0x0D, 0xFF, 0xF5};		     /* tx -11 */
 	EXPECT_EQ(m.io, want);
 	EXPECT_EQ(m.nbytes, static_cast<int32_t>(want.size()));
 	EXPECT_EQ(m.nrecords, 7);
@@ -424,7 +428,8 @@ TEST(TelemetrySerialPty, BytesCrossThePtyBothWaysUntranslated)
 			::usleep(1000);
 		}
 	}
-	EXPECT_EQ(got, (std::vector<int>{'Q', '\r', 0xFF})); /* raw: no CR -> LF, no 8th-bit strip */
+	EXPECT_EQ(got,
+		  (std::vector<int>{'Q', '\r', 0xFF})); /* raw: no CR -> LF, no 8th-bit strip */
 	link.send('\n');
 	link.send('C');
 	unsigned char back[2] = {};

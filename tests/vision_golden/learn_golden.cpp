@@ -43,7 +43,8 @@ int main(int argc, char **argv)
 		oa_vision_learn learn;
 		oa_vision_learn_begin(&learn);
 		for (const auto &f : c.at("frames")) {
-			const oa::sil::frame fr = oa::sil::read_pgm(dir + "/" + f.get<std::string>());
+			const oa::sil::frame fr =
+			    oa::sil::read_pgm(dir + "/" + f.get<std::string>());
 			oa_vision_result r{};
 			if (oa_vision_process_lines(&cfg, &v.tmpl, fr.row(cfg.row0), &r) != 0 ||
 			    oa_vision_learn_add(&learn, &cfg, &r) != 0) {
@@ -56,15 +57,14 @@ int main(int argc, char **argv)
 		const int got[6] = {t.t1_min_px, t.t1_max_px, t.t2_min_px,
 				    t.t2_max_px, t.t3_min_px, t.t3_max_px};
 		if (c.at("template").is_null()) {
-			const bool kept = before.t1_min_px == t.t1_min_px &&
-					  before.t1_max_px == t.t1_max_px &&
-					  before.t2_min_px == t.t2_min_px &&
-					  before.t2_max_px == t.t2_max_px &&
-					  before.t3_min_px == t.t3_min_px &&
-					  before.t3_max_px == t.t3_max_px;
+			const bool kept =
+			    before.t1_min_px == t.t1_min_px && before.t1_max_px == t.t1_max_px &&
+			    before.t2_min_px == t.t2_min_px && before.t2_max_px == t.t2_max_px &&
+			    before.t3_min_px == t.t3_min_px && before.t3_max_px == t.t3_max_px;
 			if (err != -OA_EDOM || !kept) {
 				std::cout << name << ": want rejection with the template kept, got "
-					  << oa_strerror(err) << (kept ? "" : ", template changed") << "\n";
+					  << oa_strerror(err) << (kept ? "" : ", template changed")
+					  << "\n";
 				failures++;
 			}
 		} else if (err != 0) {
@@ -73,9 +73,9 @@ int main(int argc, char **argv)
 		} else {
 			for (int i = 0; i < 6; i++) {
 				if (got[i] != c.at("template").at(i).get<int>()) {
-					std::cout << name << ": template value " << i << " is " << got[i]
-						  << ", the reference says " << c.at("template").at(i)
-						  << "\n";
+					std::cout << name << ": template value " << i << " is "
+						  << got[i] << ", the reference says "
+						  << c.at("template").at(i) << "\n";
 					failures++;
 				}
 			}

@@ -9,7 +9,8 @@ extern "C" {
 #include <memory>
 #include <vector>
 
-namespace {
+namespace
+{
 
 struct fake_bus {
 	std::vector<std::pair<int, int>> writes;

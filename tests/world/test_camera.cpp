@@ -16,7 +16,8 @@ extern "C" {
 
 using namespace oa::sil;
 
-namespace {
+namespace
+{
 
 // A box facing the camera: its front face at `front_m` ahead of the camera (the mount is
 // 0.5 m ahead of the vehicle centre at the origin), `width_m` wide, centred at y.
@@ -146,7 +147,9 @@ TEST(GeometricCamera, ObstacleAtTwoMetresIsNotInTheLetterbox)
 TEST(GeometricCamera, TallFaceIsLitBetweenAboutZeroSixFiveAndOneFourMetres)
 {
 	// DESIGN.md section 4: a tall obstacle shows the code from about 1.4 m in to 0.65 m
-	auto in_view = [](double d) { return lit_letterbox_columns(box_ahead(d), {}, optics{}) > 0; };
+	auto in_view = [](double d) {
+		return lit_letterbox_columns(box_ahead(d), {}, optics{}) > 0;
+	};
 	EXPECT_FALSE(in_view(1.5));
 	EXPECT_TRUE(in_view(1.35));
 	EXPECT_TRUE(in_view(1.0));

@@ -14,7 +14,8 @@ extern "C" {
 
 using namespace oa::sil;
 
-namespace {
+namespace
+{
 
 std::map<std::string, double> overrides_of(const std::string &json)
 {
@@ -31,7 +32,8 @@ oa_app_cfg applied(const std::string &json)
 	oa_app_cfg cfg{};
 	oa_app_cfg_default(&cfg);
 	for (const auto &[name, value] : firmware_overrides(parse_scenario_text(json, "test"))) {
-		EXPECT_EQ(oa_app_cfg_set(&cfg, name.c_str(), static_cast<int32_t>(value)), 0) << name;
+		EXPECT_EQ(oa_app_cfg_set(&cfg, name.c_str(), static_cast<int32_t>(value)), 0)
+		    << name;
 	}
 	return cfg;
 }
@@ -41,7 +43,7 @@ oa_app_cfg applied(const std::string &json)
 TEST(FirmwareOverrides, SymmetricAisleIsTheOneLimitOnly)
 {
 	const auto m = overrides_of(R"({"name": "s", "duration_s": 1})"); // aisle +/- 1.5 m
-	EXPECT_EQ(m.at("aisle_limit_u"), 6400.0);			    // 1.25 m
+	EXPECT_EQ(m.at("aisle_limit_u"), 6400.0);			  // 1.25 m
 	EXPECT_EQ(m.count("aisle_limit_left_u"), 0u);
 	EXPECT_EQ(m.count("aisle_limit_right_u"), 0u);
 	EXPECT_EQ(m.count("policy"), 0u);
@@ -51,9 +53,9 @@ TEST(FirmwareOverrides, AsymmetricAisleGivesEachSideItsLimit)
 {
 	const auto cfg = applied(R"({"name": "s", "duration_s": 1,
 				     "aisle": {"left_m": 1.8, "right_m": -0.5}})");
-	EXPECT_EQ(cfg.avoid.aisle_limit_u, 1280);  // the nearer edge, 0.25 m
-	EXPECT_EQ(cfg.avoid.aisle_left_u, 7936);   // 1.55 m
-	EXPECT_EQ(cfg.avoid.aisle_right_u, 1280);  // 0.25 m
+	EXPECT_EQ(cfg.avoid.aisle_limit_u, 1280);      // the nearer edge, 0.25 m
+	EXPECT_EQ(cfg.avoid.aisle_left_u, 7936);       // 1.55 m
+	EXPECT_EQ(cfg.avoid.aisle_right_u, 1280);      // 0.25 m
 	EXPECT_EQ(cfg.avoid.mode, OA_AVOID_MODE_SAFE); // the harness' default policy
 	EXPECT_EQ(oa_avoid_side_limit_u(&cfg.avoid, OA_SIDE_LEFT), 7936);
 }

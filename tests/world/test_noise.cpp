@@ -8,7 +8,8 @@
 
 using namespace oa::sil;
 
-namespace {
+namespace
+{
 
 scenario with_noise(const std::string &preset, override_map ov = {})
 {
@@ -84,10 +85,11 @@ TEST(Noise, SeedsDifferAndRepeat)
 
 TEST(Noise, AnotherParameterDoesNotReshuffleTheOthers)
 {
-	// turning the camera noise off, or the obstacle jitter up, leaves every other draw as it was
+	// turning the camera noise off, or the obstacle jitter up, leaves every other draw as it
+	// was
 	const scenario base = with_noise("realistic");
-	const scenario other = with_noise(
-		"realistic", {{"camera_noise_grey", 0.0}, {"obstacle_xy_sigma_m", 0.05}});
+	const scenario other =
+	    with_noise("realistic", {{"camera_noise_grey", 0.0}, {"obstacle_xy_sigma_m", 0.05}});
 	vehicle_params a, b;
 	noise_model na(base, 9), nb(other, 9);
 	na.perturb(a);
@@ -111,14 +113,16 @@ TEST(Noise, BadNamesAndRangesNameTheKey)
 		noise_model(with_noise("realistic", {{"warp", 1.0}}), 1);
 		FAIL() << "no exception";
 	} catch (const scenario_error &e) {
-		EXPECT_NE(std::string(e.what()).find("world.noise_overrides.warp"), std::string::npos);
+		EXPECT_NE(std::string(e.what()).find("world.noise_overrides.warp"),
+			  std::string::npos);
 	}
 	try {
 		noise_model(with_noise("none", {{"slip_sigma", 0.5}}), 1);
 		FAIL() << "no exception";
 	} catch (const scenario_error &e) {
-		EXPECT_NE(std::string(e.what()).find("world.noise_overrides.slip_sigma: must be in"),
-			  std::string::npos);
+		EXPECT_NE(
+		    std::string(e.what()).find("world.noise_overrides.slip_sigma: must be in"),
+		    std::string::npos);
 	}
 }
 
@@ -127,7 +131,7 @@ TEST(Noise, TableAgreesWithTheSchema)
 	// schema.json is the single source of truth for names and ranges: the code's table must
 	// hold the same names with the same bounds, and nothing else
 	const auto &props =
-		scenario_schema()["properties"]["world"]["properties"]["noise_overrides"]["properties"];
+	    scenario_schema()["properties"]["world"]["properties"]["noise_overrides"]["properties"];
 	ASSERT_EQ(props.size(), noise_param_fields().size());
 	for (const auto &f : noise_param_fields()) {
 		ASSERT_TRUE(props.contains(f.name)) << f.name;

@@ -13,7 +13,8 @@
 
 using namespace oa::sil;
 
-namespace {
+namespace
+{
 
 scenario plain(double y0, double duration_s)
 {
@@ -80,7 +81,8 @@ TEST(Sim, SameScenarioAndSeedGiveTheSameRunFlatOutAndPaced)
 	EXPECT_GE(c.wall_time_s, 3.0 / 20.0 * 0.9);
 }
 
-namespace {
+namespace
+{
 
 // Records the host's register writes per chip and answers reads with a position.
 struct fake_bus : hctl_bus {
@@ -125,9 +127,9 @@ TEST(Host, StartsBothChipsInProportionalVelocityWithTheThesisFilter)
 	// per chip: PC=01 (Init/Idle), T=20h, A=E5h, B=40h, K=05h, clear F0 F2 F3 F4 F5,
 	// set F3, velocity 0 (R23H, R24H), PC=03 (Control)
 	const std::vector<std::pair<int, int>> expect = {
-		{0x05, 0x01}, {0x0F, 0x20}, {0x20, 0xE5}, {0x21, 0x40}, {0x22, 0x05},
-		{0x00, 0x00}, {0x00, 0x02}, {0x00, 0x03}, {0x00, 0x04}, {0x00, 0x05},
-		{0x00, 0x0B}, {0x23, 0x00}, {0x24, 0x00}, {0x05, 0x03}};
+	    {0x05, 0x01}, {0x0F, 0x20}, {0x20, 0xE5}, {0x21, 0x40}, {0x22, 0x05},
+	    {0x00, 0x00}, {0x00, 0x02}, {0x00, 0x03}, {0x00, 0x04}, {0x00, 0x05},
+	    {0x00, 0x0B}, {0x23, 0x00}, {0x24, 0x00}, {0x05, 0x03}};
 	ASSERT_EQ(bus.writes.size(), 2 * expect.size());
 	for (size_t i = 0; i < expect.size(); ++i) {
 		EXPECT_EQ(std::get<0>(bus.writes[i]), 0);

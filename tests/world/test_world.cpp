@@ -10,7 +10,8 @@
 
 using namespace oa::sil;
 
-namespace {
+namespace
+{
 
 using oa::sil::units::pi;
 
@@ -196,8 +197,8 @@ TEST(World, ConcavePolygonObstacleIsSolid)
 	// a C open towards the vehicle, its mouth (|y| < 0.3) wider than the vehicle (0.5): the
 	// vehicle drives into it and meets its back at x = 1.4 (its convex hull would stop it
 	// at x = 1.0)
-	o.points_m = {{1.0, -0.5}, {1.6, -0.5}, {1.6, 0.5}, {1.0, 0.5}, {1.0, 0.3}, {1.4, 0.3},
-		      {1.4, -0.3}, {1.0, -0.3}};
+	o.points_m = {{1.0, -0.5}, {1.6, -0.5}, {1.6, 0.5},  {1.0, 0.5},
+		      {1.0, 0.3},  {1.4, 0.3},	{1.4, -0.3}, {1.0, -0.3}};
 	o.height_m = 0.5;
 	sc.obstacles.push_back(o);
 	world w(vehicle_params{}, sc, 1);
@@ -224,7 +225,8 @@ TEST(VehicleParams, UnknownOrOutOfRangeOverrideNamesTheKey)
 		set_vehicle_param(vp, "wheels", 3);
 		FAIL() << "accepted an unknown name";
 	} catch (const std::invalid_argument &e) {
-		EXPECT_NE(std::string(e.what()).find("overrides.vehicle.wheels"), std::string::npos);
+		EXPECT_NE(std::string(e.what()).find("overrides.vehicle.wheels"),
+			  std::string::npos);
 	}
 	set_vehicle_param(vp, "mass_kg", 100.0);
 	EXPECT_EQ(vp.mass_kg, 100.0);

@@ -1,6 +1,12 @@
 # cmake -DCLANG_FORMAT=<exe> -DROOT=<source dir> -P check_format.cmake
-# Fails, naming the files, when any C source or header under fw/ differs from clang-format.
-file(GLOB_RECURSE files ${ROOT}/fw/*.c ${ROOT}/fw/*.h)
+# Fails, naming the files, when any C or C++ source or header of the firmware (fw/), the
+# harness (sil/), the tests (tests/) or the tools (tools/) differs from clang-format.
+set(files "")
+foreach(dir fw sil tests tools)
+	file(GLOB_RECURSE found ${ROOT}/${dir}/*.c ${ROOT}/${dir}/*.h ${ROOT}/${dir}/*.cpp
+	     ${ROOT}/${dir}/*.hpp)
+	list(APPEND files ${found})
+endforeach()
 list(SORT files)
 set(bad "")
 foreach(f IN LISTS files)
@@ -15,4 +21,4 @@ list(LENGTH files n)
 if(bad)
 	message(FATAL_ERROR "not clang-formatted (run clang-format -i on them): ${bad}")
 endif()
-message(STATUS "${n} firmware sources are clang-formatted")
+message(STATUS "${n} C and C++ sources are clang-formatted")

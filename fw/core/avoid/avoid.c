@@ -179,8 +179,7 @@ uint16_t oa_avoid_side_limit_u(const struct oa_avoid_cfg *cfg, enum oa_side side
 	return lim;
 }
 
-enum oa_side oa_avoid_choose_side(const struct oa_avoid_cfg *cfg,
-				  const struct oa_avoid_scan *scan)
+enum oa_side oa_avoid_choose_side(const struct oa_avoid_cfg *cfg, const struct oa_avoid_scan *scan)
 {
 	int32_t room_l;
 	int32_t room_r;

@@ -18,7 +18,8 @@ extern "C" {
 
 namespace hw = oa::sil::hw;
 
-namespace {
+namespace
+{
 
 constexpr std::uint64_t clk_hz = 2'000'000;
 const oa_hctl_cfg cfg = OA_HCTL_CFG_LISTING;
@@ -39,7 +40,7 @@ struct rig {
 
 struct result {
 	double overshoot_counts = 0;
-	double settle_ms = -1;	// last entry into +/- band
+	double settle_ms = -1;	 // last entry into +/- band
 	double finished_ms = -1; // oa_hctl_move_finished true
 	std::int32_t final_error = 0;
 	std::int32_t peak_mc = 0;
@@ -86,12 +87,13 @@ result move(std::int32_t right, std::int32_t left)
 		r.board.advance_clock(ms);
 		const std::int32_t a = r.board.chip(0).actual_position();
 		const std::int32_t b = r.board.chip(1).actual_position();
-		res.overshoot_counts = std::max(
-			{res.overshoot_counts, double(right > 0 ? a - right : right - a),
-			 double(left > 0 ? b - left : left - b)});
-		res.peak_mc = std::max({res.peak_mc,
-					static_cast<std::int32_t>(std::abs(r.board.chip(0).motor_command())),
-					static_cast<std::int32_t>(std::abs(r.board.chip(1).motor_command()))});
+		res.overshoot_counts =
+		    std::max({res.overshoot_counts, double(right > 0 ? a - right : right - a),
+			      double(left > 0 ? b - left : left - b)});
+		res.peak_mc = std::max(
+		    {res.peak_mc,
+		     static_cast<std::int32_t>(std::abs(r.board.chip(0).motor_command())),
+		     static_cast<std::int32_t>(std::abs(r.board.chip(1).motor_command()))});
 		bool done = false;
 		if (res.finished_ms < 0 && oa_hctl_move_finished(&r.drv, &done) == 0 && done) {
 			res.finished_ms = t;
@@ -122,21 +124,22 @@ int main(int argc, char **argv)
 		return 2;
 	}
 	const hw::dc_motor_params m;
-	std::printf("drive model: %.0f V, R %.2f ohm, Kt %.3f N m/A, J %.2e kg m^2, Coulomb %.3f N m, "
-		    "viscous %.1e N m s/rad, gear %.0f:1, %d lines\n",
-		    m.supply_v, m.resistance_ohm, m.torque_constant_nm_per_a, m.inertia_kg_m2,
-		    m.coulomb_friction_nm, m.viscous_friction_nm_s_per_rad, m.gear_ratio,
-		    m.encoder_lines);
-	std::printf("tuning: K=%02Xh A=%02Xh B=%02Xh T=%02Xh (sample %.0f us), accel %04Xh, vmax %02Xh\n",
-		    cfg.gain_k, cfg.zero_a, cfg.pole_b, cfg.sample_timer,
-		    16.0 * (cfg.sample_timer + 1) * 1e6 / clk_hz, cfg.accel_q8_8,
-		    cfg.max_vel_counts);
+	std::printf(
+	    "drive model: %.0f V, R %.2f ohm, Kt %.3f N m/A, J %.2e kg m^2, Coulomb %.3f N m, "
+	    "viscous %.1e N m s/rad, gear %.0f:1, %d lines\n",
+	    m.supply_v, m.resistance_ohm, m.torque_constant_nm_per_a, m.inertia_kg_m2,
+	    m.coulomb_friction_nm, m.viscous_friction_nm_s_per_rad, m.gear_ratio, m.encoder_lines);
+	std::printf(
+	    "tuning: K=%02Xh A=%02Xh B=%02Xh T=%02Xh (sample %.0f us), accel %04Xh, vmax %02Xh\n",
+	    cfg.gain_k, cfg.zero_a, cfg.pole_b, cfg.sample_timer,
+	    16.0 * (cfg.sample_timer + 1) * 1e6 / clk_hz, cfg.accel_q8_8, cfg.max_vel_counts);
 	for (std::int32_t step : {0x40, 0x100, 0x290}) {
 		const result r = position_step(step, step == 0x100 ? csv : nullptr);
-		std::printf("position step %5d counts: overshoot %5.0f counts (%5.1f %%), settling (5 %%) "
-			    "%7.1f ms, final error %d counts, peak |MC| %d\n",
-			    step, r.overshoot_counts, 100.0 * r.overshoot_counts / step, r.settle_ms,
-			    r.final_error, r.peak_mc);
+		std::printf(
+		    "position step %5d counts: overshoot %5.0f counts (%5.1f %%), settling (5 %%) "
+		    "%7.1f ms, final error %d counts, peak |MC| %d\n",
+		    step, r.overshoot_counts, 100.0 * r.overshoot_counts / step, r.settle_ms,
+		    r.final_error, r.peak_mc);
 	}
 	struct {
 		const char *name;
@@ -144,9 +147,10 @@ int main(int argc, char **argv)
 	} moves[] = {{"ADVANCE (+800h both)", 0x800, 0x800}, {"TURN (+290h/-290h)", 0x290, -0x290}};
 	for (const auto &mv : moves) {
 		const result r = move(mv.right, mv.left);
-		std::printf("%-22s: finished (F0 clear, |error| < 40h) after %6.0f ms, overshoot %3.0f "
-			    "counts, error 1 s later %d counts, peak |MC| %d\n",
-			    mv.name, r.finished_ms, r.overshoot_counts, r.final_error, r.peak_mc);
+		std::printf(
+		    "%-22s: finished (F0 clear, |error| < 40h) after %6.0f ms, overshoot %3.0f "
+		    "counts, error 1 s later %d counts, peak |MC| %d\n",
+		    mv.name, r.finished_ms, r.overshoot_counts, r.final_error, r.peak_mc);
 	}
 	// Emulation speed (the wall clock is read only to report it): both chips and both drives.
 	{
@@ -156,10 +160,11 @@ int main(int argc, char **argv)
 		const auto t0 = std::chrono::steady_clock::now();
 		r.board.advance_clock(10 * clk_hz);
 		const double wall_s =
-			std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-		std::printf("emulation speed: 10 s of motor board (2 chips + 2 drives, %u clocks per "
-			    "drive step) in %.3f s wall = %.1f x real time\n",
-			    hw::motor_board_params{}.chunk_clocks, wall_s, 10.0 / wall_s);
+		    std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+		std::printf(
+		    "emulation speed: 10 s of motor board (2 chips + 2 drives, %u clocks per "
+		    "drive step) in %.3f s wall = %.1f x real time\n",
+		    hw::motor_board_params{}.chunk_clocks, wall_s, 10.0 / wall_s);
 	}
 	if (csv) {
 		std::fclose(csv);

@@ -20,8 +20,8 @@ int main(int argc, char **argv)
 	const int runs = argc > 2 ? std::max(1, std::atoi(argv[2])) : 3;
 	try {
 		const oa::sil::scenario sc = oa::sil::load_scenario(path);
-		std::printf("scenario %s (camera %s), %d runs\n", sc.name.c_str(), sc.camera.c_str(),
-			    runs);
+		std::printf("scenario %s (camera %s), %d runs\n", sc.name.c_str(),
+			    sc.camera.c_str(), runs);
 		double best_cpu = 1e300, best_wall = 1e300, sim = 0.0;
 		for (int i = 0; i < runs; ++i) {
 			const std::clock_t c0 = std::clock();
@@ -29,8 +29,8 @@ int main(int argc, char **argv)
 			const oa::sil::run_result r = oa::sil::run_scenario(sc, {});
 			const double cpu = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
 			const double wall =
-				std::chrono::duration<double>(std::chrono::steady_clock::now() - w0)
-					.count();
+			    std::chrono::duration<double>(std::chrono::steady_clock::now() - w0)
+				.count();
 			sim = r.sim_time_s;
 			best_cpu = std::min(best_cpu, cpu);
 			best_wall = std::min(best_wall, wall);

@@ -127,23 +127,23 @@ enum oa_avoid_fail {
  * `maxdeverror` 0FFFh. The Pascal model uses 15, 2 and 60 in its own screen units.
  */
 struct oa_avoid_cfg {
-	uint16_t enough_advances;    /**< ADVANCEAGV: advances that pass an obstacle, 1..1000 */
-	uint16_t aisle_limit_u;	     /**< largest |deviation| ADVANCEAGV allows, u, 1..32000 */
-	uint16_t allowable_u;	     /**< RECOVER ends when |deviation| < this, u, 1..32000 */
-	uint8_t max_turn_steps;	     /**< TURNAGV's limit on |heading|, steps, 1..18 (18 = 90) */
-	uint8_t margin_turns;	     /**< extra turns after the view clears, 0..18 */
-	uint8_t pass_check_advances; /**< an opposite-side obstacle fails only after this many
-					  advances, 0..255 (listing: 4) */
-	enum oa_side apriori_side;   /**< side for a centre or full-view obstacle */
-	enum oa_avoid_policy policy; /**< RECOVER's steering when err = 0 */
-	enum oa_avoid_table table;   /**< the recovery table */
-	enum oa_avoid_mode mode;     /**< setting `policy`: THESIS or SAFE (default) */
-	uint16_t aisle_left_u;	     /**< SAFE: largest deviation to the left, u, 0..32000;
-					  0 = aisle_limit_u (THESIS: always aisle_limit_u) */
-	uint16_t aisle_right_u;	     /**< SAFE: largest deviation to the right, u, 0..32000;
-					  0 = aisle_limit_u (THESIS: always aisle_limit_u) */
-	uint16_t side_room_margin_u; /**< SAFE side choice: the aisle limits decide when they
-					  differ by more than this, u, 0..32000 (default 256) */
+	uint16_t enough_advances;	/**< ADVANCEAGV: advances that pass an obstacle, 1..1000 */
+	uint16_t aisle_limit_u;		/**< largest |deviation| ADVANCEAGV allows, u, 1..32000 */
+	uint16_t allowable_u;		/**< RECOVER ends when |deviation| < this, u, 1..32000 */
+	uint8_t max_turn_steps;		/**< TURNAGV's limit on |heading|, steps, 1..18 (18 = 90) */
+	uint8_t margin_turns;		/**< extra turns after the view clears, 0..18 */
+	uint8_t pass_check_advances;	/**< an opposite-side obstacle fails only after this many
+					     advances, 0..255 (listing: 4) */
+	enum oa_side apriori_side;	/**< side for a centre or full-view obstacle */
+	enum oa_avoid_policy policy;	/**< RECOVER's steering when err = 0 */
+	enum oa_avoid_table table;	/**< the recovery table */
+	enum oa_avoid_mode mode;	/**< setting `policy`: THESIS or SAFE (default) */
+	uint16_t aisle_left_u;		/**< SAFE: largest deviation to the left, u, 0..32000;
+					     0 = aisle_limit_u (THESIS: always aisle_limit_u) */
+	uint16_t aisle_right_u;		/**< SAFE: largest deviation to the right, u, 0..32000;
+					     0 = aisle_limit_u (THESIS: always aisle_limit_u) */
+	uint16_t side_room_margin_u;	/**< SAFE side choice: the aisle limits decide when they
+					     differ by more than this, u, 0..32000 (default 256) */
 	uint8_t side_extent_margin_col; /**< SAFE side choice: the code columns decide when
 					     the obstacle reaches further to one side of the view
 					     centre by more than this, columns, 0..255 (16) */
@@ -151,10 +151,10 @@ struct oa_avoid_cfg {
 
 /** @brief A scan result as the machine needs it (the vision unit's region flags). */
 struct oa_avoid_scan {
-	bool detected; /**< a code was seen anywhere in the letterbox */
-	bool left;     /**< codes in the left third */
-	bool centre;   /**< codes in mid view only */
-	bool right;    /**< codes in the right third */
+	bool detected;	       /**< a code was seen anywhere in the letterbox */
+	bool left;	       /**< codes in the left third */
+	bool centre;	       /**< codes in mid view only */
+	bool right;	       /**< codes in the right third */
 	uint8_t leftmost_col;  /**< smallest code column (0 = left edge); 255 with no code */
 	uint8_t rightmost_col; /**< greatest code column; 0 with no code */
 };
@@ -285,8 +285,7 @@ uint16_t oa_avoid_side_limit_u(const struct oa_avoid_cfg *cfg, enum oa_side side
  * @param[in] scan the scan (flags and code columns).
  * @return the side to pass on.
  */
-enum oa_side oa_avoid_choose_side(const struct oa_avoid_cfg *cfg,
-				  const struct oa_avoid_scan *scan);
+enum oa_side oa_avoid_choose_side(const struct oa_avoid_cfg *cfg, const struct oa_avoid_scan *scan);
 
 /**
  * @brief TESTTURN: whether turning towards @p side can still avoid the obstacle.
