@@ -6,14 +6,7 @@
 #include "render/scenario_scene.hpp"
 #include "world/vehicle.hpp"
 
-// C headers where a function shares its struct's name (oa_app_counts): fine in C, a -Wshadow
-// warning in C++.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wshadow"
-extern "C" {
 #include "oa/app.h"
-}
-#pragma GCC diagnostic pop
 
 #include <nlohmann/json.hpp>
 

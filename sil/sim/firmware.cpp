@@ -1,14 +1,8 @@
 // The firmware binding: the real oa_app (fw/app) on the sil board.
 #include "sim/firmware.hpp"
 
-// oa/app.h names a function after its struct (oa_app_counts), which C++'s -Wshadow flags.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wshadow"
-extern "C" {
 #include "oa/app.h"
 #include "oa/err.h"
-}
-#pragma GCC diagnostic pop
 
 #include <algorithm>
 #include <cmath>
