@@ -81,6 +81,8 @@ static void boot_running(void)
 
 	oa_app_cfg_default(&cfg);
 	cfg.move_timeout_us = 50000u;
+	/* the thesis' rules: a blocked turn halts (SAFE would try the other side first) */
+	cfg.avoid.mode = OA_AVOID_MODE_THESIS;
 	b = fake_board_reset(&pia, &ser, &fs);
 	now = 1000u;
 	OA_CHECK_EQ(oa_app_init(&app, &cfg, &b), 0);
