@@ -1,42 +1,16 @@
 /* The avoidance state machine, branch by branch. Expected commands and numbers are worked by
  * hand from the listing (appendix 3) and the Pascal model (appendix 6). */
-#include "oa/avoid.h"
+#include "avoid_fixture.h"
 #include "oa/err.h"
 #include "oa/nav.h"
-#include "oa_test.h"
 
-static const struct oa_avoid_scan CLEAR = {false, false, false, false, 255, 0};
-static const struct oa_avoid_scan LEFT = {true, true, false, false, 20, 60};
-static const struct oa_avoid_scan RIGHT = {true, false, false, true, 190, 230};
-static const struct oa_avoid_scan CENTRE = {true, false, true, false, 100, 150};
 static const struct oa_avoid_scan CENTRE_LISTING = {true, true, true, false, 100, 150};
 static const struct oa_avoid_scan BOTH = {true, true, false, true, 20, 230};
-
-static struct oa_avoid_cfg cfg;
-static struct oa_avoid sm;
 
 /* The thesis' machine: every test below that does not name a policy tests THESIS. */
 static void setup(void)
 {
-	oa_avoid_cfg_default(&cfg);
-	cfg.mode = OA_AVOID_MODE_THESIS;
-}
-
-static void begin(void)
-{
-	OA_CHECK_EQ(oa_avoid_init(&sm, &cfg), 0);
-	oa_avoid_start(&sm);
-}
-
-static struct oa_avoid_out step(struct oa_avoid_scan scan, bool done)
-{
-	struct oa_avoid_in in;
-	struct oa_avoid_out out = {OA_AVOID_CMD_STOP, OA_AVOID_FAIL_NONE};
-
-	in.scan = scan;
-	in.move_done = done;
-	OA_CHECK_EQ(oa_avoid_step(&sm, &in, &out), 0);
-	return out;
+	setup_mode(OA_AVOID_MODE_THESIS);
 }
 
 static void avoid_defaults_are_the_listing_constants(void)

@@ -2,46 +2,13 @@
  * free space, and the other side when the first fails before any advance. Expected command
  * sequences are worked by hand from the rules in oa/avoid.h; each test also runs THESIS where
  * the two must differ, so a SAFE rule that does nothing fails here. */
-#include "oa/avoid.h"
+#include "avoid_fixture.h"
 #include "oa/err.h"
-#include "oa_test.h"
 
-/* flags, then the code columns (leftmost, rightmost) */
-static const struct oa_avoid_scan CLEAR = {false, false, false, false, 255, 0};
-static const struct oa_avoid_scan LEFT = {true, true, false, false, 20, 60};
-static const struct oa_avoid_scan RIGHT = {true, false, false, true, 190, 230};
-/* mid view, reaching 28 columns left of centre and 23 right: balanced within 16 */
-static const struct oa_avoid_scan CENTRE = {true, false, true, false, 100, 150};
 /* mid view, reaching 43 left and 12 right: further left */
 static const struct oa_avoid_scan CENTRE_WIDE_LEFT = {true, false, true, false, 85, 139};
 /* mid view, reaching 8 left and 42 right: further right */
 static const struct oa_avoid_scan CENTRE_WIDE_RIGHT = {true, false, true, false, 120, 169};
-
-static struct oa_avoid_cfg cfg;
-static struct oa_avoid sm;
-
-static void setup(enum oa_avoid_mode mode)
-{
-	oa_avoid_cfg_default(&cfg);
-	cfg.mode = mode;
-}
-
-static void begin(void)
-{
-	OA_CHECK_EQ(oa_avoid_init(&sm, &cfg), 0);
-	oa_avoid_start(&sm);
-}
-
-static struct oa_avoid_out step(struct oa_avoid_scan scan, bool done)
-{
-	struct oa_avoid_in in;
-	struct oa_avoid_out out = {OA_AVOID_CMD_STOP, OA_AVOID_FAIL_NONE};
-
-	in.scan = scan;
-	in.move_done = done;
-	OA_CHECK_EQ(oa_avoid_step(&sm, &in, &out), 0);
-	return out;
-}
 
 static enum oa_avoid_cmd cmd(struct oa_avoid_scan scan)
 {
@@ -76,7 +43,7 @@ static void safe_is_the_default_and_its_fields_are_checked(void)
 
 static void side_limit_is_per_side_in_safe_and_common_in_thesis(void)
 {
-	setup(OA_AVOID_MODE_SAFE);
+	setup_mode(OA_AVOID_MODE_SAFE);
 	cfg.aisle_limit_u = 1000u;
 	cfg.aisle_left_u = 3000u;
 	cfg.aisle_right_u = 0u;
@@ -89,7 +56,7 @@ static void side_limit_is_per_side_in_safe_and_common_in_thesis(void)
 
 static void choose_side_by_aisle_then_extent_then_apriori(void)
 {
-	setup(OA_AVOID_MODE_SAFE);
+	setup_mode(OA_AVOID_MODE_SAFE);
 	/* a side flag alone decides, whatever the aisle */
 	cfg.aisle_left_u = 5000u;
 	cfg.aisle_right_u = 100u;
@@ -124,13 +91,13 @@ static void choose_side_by_aisle_then_extent_then_apriori(void)
 
 static void safe_first_turn_goes_to_the_roomier_side(void)
 {
-	setup(OA_AVOID_MODE_SAFE);
+	setup_mode(OA_AVOID_MODE_SAFE);
 	cfg.aisle_left_u = 9216u;  /* 1.8 m */
 	cfg.aisle_right_u = 1024u; /* 0.2 m */
 	begin();
 	OA_CHECK_EQ(step(CENTRE, false).cmd, OA_AVOID_CMD_TURN_LEFT);
 	OA_CHECK_EQ(sm.side, OA_SIDE_LEFT);
-	setup(OA_AVOID_MODE_THESIS);
+	setup_mode(OA_AVOID_MODE_THESIS);
 	cfg.aisle_left_u = 9216u;
 	cfg.aisle_right_u = 1024u;
 	begin();
@@ -153,7 +120,7 @@ static void safe_aisle_limit_is_per_side(void)
 
 	/* passing right against a right limit of 44 u: fails at -66 u (allowable 10 u, so the
 	 * side has room to be entered at all) */
-	setup(OA_AVOID_MODE_SAFE);
+	setup_mode(OA_AVOID_MODE_SAFE);
 	cfg.allowable_u = 10u;
 	cfg.aisle_right_u = 44u;
 	reach_advance(&LEFT);
@@ -164,7 +131,7 @@ static void safe_aisle_limit_is_per_side(void)
 	OA_CHECK_EQ(out.cmd, OA_AVOID_CMD_FAILED);
 	OA_CHECK_EQ(out.fail, OA_AVOID_FAIL_AISLE_LIMIT);
 	/* passing left with the same right limit: +66 u is inside the left one (4095) */
-	setup(OA_AVOID_MODE_SAFE);
+	setup_mode(OA_AVOID_MODE_SAFE);
 	cfg.aisle_right_u = 44u;
 	reach_advance(&RIGHT);
 	OA_CHECK_EQ(cmd(CLEAR), OA_AVOID_CMD_ADVANCE);
@@ -172,7 +139,7 @@ static void safe_aisle_limit_is_per_side(void)
 	OA_CHECK_EQ(cmd(CLEAR), OA_AVOID_CMD_ADVANCE);
 	OA_CHECK_EQ(sm.nav.deviation_u, 66);
 	/* THESIS ignores the per-side limits */
-	setup(OA_AVOID_MODE_THESIS);
+	setup_mode(OA_AVOID_MODE_THESIS);
 	cfg.aisle_right_u = 44u;
 	reach_advance(&LEFT);
 	OA_CHECK_EQ(cmd(CLEAR), OA_AVOID_CMD_ADVANCE);
@@ -185,7 +152,7 @@ static void safe_turn_blocked_tries_the_other_side(void)
 {
 	struct oa_avoid_out out;
 
-	setup(OA_AVOID_MODE_SAFE);
+	setup_mode(OA_AVOID_MODE_SAFE);
 	begin();
 	OA_CHECK_EQ(step(CENTRE, false).cmd, OA_AVOID_CMD_TURN_RIGHT); /* a-priori right */
 	/* heading -1: a new obstacle from the right: blocked; turn back left */
@@ -208,7 +175,7 @@ static void safe_turn_blocked_tries_the_other_side(void)
 	OA_CHECK_EQ(sm.nav.heading_steps, 4);
 	OA_CHECK_EQ(sm.phase, OA_AVOID_PHASE_ADVANCE);
 	/* THESIS: the same scans halt at the first block */
-	setup(OA_AVOID_MODE_THESIS);
+	setup_mode(OA_AVOID_MODE_THESIS);
 	begin();
 	OA_CHECK_EQ(step(CENTRE, false).cmd, OA_AVOID_CMD_TURN_RIGHT);
 	out = step(RIGHT, true);
@@ -220,7 +187,7 @@ static void safe_other_side_is_tried_once(void)
 {
 	struct oa_avoid_out out;
 
-	setup(OA_AVOID_MODE_SAFE);
+	setup_mode(OA_AVOID_MODE_SAFE);
 	begin();
 	OA_CHECK_EQ(step(CENTRE, false).cmd, OA_AVOID_CMD_TURN_RIGHT);
 	OA_CHECK_EQ(cmd(RIGHT), OA_AVOID_CMD_TURN_LEFT);  /* -1 -> 0 */
@@ -237,7 +204,7 @@ static void safe_no_other_side_after_an_advance(void)
 {
 	struct oa_avoid_out out;
 
-	setup(OA_AVOID_MODE_SAFE);
+	setup_mode(OA_AVOID_MODE_SAFE);
 	reach_advance(&LEFT);
 	/* advanced once; an obstacle from the left again restarts TURNAGV to the right */
 	OA_CHECK_EQ(cmd(LEFT), OA_AVOID_CMD_TURN_RIGHT);
@@ -251,7 +218,7 @@ static void safe_turn_limit_tries_the_other_side(void)
 {
 	int i;
 
-	setup(OA_AVOID_MODE_SAFE);
+	setup_mode(OA_AVOID_MODE_SAFE);
 	cfg.max_turn_steps = 3;
 	begin();
 	OA_CHECK_EQ(step(CENTRE, false).cmd, OA_AVOID_CMD_TURN_RIGHT);
@@ -276,7 +243,7 @@ static void safe_side_without_room_is_not_entered(void)
 	/* right limit 1 u (< allowable 80 u), left ample; the aisle does not choose (margin
 	 * 32000), so the a-priori right is tried, found without room before advancing, and
 	 * the left taken */
-	setup(OA_AVOID_MODE_SAFE);
+	setup_mode(OA_AVOID_MODE_SAFE);
 	cfg.aisle_right_u = 1u;
 	cfg.side_room_margin_u = 32000u;
 	cfg.margin_turns = 0;
@@ -288,7 +255,7 @@ static void safe_side_without_room_is_not_entered(void)
 	OA_CHECK_EQ(cmd(CLEAR), OA_AVOID_CMD_ADVANCE);	 /* +1 on the left, clear */
 	OA_CHECK_EQ(sm.nav.heading_steps, 1);
 	/* no room on either side: halts before any advance */
-	setup(OA_AVOID_MODE_SAFE);
+	setup_mode(OA_AVOID_MODE_SAFE);
 	cfg.aisle_right_u = 1u;
 	cfg.aisle_left_u = 1u;
 	cfg.margin_turns = 0;
@@ -304,7 +271,7 @@ static void safe_side_without_room_is_not_entered(void)
 	OA_CHECK_EQ(out.fail, OA_AVOID_FAIL_AISLE_LIMIT);
 	OA_CHECK_EQ(sm.advances, 0);
 	/* THESIS advances regardless (its limit is the common one) */
-	setup(OA_AVOID_MODE_THESIS);
+	setup_mode(OA_AVOID_MODE_THESIS);
 	cfg.aisle_right_u = 1u;
 	cfg.margin_turns = 0;
 	begin();

@@ -12,22 +12,15 @@ geometric-camera run). Exit 0 pass, 1 fail.
 import argparse
 import json
 import os
-import subprocess
 import sys
 
-WALL = ("wall_time_s", "realtime_factor")
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from check_determinism import run as run_with  # noqa: E402  (one runner for both checks)
 
 
 def run(exe, scenario, out, seed):
-    cmd = [exe, "run", scenario, "--seed", str(seed), "--out", out]
-    p = subprocess.run(cmd, capture_output=True, text=True)
-    if p.returncode not in (0, 1):
-        sys.exit(f"FAIL: {' '.join(cmd)} exited {p.returncode}: {p.stderr.strip()}")
-    print(p.stdout.strip())
-    with open(os.path.join(out, "summary.json"), encoding="utf-8") as f:
-        text = f.read()
-    kept = [ln for ln in text.splitlines() if not any(f'"{w}"' in ln for w in WALL)]
-    return "\n".join(kept), json.loads(text)
+    """oa-sil run with --seed: (summary.json without its wall-clock lines, the summary)."""
+    return run_with(exe, scenario, out, ["--seed", str(seed)])
 
 
 def main():
