@@ -34,3 +34,15 @@ void fake_board_finish_move(struct fake_pia *pia)
 		pia->regs[chip][R_STATUS] &= (uint8_t)~0x10u;
 	}
 }
+
+bool fake_board_wrote_any(const struct fake_pia *pia, uint8_t reg)
+{
+	int i;
+
+	for (i = 0; i < pia->n_tx; i++) {
+		if (!pia->tx[i].is_read && pia->tx[i].reg == reg) {
+			return true;
+		}
+	}
+	return false;
+}

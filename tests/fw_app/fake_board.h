@@ -8,6 +8,9 @@
 #include "fakes.h"
 #include "oa/app.h"
 
+#include <stdbool.h>
+#include <stdint.h>
+
 /* Reset the three fakes and bind them into a board for oa_app_init. */
 struct oa_app_board fake_board_reset(struct fake_pia *pia, struct fake_serial *ser,
 				     struct fake_fs *fs);
@@ -15,5 +18,8 @@ struct oa_app_board fake_board_reset(struct fake_pia *pia, struct fake_serial *s
 /* Both fake chips reach their final position: actual := final (R29H..R2BH copied to
  * R12H..R14H) and the profile-in-progress flag (status bit 4) clears. */
 void fake_board_finish_move(struct fake_pia *pia);
+
+/* Whether either chip was written register `reg` (any value) since pia->n_tx was zeroed. */
+bool fake_board_wrote_any(const struct fake_pia *pia, uint8_t reg);
 
 #endif /* FW_APP_FAKE_BOARD_H */

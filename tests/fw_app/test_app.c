@@ -108,18 +108,6 @@ static bool wrote(int chip, uint8_t reg, uint8_t value)
 	return false;
 }
 
-static bool wrote_any(uint8_t reg)
-{
-	int i;
-
-	for (i = 0; i < pia.n_tx; i++) {
-		if (!pia.tx[i].is_read && pia.tx[i].reg == reg) {
-			return true;
-		}
-	}
-	return false;
-}
-
 /* Both motors commanded to zero velocity (R23H/R24H = 0) since n_tx was zeroed. */
 static bool stopped_both(void)
 {
@@ -329,7 +317,7 @@ static void app_first_positive_scan_takes_drives_and_stops(void)
 	OA_CHECK(!host_has_drives());
 	OA_CHECK(oa_app_has_drives(&app));
 	OA_CHECK(stopped_both());
-	OA_CHECK(!wrote_any(R_FINAL_LSB)); /* no move yet */
+	OA_CHECK(!fake_board_wrote_any(&pia, R_FINAL_LSB)); /* no move yet */
 	OA_CHECK_EQ(oa_app_get_state(&app), OA_APP_STATE_POLL);
 	OA_CHECK_EQ(oa_app_last_event(&app, NULL), OA_APP_EVENT_OBSTACLE);
 	EXPECT_TX("\r\nObstacle Detected Code : \0$01 ");
@@ -354,7 +342,7 @@ static void poll_case(bool s1, bool s2)
 		OA_CHECK(host_has_drives());
 		OA_CHECK_EQ(oa_app_get_state(&app), OA_APP_STATE_SCAN);
 		OA_CHECK_EQ(oa_app_get_counts(&app)->polls_rejected, 1);
-		OA_CHECK(!wrote_any(R_FINAL_LSB));
+		OA_CHECK(!fake_board_wrote_any(&pia, R_FINAL_LSB));
 	}
 }
 

@@ -43,18 +43,6 @@ static bool host_has_drives(void)
 	return (pia.pc & FK_HOST) != 0u;
 }
 
-static bool wrote_any(uint8_t reg)
-{
-	int i;
-
-	for (i = 0; i < pia.n_tx; i++) {
-		if (!pia.tx[i].is_read && pia.tx[i].reg == reg) {
-			return true;
-		}
-	}
-	return false;
-}
-
 static bool latched(void)
 {
 	enum oa_app_state st = oa_app_get_state(&app);
@@ -144,7 +132,7 @@ static void four_bytes(void)
 	step_us(1000u);
 	OA_CHECK(latched());
 	OA_CHECK(!host_has_drives());
-	OA_CHECK(!wrote_any(R_FINAL_LSB)); /* no new move commanded */
+	OA_CHECK(!fake_board_wrote_any(&pia, R_FINAL_LSB)); /* no new move commanded */
 }
 
 static void latch_ff_00_13_43_does_not_restart_a_faulted_unit(void)
@@ -346,7 +334,7 @@ static void latch_a_drive_still_moving_is_a_stop_fault(void)
 	OA_CHECK(!oa_app_stop_verified(&app));
 	OA_CHECK_EQ(oa_app_last_event(&app, NULL), OA_APP_EVENT_FAULT_MOVE);
 	/* the stop is commanded again while it does not read back */
-	OA_CHECK(wrote_any(R_VEL_LSB) && wrote_any(R_VEL_MSB));
+	OA_CHECK(fake_board_wrote_any(&pia, R_VEL_LSB) && fake_board_wrote_any(&pia, R_VEL_MSB));
 	step_us(1000u);
 	OA_CHECK_EQ(oa_app_last_event(&app, NULL), OA_APP_EVENT_FAULT_STOP);
 	OA_CHECK_EQ(oa_app_latch_cause(&app), OA_APP_EVENT_FAULT_STOP);
@@ -447,7 +435,8 @@ static void latch_bumper_stops_within_one_step(void)
 		OA_CHECK_EQ(oa_app_get_state(&app), OA_APP_STATE_FAULT);
 		OA_CHECK_EQ(oa_app_last_event(&app, NULL), OA_APP_EVENT_FAULT_BUMPER);
 		OA_CHECK(!host_has_drives());
-		OA_CHECK(wrote_any(R_VEL_LSB) && wrote_any(R_VEL_MSB));
+		OA_CHECK(fake_board_wrote_any(&pia, R_VEL_LSB) &&
+			 fake_board_wrote_any(&pia, R_VEL_MSB));
 		OA_CHECK(tx_contains("BUMPER CONTACT"));
 		/* no clearing while the contact lasts */
 		lone_key('R');
