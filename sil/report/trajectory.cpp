@@ -312,20 +312,19 @@ std::string tick_label(double v)
 	return s;
 }
 
-} // namespace
+// Margins of the picture around the plot area, pixels.
+constexpr int left = 64, right = 24, top = 86, legend_h = 74, bottom = 44 + legend_h;
 
-void write_trajectory_png(const scenario &sc, const run_result &r, const std::string &path)
+// What the picture must show: the trail, the start, obstacles (at 0 and t_end) and markings;
+// walls only near that (a 20 m wall along the aisle does not stretch the picture).
+bounds fit_bounds(const scenario &sc, const std::vector<trail_sample> &trail, double t_end)
 {
 	const double veh_len = override_or(sc.overrides_vehicle, "length_m", 1.0);
 	const double veh_wid = override_or(sc.overrides_vehicle, "width_m", 0.5);
-	const double t_end = r.sim_time_s;
-
-	// What the picture must show: the trail, the start, obstacles and markings; walls only
-	// near that (a 20 m wall along the aisle does not stretch the picture).
 	bounds b;
 	b.add(body(sc.vehicle_x_m, sc.vehicle_y_m, sc.vehicle_heading_deg * pi / 180.0, veh_len,
 		   veh_wid));
-	for (const auto &t : r.trail) {
+	for (const auto &t : trail) {
 		b.add(t.x_m, t.y_m);
 	}
 	for (const auto &o : sc.obstacles) {
@@ -352,15 +351,83 @@ void write_trajectory_png(const scenario &sc, const run_result &r, const std::st
 	}
 	b.y0 -= 0.35;
 	b.y1 += 0.35;
+	return b;
+}
 
-	const double xr = b.x1 - b.x0, yr = b.y1 - b.y0;
-	double scale = std::clamp(1500.0 / xr, 30.0, 260.0);
-	scale = std::max(scale, std::min(320.0 / yr, 2400.0 / xr));
-	const int plot_w = static_cast<int>(std::ceil(xr * scale));
-	const int plot_h = static_cast<int>(std::ceil(yr * scale));
-	const int left = 64, right = 24, top = 86, legend_h = 74, bottom = 44 + legend_h;
-	const int width = std::max(left + plot_w + right, 760);
-	canvas cv_(b, scale, left, top, width, top + plot_h + bottom);
+// Hatched outline of a remembered footprint.
+void draw_remembered(canvas &cv_, const std::vector<point2> &f)
+{
+	const cv::Scalar c(150, 60, 150);
+	cv_.outline(f, c, 2);
+	bounds fb;
+	fb.add(f);
+	for (double k = fb.x0 - (fb.y1 - fb.y0); k < fb.x1; k += 0.05) {
+		// a diagonal through the polygon's box, clipped to the box (the hatch of a convex
+		// footprint stays inside it to within its box's corners)
+		const double xa = std::max(k, fb.x0), xb = std::min(k + (fb.y1 - fb.y0), fb.x1);
+		if (xb > xa) {
+			cv_.line(xa, fb.y0 + (xa - k), xb, fb.y0 + (xb - k), c);
+		}
+	}
+}
+
+} // namespace
+
+top_view_window live_top_view_window(const scenario &sc, const std::vector<trail_sample> &trail,
+				     int width, int height)
+{
+	const bounds all = fit_bounds(sc, {}, sc.duration_s);
+	top_view_window w;
+	w.width = width;
+	w.height = height;
+	w.y0 = all.y0;
+	w.y1 = all.y1;
+	const double plot_w = width - left - right, plot_h = height - top - bottom;
+	const double len = std::max(4.0, (w.y1 - w.y0) * plot_w / std::max(1.0, plot_h));
+	w.x0 = sc.vehicle_x_m - 1.2;
+	if (!trail.empty()) {
+		while (trail.back().x_m > w.x0 + len - 1.0) {
+			w.x0 += 0.5 * len;
+		}
+	}
+	w.x1 = w.x0 + len;
+	return w;
+}
+
+cv::Mat draw_top_view(const scenario &sc, const run_result &r, const top_view_options &opt)
+{
+	const double veh_len = override_or(sc.overrides_vehicle, "length_m", 1.0);
+	const double veh_wid = override_or(sc.overrides_vehicle, "width_m", 0.5);
+	const double t_end = r.sim_time_s;
+	const bool live = opt.now_s.has_value();
+	// obstacles filled where they are at t_fill, moving ones outlined where they are at t_outline
+	const double t_fill = live ? *opt.now_s : 0.0;
+	const double t_outline = live ? 0.0 : t_end;
+
+	bounds b;
+	double scale = 0.0;
+	int plot_w = 0, plot_h = 0, width = 0, height = 0;
+	if (opt.window) {
+		const auto &w = *opt.window;
+		b.add(w.x0, w.y0);
+		b.add(w.x1, w.y1);
+		width = w.width;
+		height = w.height;
+		scale = std::min((width - left - right) / (b.x1 - b.x0),
+				 (height - top - bottom) / (b.y1 - b.y0));
+		plot_w = static_cast<int>(std::floor((b.x1 - b.x0) * scale));
+		plot_h = static_cast<int>(std::floor((b.y1 - b.y0) * scale));
+	} else {
+		b = fit_bounds(sc, r.trail, t_end);
+		const double xr = b.x1 - b.x0, yr = b.y1 - b.y0;
+		scale = std::clamp(1500.0 / xr, 30.0, 260.0);
+		scale = std::max(scale, std::min(320.0 / yr, 2400.0 / xr));
+		plot_w = static_cast<int>(std::ceil(xr * scale));
+		plot_h = static_cast<int>(std::ceil(yr * scale));
+		width = std::max(left + plot_w + right, 760);
+		height = top + plot_h + bottom;
+	}
+	canvas cv_(b, scale, left, top, width, height);
 	cv::Mat &img = cv_.img();
 
 	// plot area: outside the aisle, then the aisle band
@@ -401,7 +468,9 @@ void write_trajectory_png(const scenario &sc, const run_result &r, const std::st
 	cv_.dashed(b.x0, 0.0, b.x1, 0.0, guide_ink, 0.25, 2);
 	cv_.text("guide wire", cv_.px(b.x0 + 0.05, 0.0) + cv::Point(0, -6), 0.42, guide_ink);
 
-	// floor markings, walls, obstacles
+	// floor markings, walls, obstacles (a fixed window clips them to the plot area)
+	const cv::Rect plot_rect(left, top, plot_w + 1, plot_h + 1);
+	const cv::Mat margins = opt.window ? img.clone() : cv::Mat();
 	for (const auto &m : sc.floor_markings) {
 		const auto f = marking_footprint(m);
 		const double a = std::clamp(m.albedo, 0.0, 1.0);
@@ -415,10 +484,10 @@ void write_trajectory_png(const scenario &sc, const run_result &r, const std::st
 	}
 	for (std::size_t i = 0; i < sc.obstacles.size(); ++i) {
 		const auto &o = sc.obstacles[i];
-		const auto f0 = obstacle_footprint(o, 0.0);
+		const auto f0 = obstacle_footprint(o, t_fill);
 		const auto col = material_colour(o.material);
 		if (!o.motion.empty()) {
-			const auto f1 = obstacle_footprint(o, t_end);
+			const auto f1 = obstacle_footprint(o, t_outline);
 			cv_.outline(f1, col, 2);
 			point2 prev =
 			    o.shape == shape_kind::polygon ? o.points_m[0] : point2{o.x_m, o.y_m};
@@ -439,6 +508,9 @@ void write_trajectory_png(const scenario &sc, const run_result &r, const std::st
 		const auto sz = cv::getTextSize(lbl, font, 0.4, 1, &base);
 		const auto p = cv_.px(cx, cy1);
 		cv_.text(lbl, {p.x - sz.width / 2, p.y - 6}, 0.4, ink);
+	}
+	for (const auto &f : opt.remembered) {
+		draw_remembered(cv_, f);
 	}
 
 	// vehicle at start and end
@@ -506,12 +578,18 @@ void write_trajectory_png(const scenario &sc, const run_result &r, const std::st
 		marker_seen[static_cast<int>(m.kind)] = true;
 	}
 
+	if (opt.window) {
+		const cv::Mat plot = img(plot_rect).clone();
+		margins.copyTo(img);
+		plot.copyTo(img(plot_rect));
+	}
+
 	// plot frame
 	cv::rectangle(img, {left, top}, {left + plot_w, top + plot_h}, cv::Scalar(120, 120, 120),
 		      1);
 
 	// title
-	const std::string title = sc.name + "  -  " + to_string(r.outcome);
+	const std::string title = opt.title.value_or(sc.name + "  -  " + to_string(r.outcome));
 	cv_.text(title, {left, 30}, 0.8, ink, 2);
 	std::string sub_title =
 	    "final deviation " +
@@ -524,6 +602,9 @@ void write_trajectory_png(const scenario &sc, const run_result &r, const std::st
 	    "   camera " + sc.camera;
 	if (r.collision) {
 		sub_title += "   COLLISION";
+	}
+	if (opt.subtitle) {
+		sub_title = *opt.subtitle;
 	}
 	cv_.text(sub_title, {left, 54}, 0.5, cv::Scalar(80, 80, 80));
 
@@ -563,6 +644,18 @@ void write_trajectory_png(const scenario &sc, const run_result &r, const std::st
 			cv::rectangle(img, {c.x - 9, c.y - 6}, {c.x + 9, c.y + 6}, ink, 1);
 		});
 	}
+	if (!opt.remembered.empty()) {
+		legend_item("remembered by the firmware", [&](cv::Point c) {
+			cv::rectangle(img, {c.x - 9, c.y - 6}, {c.x + 9, c.y + 6},
+				      cv::Scalar(150, 60, 150), 2);
+		});
+	}
+	return img;
+}
+
+void write_trajectory_png(const scenario &sc, const run_result &r, const std::string &path)
+{
+	const cv::Mat img = draw_top_view(sc, r);
 
 	bool ok = false;
 	try {
