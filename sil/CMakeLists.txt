@@ -34,7 +34,8 @@ function(oa_sil_library target)
 	set_property(GLOBAL APPEND PROPERTY OA_SIL_LIBS ${target})
 endfunction()
 
-foreach(part common pgm imageio hw camera world render scenario host sim lcmtypes telemetry report)
+foreach(part common pgm imageio hw camera world render scenario host sim lcmtypes telemetry report
+	     view)
 	if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
 		add_subdirectory(${part})
 	endif()

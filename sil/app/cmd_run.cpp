@@ -8,6 +8,8 @@
 #include "telemetry/observer.hpp"
 #include "telemetry/serial_pty.hpp"
 #include "telemetry/telemetry.hpp"
+#include "view/live_view.hpp"
+#include "view/viewer_process.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -31,7 +33,24 @@ struct run_args {
 	bool serial_pty = false;
 	bool frames = false;
 	std::vector<std::string> serial; // "T_S:TEXT"
+	bool view = false;		 // --view: a live window
+	double view_hold_s = -1.0;	 // after the run: < 0 until closed
+	std::string video;		 // --video FILE
+	std::string gif;		 // --gif FILE
+	double gif_step_s = 0.5;	 // simulated seconds between GIF frames
+	bool realtime_given = false;
 };
+
+// --gif-step: a multiple of the 20 ms at which the view sees the vehicle.
+std::int64_t gif_period_us(double step_s)
+{
+	const auto us = std::llround(step_s * 50.0) * 20000;
+	if (!std::isfinite(step_s) || us < 20000 || us > 60000000) {
+		throw oa::sil::usage_error("--gif-step " + std::to_string(step_s) +
+					   ": must be 0.02 .. 60 simulated seconds");
+	}
+	return us;
+}
 
 // "12.5:L\r" -> bytes "L\r" arriving at 12.5 s. Escapes: \r \n \t \\ \xHH.
 oa::sil::serial_input parse_serial(const std::string &spec)
@@ -108,6 +127,9 @@ int run_command(const run_args &a)
 		opt.seed = parse_seed(a.seed);
 	}
 	opt.realtime = a.realtime;
+	if (a.view && !a.realtime_given) {
+		opt.realtime = 1.0; // a window is watched: real time unless --realtime says
+	}
 	for (const auto &spec : a.serial) {
 		opt.serial.push_back(parse_serial(spec));
 	}
@@ -164,6 +186,27 @@ int run_command(const run_args &a)
 		status = std::make_unique<run_status>(opt.obs);
 		opt.obs = status.get();
 	}
+	// The live view, the video and the GIF: an observer in front of the others, drawing
+	// into the viewer process (sil/view). It only observes.
+	std::unique_ptr<viewer_process> viewer;
+	std::unique_ptr<live_view> view;
+	if (a.view || !a.video.empty() || !a.gif.empty()) {
+		viewer_args va;
+		va.window = a.view;
+		va.title = "oa-sil: " + sc.name;
+		va.hold_s = a.view_hold_s;
+		va.video = a.video;
+		va.gif = a.gif;
+		live_view_options lo;
+		lo.live = a.view || !a.video.empty();
+		lo.gif_period_us = a.gif.empty() ? 0 : gif_period_us(a.gif_step_s);
+		va.video_fps = 1e6 / static_cast<double>(lo.live_period_us);
+		viewer = std::make_unique<viewer_process>(va, live_view_width, live_view_height);
+		view = std::make_unique<live_view>(sc, opt.seed.value_or(sc.seed), opt.obs,
+						   *viewer, lo);
+		opt.obs = view.get();
+	}
+
 	// Ctrl-C: the run stops at the next 10 ms of simulated time with outcome interrupted;
 	// summary.json, the picture and the log are written and closed as for any other end.
 	run_result r;
@@ -174,6 +217,9 @@ int run_command(const run_args &a)
 	}
 	if (status) {
 		status->finish();
+	}
+	if (view) {
+		view->finish(r);
 	}
 	if (obs) {
 		// The summary line without its wall-clock part: the log stays the same at any
@@ -191,6 +237,13 @@ int run_command(const run_args &a)
 		write_markers(r, a.markers);
 	}
 	std::cout << summary_line(r) << std::endl;
+	if (viewer) {
+		const std::string why = viewer->close(); // a window: until it is closed
+		if (!why.empty()) {
+			std::cerr << "oa-sil: " << why << "\n";
+			return 2;
+		}
+	}
 	if (r.outcome == run_outcome::interrupted) {
 		std::cerr << "oa-sil: " << sc.name << ": interrupted at " << r.sim_time_s
 			  << " s of simulated time\n";
@@ -236,11 +289,26 @@ OA_SIL_COMMAND([](CLI::App &app) {
 	    "Also write the picture's markers (first seen, drives taken/given, collision, "
 	    "halt: kind, t_s, x_m, y_m) to this JSON file (oa-campaign's map)");
 	sub->add_flag("--frames", a->frames, "Also publish every camera frame (SIM_FRAME)");
+	sub->add_flag("--view", a->view,
+		      "Watch the run in a window: top view, camera frame, letterbox signals (paced "
+		      "to real time unless --realtime says otherwise)");
+	sub->add_option("--view-hold", a->view_hold_s,
+			"Seconds the window stays open after the run (default: until a key or "
+			"the window is closed)");
+	sub->add_option("--video", a->video,
+			"Write the view as a video, 10 frames per simulated second (.mp4 H.264, "
+			".avi Motion JPEG)");
+	sub->add_option("--gif", a->gif, "Write the view as an animated GIF (half size)");
+	sub->add_option("--gif-step", a->gif_step_s,
+			"Simulated seconds between GIF frames (default 0.5; played at 10 frames/s)");
 	sub->footer(
 	    "Exit codes: 0 the run completed (whatever its outcome; also when only a "
 	    "known failure's expectations failed), 1 the scenario's expect block not met, 2 "
 	    "bad input, 130 interrupted (Ctrl-C: summary.json says interrupted, the log is "
 	    "closed).\n"
 	    "Example: oa-sil run sil/scenarios/default.json --out out/default");
-	return oa::sil::command{sub, [a] { return run_command(*a); }};
+	return oa::sil::command{sub, [a, sub] {
+					a->realtime_given = sub->count("--realtime") > 0;
+					return run_command(*a);
+				}};
 });

@@ -8,6 +8,7 @@
 #pragma once
 
 #include "camera/camera.hpp"
+#include "sim/run_result.hpp"
 extern "C" {
 #include "oa_board_sil.h"
 }
@@ -112,6 +113,14 @@ class observer
 	// the firmware causes them, TICK records included: what `oa-sil replay` feeds back into
 	// the firmware alone (OA_FW_IO). The record (and its line) is valid only during the call.
 	virtual void on_fw_io(const oa_board_sil_io &)
+	{
+	}
+	// The referee's trail sample (every 20 ms: trajectory.png's trail, coloured by who drives)
+	// and each marker, as they are made (the live view, sil/view).
+	virtual void on_trail(const trail_sample &)
+	{
+	}
+	virtual void on_marker(const marker &)
 	{
 	}
 };

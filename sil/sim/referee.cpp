@@ -43,6 +43,9 @@ void referee::emit(std::int64_t t_us, const std::string &kind, const std::string
 void referee::add_marker(marker_kind k, std::int64_t t_us, double x, double y)
 {
 	res_.markers.push_back({k, static_cast<double>(t_us) * 1e-6, x, y});
+	if (obs_ != nullptr) {
+		obs_->on_marker(res_.markers.back());
+	}
 }
 
 drive_phase referee::phase_now() const
@@ -157,6 +160,9 @@ void referee::on_pose(std::int64_t t_us, const pose2d &p, bool trail_sample)
 	if (trail_sample) {
 		res_.trail.push_back(
 		    {static_cast<double>(t_us) * 1e-6, p.x_m, p.y_m, p.heading_rad, phase_now()});
+		if (obs_ != nullptr) {
+			obs_->on_trail(res_.trail.back());
+		}
 	}
 }
 
