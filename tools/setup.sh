@@ -5,6 +5,9 @@
 #   tools/setup.sh          everything: the run set and the test set (tools/run-tests, CI)
 #   tools/setup.sh --run    only the run set: what builds, installs and runs oa-sil and the
 #                           Python tools (tools/run-default)
+#   tools/setup.sh --view   the run set and the view set: oa-sil run --view, --video, --gif
+#                           (the oa-sil-view process: OpenCV highgui on Qt, videoio on FFmpeg,
+#                           giflib; about 90 packages, so not in the run set)
 set -euo pipefail
 
 # The run set: build the harness and run it, plot its logs.
@@ -20,13 +23,19 @@ RUN_PACKAGES=(
 	python3 python3-matplotlib python3-numpy python3-distributed
 )
 
+# The view set: the window, video and GIF of oa-sil run --view / --video / --gif (sil/view).
+VIEW_PACKAGES=(
+	libopencv-highgui-dev libopencv-videoio-dev libgif-dev
+)
+
 # The test set: test frameworks, the Cortex-M4 and 8031 targets, lcm-spy, docs, fuzzing.
 TEST_PACKAGES=(
 	clang clang-format libclang-rt-14-dev libgtest-dev libgmock-dev
 	# lcm-spy's chart library, Java (the type jar); lcm-spy is a Swing GUI: it needs the full
 	# JRE (libawt_xawt), not only the headless one
 	liblcm-java libjchart2d-java default-jdk-headless default-jre
-	# lcm-spy under a virtual display, screenshots, a private network namespace
+	# lcm-spy and oa-sil run --view under a virtual display, screenshots, a private network
+	# namespace
 	xvfb x11-apps imagemagick xdotool iproute2 util-linux
 	# docs
 	doxygen graphviz
@@ -42,8 +51,9 @@ TEST_PACKAGES=(
 
 case "${1:-}" in
 --run) PACKAGES=("${RUN_PACKAGES[@]}") ;;
-"") PACKAGES=("${RUN_PACKAGES[@]}" "${TEST_PACKAGES[@]}") ;;
-*) echo "setup: unknown argument '$1' (use --run, or nothing for everything)" >&2; exit 2 ;;
+--view) PACKAGES=("${RUN_PACKAGES[@]}" "${VIEW_PACKAGES[@]}") ;;
+"") PACKAGES=("${RUN_PACKAGES[@]}" "${VIEW_PACKAGES[@]}" "${TEST_PACKAGES[@]}") ;;
+*) echo "setup: unknown argument '$1' (use --run, --view, or nothing for everything)" >&2; exit 2 ;;
 esac
 
 missing=()

@@ -82,7 +82,7 @@ class gif_writer
 			fail("--gif " + path + ": " + GifErrorString(gif_->Error));
 		}
 		// NETSCAPE2.0 application extension: loop for ever
-		const unsigned char app[] = {'N', 'E', 'T', 'S', 'C', 'A', 'P', 'E', '2', '0', '.', '0'};
+		const unsigned char app[] = {'N', 'E', 'T', 'S', 'C', 'A', 'P', 'E', '2', '.', '0'};
 		const unsigned char loop[] = {1, 0, 0};
 		if (EGifPutExtensionLeader(gif_, APPLICATION_EXT_FUNC_CODE) == GIF_ERROR ||
 		    EGifPutExtensionBlock(gif_, 11, app) == GIF_ERROR ||

@@ -61,3 +61,19 @@ add_test(NAME harness_log_bounds_and_oa_plot_obstacles_frames
 		 --out ${out}/oa_plot)
 set_tests_properties(harness_log_bounds_and_oa_plot_obstacles_frames PROPERTIES LABELS harness
 		     TIMEOUT 600)
+
+# oa-sil run --view under Xvfb (screenshots checked by colour), --video and --gif read back
+# by readers of their own (issue 17). The viewer process under ASan: Qt and FFmpeg leak at
+# exit, which is not the harness's (leak checking off for these two).
+add_test(NAME harness_run_view_under_xvfb_screenshot
+	 COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=0
+		 ${Python3_EXECUTABLE} ${here}/test_view.py --oa-sil $<TARGET_FILE:oa-sil>
+		 --scenario ${here}/scenarios/quick_box.json --out ${out}/view)
+set_tests_properties(harness_run_view_under_xvfb_screenshot PROPERTIES LABELS harness
+		     TIMEOUT 300 SKIP_RETURN_CODE 77)
+add_test(NAME harness_run_video_and_gif_frames
+	 COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=0
+		 ${Python3_EXECUTABLE} ${here}/test_video_gif.py --oa-sil $<TARGET_FILE:oa-sil>
+		 --scenario ${here}/scenarios/quick_box.json --out ${out}/video)
+set_tests_properties(harness_run_video_and_gif_frames PROPERTIES LABELS harness TIMEOUT 300
+		     SKIP_RETURN_CODE 77)
