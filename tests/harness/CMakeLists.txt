@@ -77,3 +77,11 @@ add_test(NAME harness_run_video_and_gif_frames
 		 --scenario ${here}/scenarios/quick_box.json --out ${out}/video)
 set_tests_properties(harness_run_video_and_gif_frames PROPERTIES LABELS harness TIMEOUT 300
 		     SKIP_RETURN_CODE 77)
+
+# oa-plot on damaged logs: "the log has gaps at ...", holes left empty (issue 17).
+add_test(NAME harness_oa_plot_reports_log_gaps
+	 COMMAND ${CMAKE_COMMAND} -E env OA_LCMTYPES_PYDIR=${OA_LCMTYPES_PYDIR}
+		 ${Python3_EXECUTABLE} ${here}/test_oa_plot_gaps.py --oa-sil $<TARGET_FILE:oa-sil>
+		 --oa-plot ${PROJECT_SOURCE_DIR}/tools/oa-plot --scenario ${here}/scenarios/quick_box.json
+		 --out ${out}/oa_plot_gaps)
+set_tests_properties(harness_oa_plot_reports_log_gaps PROPERTIES LABELS harness TIMEOUT 600)
