@@ -12,6 +12,7 @@
 #include "command.hpp"
 #include "common/units.hpp"
 #include "render/render.hpp"
+#include "render/report.hpp"
 #include "render/scenario_scene.hpp"
 #include "scenario/scenario.hpp"
 #include "sim/rig.hpp"
@@ -46,6 +47,94 @@ std::string printable(const std::string &raw)
 		}
 	}
 	return s;
+}
+
+// Why a calibration frame gave the firmware's learning nothing to learn from (the harness's
+// reading of the frame the firmware added, app->scan; the rule is oa_vision_learn_add's:
+// groups of the code's phase, T1 < T3 and T2 < T3, ending at or before learn_last_col, with
+// at least min_contrast_grey when that is set).
+enum class frame_verdict { usable, no_group, out_of_phase, low_contrast, beyond_last_col };
+
+frame_verdict diagnose(const oa_vision_cfg &cfg, const oa_vision_result &scan)
+{
+	bool any = false, in_phase = false, contrast = false;
+	oa_vision_group g{};
+	for (unsigned from = 0; from < OA_VISION_WIDTH &&
+				oa_vision_group_at(scan.turning, scan.filtered,
+						   static_cast<std::uint8_t>(from), &g) == 0;) {
+		any = true;
+		const bool phase = g.t1_px < g.t3_px && g.t2_px < g.t3_px;
+		const bool strong = cfg.min_contrast_grey == 0u ||
+				    g.contrast_grey >= static_cast<std::int16_t>(cfg.min_contrast_grey);
+		if (phase && strong && g.min2_col <= cfg.learn_last_col) {
+			return frame_verdict::usable;
+		}
+		in_phase = in_phase || phase;
+		contrast = contrast || (phase && strong);
+		from = cfg.grouping == OA_VISION_GROUPING_LISTING ? g.max2_col + 1u : g.max1_col + 1u;
+	}
+	if (!any) {
+		return frame_verdict::no_group;
+	}
+	if (!in_phase) {
+		return frame_verdict::out_of_phase;
+	}
+	return contrast ? frame_verdict::beyond_last_col : frame_verdict::low_contrast;
+}
+
+std::string fixed2(double v)
+{
+	char b[32];
+	std::snprintf(b, sizeof b, "%.2f", v);
+	return b;
+}
+
+// The reason for a rejection, one line, from the verdicts of the frames the firmware learned
+// from and the board's place in the light (ground truth of the renderer's model).
+std::string rejection_reason(const std::vector<frame_verdict> &v, double distance_m,
+			     int lit_columns, const oa::sil::geometry_report &geo,
+			     const oa_vision_cfg &cfg, const std::string &material)
+{
+	int n[5] = {0, 0, 0, 0, 0};
+	for (auto x : v) {
+		++n[static_cast<int>(x)];
+	}
+	const std::string of = " of " + std::to_string(v.size()) + " frames";
+	std::string why;
+	if (n[1] > 0 && lit_columns == 0) {
+		if (!geo.band_any_row) {
+			why = "not_lit: the projector's light never reaches the letterbox rows on a "
+			      "face with these optics";
+		} else {
+			const auto &b = *geo.band_any_row;
+			why = std::string(distance_m < b.from_m ? "too_near" : "too_far") +
+			      ": the board at " + fixed2(distance_m) + " m is " +
+			      (distance_m < b.from_m ? "nearer" : "farther") +
+			      " than where the light meets the letterbox rows on a face (" +
+			      fixed2(b.from_m) + " .. " + fixed2(b.to_m) +
+			      " m, oa-sil render --report): no code in " + std::to_string(n[1]) + of;
+		}
+	} else if (n[1] > 0) {
+		why = "no_code: the board is lit in the letterbox (" + std::to_string(lit_columns) +
+		      " columns) but " + std::to_string(n[1]) + of +
+		      " show no group of bars (too little contrast: the material " + material +
+		      ", ambient light or the slide, overrides.render)";
+	} else if (n[2] > 0) {
+		why = "out_of_phase: " + std::to_string(n[2]) + of +
+		      " show groups of bars, but none with its long gap last (T1 < T3 and T2 < "
+		      "T3): the code does not look like the thesis' (the slide, "
+		      "overrides.render.mask_*)";
+	} else if (n[3] > 0) {
+		why = "low_contrast: the code's groups in " + std::to_string(n[3]) + of +
+		      " are below min_contrast_grey " + std::to_string(cfg.min_contrast_grey);
+	} else if (n[4] > 0) {
+		why = "beyond_last_col: the code's groups in " + std::to_string(n[4]) + of +
+		      " all end after column " + std::to_string(cfg.learn_last_col) +
+		      " (learn_last_col)";
+	} else {
+		why = "template: the averaged template has a minimum above its maximum";
+	}
+	return why;
 }
 
 int run_calibrate(const calibrate_options &co)
@@ -96,6 +185,8 @@ int run_calibrate(const calibrate_options &co)
 	const std::int64_t end_us = 30'000'000;
 	std::int64_t t_us = 0;
 	int result = -1; // 0 learned, 1 rejected
+	std::vector<frame_verdict> verdicts; // of each frame the learning added
+	unsigned frames_seen = 0;
 	for (; t_us < end_us && result < 0; t_us += 1000) {
 		if (t_us % 25000 == 0 && !rig.frozen()) {
 			cam.render(board, pose, static_cast<double>(t_us) * 1e-6, o.letterbox_row0,
@@ -104,6 +195,13 @@ int run_calibrate(const calibrate_options &co)
 		}
 		rig.step_firmware(static_cast<std::uint32_t>(t_us));
 		rig.motors().advance_clock(2000);
+		if (app->learn.frames > frames_seen) {
+			frames_seen = app->learn.frames;
+			verdicts.push_back(diagnose(app->cfg->vision, app->scan));
+		} else if (app->learn.frames < frames_seen) {
+			frames_seen = app->learn.frames; // a new learning sequence
+			verdicts.clear();
+		}
 		for (int c; (c = rig.serial_take()) >= 0;) {
 			dialogue += static_cast<char>(c);
 			since_key += static_cast<char>(c);
@@ -141,9 +239,19 @@ int run_calibrate(const calibrate_options &co)
 		    std::string(oa_app_state_name(oa_app_get_state(app))) + ")");
 	}
 	const oa_vision_template &t = *oa_app_template(app);
+	std::string reason;
+	if (result != 0) {
+		reason = rejection_reason(
+		    verdicts, co.distance_m, oa::sil::rendered_lit_letterbox_columns(board, pose, o, rp),
+		    oa::sil::compute_geometry_report(o, rp), app->cfg->vision, co.material);
+	}
 	if (co.json) {
 		nlohmann::json j;
 		j["learned"] = result == 0;
+		if (result != 0) {
+			j["reason"] = reason.substr(0, reason.find(':'));
+			j["why"] = reason;
+		}
 		j["template"] = {t.t1_min_px, t.t1_max_px, t.t2_min_px,
 				 t.t2_max_px, t.t3_min_px, t.t3_max_px};
 		j["board"] = {{"distance_m", co.distance_m}, {"material", co.material}};
@@ -153,6 +261,9 @@ int run_calibrate(const calibrate_options &co)
 	} else {
 		if (!co.hide_dialogue) {
 			std::cout << printable(dialogue) << "\n";
+		}
+		if (result != 0) {
+			std::cout << "rejected because " << reason << "\n";
 		}
 		std::cout << (result == 0 ? "learned" : "rejected (defaults kept)") << " template "
 			  << int(t.t1_min_px) << "," << int(t.t1_max_px) << "," << int(t.t2_min_px)

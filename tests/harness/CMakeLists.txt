@@ -85,3 +85,10 @@ add_test(NAME harness_oa_plot_reports_log_gaps
 		 --oa-plot ${PROJECT_SOURCE_DIR}/tools/oa-plot --scenario ${here}/scenarios/quick_box.json
 		 --out ${out}/oa_plot_gaps)
 set_tests_properties(harness_oa_plot_reports_log_gaps PROPERTIES LABELS harness TIMEOUT 600)
+
+# oa-sil calibrate names why it rejects a board, each reason (issue 17).
+add_test(NAME harness_calibrate_names_each_rejection_reason
+	 COMMAND ${Python3_EXECUTABLE} ${here}/test_calibrate_reasons.py --oa-sil $<TARGET_FILE:oa-sil>
+		 --default ${PROJECT_SOURCE_DIR}/sil/scenarios/default.json --scenarios ${here}/scenarios)
+set_tests_properties(harness_calibrate_names_each_rejection_reason PROPERTIES LABELS harness
+		     TIMEOUT 300)
