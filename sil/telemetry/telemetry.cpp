@@ -231,6 +231,26 @@ bool fits(const std::vector<uint8_t> &d, std::size_t at, int bytes, int64_t elem
 
 constexpr std::size_t hash_bytes = 8;
 
+// `count` LCM strings follow one another from `at`: each an int32 length that counts the
+// NUL, 1 .. what is left. lcm-gen's decoder checks only "length <= what is left" and then
+// takes length - 1 bytes, which for 0 or a negative length throws length_error and for
+// INT32_MIN overflows to INT32_MAX and reads far past the buffer.
+bool strings_fit(const std::vector<uint8_t> &d, std::size_t at, int count)
+{
+	for (int i = 0; i < count; ++i) {
+		const auto n = length_at(d, at, 4);
+		if (!n) {
+			return true; /* too short: the decoder fails on its own */
+		}
+		const auto rest = static_cast<int64_t>(d.size() - at - 4);
+		if (*n < 1 || *n > rest) {
+			return false;
+		}
+		at += 4 + static_cast<std::size_t>(*n);
+	}
+	return true;
+}
+
 } // namespace
 
 // Field offsets after the 8-byte fingerprint, from sil/lcmtypes/*.lcm.
@@ -247,6 +267,16 @@ bool array_lengths_fit(const std::vector<uint8_t> &d, const oa::scan_t *)
 bool array_lengths_fit(const std::vector<uint8_t> &d, const oa::sim_truth_t *)
 {
 	return fits(d, hash_bytes + 5 * 8 + 2 * 8 + 8 + 2, 2, 3 * 8); /* ... contact in_light | n */
+}
+
+bool array_lengths_fit(const std::vector<uint8_t> &d, const oa::event_t *)
+{
+	return strings_fit(d, hash_bytes + 8, 2); /* utime | kind detail */
+}
+
+bool array_lengths_fit(const std::vector<uint8_t> &d, const oa::avoid_t *)
+{
+	return strings_fit(d, hash_bytes + 8, 1); /* utime | phase */
 }
 
 bool array_lengths_fit(const std::vector<uint8_t> &d, const oa::sim_frame_t *)

@@ -10,6 +10,8 @@
 #include <lcm/eventlog.h>
 #include <lcm/lcm-cpp.hpp>
 
+#include <oa/avoid_t.hpp>
+#include <oa/event_t.hpp>
 #include <oa/fw_io_record_t.hpp>
 #include <oa/fw_io_t.hpp>
 #include <oa/scan_t.hpp>
@@ -188,8 +190,11 @@ class log_reader
 // The lengths of the variable-size arrays of a message, checked against the data before it is
 // decoded, so that a damaged length allocates nothing (lcm-gen's decoders resize to a length
 // before they check it: 2 GB for an nbytes of 0x7FFFFFFF, length_error for a negative one).
-// The types without arrays need no check (their strings are checked by lcm-gen's decoder).
+// The strings of event_t and avoid_t are checked too: lcm-gen's string decoder reads far
+// past the buffer for a length of INT32_MIN (found by fuzz_replay).
 bool array_lengths_fit(const std::vector<uint8_t> &data, const oa::fw_io_t *);
+bool array_lengths_fit(const std::vector<uint8_t> &data, const oa::event_t *);
+bool array_lengths_fit(const std::vector<uint8_t> &data, const oa::avoid_t *);
 bool array_lengths_fit(const std::vector<uint8_t> &data, const oa::scan_t *);
 bool array_lengths_fit(const std::vector<uint8_t> &data, const oa::sim_truth_t *);
 bool array_lengths_fit(const std::vector<uint8_t> &data, const oa::sim_frame_t *);

@@ -6,6 +6,7 @@
 #include "telemetry/observer.hpp"
 #include "telemetry/replay.hpp"
 
+#include <oa/avoid_t.hpp>
 #include <oa/event_t.hpp>
 
 #include <gtest/gtest.h>
@@ -193,13 +194,25 @@ TEST(LogDecode, NegativeOrHugeArrayLengthsAreRejectedWithoutAllocating)
 	e.detail = "{}";
 	bytes eb = encoded(e);
 	ASSERT_TRUE(decode(eb, e));
-	for (uint8_t len_byte :
-	     {0xFB, 0x00}) { /* a negative kind length, and 0 (not even the NUL) */
-		bytes bad = eb;
-		bad[16] = bad[17] = bad[18] = len_byte;
-		bad[19] = len_byte;
-		EXPECT_FALSE(decode(bad, e));
+	/* a negative kind length, 0 (not even the NUL), and INT32_MIN, whose "length - 1" in
+	 * lcm-gen's decoder overflows to INT32_MAX and reads 2 GB past the buffer (found by
+	 * fuzz_replay); then the same for the detail string after a good kind */
+	for (uint32_t len : {0xFBFBFBFBu, 0u, 0x80000000u}) {
+		for (std::size_t at : {std::size_t{16}, std::size_t{16 + 4 + 9}}) {
+			bytes bad = eb;
+			for (std::size_t i = 0; i < 4; ++i) {
+				bad[at + i] = static_cast<uint8_t>(len >> (24 - 8 * i));
+			}
+			EXPECT_FALSE(decode(bad, e)) << std::hex << len << " at " << at;
+		}
 	}
+	oa::avoid_t a{};
+	a.phase = "turn";
+	bytes ab = encoded(a);
+	ASSERT_TRUE(decode(ab, a));
+	ab[16] = 0x80;
+	ab[17] = ab[18] = ab[19] = 0;
+	EXPECT_FALSE(decode(ab, a));
 }
 
 TEST(LogDecode, AFrameStoreLineLongerThanInt16IsMalformed)
