@@ -64,14 +64,16 @@ frame_verdict diagnose(const oa_vision_cfg &cfg, const oa_vision_result &scan)
 						   static_cast<std::uint8_t>(from), &g) == 0;) {
 		any = true;
 		const bool phase = g.t1_px < g.t3_px && g.t2_px < g.t3_px;
-		const bool strong = cfg.min_contrast_grey == 0u ||
-				    g.contrast_grey >= static_cast<std::int16_t>(cfg.min_contrast_grey);
+		const bool strong =
+		    cfg.min_contrast_grey == 0u ||
+		    g.contrast_grey >= static_cast<std::int16_t>(cfg.min_contrast_grey);
 		if (phase && strong && g.min2_col <= cfg.learn_last_col) {
 			return frame_verdict::usable;
 		}
 		in_phase = in_phase || phase;
 		contrast = contrast || (phase && strong);
-		from = cfg.grouping == OA_VISION_GROUPING_LISTING ? g.max2_col + 1u : g.max1_col + 1u;
+		from =
+		    cfg.grouping == OA_VISION_GROUPING_LISTING ? g.max2_col + 1u : g.max1_col + 1u;
 	}
 	if (!any) {
 		return frame_verdict::no_group;
@@ -103,8 +105,9 @@ std::string rejection_reason(const std::vector<frame_verdict> &v, double distanc
 	std::string why;
 	if (n[1] > 0 && lit_columns == 0) {
 		if (!geo.band_any_row) {
-			why = "not_lit: the projector's light never reaches the letterbox rows on a "
-			      "face with these optics";
+			why =
+			    "not_lit: the projector's light never reaches the letterbox rows on a "
+			    "face with these optics";
 		} else {
 			const auto &b = *geo.band_any_row;
 			why = std::string(distance_m < b.from_m ? "too_near" : "too_far") +
@@ -112,7 +115,8 @@ std::string rejection_reason(const std::vector<frame_verdict> &v, double distanc
 			      (distance_m < b.from_m ? "nearer" : "farther") +
 			      " than where the light meets the letterbox rows on a face (" +
 			      fixed2(b.from_m) + " .. " + fixed2(b.to_m) +
-			      " m, oa-sil render --report): no code in " + std::to_string(n[1]) + of;
+			      " m, oa-sil render --report): no code in " + std::to_string(n[1]) +
+			      of;
 		}
 	} else if (n[1] > 0) {
 		why = "no_code: the board is lit in the letterbox (" + std::to_string(lit_columns) +
@@ -184,7 +188,7 @@ int run_calibrate(const calibrate_options &co)
 	bool sent_any = false, sent_c = false;
 	const std::int64_t end_us = 30'000'000;
 	std::int64_t t_us = 0;
-	int result = -1; // 0 learned, 1 rejected
+	int result = -1;		     // 0 learned, 1 rejected
 	std::vector<frame_verdict> verdicts; // of each frame the learning added
 	unsigned frames_seen = 0;
 	for (; t_us < end_us && result < 0; t_us += 1000) {
@@ -242,7 +246,8 @@ int run_calibrate(const calibrate_options &co)
 	std::string reason;
 	if (result != 0) {
 		reason = rejection_reason(
-		    verdicts, co.distance_m, oa::sil::rendered_lit_letterbox_columns(board, pose, o, rp),
+		    verdicts, co.distance_m,
+		    oa::sil::rendered_lit_letterbox_columns(board, pose, o, rp),
 		    oa::sil::compute_geometry_report(o, rp), app->cfg->vision, co.material);
 	}
 	if (co.json) {

@@ -202,8 +202,8 @@ int run_command(const run_args &a)
 		lo.gif_period_us = a.gif.empty() ? 0 : gif_period_us(a.gif_step_s);
 		va.video_fps = 1e6 / static_cast<double>(lo.live_period_us);
 		viewer = std::make_unique<viewer_process>(va, live_view_width, live_view_height);
-		view = std::make_unique<live_view>(sc, opt.seed.value_or(sc.seed), opt.obs,
-						   *viewer, lo);
+		view = std::make_unique<live_view>(sc, opt.seed.value_or(sc.seed), opt.obs, *viewer,
+						   lo);
 		opt.obs = view.get();
 	}
 
@@ -299,8 +299,9 @@ OA_SIL_COMMAND([](CLI::App &app) {
 			"Write the view as a video, 10 frames per simulated second (.mp4 H.264, "
 			".avi Motion JPEG)");
 	sub->add_option("--gif", a->gif, "Write the view as an animated GIF (half size)");
-	sub->add_option("--gif-step", a->gif_step_s,
-			"Simulated seconds between GIF frames (default 0.5; played at 10 frames/s)");
+	sub->add_option(
+	    "--gif-step", a->gif_step_s,
+	    "Simulated seconds between GIF frames (default 0.5; played at 10 frames/s)");
 	sub->footer(
 	    "Exit codes: 0 the run completed (whatever its outcome; also when only a "
 	    "known failure's expectations failed), 1 the scenario's expect block not met, 2 "

@@ -400,7 +400,8 @@ cv::Mat draw_top_view(const scenario &sc, const run_result &r, const top_view_op
 	const double veh_wid = override_or(sc.overrides_vehicle, "width_m", 0.5);
 	const double t_end = r.sim_time_s;
 	const bool live = opt.now_s.has_value();
-	// obstacles filled where they are at t_fill, moving ones outlined where they are at t_outline
+	// obstacles filled where they are at t_fill, moving ones outlined where they are at
+	// t_outline
 	const double t_fill = live ? *opt.now_s : 0.0;
 	const double t_outline = live ? 0.0 : t_end;
 

@@ -77,8 +77,8 @@ cv::Mat live_view::compose(const run_result *final_result) const
 	tv.window = live_top_view_window(s.sc, r.trail, live_view_width, top_h);
 	if (final_result == nullptr) {
 		tv.title = s.sc.name + "  -  running";
-		tv.subtitle = "t " + fmt("%.2f s", t_s) + "   firmware " + s.phase + "   deviation " +
-			      fmt("%.0f mm", s.pose.y_m * 1000.0) + "   turns " +
+		tv.subtitle = "t " + fmt("%.2f s", t_s) + "   firmware " + s.phase +
+			      "   deviation " + fmt("%.0f mm", s.pose.y_m * 1000.0) + "   turns " +
 			      std::to_string(s.run.turns) + "   advances " +
 			      std::to_string(s.run.advances) + "   scans " +
 			      std::to_string(s.scan_count) +
@@ -111,9 +111,8 @@ cv::Mat live_view::compose(const run_result *final_result) const
 			      "camera  t=" + fmt("%.2f s", t_s) +
 				  (s.have_scan ? (s.scan.detected ? "  CODE" : "  no code") : ""));
 	cv::Mat plot;
-	cv::resize(draw_letterbox_plot(s.scan, s.have_scan
-						   ? "scan " + std::to_string(s.scan_count)
-						   : std::string("no scan yet")),
+	cv::resize(draw_letterbox_plot(s.scan, s.have_scan ? "scan " + std::to_string(s.scan_count)
+							   : std::string("no scan yet")),
 		   plot, cv::Size(live_view_width - cam_px, cam_px), 0, 0, cv::INTER_AREA);
 
 	cv::Mat out(live_view_height, live_view_width, CV_8UC3, cv::Scalar(255, 255, 255));
@@ -175,7 +174,8 @@ void live_view::on_truth(const truth_sample &s)
 {
 	s_->pose = s.pose;
 	s_->utime = s.utime;
-	const bool live = opt_.live && opt_.live_period_us > 0 && s.utime % opt_.live_period_us == 0;
+	const bool live =
+	    opt_.live && opt_.live_period_us > 0 && s.utime % opt_.live_period_us == 0;
 	const bool gif = opt_.gif_period_us > 0 && s.utime % opt_.gif_period_us == 0;
 	if (live || gif) {
 		out_.push(compose(nullptr), live, gif);

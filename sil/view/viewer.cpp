@@ -168,11 +168,12 @@ cv::VideoWriter open_video(const std::string &path, double fps, cv::Size size)
 	} else if (e == "avi") {
 		codecs = {"MJPG"};
 	} else {
-		fail("--video " + path + ": use a .mp4, .mkv, .mov (H.264) or .avi (Motion JPEG) file");
+		fail("--video " + path +
+		     ": use a .mp4, .mkv, .mov (H.264) or .avi (Motion JPEG) file");
 	}
 	for (const char *c : codecs) {
-		cv::VideoWriter w(path, cv::CAP_FFMPEG, cv::VideoWriter::fourcc(c[0], c[1], c[2], c[3]),
-				  fps, size);
+		cv::VideoWriter w(path, cv::CAP_FFMPEG,
+				  cv::VideoWriter::fourcc(c[0], c[1], c[2], c[3]), fps, size);
 		if (w.isOpened()) {
 			return w;
 		}
@@ -239,12 +240,13 @@ int main(int argc, char **argv)
 	}
 	bool shown = false;
 	if (!o.window.empty()) {
-		if (std::getenv("DISPLAY") == nullptr && std::getenv("WAYLAND_DISPLAY") == nullptr) {
+		if (std::getenv("DISPLAY") == nullptr &&
+		    std::getenv("WAYLAND_DISPLAY") == nullptr) {
 			fail("--view: no display ($DISPLAY is not set; under ssh use -X, or "
 			     "xvfb-run for a virtual one)");
 		}
-		cv::namedWindow(o.window, cv::WINDOW_NORMAL | cv::WINDOW_KEEPRATIO |
-					      cv::WINDOW_GUI_NORMAL);
+		cv::namedWindow(o.window,
+				cv::WINDOW_NORMAL | cv::WINDOW_KEEPRATIO | cv::WINDOW_GUI_NORMAL);
 		cv::resizeWindow(o.window, w, h);
 		shown = true;
 	}
@@ -289,8 +291,9 @@ int main(int argc, char **argv)
 	if (shown) {
 		std::signal(SIGINT, SIG_DFL);
 		if (o.hold_s < 0) {
-			std::cerr << "oa-sil: the run has ended: press a key in the window or close it"
-				  << std::endl;
+			std::cerr
+			    << "oa-sil: the run has ended: press a key in the window or close it"
+			    << std::endl;
 		}
 		const double until = o.hold_s < 0 ? 1e300 : o.hold_s * 1000.0;
 		for (double waited = 0; waited < until && window_open(o.window); waited += 50) {

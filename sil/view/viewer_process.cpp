@@ -95,9 +95,9 @@ viewer_process::viewer_process(const viewer_args &a, int width, int height)
 		args.insert(args.end(), {"--video", a.video, "--fps", num(a.video_fps)});
 	}
 	if (!a.gif.empty()) {
-		args.insert(args.end(), {"--gif", a.gif, "--gif-delay-cs",
-					 std::to_string(a.gif_delay_cs), "--gif-scale",
-					 num(a.gif_scale)});
+		args.insert(args.end(),
+			    {"--gif", a.gif, "--gif-delay-cs", std::to_string(a.gif_delay_cs),
+			     "--gif-scale", num(a.gif_scale)});
 	}
 	std::vector<char *> argv;
 	for (auto &s : args) {
@@ -107,7 +107,8 @@ viewer_process::viewer_process(const viewer_args &a, int width, int height)
 
 	int to[2], from[2];
 	if (::pipe2(to, O_CLOEXEC) != 0 || ::pipe2(from, O_CLOEXEC) != 0) {
-		throw usage_error(std::string("--view: cannot make a pipe: ") + std::strerror(errno));
+		throw usage_error(std::string("--view: cannot make a pipe: ") +
+				  std::strerror(errno));
 	}
 	posix_spawn_file_actions_t fa;
 	posix_spawn_file_actions_init(&fa);
