@@ -201,3 +201,69 @@ TEST(Trajectory, UnwritablePathIsAUsageError)
 	EXPECT_THROW(write_trajectory_png(sc, run_result{}, "no/such/dir/t.png"), usage_error);
 	EXPECT_THROW(write_summary(run_result{}, "no/such/dir/summary.json"), usage_error);
 }
+
+// The live view's use of the drawing (sil/view): a fixed window gives a picture of exactly the
+// size asked, whatever the run; an obstacle outside the window is clipped to the plot area (its
+// material colour only inside the frame); remembered footprints are drawn when given.
+namespace
+{
+int count_colour(const cv::Mat &img, cv::Rect where, cv::Vec3b bgr, int tol)
+{
+	int n = 0;
+	for (int y = where.y; y < where.y + where.height; ++y) {
+		for (int x = where.x; x < where.x + where.width; ++x) {
+			const auto p = img.at<cv::Vec3b>(y, x);
+			n += std::abs(p[0] - bgr[0]) <= tol && std::abs(p[1] - bgr[1]) <= tol &&
+				     std::abs(p[2] - bgr[2]) <= tol
+				 ? 1
+				 : 0;
+		}
+	}
+	return n;
+}
+} // namespace
+
+TEST(TopView, FixedWindowHasItsSizeAndClipsToThePlot)
+{
+	scenario sc;
+	sc.name = "window";
+	sc.camera = "geometric";
+	obstacle o;
+	o.shape = shape_kind::box;
+	o.x_m = 4.0; // straddles the window's right edge at x = 4 m
+	o.y_m = 0.0;
+	o.length_m = 1.0;
+	o.width_m = 0.6;
+	o.height_m = 0.5;
+	o.material = "cardboard";
+	sc.obstacles.push_back(o);
+	top_view_options opt;
+	opt.now_s = 1.0;
+	opt.window = top_view_window{-1.0, 4.0, -2.0, 2.0, 900, 500};
+	const cv::Mat img = draw_top_view(sc, fake_run(), opt);
+	ASSERT_EQ(img.cols, 900);
+	ASSERT_EQ(img.rows, 500);
+	// cardboard is BGR 100,160,205; the plot ends at x = 4 m, left + 5 m * scale
+	const double scale = std::min((900 - 64 - 24) / 5.0, (500 - 86 - 118) / 4.0);
+	const int plot_right = 64 + static_cast<int>(std::floor(5.0 * scale));
+	const cv::Vec3b cardboard(100, 160, 205);
+	EXPECT_GT(count_colour(img, cv::Rect(64, 86, plot_right - 64, 296), cardboard, 3), 200);
+	EXPECT_EQ(
+	    count_colour(img, cv::Rect(plot_right + 2, 0, 900 - plot_right - 2, 500), cardboard, 3),
+	    0);
+}
+
+TEST(TopView, RememberedFootprintsAreDrawn)
+{
+	scenario sc;
+	sc.name = "memory";
+	sc.camera = "geometric";
+	top_view_options opt;
+	const cv::Mat without = draw_top_view(sc, fake_run(), opt);
+	opt.remembered.push_back({{2.0, -0.3}, {2.4, -0.3}, {2.4, 0.1}, {2.0, 0.1}});
+	const cv::Mat with = draw_top_view(sc, fake_run(), opt);
+	const cv::Vec3b hatch(150, 60, 150);
+	const cv::Rect all(0, 0, with.cols, with.rows);
+	EXPECT_EQ(count_colour(without, cv::Rect(0, 0, without.cols, without.rows), hatch, 10), 0);
+	EXPECT_GT(count_colour(with, all, hatch, 10), 100);
+}
