@@ -12,10 +12,6 @@
 
 #define MAX_KEYS_PER_STEP 16
 
-/* HCTL-1100 command velocity R23H (LSB), R24H (MSB), read back after a stop (data sheet). */
-#define HCTL_R_CMD_VEL_LSB 0x23u
-#define HCTL_R_CMD_VEL_MSB 0x24u
-
 /* The operator's clear sequence in FAULT / HALTED (oa_app::clear_stage). */
 enum clear_stage {
 	CLEAR_IDLE = 0, /* latched, nothing typed */
@@ -97,6 +93,16 @@ const char *oa_app_event_text(enum oa_app_event event)
 		return "fault: bumper contact, stopped, drives kept";
 	case OA_APP_EVENT_FAULT_WATCHDOG:
 		return "fault: step loop stalled, stopped, drives kept";
+	case OA_APP_EVENT_FAULT_FROZEN:
+		return "fault: camera picture frozen, stopped, drives kept";
+	case OA_APP_EVENT_FAULT_IMPLAUSIBLE:
+		return "fault: implausible frames (dark, saturated or noise), stopped, drives kept";
+	case OA_APP_EVENT_FAULT_STALL:
+		return "fault: encoder still during a move, stopped, drives kept";
+	case OA_APP_EVENT_FAULT_JUMP:
+		return "fault: encoder jump, stopped, drives kept";
+	case OA_APP_EVENT_FAULT_READBACK:
+		return "fault: motor controller read back wrong, stopped, drives kept";
 	default:
 		return "unknown";
 	}
@@ -123,6 +129,16 @@ const char *oa_app_cause_name(enum oa_app_event cause)
 		return "fault: bumper";
 	case OA_APP_EVENT_FAULT_WATCHDOG:
 		return "fault: step watchdog";
+	case OA_APP_EVENT_FAULT_FROZEN:
+		return "fault: frozen frame";
+	case OA_APP_EVENT_FAULT_IMPLAUSIBLE:
+		return "fault: implausible frame";
+	case OA_APP_EVENT_FAULT_STALL:
+		return "fault: encoder stall";
+	case OA_APP_EVENT_FAULT_JUMP:
+		return "fault: encoder jump";
+	case OA_APP_EVENT_FAULT_READBACK:
+		return "fault: HCTL read-back";
 	default:
 		return "unknown";
 	}
@@ -176,6 +192,11 @@ int oa_app_last_fault(const struct oa_app *app)
 enum oa_app_event oa_app_latch_cause(const struct oa_app *app)
 {
 	return app->latch_cause;
+}
+
+const struct oa_detect *oa_app_detect(const struct oa_app *app)
+{
+	return &app->det;
 }
 
 bool oa_app_stop_verified(const struct oa_app *app)
@@ -351,7 +372,29 @@ static void fault(struct oa_app *app, enum oa_app_event ev, int err, uint32_t no
 	app->counts.faults++;
 	emit(app, ev);
 	oa_term_message(&app->term, OA_TERM_MSG_FAULT);
+	oa_term_puts(&app->term, oa_app_cause_name(ev)); /* the named cause */
 	latch(app, OA_APP_STATE_FAULT, ev, rc, now_us);
+}
+
+/* A driver error as a fault: a register read back other than written is named so. */
+static void io_fault(struct oa_app *app, int rc, uint32_t now_us)
+{
+	fault(app, rc == -OA_EBADMSG ? OA_APP_EVENT_FAULT_READBACK : OA_APP_EVENT_FAULT_IO, rc,
+	      now_us);
+}
+
+/* The stop just written read back on both chips (when verifying): 0 or an error. */
+static int verify_stop(struct oa_app *app)
+{
+	int rc = 0;
+
+	if (app->cfg->detect.hctl_verify) {
+		rc = oa_detect_hctl_stopped(&app->hctl, OA_HCTL_MOTOR_A);
+		if (rc == 0) {
+			rc = oa_detect_hctl_stopped(&app->hctl, OA_HCTL_MOTOR_B);
+		}
+	}
+	return rc;
 }
 
 /* "System Now Using Defaults": the configuration's template, whatever was learned or loaded. */
@@ -377,10 +420,13 @@ static void hand_back(struct oa_app *app, enum oa_app_event ev, uint32_t now_us)
 	int rc = oa_hctl_stop(&app->hctl);
 
 	if (rc == 0) {
+		rc = verify_stop(app);
+	}
+	if (rc == 0) {
 		rc = oa_hctl_give_back_drives(&app->hctl);
 	}
 	if (rc != 0) {
-		fault(app, OA_APP_EVENT_FAULT_IO, rc, now_us);
+		io_fault(app, rc, now_us);
 		return;
 	}
 	emit(app, ev);
@@ -396,8 +442,11 @@ static void start_running(struct oa_app *app, uint32_t now_us)
 	if (rc == 0) {
 		rc = oa_hctl_configure_both(&app->hctl);
 	}
+	if (rc == 0 && app->cfg->detect.hctl_verify) {
+		rc = oa_detect_hctl_config(&app->hctl);
+	}
 	if (rc != 0) {
-		fault(app, OA_APP_EVENT_FAULT_IO, rc, now_us);
+		io_fault(app, rc, now_us);
 		return;
 	}
 	hand_back(app, OA_APP_EVENT_RUNNING, now_us);
@@ -437,10 +486,14 @@ static void decide(struct oa_app *app, const struct oa_avoid_scan *scan, uint32_
 	case OA_AVOID_CMD_TURN_RIGHT:
 	case OA_AVOID_CMD_ADVANCE:
 		rc = oa_motion_start(&app->hctl, &app->cfg->motion, out.cmd);
+		if (rc == 0 && app->cfg->detect.hctl_verify) {
+			rc = oa_detect_hctl_move(&app->hctl);
+		}
 		if (rc != 0) {
-			fault(app, OA_APP_EVENT_FAULT_IO, rc, now_us);
+			io_fault(app, rc, now_us);
 			return;
 		}
+		oa_detect_move_begin(&app->det, now_us, out.cmd != OA_AVOID_CMD_ADVANCE);
 		app->move = out.cmd;
 		enter(app, OA_APP_STATE_MOVING, now_us);
 		return;
@@ -511,16 +564,10 @@ static void latched_key(struct oa_app *app, uint8_t c)
 	}
 }
 
-/* The stop's write read back from one chip: command velocity R23H/R24H = 0. */
+/* The stop's write read back from one chip: command velocity R23H/R24H = 0, F0 clear. */
 static bool command_reads_zero(struct oa_app *app, enum oa_hctl_motor m)
 {
-	uint8_t lsb = 0xFFu, msb = 0xFFu;
-
-	if (oa_hctl_read_reg(&app->hctl, m, HCTL_R_CMD_VEL_LSB, &lsb) != 0 ||
-	    oa_hctl_read_reg(&app->hctl, m, HCTL_R_CMD_VEL_MSB, &msb) != 0) {
-		return false;
-	}
-	return lsb == 0u && msb == 0u;
+	return oa_detect_hctl_stopped(&app->hctl, m) == 0;
 }
 
 /* Read the stop back: the command velocity written to both chips, then both actual
@@ -686,6 +733,18 @@ static int try_scan(struct oa_app *app, uint32_t now_us)
 	}
 	app->counts.scans++;
 	app->since_us = now_us; /* the frame watchdog restarts with every frame */
+	if (app->state != OA_APP_STATE_LEARN) {
+		enum oa_detect_frame v = oa_detect_scan(&app->det, &app->cfg->detect, &app->scan,
+							app->state == OA_APP_STATE_SCAN);
+
+		if (v != OA_DETECT_FRAME_OK) {
+			fault(app,
+			      v == OA_DETECT_FRAME_FROZEN ? OA_APP_EVENT_FAULT_FROZEN
+							  : OA_APP_EVENT_FAULT_IMPLAUSIBLE,
+			      -OA_EBADMSG, now_us);
+			return -1;
+		}
+	}
 	return 1;
 }
 
@@ -739,8 +798,11 @@ static void step_scan(struct oa_app *app, uint32_t now_us)
 	if (rc == 0) {
 		rc = oa_hctl_stop(&app->hctl);
 	}
+	if (rc == 0) {
+		rc = verify_stop(app);
+	}
 	if (rc != 0) {
-		fault(app, OA_APP_EVENT_FAULT_IO, rc, now_us);
+		io_fault(app, rc, now_us);
 		return;
 	}
 	app->counts.detections++;
@@ -789,9 +851,18 @@ static void step_moving(struct oa_app *app, uint32_t now_us)
 {
 	bool finished = false;
 	int rc = oa_hctl_move_finished(&app->hctl, &finished);
+	enum oa_detect_enc v;
 
 	if (rc != 0) {
 		fault(app, OA_APP_EVENT_FAULT_IO, rc, now_us);
+		return;
+	}
+	/* the positions move_finished() has just read: no bus access of its own */
+	v = oa_detect_positions(&app->det, &app->cfg->detect, app->hctl.actual_counts, now_us);
+	if (v == OA_DETECT_ENC_JUMP || (v == OA_DETECT_ENC_STALL && !finished)) {
+		fault(app,
+		      v == OA_DETECT_ENC_JUMP ? OA_APP_EVENT_FAULT_JUMP : OA_APP_EVENT_FAULT_STALL,
+		      -OA_EIO, now_us);
 		return;
 	}
 	if (!finished) {
@@ -805,6 +876,7 @@ static void step_moving(struct oa_app *app, uint32_t now_us)
 	} else {
 		app->counts.turns++;
 	}
+	oa_detect_move_end(&app->det);
 	app->settle_left = app->cfg->settle_frames;
 	enter(app, app->settle_left > 0u ? OA_APP_STATE_SETTLE : OA_APP_STATE_MOVE_POLL, now_us);
 	oa_poll_begin(&app->poll);

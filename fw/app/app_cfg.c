@@ -18,6 +18,7 @@ void oa_app_cfg_default(struct oa_app_cfg *cfg)
 	cfg->hctl = hctl;
 	oa_motion_cfg_default(&cfg->motion);
 	oa_poll_cfg_default(&cfg->poll);
+	oa_detect_cfg_default(&cfg->detect);
 	cfg->move_timeout_us = 10000000u;
 	cfg->frame_timeout_us = 1000000u;
 	cfg->settle_frames = 1u;
@@ -29,7 +30,7 @@ int oa_app_cfg_check(const struct oa_app_cfg *cfg)
 {
 	if (cfg == NULL || oa_vision_cfg_check(&cfg->vision) != 0 ||
 	    oa_avoid_cfg_check(&cfg->avoid) != 0 || oa_motion_cfg_check(&cfg->motion) != 0 ||
-	    oa_hctl_cfg_check(&cfg->hctl) != 0) {
+	    oa_hctl_cfg_check(&cfg->hctl) != 0 || oa_detect_cfg_check(&cfg->detect) != 0) {
 		return -OA_EINVAL;
 	}
 	if (cfg->move_timeout_us < 1u || cfg->move_timeout_us > OA_APP_TIMEOUT_US_MAX ||
@@ -94,6 +95,24 @@ static const struct oa_app_cfg_field fields[] = {
 	  "frames skipped after a move"),
     FIELD("boot_dialogue", boot_dialogue, B, 0, 1, "learning-sequence offer at reset"),
     FIELD("nul_delimiter", nul_delimiter, B, 0, 1, "0 byte after each message (listing)"),
+    FIELD("frozen_frames", detect.frozen_frames, U, 0, OA_DETECT_FRAMES_MAX,
+	  "host driving: scans in a row with one picture = frozen (4; 0 off)"),
+    FIELD("frozen_moves", detect.frozen_moves, U, 0, OA_DETECT_FRAMES_MAX,
+	  "moves in a row that leave the picture unchanged = frozen (1; 0 off)"),
+    FIELD("implausible_frames", detect.implausible_frames, U, 0, OA_DETECT_FRAMES_MAX,
+	  "implausible scans in a row that fault (2; 0 off)"),
+    FIELD("dark_grey", detect.dark_grey, U, 0, 255, "dark: brightest letterbox column <= (8)"),
+    FIELD("saturated_grey", detect.saturated_grey, U, 0, 255,
+	  "saturated: darkest letterbox column >= (248)"),
+    FIELD("noise_turning", detect.noise_turning, U, 0, OA_DETECT_NOISE_TURNING_MAX,
+	  "noise: turning points >= (100; 0 off) ..."),
+    FIELD("noise_swing_grey", detect.noise_swing_grey, U, 0, 255,
+	  "... with mean |f[c]-f[c-2]| < this, grey (16)"),
+    FIELD("stall_us", detect.stall_us, U, 0, OA_DETECT_STALL_US_MAX,
+	  "encoder still this long in a move = stall, us (100000; 0 off)"),
+    FIELD("jump_counts_per_ms", detect.jump_counts_per_ms, U, 0, OA_DETECT_JUMP_COUNTS_MAX,
+	  "encoder change above this per ms = jump (64; 0 off)"),
+    FIELD("hctl_verify", detect.hctl_verify, B, 0, 1, "read back HCTL-1100 writes (1)"),
     FIELD("vision_row0", vision.row0, U, 0, 255, "first letterbox row (246)"),
     FIELD("vision_rows_log2", vision.rows_log2, U, 0, OA_VISION_ROWS_LOG2_MAX,
 	  "log2 of letterbox rows (3)"),

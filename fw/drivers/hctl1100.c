@@ -170,6 +170,8 @@ int oa_hctl_init(struct oa_hctl *h, const struct oa_pia *pia, const struct oa_hc
 	h->has_drives = false;
 	h->target_counts[0] = 0;
 	h->target_counts[1] = 0;
+	h->actual_counts[0] = 0;
+	h->actual_counts[1] = 0;
 	rc = oa_pia_set_mode(&h->pia, OA_PIA_MODE0_A_IN_BC_OUT);
 	if (rc != 0) {
 		return rc;
@@ -416,8 +418,13 @@ int oa_hctl_read_command_position(struct oa_hctl *h, enum oa_hctl_motor m, int32
 int oa_hctl_read_actual_position(struct oa_hctl *h, enum oa_hctl_motor m, int32_t *pos_counts)
 {
 	/* R14H first: reading it latches the three bytes, so they belong to one sample. */
-	return read_pos_24(h, m, HCTL_REG_ACT_POS_MSB, HCTL_REG_ACT_POS_MID, HCTL_REG_ACT_POS_LSB,
-			   true, pos_counts);
+	int rc = read_pos_24(h, m, HCTL_REG_ACT_POS_MSB, HCTL_REG_ACT_POS_MID, HCTL_REG_ACT_POS_LSB,
+			     true, pos_counts);
+
+	if (rc == 0) {
+		h->actual_counts[m] = *pos_counts; /* kept for the supervisor's encoder checks */
+	}
+	return rc;
 }
 
 int oa_hctl_clear_actual_position(struct oa_hctl *h, enum oa_hctl_motor m)

@@ -31,6 +31,11 @@ static uint32_t now;
 static void setup(void)
 {
 	oa_app_cfg_default(&cfg);
+	/* the fake chips stand still during a move and jump to its end: no encoder checks
+	 * (tests/fw_app/test_detect.c tests them) */
+	cfg.detect.stall_us = 0u;
+	cfg.detect.jump_counts_per_ms = 0u;
+	cfg.detect.frozen_moves = 0u;	       /* the fake camera's picture ignores the moves */
 	cfg.avoid.mode = OA_AVOID_MODE_THESIS; /* the listing's supervisor, as recorded */
 	now = 1000;
 }

@@ -43,6 +43,11 @@ static void app_soak_keeps_the_safety_rules(void)
 	bool halted_prev = false, y_in_latch = false;
 
 	oa_app_cfg_default(&cfg);
+	/* the fake chips stand still during a move and jump to its end: no encoder checks
+	 * (tests/fw_app/test_detect.c tests them) */
+	cfg.detect.stall_us = 0u;
+	cfg.detect.jump_counts_per_ms = 0u;
+	cfg.detect.frozen_moves = 0u; /* the fake camera's picture ignores the moves */
 	cfg.move_timeout_us = 3000000u;
 	cfg.avoid.enough_advances = 6;
 	b = fake_board_reset(&pia, &ser, &fs);

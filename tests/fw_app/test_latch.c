@@ -68,6 +68,10 @@ static void boot_running(void)
 	struct oa_app_board b;
 
 	oa_app_cfg_default(&cfg);
+	/* the fake chips stand still during a move and jump to its end: no encoder checks
+	 * (tests/fw_app/test_detect.c tests them) */
+	cfg.detect.stall_us = 0u;
+	cfg.detect.jump_counts_per_ms = 0u;
 	cfg.move_timeout_us = 50000u;
 	/* the thesis' rules: a blocked turn halts (SAFE would try the other side first) */
 	cfg.avoid.mode = OA_AVOID_MODE_THESIS;

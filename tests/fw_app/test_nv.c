@@ -104,6 +104,10 @@ static enum oa_nv_status power_on(bool dialogue)
 	struct oa_nvpage nv = {&nv_ops, &nvm};
 
 	oa_app_cfg_default(&cfg);
+	/* the fake chips stand still during a move and jump to its end: no encoder checks
+	 * (tests/fw_app/test_detect.c tests them) */
+	cfg.detect.stall_us = 0u;
+	cfg.detect.jump_counts_per_ms = 0u;
 	cfg.boot_dialogue = dialogue;
 	b = fake_board_reset(&pia, &ser, &fs);
 	now = 1000u;

@@ -113,7 +113,7 @@ static uint8_t fake_read(void *ctx, enum oa_pia_port port)
 		if (oea != oeb && (f->pc & FK_DDR) == 0u && f->addr < 64u) {
 			int chip = oea ? 0 : 1;
 
-			v = f->regs[chip][f->addr];
+			v = (uint8_t)(f->regs[chip][f->addr] ^ f->read_xor[chip][f->addr]);
 			add_tx(f, true, chip, v);
 		}
 	} else if (port == OA_PIA_PORT_C) {

@@ -42,7 +42,8 @@ struct fake_pia {
 	int n_ops;
 	struct fake_tx tx[FAKE_MAX_TX];
 	int n_tx;
-	uint8_t regs[2][64]; /* what each fake chip returns on a read, and stores on a write */
+	uint8_t regs[2][64];	 /* what each fake chip returns on a read, and stores on a write */
+	uint8_t read_xor[2][64]; /* bits a read returns flipped (a bus or chip fault); 0 */
 	/* bus model */
 	uint8_t pc, pb, addr;
 	bool pc_valid;

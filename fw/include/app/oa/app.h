@@ -41,6 +41,7 @@
 #include <stdint.h>
 
 #include "oa/avoid.h"
+#include "oa/detect.h"
 #include "oa/framestore.h"
 #include "oa/hal.h"
 #include "oa/hctl1100.h"
@@ -90,6 +91,7 @@ struct oa_app_cfg {
 	struct oa_hctl_cfg hctl;     /**< the motor controllers */
 	struct oa_motion_cfg motion; /**< TURN and ADVANCE */
 	struct oa_poll_cfg poll;     /**< the majority poll */
+	struct oa_detect_cfg detect; /**< the fault detectors' bounds (oa/detect.h) */
 	uint32_t move_timeout_us;    /**< a move not finished in this time is a fault, 1..2^31 */
 	uint32_t frame_timeout_us;   /**< no new frame in this time while scanning is a fault */
 	uint8_t settle_frames;	     /**< frames skipped after a move before its poll, 0..10 */
@@ -141,7 +143,13 @@ enum oa_app_event {
 					version; defaults in force */
 	OA_APP_EVENT_FAULT_BUMPER,   /**< bumper contact (or its input unreadable) */
 	OA_APP_EVENT_FAULT_WATCHDOG, /**< the step loop stalled (::OA_APP_STEP_WATCHDOG_US) */
-	OA_APP_EVENT_COUNT,	     /**< number of events (not an event) */
+	OA_APP_EVENT_FAULT_FROZEN,   /**< the camera's picture frozen while the vehicle moves */
+	OA_APP_EVENT_FAULT_IMPLAUSIBLE, /**< frames all dark, all saturated or noise
+					   (oa_app_detect()->bad_kind says which) */
+	OA_APP_EVENT_FAULT_STALL,	/**< a wheel's encoder still while its move runs */
+	OA_APP_EVENT_FAULT_JUMP,	/**< a wheel's encoder jumped further than it can move */
+	OA_APP_EVENT_FAULT_READBACK,	/**< an HCTL-1100 register read back other than written */
+	OA_APP_EVENT_COUNT,		/**< number of events (not an event) */
 };
 
 /** @brief Counters since init. */
@@ -196,6 +204,7 @@ struct oa_app {
 	struct oa_input bumper;		 /**< the bumper input (ops NULL: none) */
 	bool bumper_active;		 /**< the bumper read active at this step */
 	uint32_t last_step_us;		 /**< now_us of the previous step (the watchdog) */
+	struct oa_detect det;		 /**< the fault detectors' state */
 };
 
 /** @brief Type of a settable configuration field. */
@@ -370,6 +379,15 @@ enum oa_app_event oa_app_latch_cause(const struct oa_app *app);
  * @return a constant short text ("fault: move timeout", ...); "unknown" otherwise.
  */
 const char *oa_app_cause_name(enum oa_app_event cause);
+
+/**
+ * @brief The fault detectors' state: the last scan's digest and statistics, the kind of the
+ *        last implausible frame (`bad_kind`, enum oa_detect_frame), the wheel of the last
+ *        encoder fault (`wheel`: 0 right, 1 left).
+ * @param[in] app the state.
+ * @return the state, owned by @p app.
+ */
+const struct oa_detect *oa_app_detect(const struct oa_app *app);
 
 /**
  * @brief Whether both drives have read back stopped since the latch.
