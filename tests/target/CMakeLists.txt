@@ -89,6 +89,28 @@ if(TARGET oa_fw_mps2_an386)
 		"LEARNING SEQUENCE.*Learning Sequence Aborted.*FAULT: AGV STOPPED, DRIVES KEPT")
 endif()
 
+# The board's hardware watchdog (issue 14): QEMU's mps2-an386 emulates the CMSDK APB
+# watchdog, its interrupt wired to the NMI. A loop that kicks it runs on; one that stops
+# kicking traps in the NMI (exception 2) within the timeout, never runs on.
+if(TARGET oa_fw_mps2_an386)
+	get_property(oa_board_dir GLOBAL PROPERTY OA_BOARD_DIR)
+	add_executable(target_watchdog watchdog_hang.c ${oa_board_dir}/board.c)
+	target_include_directories(target_watchdog PRIVATE ${oa_board_dir} ${oa_board_dir}/startup)
+	target_link_libraries(target_watchdog PRIVATE oa_fw ${OA_TARGET_TEST_LIBS})
+	target_link_options(target_watchdog PRIVATE ${OA_TARGET_TEST_LINK_OPTIONS})
+	oa_fw_warnings(target_watchdog)
+	# -icount: the watchdog and the tick count emulated instructions (16 ns each), not host
+	# time, so a host that stalls QEMU (a loaded machine) cannot trip it during the kicks.
+	list(GET CMAKE_CROSSCOMPILING_EMULATOR 0 oa_qemu)
+	add_test(NAME target_watchdog_traps_a_hung_loop
+		 COMMAND ${oa_qemu} -M mps2-an386 -nographic -monitor none -icount shift=4,sleep=off
+			 -semihosting-config enable=on,target=native
+			 -kernel $<TARGET_FILE:target_watchdog>)
+	set_tests_properties(target_watchdog_traps_a_hung_loop PROPERTIES LABELS target TIMEOUT 60
+		PASS_REGULAR_EXPRESSION "kicked for 200000 us without a trap.*FAULT: exception 02"
+		FAIL_REGULAR_EXPRESSION "still running")
+endif()
+
 # Cross-target golden replay: the vectors of tests/replay/vectors (a harness run of
 # single_box_centre, and a synthetic scene on the harness' motor-board emulator) replayed
 # through the firmware on the Cortex-M4 under QEMU; its output stream (scan results,

@@ -19,6 +19,17 @@
 #define TIMER_RELOAD	   2u
 #define TIMER_TICKS_PER_US (OA_BOARD_TIMER_HZ / 1000000u)
 
+/* CMSDK APB watchdog (CMSDK TRM): LOAD, VALUE, CONTROL (bit 0 INTEN, bit 1 RESEN), INTCLR
+ * (any write reloads and clears the interrupt); LOCK at 0xC00 (the key unlocks, anything else
+ * locks). Word indices. */
+#define WDOG_LOAD	  0u
+#define WDOG_CONTROL	  2u
+#define WDOG_INTCLR	  3u
+#define WDOG_LOCK	  (0xC00u / 4u)
+#define WDOG_CONTROL_ON	  0x3u
+#define WDOG_UNLOCK_KEY	  0x1ACCE551u
+#define WDOG_TICKS_PER_US (OA_BOARD_WDOG_HZ / 1000000u)
+
 /* --- PIA: an 8255 on the external bus --------------------------------------------------- */
 
 static void board_pia_write(void *ctx, enum oa_pia_port port, uint8_t value)
@@ -235,4 +246,20 @@ uint32_t oa_board_now_us(struct oa_board *b)
 	b->now_us += ticks / TIMER_TICKS_PER_US;
 	b->timer_rem_ticks = ticks % TIMER_TICKS_PER_US;
 	return b->now_us;
+}
+
+void oa_board_watchdog_start(struct oa_board *b, uint32_t timeout_us)
+{
+	b->wdog = (volatile uint32_t *)OA_BOARD_WDOG_BASE;
+	b->wdog[WDOG_LOCK] = WDOG_UNLOCK_KEY;
+	b->wdog[WDOG_LOAD] = timeout_us * WDOG_TICKS_PER_US;
+	b->wdog[WDOG_CONTROL] = WDOG_CONTROL_ON;
+	b->wdog[WDOG_LOCK] = 0u;
+}
+
+void oa_board_watchdog_kick(struct oa_board *b)
+{
+	b->wdog[WDOG_LOCK] = WDOG_UNLOCK_KEY;
+	b->wdog[WDOG_INTCLR] = 1u;
+	b->wdog[WDOG_LOCK] = 0u;
 }

@@ -44,6 +44,19 @@
 #define OA_BOARD_FPGAIO_BUTTON 0x40028008u
 /** @brief Size of the emulated flash page, bytes. */
 #define OA_BOARD_NV_SIZE 1024u
+/** @brief CMSDK APB watchdog (QEMU 7.2 emulates it on mps2-an386; its interrupt is the NMI). */
+#define OA_BOARD_WDOG_BASE 0x40008000u
+/** @brief WDOGCLK: the board's 25 MHz system clock. */
+#define OA_BOARD_WDOG_HZ 25000000u
+/**
+ * @brief The firmware image's watchdog timeout: the NMI after this long without a kick, the
+ *        reset output (QEMU: a system reset) after twice this long.
+ *
+ * A step takes about 1 ms; the supervisor's own step watchdog (::OA_APP_STEP_WATCHDOG_US,
+ * 200 ms) faults a slow loop first. Without `-icount` QEMU runs the watchdog on host time, and
+ * a loaded host can stall it for tens of milliseconds, hence the margin.
+ */
+#define OA_BOARD_WDOG_TIMEOUT_US 500000u
 
 /** @brief The board's state: the bus windows and the devices' bookkeeping. */
 struct oa_board {
@@ -62,6 +75,7 @@ struct oa_board {
 	uint32_t now_us;	    /**< the free-running microsecond clock */
 	volatile uint8_t *nv;	    /**< the emulated flash page, bytes inverted */
 	volatile uint32_t *button;  /**< FPGA IO BUTTON register: the bumper */
+	volatile uint32_t *wdog;    /**< watchdog registers */
 };
 
 /**
@@ -85,6 +99,23 @@ struct oa_nvpage oa_board_nvpage(struct oa_board *b);
  * @return an input on bit 0 of OA_BOARD_FPGAIO_BUTTON; ctx is @p b.
  */
 struct oa_input oa_board_bumper(struct oa_board *b);
+
+/**
+ * @brief Start the hardware watchdog: unlock, load, interrupt and reset enabled, lock.
+ *
+ * Without a kick the counter reaches 0 after @p timeout_us and raises its interrupt, wired
+ * to the NMI (the vector table's fault handler: `FAULT: exception 02`, exit status 120 under
+ * QEMU); still not kicked after another @p timeout_us, its reset output resets the system.
+ * @param[in,out] b board state (after oa_board_init()).
+ * @param[in] timeout_us microseconds, 1 .. 171 000 000.
+ */
+void oa_board_watchdog_start(struct oa_board *b, uint32_t timeout_us);
+
+/**
+ * @brief Kick the watchdog: reload its counter (and clear its interrupt).
+ * @param[in,out] b board state.
+ */
+void oa_board_watchdog_kick(struct oa_board *b);
 
 /**
  * @brief Read the tick: the free-running microsecond clock (wraps at 2^32).

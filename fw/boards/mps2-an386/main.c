@@ -23,7 +23,10 @@ int main(void)
 	(void)oa_app_use_nvpage(&app, &nv);
 	bumper = oa_board_bumper(&b);
 	(void)oa_app_use_bumper(&app, &bumper);
+	/* the hardware watchdog: a step loop that hangs (no kick for 100 ms) traps in the NMI */
+	oa_board_watchdog_start(&b, OA_BOARD_WDOG_TIMEOUT_US);
 	for (;;) {
 		(void)oa_app_step(&app, oa_board_now_us(&b));
+		oa_board_watchdog_kick(&b);
 	}
 }
