@@ -575,6 +575,7 @@ static bool command_reads_zero(struct oa_app *app, enum oa_hctl_motor m)
 static bool drives_read_stopped(struct oa_app *app)
 {
 	int16_t va = 0, vb = 0;
+	int lim = (int)app->cfg->detect.stop_vel_counts;
 
 	if (!command_reads_zero(app, OA_HCTL_MOTOR_A) ||
 	    !command_reads_zero(app, OA_HCTL_MOTOR_B)) {
@@ -584,8 +585,7 @@ static bool drives_read_stopped(struct oa_app *app)
 	    oa_hctl_read_actual_velocity(&app->hctl, OA_HCTL_MOTOR_B, &vb) != 0) {
 		return false;
 	}
-	return va >= -OA_APP_STOP_VEL_COUNTS && va <= OA_APP_STOP_VEL_COUNTS &&
-	       vb >= -OA_APP_STOP_VEL_COUNTS && vb <= OA_APP_STOP_VEL_COUNTS;
+	return va >= -lim && va <= lim && vb >= -lim && vb <= lim;
 }
 
 /* FAULT / HALTED, every step: keep the drives, read the stop back until both drives are
@@ -603,7 +603,7 @@ static void step_latched(struct oa_app *app, uint32_t now_us)
 		} else {
 			app->stop_err = stop_both(app);
 			if (!app->stop_reported &&
-			    elapsed(now_us, app->stop_us, OA_APP_STOP_VERIFY_US)) {
+			    elapsed(now_us, app->stop_us, app->cfg->detect.stop_verify_us)) {
 				app->stop_reported = true;
 				app->counts.faults++;
 				app->latch_cause = OA_APP_EVENT_FAULT_STOP;
@@ -947,7 +947,7 @@ static bool watched_state(enum oa_app_state st)
 static void guard(struct oa_app *app, uint32_t now_us)
 {
 	bool stalled = watched_state(app->state) &&
-		       elapsed(now_us, app->last_step_us, OA_APP_STEP_WATCHDOG_US);
+		       elapsed(now_us, app->last_step_us, app->cfg->detect.step_watchdog_us);
 
 	app->last_step_us = now_us;
 	if (app->bumper.ops != NULL) {

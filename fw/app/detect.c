@@ -21,6 +21,9 @@ void oa_detect_cfg_default(struct oa_detect_cfg *cfg)
 	cfg->stall_us = 100000u;
 	cfg->jump_counts_per_ms = 64u;
 	cfg->hctl_verify = true;
+	cfg->stop_vel_counts = 0u;
+	cfg->stop_verify_us = 1000000u;
+	cfg->step_watchdog_us = 200000u;
 }
 
 int oa_detect_cfg_check(const struct oa_detect_cfg *cfg)
@@ -30,7 +33,9 @@ int oa_detect_cfg_check(const struct oa_detect_cfg *cfg)
 	    cfg->implausible_frames > OA_DETECT_FRAMES_MAX ||
 	    cfg->noise_turning > OA_DETECT_NOISE_TURNING_MAX ||
 	    cfg->stall_us > OA_DETECT_STALL_US_MAX ||
-	    cfg->jump_counts_per_ms > OA_DETECT_JUMP_COUNTS_MAX) {
+	    cfg->jump_counts_per_ms > OA_DETECT_JUMP_COUNTS_MAX || cfg->stop_verify_us < 1u ||
+	    cfg->stop_verify_us > OA_DETECT_TIME_US_MAX || cfg->step_watchdog_us < 1u ||
+	    cfg->step_watchdog_us > OA_DETECT_TIME_US_MAX) {
 		return -OA_EINVAL;
 	}
 	return 0;

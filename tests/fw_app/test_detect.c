@@ -513,7 +513,8 @@ static void detect_settings_by_name(void)
 	static const char *const names[] = {
 	    "frozen_frames",	  "frozen_moves",  "implausible_frames", "dark_grey",
 	    "saturated_grey",	  "noise_turning", "noise_swing_grey",	 "stall_us",
-	    "jump_counts_per_ms", "hctl_verify",
+	    "jump_counts_per_ms", "hctl_verify",   "stop_vel_counts",	 "stop_verify_us",
+	    "step_watchdog_us",
 	};
 	struct oa_app_cfg c;
 	size_t i;
@@ -528,6 +529,11 @@ static void detect_settings_by_name(void)
 	OA_CHECK_EQ(oa_app_cfg_set(&c, "stall_us", OA_DETECT_STALL_US_MAX + 1), -OA_ERANGE);
 	OA_CHECK_EQ(oa_app_cfg_set(&c, "frozen_frames", OA_DETECT_FRAMES_MAX + 1), -OA_ERANGE);
 	OA_CHECK_EQ(oa_app_cfg_check(&c), 0);
+	/* the stop's and the step watchdog's bounds are settings; defaults as documented */
+	OA_CHECK_EQ(c.detect.stop_vel_counts, OA_APP_STOP_VEL_COUNTS);
+	OA_CHECK_EQ(c.detect.stop_verify_us, OA_APP_STOP_VERIFY_US);
+	OA_CHECK_EQ(c.detect.step_watchdog_us, OA_APP_STEP_WATCHDOG_US);
+	OA_CHECK_EQ(oa_app_cfg_set(&c, "step_watchdog_us", 0), -OA_ERANGE);
 }
 
 #define CASE(fn)                                                                                   \

@@ -73,15 +73,17 @@ extern "C" {
 #define OA_APP_CLEAR_QUIET_US 250000u
 /**
  * @brief Software watchdog of the step loop: a gap longer than this between two
- *        oa_app_step() calls while the unit scans or manoeuvres is ::OA_APP_EVENT_FAULT_WATCHDOG.
+ *        oa_app_step() calls while the unit scans or manoeuvres is ::OA_APP_EVENT_FAULT_WATCHDOG
+ *        (the default of the setting oa_detect_cfg::step_watchdog_us).
  */
 #define OA_APP_STEP_WATCHDOG_US 200000u
 /** @brief How long the clear prompt waits for its 'Y' before it is cancelled. */
 #define OA_APP_CLEAR_PROMPT_US 10000000u
-/** @brief Largest |actual velocity| (counts per sample, R34H/R35H) read back as stopped. */
+/** @brief Largest |actual velocity| (counts per sample, R34H/R35H) read back as stopped (the
+ *         default of the setting oa_detect_cfg::stop_vel_counts). */
 #define OA_APP_STOP_VEL_COUNTS 0
-/** @brief A safe stop not read back on both drives within this time is ::OA_APP_EVENT_FAULT_STOP.
- */
+/** @brief A safe stop not read back on both drives within this time is ::OA_APP_EVENT_FAULT_STOP
+ *         (the default of the setting oa_detect_cfg::stop_verify_us). */
 #define OA_APP_STOP_VERIFY_US 1000000u
 
 /** @brief Everything the firmware is configured with; const, owned by the board. */

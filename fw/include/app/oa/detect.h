@@ -29,6 +29,11 @@ extern "C" {
 #define OA_DETECT_STALL_US_MAX 10000000u
 /** @brief Largest oa_detect_cfg::jump_counts_per_ms. */
 #define OA_DETECT_JUMP_COUNTS_MAX 0x7FFFu
+/** @brief Largest oa_detect_cfg::stop_verify_us and oa_detect_cfg::step_watchdog_us (least
+ *         1). */
+#define OA_DETECT_TIME_US_MAX 10000000u
+/** @brief Largest oa_detect_cfg::stop_vel_counts (the actual velocity is 16 bits). */
+#define OA_DETECT_STOP_VEL_MAX 255u
 /** @brief Largest oa_detect_cfg::noise_turning (columns 2..253 can turn). */
 #define OA_DETECT_NOISE_TURNING_MAX 252u
 
@@ -49,6 +54,11 @@ struct oa_detect_cfg {
 					elapsed ms (at least one ms) between two reads is a jump;
 					0 off */
 	bool hctl_verify;	     /**< read back every HCTL-1100 write that matters */
+	uint8_t stop_vel_counts;     /**< a safe stop reads back stopped when both actual
+					velocities are within this of 0, counts per sample */
+	uint32_t stop_verify_us;     /**< ... within this time of the stop, else FAULT_STOP */
+	uint32_t step_watchdog_us;   /**< a gap this long between two steps while scanning or
+					manoeuvring is FAULT_WATCHDOG */
 };
 
 /** @brief What a frame check found. */
@@ -92,8 +102,8 @@ struct oa_detect {
 /**
  * @brief Fill the detection bounds with their defaults.
  * @param[out] cfg frozen 4 frames / 1 move, implausible 2 frames (dark 8, saturated 248,
- *             noise 100 turning points below a swing of 16), stall 100 ms, jump 64 counts per
- *             ms, HCTL read-back on.
+ *             noise 100 turning points below a swing of 16), stall 100 ms, jump 64 counts per * ms,
+ * HCTL read-back on, a stop verified at velocity 0 within 1 s, a step watchdog of 200 ms.
  */
 void oa_detect_cfg_default(struct oa_detect_cfg *cfg);
 
