@@ -20,7 +20,7 @@ void oa_app_cfg_default(struct oa_app_cfg *cfg)
 	oa_poll_cfg_default(&cfg->poll);
 	oa_detect_cfg_default(&cfg->detect);
 	cfg->move_timeout_us = 10000000u;
-	cfg->frame_timeout_us = 1000000u;
+	cfg->frame_timeout_us = 100000u; /* four frame periods */
 	cfg->settle_frames = 1u;
 	cfg->boot_dialogue = true;
 	cfg->nul_delimiter = true;
@@ -96,29 +96,27 @@ static const struct oa_app_cfg_field fields[] = {
     FIELD("boot_dialogue", boot_dialogue, B, 0, 1, "learning-sequence offer at reset"),
     FIELD("nul_delimiter", nul_delimiter, B, 0, 1, "0 byte after each message (listing)"),
     FIELD("frozen_frames", detect.frozen_frames, U, 0, OA_DETECT_FRAMES_MAX,
-	  "host driving: scans in a row with one picture = frozen (4; 0 off)"),
+	  "scans in a row, one picture: frozen (4)"),
     FIELD("frozen_moves", detect.frozen_moves, U, 0, OA_DETECT_FRAMES_MAX,
-	  "moves in a row that leave the picture unchanged = frozen (1; 0 off)"),
+	  "turns not changing the picture: frozen (1)"),
     FIELD("implausible_frames", detect.implausible_frames, U, 0, OA_DETECT_FRAMES_MAX,
-	  "implausible scans in a row that fault (2; 0 off)"),
-    FIELD("dark_grey", detect.dark_grey, U, 0, 255, "dark: brightest letterbox column <= (8)"),
-    FIELD("saturated_grey", detect.saturated_grey, U, 0, 255,
-	  "saturated: darkest letterbox column >= (248)"),
+	  "implausible scans in a row: fault (2)"),
+    FIELD("dark_grey", detect.dark_grey, U, 0, 255, "dark: brightest column <= (8)"),
+    FIELD("saturated_grey", detect.saturated_grey, U, 0, 255, "saturated: darkest column >= (248)"),
     FIELD("noise_turning", detect.noise_turning, U, 0, OA_DETECT_NOISE_TURNING_MAX,
-	  "noise: turning points >= (100; 0 off) ..."),
-    FIELD("noise_swing_grey", detect.noise_swing_grey, U, 0, 255,
-	  "... with mean |f[c]-f[c-2]| < this, grey (16)"),
+	  "noise: turning points >= (100)"),
+    FIELD("noise_swing_grey", detect.noise_swing_grey, U, 0, 255, "noise: and mean swing < (16)"),
     FIELD("stall_us", detect.stall_us, U, 0, OA_DETECT_STALL_US_MAX,
-	  "encoder still this long in a move = stall, us (100000; 0 off)"),
+	  "encoder still in a move: stall, us (100000)"),
     FIELD("jump_counts_per_ms", detect.jump_counts_per_ms, U, 0, OA_DETECT_JUMP_COUNTS_MAX,
-	  "encoder change above this per ms = jump (64; 0 off)"),
+	  "encoder change per ms: jump (64)"),
     FIELD("hctl_verify", detect.hctl_verify, B, 0, 1, "read back HCTL-1100 writes (1)"),
     FIELD("stop_vel_counts", detect.stop_vel_counts, U, 0, OA_DETECT_STOP_VEL_MAX,
-	  "stop verified at |actual velocity| <= this, counts/sample (0)"),
+	  "stopped: |velocity| <= (0)"),
     FIELD("stop_verify_us", detect.stop_verify_us, U, 1, OA_DETECT_TIME_US_MAX,
-	  "stop not verified in this time = fault, us (1000000)"),
+	  "stop verified within, us (1000000)"),
     FIELD("step_watchdog_us", detect.step_watchdog_us, U, 1, OA_DETECT_TIME_US_MAX,
-	  "gap between steps = fault, us (200000)"),
+	  "step gap: fault, us (200000)"),
     FIELD("vision_row0", vision.row0, U, 0, 255, "first letterbox row (246)"),
     FIELD("vision_rows_log2", vision.rows_log2, U, 0, OA_VISION_ROWS_LOG2_MAX,
 	  "log2 of letterbox rows (3)"),

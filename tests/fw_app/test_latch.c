@@ -464,6 +464,7 @@ static void latch_bumper_stops_within_one_step(void)
 static void latch_step_watchdog_trips_on_a_stalled_loop(void)
 {
 	boot_running();
+	cfg.frame_timeout_us = 1000000u; /* longer than the gaps: the watchdog is tested alone */
 	step_us(OA_APP_STEP_WATCHDOG_US - 1000u);
 	OA_CHECK_EQ(oa_app_get_state(&app), OA_APP_STATE_SCAN);
 	frame(VIEW_LEFT);

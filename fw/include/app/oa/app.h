@@ -230,7 +230,7 @@ struct oa_app_cfg_field {
 /**
  * @brief Fill a configuration with the listing's defaults.
  * @param[out] cfg vision, avoidance and HCTL-1100 defaults of their modules; TURN 290h (+28h
- *             on right turns), ADVANCE 800h; move timeout 10 s, frame timeout 1 s, one
+ *             on right turns), ADVANCE 800h; move timeout 10 s, frame timeout 100 ms, one
  *             settling frame, the boot dialogue and NUL delimiters on.
  */
 void oa_app_cfg_default(struct oa_app_cfg *cfg);
