@@ -13,6 +13,7 @@
 #include "common/units.hpp"
 #include "render/render.hpp"
 #include "render/scenario_scene.hpp"
+#include "sim/overrides.hpp"
 #include "scenario/scenario.hpp"
 #include "sim/rig.hpp"
 
@@ -61,6 +62,7 @@ int run_calibrate(const calibrate_options &co)
 				  "painted gloss_white");
 	}
 	const oa::sil::scenario sc = oa::sil::load_scenario(co.scenario_path);
+	oa::sil::check_overrides(sc); // every group, as a run checks them
 	const oa::sil::optics o = oa::sil::scenario_optics(sc);
 	const oa::sil::render_params rp = oa::sil::scenario_render_params(sc);
 	const oa::sil::pose2d pose{sc.vehicle_x_m, sc.vehicle_y_m,

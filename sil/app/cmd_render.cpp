@@ -13,6 +13,7 @@
 #include "render/render.hpp"
 #include "render/report.hpp"
 #include "render/scenario_scene.hpp"
+#include "sim/overrides.hpp"
 #include "run_common.hpp"
 
 extern "C" {
@@ -100,6 +101,7 @@ int run_render(const render_options &ro)
 		throw usage_error("render: a SCENARIO.json is needed (or --report alone)");
 	}
 	const oa::sil::scenario sc = oa::sil::load_scenario(ro.scenario_path);
+	oa::sil::check_overrides(sc); // every group, as a run checks them
 	const oa::sil::optics o = oa::sil::scenario_optics(sc);
 	const oa::sil::render_params rp = oa::sil::scenario_render_params(sc);
 	if (ro.report) { // the scenario's optics (overrides.optics, overrides.render)

@@ -9,6 +9,7 @@
 // input (a file, or a scenario the simulation rejected), 130 interrupted.
 #include "command.hpp"
 #include "run_common.hpp"
+#include "sim/overrides.hpp"
 
 #include <unistd.h>
 
@@ -528,9 +529,13 @@ std::vector<sweep_item> load_items(const sweep_args &a)
 			}
 			try {
 				sc = parse_scenario(doc, f);
+				check_overrides(sc);
 			} catch (const std::exception &e) {
 				throw usage_error(std::string(e.what()) + " (after --set)");
 			}
+		} else {
+			// every override group by the tables a run applies, before any run starts
+			check_overrides(sc);
 		}
 		for (const auto &seed : seeds) {
 			sweep_item it;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "camera/camera.hpp"
+#include "common/fields.hpp"
 #include "render/render.hpp"
 #include "scenario/scenario.hpp"
 #include "scenario/scene.hpp"
@@ -25,20 +26,10 @@ optics scenario_optics(const scenario &sc);
 // field name (errors as scenario_optics, naming "overrides.render.<name>").
 render_params scenario_render_params(const scenario &sc);
 
-// One field settable by overrides.optics.<name> / overrides.render.<name>, as oa-sil params
-// lists it: range (lo < v <= hi when lo_open, else lo <= v <= hi), integer or not, default,
-// and one line of doc with its unit.
-struct override_field_info {
-	std::string name;
-	double lo = 0.0;
-	double hi = 0.0;
-	bool lo_open = false;
-	bool integer = false;
-	double default_value = 0.0;
-	std::string doc;
-};
-std::vector<override_field_info> optics_override_fields();
-std::vector<override_field_info> render_override_fields();
+// The fields overrides.optics.<name> / overrides.render.<name> set (sil/common/fields.hpp):
+// range, type, default and one line of doc with its unit.
+const field_table<optics> &optics_fields();
+const field_table<render_params> &render_fields();
 
 // The vehicle's pose at t_s if the host drove it along its start heading at host.speed_m_s
 // (what happens until an obstacle is first detected): the pose oa-sil render uses without

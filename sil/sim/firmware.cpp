@@ -1,12 +1,12 @@
 // The firmware binding: the real oa_app (fw/app) on the sil board.
 #include "sim/firmware.hpp"
+#include "sim/overrides.hpp"
 
 #include "oa/app.h"
 #include "oa/err.h"
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 
 namespace oa::sil
 {
@@ -19,17 +19,8 @@ constexpr double metres_per_u = 0.05 / 256.0; // 1 u = ADVANCE / 256
 class app_firmware : public firmware
 {
       public:
-	app_firmware(oa_board_sil *board, const firmware_config &cfg)
+	app_firmware(oa_board_sil *board, const firmware_config &cfg) : cfg_(firmware_app_cfg(cfg))
 	{
-		oa_app_cfg_default(&cfg_);
-		for (const auto &kv : cfg.fields) {
-			set(kv.first, kv.second, cfg.source);
-		}
-		if (oa_app_cfg_check(&cfg_) != 0) {
-			throw scenario_error(
-			    cfg.source + ": overrides.fw: the firmware rejects this combination "
-					 "of configuration values");
-		}
 		const oa_app_board hw = {oa_board_sil_pia(board), oa_board_sil_framestore(board),
 					 oa_board_sil_serial(board)};
 		if (oa_app_init(&app_, &cfg_, &hw) != 0) {
@@ -124,37 +115,6 @@ class app_firmware : public firmware
 	}
 
       private:
-	void set(const std::string &name, double value, const std::string &source)
-	{
-		const std::string key = source + ": overrides.fw." + name;
-		if (!std::isfinite(value) || value != std::floor(value) || value < -2147483648.0 ||
-		    value > 2147483647.0) {
-			throw scenario_error(key + ": must be an integer");
-		}
-		const int rc = oa_app_cfg_set(&cfg_, name.c_str(), static_cast<int32_t>(value));
-		if (rc == 0) {
-			return;
-		}
-		size_t n = 0;
-		const oa_app_cfg_field *f = oa_app_cfg_fields(&n);
-		std::ostringstream m;
-		if (rc == -OA_ERANGE) {
-			for (size_t i = 0; i < n; ++i) {
-				if (name == f[i].name) {
-					m << key << ": must be in [" << f[i].min << ", " << f[i].max
-					  << "] (" << f[i].doc << "), got " << value;
-				}
-			}
-		} else {
-			m << key << ": unknown firmware configuration field (known:";
-			for (size_t i = 0; i < n; ++i) {
-				m << ' ' << f[i].name;
-			}
-			m << ')';
-		}
-		throw scenario_error(m.str());
-	}
-
 	oa_app_cfg cfg_{};
 	oa_app app_{};
 	uint32_t last_scans_ = 0;

@@ -25,6 +25,7 @@
 #include "render/render.hpp"
 #include "render/scenario_scene.hpp"
 #include "sim/referee.hpp"
+#include "sim/overrides.hpp"
 #include "sim/rig.hpp"
 #include "world/noise.hpp"
 #include "world/world.hpp"
@@ -102,23 +103,6 @@ sim_camera make_camera(const scenario &sc, const optics &o, std::uint64_t seed)
 	}
 	throw scenario_error(sc.source + ": camera: unknown camera '" + sc.camera +
 			     "' (geometric, rendered)");
-}
-
-vehicle_params scenario_vehicle(const scenario &sc)
-{
-	vehicle_params vp;
-	for (const auto &kv : sc.overrides_vehicle) {
-		try {
-			set_vehicle_param(vp, kv.first, kv.second);
-		} catch (const std::invalid_argument &e) {
-			throw scenario_error(sc.source + ": " + e.what());
-		}
-	}
-	if (vp.width_m <= vp.track_m) {
-		throw scenario_error(sc.source +
-				     ": overrides.vehicle.width_m: must exceed track_m");
-	}
-	return vp;
 }
 
 host_params scenario_host(const scenario &sc, const vehicle_params &vp)
@@ -405,6 +389,8 @@ class lock_step
 run_result run_scenario(const scenario &sc, const run_options &opt)
 {
 	const auto wall_start = std::chrono::steady_clock::now();
+	// every override group, whatever the camera uses, before anything is built
+	check_overrides(sc);
 	const std::uint64_t seed = opt.seed.value_or(sc.seed);
 	noise_model nz(sc, seed);
 	const scenario noisy = nz.perturb(sc);

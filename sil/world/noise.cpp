@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 
 namespace oa::sil
 {
@@ -51,24 +50,59 @@ double noise_rng::normal()
 	return std::sqrt(-2.0 * std::log(u1)) * std::cos(6.283185307179586 * u2);
 }
 
-const std::vector<noise_param_field> &noise_param_fields()
+const field_table<noise_params> &noise_param_fields()
 {
-	using p = noise_params;
-	static const std::vector<noise_param_field> fields = {
-	    {"wheel_diameter_ratio_sigma", &p::wheel_diameter_ratio_sigma, 0.0, 0.05, 0.001},
-	    {"slip_sigma", &p::slip_sigma, 0.0, 0.2, 0.003},
-	    {"slip_tau_s", &p::slip_tau_s, 0.001, 60.0, 0.5},
-	    {"lateral_mu_sigma", &p::lateral_mu_sigma, 0.0, 0.5, 0.15},
-	    {"caster_drag_sigma", &p::caster_drag_sigma, 0.0, 0.9, 0.25},
-	    {"host_pickup_noise_m", &p::host_pickup_noise_m, 0.0, 0.05, 0.002},
-	    {"host_pickup_bias_m", &p::host_pickup_bias_m, 0.0, 0.05, 0.002},
-	    {"host_speed_sigma", &p::host_speed_sigma, 0.0, 0.3, 0.02},
-	    {"camera_noise_grey", &p::camera_noise_grey, 0.0, 50.0, 2.0},
-	    {"camera_gain_sigma", &p::camera_gain_sigma, 0.0, 0.5, 0.05},
-	    {"obstacle_xy_sigma_m", &p::obstacle_xy_sigma_m, 0.0, 0.5, 0.01},
-	    {"obstacle_yaw_sigma_deg", &p::obstacle_yaw_sigma_deg, 0.0, 45.0, 2.0},
-	};
-	return fields;
+	using P = noise_params;
+	static const field_table<P> table{
+	    P{},
+	    {
+		member_field("wheel_diameter_ratio_sigma", &P::wheel_diameter_ratio_sigma, 0.0,
+			     0.05, "right/left wheel diameter ratio - 1, std dev (one draw), 1"),
+		member_field("slip_sigma", &P::slip_sigma, 0.0, 0.2,
+			     "per-wheel slip fraction std dev (Gauss-Markov process), fraction"),
+		member_field("slip_tau_s", &P::slip_tau_s, 0.001, 60.0,
+			     "correlation time of the slip process, s"),
+		member_field("lateral_mu_sigma", &P::lateral_mu_sigma, 0.0, 0.5,
+			     "floor friction: relative std dev of lateral_mu (one draw), 1"),
+		member_field("caster_drag_sigma", &P::caster_drag_sigma, 0.0, 0.9,
+			     "relative std dev of both caster drags (one draw), 1"),
+		member_field("host_pickup_noise_m", &P::host_pickup_noise_m, 0.0, 0.05,
+			     "wire pick-up white noise per host cycle, std dev, m"),
+		member_field("host_pickup_bias_m", &P::host_pickup_bias_m, 0.0, 0.05,
+			     "wire pick-up offset (mounting), std dev (one draw), m"),
+		member_field("host_speed_sigma", &P::host_speed_sigma, 0.0, 0.3,
+			     "relative std dev of the host's speed (one draw), 1"),
+		member_field("camera_noise_grey", &P::camera_noise_grey, 0.0, 50.0,
+			     "added sensor noise per pixel, std dev, grey levels"),
+		member_field("camera_gain_sigma", &P::camera_gain_sigma, 0.0, 0.5,
+			     "relative std dev of the camera gain (one draw), 1"),
+		member_field("obstacle_xy_sigma_m", &P::obstacle_xy_sigma_m, 0.0, 0.5,
+			     "obstacle placement std dev, each axis (one draw each), m"),
+		member_field("obstacle_yaw_sigma_deg", &P::obstacle_yaw_sigma_deg, 0.0, 45.0,
+			     "box yaw std dev (one draw each), degrees"),
+	    }};
+	return table;
+}
+
+const noise_params &realistic_noise_params()
+{
+	static const noise_params p = [] {
+		noise_params r;
+		r.wheel_diameter_ratio_sigma = 0.001;
+		r.slip_sigma = 0.003;
+		r.slip_tau_s = 0.5;
+		r.lateral_mu_sigma = 0.15;
+		r.caster_drag_sigma = 0.25;
+		r.host_pickup_noise_m = 0.002;
+		r.host_pickup_bias_m = 0.002;
+		r.host_speed_sigma = 0.02;
+		r.camera_noise_grey = 2.0;
+		r.camera_gain_sigma = 0.05;
+		r.obstacle_xy_sigma_m = 0.01;
+		r.obstacle_yaw_sigma_deg = 2.0;
+		return r;
+	}();
+	return p;
 }
 
 noise_params make_noise_params(const std::string &preset, const override_map &overrides,
@@ -76,29 +110,12 @@ noise_params make_noise_params(const std::string &preset, const override_map &ov
 {
 	noise_params p;
 	if (preset == "realistic") {
-		for (const auto &f : noise_param_fields()) {
-			p.*f.member = f.realistic;
-		}
+		p = realistic_noise_params();
 	} else if (preset != "none") {
 		throw scenario_error(
 		    source + ": world.noise: must be one of none, realistic, got '" + preset + "'");
 	}
-	for (const auto &kv : overrides) {
-		const auto &fields = noise_param_fields();
-		const auto it = std::find_if(fields.begin(), fields.end(),
-					     [&](const auto &f) { return kv.first == f.name; });
-		if (it == fields.end()) {
-			throw scenario_error(source + ": world.noise_overrides." + kv.first +
-					     ": unknown noise parameter");
-		}
-		if (!(kv.second >= it->min && kv.second <= it->max)) {
-			std::ostringstream s;
-			s << source << ": world.noise_overrides." << kv.first << ": must be in ["
-			  << it->min << ", " << it->max << "], got " << kv.second;
-			throw scenario_error(s.str());
-		}
-		p.*it->member = kv.second;
-	}
+	apply_fields(p, overrides, noise_param_fields(), source + ": world.noise_overrides");
 	return p;
 }
 
@@ -129,8 +146,8 @@ noise_model::noise_model(const scenario &sc, std::uint64_t run_seed)
       pickup_rng_(noise_stream_seed(run_seed, "host_pickup_noise")),
       camera_rng_(noise_stream_seed(run_seed, "camera_noise"))
 {
-	for (const auto &f : noise_param_fields()) {
-		if (f.member != &noise_params::slip_tau_s && p_.*f.member != 0.0) {
+	for (const auto &f : noise_param_fields().fields) {
+		if (f.name != "slip_tau_s" && f.get(p_) != 0.0) {
 			active_ = true;
 		}
 	}

@@ -15,6 +15,7 @@
 #pragma once
 
 #include "camera/camera.hpp"
+#include "common/fields.hpp"
 #include "scenario/scenario.hpp"
 #include "world/vehicle.hpp"
 
@@ -64,17 +65,12 @@ struct noise_params {
 	double obstacle_yaw_sigma_deg = 0.0; // box yaw std dev (one draw each)
 };
 
-// One parameter: world.noise_overrides.<name>, in [min, max]; `realistic` its preset value.
-struct noise_param_field {
-	const char *name;
-	double noise_params::*member;
-	double min;
-	double max;
-	double realistic;
-};
+// Every parameter (world.noise_overrides.<name>), in declaration order, with its range and doc
+// (sil/common/fields.hpp); its defaults are the "none" preset.
+const field_table<noise_params> &noise_param_fields();
 
-// Every parameter, in declaration order.
-const std::vector<noise_param_field> &noise_param_fields();
+// The "realistic" preset (its values and their reasoning: sil/README.md, "Noise model").
+const noise_params &realistic_noise_params();
 
 // The parameters of a preset ("none" or "realistic") with the overrides applied in order.
 // Throws scenario_error naming "world.noise" or "world.noise_overrides.<name>".

@@ -2,6 +2,9 @@
 // `overrides.vehicle.<name>` in a scenario file sets them through, with range checks.
 #pragma once
 
+#include "common/fields.hpp"
+#include "scenario/scenario.hpp"
+
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -33,20 +36,17 @@ struct vehicle_params {
 	}
 };
 
-// One settable parameter: overrides.vehicle.<name>, in [min, max].
-struct vehicle_param_field {
-	const char *name;
-	double vehicle_params::*member;
-	double min;
-	double max;
-	const char *unit_doc;
-};
+// Every settable parameter (overrides.vehicle.<name>), in declaration order, with its range
+// and doc (sil/common/fields.hpp).
+const field_table<vehicle_params> &vehicle_param_fields();
 
-// Every settable parameter, in declaration order.
-const std::vector<vehicle_param_field> &vehicle_param_fields();
-
-// Sets one parameter by name. Throws std::invalid_argument naming "overrides.vehicle.<name>"
-// for an unknown name or a value out of range (the runner turns it into a scenario_error).
+// Sets one parameter by name. Throws scenario_error naming "overrides.vehicle.<name>" for an
+// unknown name or a value out of range.
 void set_vehicle_param(vehicle_params &p, const std::string &name, double value);
+
+// The vehicle of a scenario: the defaults with overrides.vehicle applied in file order. Throws
+// scenario_error naming "<source>: overrides.vehicle.<name>" for a name or value the table
+// rejects, or a width that does not exceed the track.
+vehicle_params scenario_vehicle(const scenario &sc);
 
 } // namespace oa::sil

@@ -6,11 +6,12 @@
 - `oa-sil check` on every file of sil/scenarios and tests/harness/scenarios (which carry a
   "$schema" key): exit 0, one "FILE: ok" line each; with bad files among good ones: exit 2, one
   error line per bad file naming it and the key, the good ones still reported ok;
-- `oa-sil params G --json` for fw, vehicle, optics, render: every field of the table the run
-  applies (read here from the sources: fw/app/app_cfg.c FIELD(...), sil/world/vehicle.cpp,
-  sil/render/scenario_scene.cpp OA_FIELD(...)) with a range, a default and a doc line; the
-  defaults equal the initialisers in the headers (sil/world/vehicle.hpp, sil/camera/camera.hpp,
-  sil/render/render.hpp) and, for fw, the listing value each doc line states in parentheses;
+- `oa-sil params G --json` for fw, vehicle, optics, render, noise: every field of the table the
+  run applies (read here from the sources: fw/app/app_cfg.c FIELD(...), member_field(...) in
+  sil/world/vehicle.cpp, sil/render/scenario_scene.cpp, sil/world/noise.cpp) with a range, a
+  default and a doc line; the defaults equal the initialisers in the headers
+  (sil/world/vehicle.hpp, sil/camera/camera.hpp, sil/render/render.hpp, sil/world/noise.hpp)
+  and, for fw, the listing value each doc line states in parentheses;
   an unknown group is exit 2.
 """
 import argparse
@@ -70,14 +71,16 @@ def main():
 
     tables = {
         "fw": re.findall(r'FIELD\("(\w+)"', src(a, "fw/app/app_cfg.c")),
-        "vehicle": re.findall(r'\{"(\w+)", &vehicle_params::', src(a, "sil/world/vehicle.cpp")),
-        "optics": re.findall(r"OA_FIELD\(optics, (\w+),", src(a, "sil/render/scenario_scene.cpp")),
-        "render": re.findall(r"OA_FIELD\(R, (\w+),", src(a, "sil/render/scenario_scene.cpp")),
+        "vehicle": re.findall(r'member_field\("(\w+)", &V::', src(a, "sil/world/vehicle.cpp")),
+        "optics": re.findall(r'member_field\("(\w+)", &O::', src(a, "sil/render/scenario_scene.cpp")),
+        "render": re.findall(r'member_field\("(\w+)", &R::', src(a, "sil/render/scenario_scene.cpp")),
+        "noise": re.findall(r'member_field\("(\w+)", &P::', src(a, "sil/world/noise.cpp")),
     }
     inits = {
         "vehicle": initialisers(src(a, "sil/world/vehicle.hpp"), "vehicle_params"),
         "optics": initialisers(src(a, "sil/camera/camera.hpp"), "optics"),
         "render": initialisers(src(a, "sil/render/render.hpp"), "render_params"),
+        "noise": initialisers(src(a, "sil/world/noise.hpp"), "noise_params"),
     }
     for group, names in tables.items():
         p = run(exe, "params", group, "--json")

@@ -73,6 +73,24 @@ oa_sil_reject(bad_serial "--serial: expected T_S:TEXT" run ${sil_dir}/no_obstacl
 	      --serial nocolon --out ${out}/invalid/bad_serial)
 oa_sil_reject(sweep_bad_file_before_any_run "invalid/bad_enum\\.json: camera" sweep
 	      ${here}/sweep ${here}/invalid/bad_enum.json --out ${out}/invalid/sweep_bad)
+# Every override group is checked by the same field tables when a scenario is loaded, whatever
+# its camera and whatever the command: sweep --set (before any run starts; the geometric camera
+# does not render, yet overrides.render is checked) and render (which uses neither the vehicle
+# nor the firmware, yet rejects a bad overrides.vehicle / overrides.fw).
+oa_sil_reject(sweep_set_checked_by_the_field_table
+	      "quick_passes\\.json: overrides\\.render\\.nosuch: unknown field \\(one of ambient .*\\) \\(after --set\\)"
+	      sweep ${here}/sweep/quick_passes.json --set overrides.render.nosuch=1
+	      --out ${out}/invalid/sweep_set_render)
+oa_sil_reject(sweep_set_range_checked_by_the_field_table
+	      "quick_passes\\.json: overrides\\.vehicle\\.mass_kg: must be in \\[5, 2000\\] \\(mass of the vehicle, kg\\), got 1 \\(after --set\\)"
+	      sweep ${here}/sweep/quick_passes.json --set overrides.vehicle.mass_kg=1
+	      --out ${out}/invalid/sweep_set_vehicle)
+oa_sil_reject(render_checks_vehicle_overrides
+	      "invalid/unknown_vehicle_override\\.json: overrides\\.vehicle\\.warp_drive: unknown field \\(one of mass_kg"
+	      render ${here}/invalid/unknown_vehicle_override.json --report)
+oa_sil_reject(render_checks_fw_overrides
+	      "invalid/unknown_fw_override\\.json: overrides\\.fw\\.no_such_field: unknown field \\(one of enough_advances"
+	      render ${here}/invalid/unknown_fw_override.json --report)
 oa_sil_reject(sweep_missing_path "no/such/dir: no such scenario file or directory" sweep
 	      no/such/dir --out ${out}/invalid/sweep_missing)
 oa_sil_reject(sweep_bad_jobs "--jobs: .*0" sweep ${here}/sweep --jobs 0 --out ${out}/invalid/jobs)

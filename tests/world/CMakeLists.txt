@@ -5,3 +5,4 @@ oa_add_gtest(sil_board_test SOURCES test_board.cpp LIBS oa_board_sil oa_fw LABEL
 oa_add_gtest(sil_sim_test SOURCES test_sim.cpp LIBS sil_sim LABELS sil)
 oa_add_gtest(sil_fw_overrides_test SOURCES test_fw_overrides.cpp LIBS sil_sim LABELS sil)
 oa_add_gtest(sil_noise_test SOURCES test_noise.cpp LIBS sil_world LABELS sil)
+oa_add_gtest(sil_overrides_test SOURCES test_overrides.cpp LIBS sil_sim LABELS sil)

@@ -132,12 +132,12 @@ TEST(Noise, TableAgreesWithTheSchema)
 	// hold the same names with the same bounds, and nothing else
 	const auto &props =
 	    scenario_schema()["properties"]["world"]["properties"]["noise_overrides"]["properties"];
-	ASSERT_EQ(props.size(), noise_param_fields().size());
-	for (const auto &f : noise_param_fields()) {
+	ASSERT_EQ(props.size(), noise_param_fields().fields.size());
+	for (const auto &f : noise_param_fields().fields) {
 		ASSERT_TRUE(props.contains(f.name)) << f.name;
 		EXPECT_EQ(props[f.name]["minimum"].get<double>(), f.min) << f.name;
 		EXPECT_EQ(props[f.name]["maximum"].get<double>(), f.max) << f.name;
-		EXPECT_GE(f.realistic, f.min);
-		EXPECT_LE(f.realistic, f.max);
+		EXPECT_GE(f.get(realistic_noise_params()), f.min);
+		EXPECT_LE(f.get(realistic_noise_params()), f.max);
 	}
 }

@@ -217,14 +217,14 @@ TEST(VehicleParams, UnknownOrOutOfRangeOverrideNamesTheKey)
 	try {
 		set_vehicle_param(vp, "wheel_diameter_ratio", 1.5);
 		FAIL() << "accepted an out-of-range value";
-	} catch (const std::invalid_argument &e) {
+	} catch (const scenario_error &e) {
 		EXPECT_NE(std::string(e.what()).find("overrides.vehicle.wheel_diameter_ratio"),
 			  std::string::npos);
 	}
 	try {
 		set_vehicle_param(vp, "wheels", 3);
 		FAIL() << "accepted an unknown name";
-	} catch (const std::invalid_argument &e) {
+	} catch (const scenario_error &e) {
 		EXPECT_NE(std::string(e.what()).find("overrides.vehicle.wheels"),
 			  std::string::npos);
 	}
