@@ -8,6 +8,7 @@
 #include "sim/firmware.hpp"
 #include "telemetry/observer.hpp"
 #include "telemetry/replay.hpp"
+#include "telemetry/replay_firmware.hpp"
 
 #include <chrono>
 #include <iomanip>
@@ -17,55 +18,6 @@
 
 namespace
 {
-
-// The firmware as a run binds it (sil/sim/firmware.hpp), configured from the logged scenario.
-class run_firmware final : public oa::telemetry::replay_target
-{
-      public:
-	explicit run_firmware(const oa::sil::scenario &sc) : sc_(sc)
-	{
-	}
-	void init(oa_board_sil *board) override
-	{
-		fw_ = oa::sil::make_firmware(board, sc_);
-	}
-	void step(uint32_t now_us) override
-	{
-		now_us_ = now_us;
-		fw_->step(now_us);
-		(void)fw_->status(); /* as the run loop does after every step */
-	}
-	std::optional<oa::scan_t> take_scan() override
-	{
-		oa::sil::scan_sample s;
-		if (!fw_->take_scan(s)) {
-			return std::nullopt;
-		}
-		oa::scan_t m = oa::telemetry::to_msg(s, scans_++);
-		if (m.utime == 0) {
-			m.utime = now_us_; /* stamped as lcm_observer does */
-		}
-		return m;
-	}
-	std::optional<oa::avoid_t> take_avoid() override
-	{
-		oa::sil::avoid_sample a;
-		if (!fw_->take_avoid(a)) {
-			return std::nullopt;
-		}
-		oa::avoid_t m = oa::telemetry::to_msg(a);
-		if (m.utime == 0) {
-			m.utime = now_us_;
-		}
-		return m;
-	}
-
-      private:
-	const oa::sil::scenario &sc_;
-	std::unique_ptr<oa::sil::firmware> fw_;
-	int32_t scans_ = 0;
-	uint32_t now_us_ = 0;
-};
 
 // The scenario the run logged (OA_EVENT kind "scenario"), or the one given with --scenario.
 oa::sil::scenario logged_scenario(const std::string &log_path, const std::string &override_path)
@@ -104,7 +56,7 @@ int replay_command(const std::string &log_path, const std::string &scenario_path
 {
 	try {
 		const oa::sil::scenario sc = logged_scenario(log_path, scenario_path);
-		run_firmware fw(sc);
+		oa::telemetry::replay_firmware fw(sc);
 		const auto wall_start = std::chrono::steady_clock::now(); /* to report speed only */
 		oa::telemetry::replay_options ro;
 		ro.allow_incomplete = allow_incomplete;

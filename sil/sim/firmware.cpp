@@ -1,6 +1,6 @@
 // The firmware binding: the real oa_app (fw/app) on the sil board.
 #include "sim/firmware.hpp"
-#include "sim/overrides.hpp"
+#include "sim/fw_config.hpp"
 
 #include "oa/app.h"
 #include "oa/err.h"

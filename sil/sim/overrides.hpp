@@ -8,24 +8,13 @@
 
 #include "common/fields.hpp"
 #include "scenario/scenario.hpp"
-#include "sim/firmware.hpp"
-
-#include "oa/app.h"
+#include "sim/fw_config.hpp"
 
 #include <string>
 #include <vector>
 
 namespace oa::sil
 {
-
-// overrides.fw: the firmware's configuration registry (oa_app_cfg_fields()) as a field table,
-// its defaults oa_app_cfg_default()'s. A value in a field's range is set with oa_app_cfg_set().
-const field_table<oa_app_cfg> &fw_config_fields();
-
-// The firmware's configuration of `cfg`: oa_app_cfg_default() with cfg.fields applied in order
-// through fw_config_fields(), then oa_app_cfg_check(). Throws scenario_error naming
-// "<source>: overrides.fw.<name>", or the combination the firmware rejects.
-oa_app_cfg firmware_app_cfg(const firmware_config &cfg);
 
 // One group as oa-sil params lists it.
 struct override_group {

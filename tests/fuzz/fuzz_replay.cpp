@@ -7,6 +7,7 @@
 #include "sim/firmware.hpp"
 #include "telemetry/observer.hpp"
 #include "telemetry/replay.hpp"
+#include "telemetry/replay_firmware.hpp"
 
 #include <oa/avoid_t.hpp>
 #include <oa/event_t.hpp>
@@ -21,44 +22,6 @@
 
 namespace
 {
-
-class fw_target final : public oa::telemetry::replay_target
-{
-      public:
-	explicit fw_target(const oa::sil::scenario &sc) : sc_(sc)
-	{
-	}
-	void init(oa_board_sil *board) override
-	{
-		fw_ = oa::sil::make_firmware(board, sc_);
-	}
-	void step(uint32_t now_us) override
-	{
-		fw_->step(now_us);
-		(void)fw_->status();
-	}
-	std::optional<oa::scan_t> take_scan() override
-	{
-		oa::sil::scan_sample s;
-		if (!fw_->take_scan(s)) {
-			return std::nullopt;
-		}
-		return oa::telemetry::to_msg(s, scans_++);
-	}
-	std::optional<oa::avoid_t> take_avoid() override
-	{
-		oa::sil::avoid_sample a;
-		if (!fw_->take_avoid(a)) {
-			return std::nullopt;
-		}
-		return oa::telemetry::to_msg(a);
-	}
-
-      private:
-	const oa::sil::scenario &sc_;
-	std::unique_ptr<oa::sil::firmware> fw_;
-	int32_t scans_ = 0;
-};
 
 void one_line(const char *msg)
 {
@@ -110,7 +73,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
 	}
 	// the replay, strict and lenient
 	for (bool lenient : {false, true}) {
-		fw_target fw(sc);
+		oa::telemetry::replay_firmware fw(sc);
 		oa::telemetry::replay_options opt;
 		opt.allow_incomplete = lenient;
 		try {

@@ -10,9 +10,9 @@ oa_add_fw_test(test_fw_settings SOURCES test_settings.c LABELS app)
 oa_add_fw_test(test_fw_app_soak SOURCES test_app_soak.c fakes.c fake_board.c
 	       ${PROJECT_SOURCE_DIR}/tests/fw_hctl/fake_pia.c LABELS app)
 target_include_directories(test_fw_app_soak PRIVATE ${PROJECT_SOURCE_DIR}/tests/fw_hctl)
-oa_add_fw_test(test_fw_latch SOURCES test_latch.c fakes.c fake_board.c
+oa_add_fw_test(test_fw_latch SOURCES test_latch.c fakes.c fake_board.c fake_unit.c
 	       ${PROJECT_SOURCE_DIR}/tests/fw_hctl/fake_pia.c LABELS app)
 target_include_directories(test_fw_latch PRIVATE ${PROJECT_SOURCE_DIR}/tests/fw_hctl)
-oa_add_fw_test(test_fw_nv SOURCES test_nv.c fakes.c fake_board.c
+oa_add_fw_test(test_fw_nv SOURCES test_nv.c fakes.c fake_board.c fake_unit.c
 	       ${PROJECT_SOURCE_DIR}/tests/fw_hctl/fake_pia.c LABELS app)
 target_include_directories(test_fw_nv PRIVATE ${PROJECT_SOURCE_DIR}/tests/fw_hctl)

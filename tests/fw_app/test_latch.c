@@ -7,7 +7,7 @@
  */
 #include <string.h>
 
-#include "fake_board.h"
+#include "fake_unit.h"
 #include "oa/app.h"
 #include "oa/err.h"
 #include "oa_test.h"
@@ -19,47 +19,13 @@
 #define R_ACT_VEL_LSB 0x34
 #define R_ACT_VEL_MSB 0x35
 
-static struct oa_app_cfg cfg;
-static struct oa_app app;
-static struct fake_pia pia;
-static struct fake_serial ser;
-static struct fake_fs fs;
-static uint32_t now;
-
-static void step_us(uint32_t dt_us)
-{
-	now += dt_us;
-	OA_CHECK_EQ(oa_app_step(&app, now), 0);
-}
-
-static void key_after(char c, uint32_t dt_us)
-{
-	fake_serial_feed(&ser, &c, 1);
-	step_us(dt_us);
-}
-
-static bool host_has_drives(void)
-{
-	return (pia.pc & FK_HOST) != 0u;
-}
+static struct fake_unit u;
 
 static bool latched(void)
 {
-	enum oa_app_state st = oa_app_get_state(&app);
+	enum oa_app_state st = oa_app_get_state(&u.app);
 
 	return st == OA_APP_STATE_FAULT || st == OA_APP_STATE_HALTED;
-}
-
-static bool tx_contains(const char *text)
-{
-	size_t n = strlen(text), i;
-
-	for (i = 0; i + n <= ser.tx_len; i++) {
-		if (memcmp(&ser.tx[i], text, n) == 0) {
-			return true;
-		}
-	}
-	return false;
 }
 
 /* Boot, 'Q', 'C': the host drives. */
@@ -67,55 +33,48 @@ static void boot_running(void)
 {
 	struct oa_app_board b;
 
-	oa_app_cfg_default(&cfg);
-	cfg.move_timeout_us = 50000u;
+	oa_app_cfg_default(&u.cfg);
+	u.cfg.move_timeout_us = 50000u;
 	/* the thesis' rules: a blocked turn halts (SAFE would try the other side first) */
-	cfg.avoid.mode = OA_AVOID_MODE_THESIS;
-	b = fake_board_reset(&pia, &ser, &fs);
-	now = 1000u;
-	OA_CHECK_EQ(oa_app_init(&app, &cfg, &b), 0);
-	key_after('Q', 1000u);
-	key_after('C', 1000u);
-	OA_CHECK_EQ(oa_app_get_state(&app), OA_APP_STATE_SCAN);
-}
-
-static void frame(enum fake_view v)
-{
-	fs.view = v;
-	fs.ready = true;
-	step_us(25000u);
+	u.cfg.avoid.mode = OA_AVOID_MODE_THESIS;
+	b = fake_board_reset(&u.pia, &u.ser, &u.fs);
+	u.now = 1000u;
+	OA_CHECK_EQ(oa_app_init(&u.app, &u.cfg, &b), 0);
+	fake_unit_key_after(&u, 'Q', 1000u);
+	fake_unit_key_after(&u, 'C', 1000u);
+	OA_CHECK_EQ(oa_app_get_state(&u.app), OA_APP_STATE_SCAN);
 }
 
 /* Into FAULT by a move that never finishes (the fake chips never reach the final position). */
 static void fault_by_move_timeout(void)
 {
 	boot_running();
-	frame(VIEW_LEFT);
-	frame(VIEW_LEFT);
-	frame(VIEW_LEFT);
-	OA_CHECK_EQ(oa_app_get_state(&app), OA_APP_STATE_MOVING);
-	step_us(60000u);
-	OA_CHECK_EQ(oa_app_get_state(&app), OA_APP_STATE_FAULT);
-	OA_CHECK(!host_has_drives());
-	step_us(1000u);
+	fake_unit_frame(&u, VIEW_LEFT);
+	fake_unit_frame(&u, VIEW_LEFT);
+	fake_unit_frame(&u, VIEW_LEFT);
+	OA_CHECK_EQ(oa_app_get_state(&u.app), OA_APP_STATE_MOVING);
+	fake_unit_step_us(&u, 60000u);
+	OA_CHECK_EQ(oa_app_get_state(&u.app), OA_APP_STATE_FAULT);
+	OA_CHECK(!fake_unit_host_has_drives(&u));
+	fake_unit_step_us(&u, 1000u);
 }
 
 /* Into HALTED by FAILED DURING TURN: a new obstacle on the side the unit turns to. */
 static void halt_by_failed_turn(void)
 {
 	boot_running();
-	frame(VIEW_LEFT);
-	frame(VIEW_LEFT);
-	frame(VIEW_LEFT);
-	fake_board_finish_move(&pia);
-	step_us(1000u);
-	frame(VIEW_CLEAR); /* settle */
-	frame(VIEW_RIGHT);
-	frame(VIEW_RIGHT);
-	frame(VIEW_RIGHT);
-	OA_CHECK_EQ(oa_app_get_state(&app), OA_APP_STATE_HALTED);
-	OA_CHECK(!host_has_drives());
-	step_us(1000u);
+	fake_unit_frame(&u, VIEW_LEFT);
+	fake_unit_frame(&u, VIEW_LEFT);
+	fake_unit_frame(&u, VIEW_LEFT);
+	fake_board_finish_move(&u.pia);
+	fake_unit_step_us(&u, 1000u);
+	fake_unit_frame(&u, VIEW_CLEAR); /* settle */
+	fake_unit_frame(&u, VIEW_RIGHT);
+	fake_unit_frame(&u, VIEW_RIGHT);
+	fake_unit_frame(&u, VIEW_RIGHT);
+	OA_CHECK_EQ(oa_app_get_state(&u.app), OA_APP_STATE_HALTED);
+	OA_CHECK(!fake_unit_host_has_drives(&u));
+	fake_unit_step_us(&u, 1000u);
 }
 
 /* The bytes of the issue: FF re-initialised, 00 and 13 went through the dialogue, 'C' took
@@ -125,28 +84,28 @@ static void four_bytes(void)
 	static const char bytes[] = {'\xFF', '\x00', '\x13', '\x43'};
 	int i;
 
-	pia.n_tx = 0;
+	u.pia.n_tx = 0;
 	for (i = 0; i < 4; i++) {
-		key_after(bytes[i], 1000u);
+		fake_unit_key_after(&u, bytes[i], 1000u);
 	}
-	step_us(1000u);
+	fake_unit_step_us(&u, 1000u);
 	OA_CHECK(latched());
-	OA_CHECK(!host_has_drives());
-	OA_CHECK(!fake_board_wrote_any(&pia, R_FINAL_LSB)); /* no new move commanded */
+	OA_CHECK(!fake_unit_host_has_drives(&u));
+	OA_CHECK(!fake_board_wrote_any(&u.pia, R_FINAL_LSB)); /* no new move commanded */
 }
 
 static void latch_ff_00_13_43_does_not_restart_a_faulted_unit(void)
 {
 	fault_by_move_timeout();
 	four_bytes();
-	OA_CHECK_EQ(oa_app_get_state(&app), OA_APP_STATE_FAULT);
+	OA_CHECK_EQ(oa_app_get_state(&u.app), OA_APP_STATE_FAULT);
 }
 
 static void latch_ff_00_13_43_does_not_restart_a_halted_unit(void)
 {
 	halt_by_failed_turn();
 	four_bytes();
-	OA_CHECK_EQ(oa_app_get_state(&app), OA_APP_STATE_HALTED);
+	OA_CHECK_EQ(oa_app_get_state(&u.app), OA_APP_STATE_HALTED);
 }
 
 static void latch_single_bytes_never_clear(void)
@@ -155,96 +114,96 @@ static void latch_single_bytes_never_clear(void)
 
 	fault_by_move_timeout();
 	for (c = 0; c < 256; c++) {
-		key_after((char)c, OA_APP_CLEAR_QUIET_US + 1000u);
-		step_us(OA_APP_CLEAR_QUIET_US + 1000u);
+		fake_unit_key_after(&u, (char)c, OA_APP_CLEAR_QUIET_US + 1000u);
+		fake_unit_step_us(&u, OA_APP_CLEAR_QUIET_US + 1000u);
 		OA_CHECK(latched());
-		OA_CHECK(!host_has_drives());
+		OA_CHECK(!fake_unit_host_has_drives(&u));
 	}
 }
 
 /* A key typed by an operator: quiet line before, the key, quiet line after. */
 static void lone_key(char c)
 {
-	step_us(OA_APP_CLEAR_QUIET_US + 1000u);
-	key_after(c, 1000u);
-	step_us(OA_APP_CLEAR_QUIET_US + 1000u);
+	fake_unit_step_us(&u, OA_APP_CLEAR_QUIET_US + 1000u);
+	fake_unit_key_after(&u, c, 1000u);
+	fake_unit_step_us(&u, OA_APP_CLEAR_QUIET_US + 1000u);
 }
 
 /* The documented sequence: 'R', the prompt with the cause, 'Y', a quiet line: cleared. */
 static void latch_operator_sequence_clears_and_names_the_cause(void)
 {
 	fault_by_move_timeout();
-	fake_serial_clear_tx(&ser);
-	step_us(OA_APP_CLEAR_QUIET_US + 1000u);
-	key_after('R', 1000u);
-	step_us(OA_APP_CLEAR_QUIET_US - 1000u);
-	OA_CHECK(!tx_contains("Clear")); /* the prompt waits for the quiet line */
-	step_us(1000u);
-	OA_CHECK(tx_contains("\r\nClear fault: move timeout? Y/N\r\n"));
+	fake_serial_clear_tx(&u.ser);
+	fake_unit_step_us(&u, OA_APP_CLEAR_QUIET_US + 1000u);
+	fake_unit_key_after(&u, 'R', 1000u);
+	fake_unit_step_us(&u, OA_APP_CLEAR_QUIET_US - 1000u);
+	OA_CHECK(!fake_unit_tx_contains(&u, "Clear")); /* the prompt waits for the quiet line */
+	fake_unit_step_us(&u, 1000u);
+	OA_CHECK(fake_unit_tx_contains(&u, "\r\nClear fault: move timeout? Y/N\r\n"));
 	OA_CHECK(latched());
-	step_us(OA_APP_CLEAR_QUIET_US);
-	key_after('Y', 1000u);
+	fake_unit_step_us(&u, OA_APP_CLEAR_QUIET_US);
+	fake_unit_key_after(&u, 'Y', 1000u);
 	OA_CHECK(latched()); /* not yet: the line must stay quiet after the 'Y' */
-	OA_CHECK(!host_has_drives());
-	step_us(OA_APP_CLEAR_QUIET_US);
-	OA_CHECK_EQ(oa_app_get_state(&app), OA_APP_STATE_SCAN);
-	OA_CHECK(host_has_drives());
-	OA_CHECK_EQ(oa_app_last_event(&app, NULL), OA_APP_EVENT_RESUMED);
-	OA_CHECK_EQ(oa_app_latch_cause(&app), OA_APP_EVENT_NONE);
+	OA_CHECK(!fake_unit_host_has_drives(&u));
+	fake_unit_step_us(&u, OA_APP_CLEAR_QUIET_US);
+	OA_CHECK_EQ(oa_app_get_state(&u.app), OA_APP_STATE_SCAN);
+	OA_CHECK(fake_unit_host_has_drives(&u));
+	OA_CHECK_EQ(oa_app_last_event(&u.app, NULL), OA_APP_EVENT_RESUMED);
+	OA_CHECK_EQ(oa_app_latch_cause(&u.app), OA_APP_EVENT_NONE);
 }
 
 static void latch_halt_is_cleared_by_the_same_sequence(void)
 {
 	halt_by_failed_turn();
-	OA_CHECK_EQ(oa_app_latch_cause(&app), OA_APP_EVENT_FAILED_TURN);
-	fake_serial_clear_tx(&ser);
+	OA_CHECK_EQ(oa_app_latch_cause(&u.app), OA_APP_EVENT_FAILED_TURN);
+	fake_serial_clear_tx(&u.ser);
 	lone_key('R');
-	OA_CHECK(tx_contains("\r\nClear FAILED DURING TURN? Y/N\r\n"));
+	OA_CHECK(fake_unit_tx_contains(&u, "\r\nClear FAILED DURING TURN? Y/N\r\n"));
 	lone_key('Y');
-	OA_CHECK(host_has_drives());
-	OA_CHECK_EQ(oa_app_get_state(&app), OA_APP_STATE_SCAN);
+	OA_CHECK(fake_unit_host_has_drives(&u));
+	OA_CHECK_EQ(oa_app_get_state(&u.app), OA_APP_STATE_SCAN);
 }
 
 static void latch_any_other_byte_cancels_the_prompt(void)
 {
 	fault_by_move_timeout();
 	lone_key('R');
-	fake_serial_clear_tx(&ser);
+	fake_serial_clear_tx(&u.ser);
 	lone_key('N');
-	OA_CHECK(tx_contains("Not cleared, still latched"));
+	OA_CHECK(fake_unit_tx_contains(&u, "Not cleared, still latched"));
 	lone_key('Y'); /* a 'Y' without a prompt */
 	OA_CHECK(latched());
 	/* a byte right after the 'Y' cancels */
 	lone_key('R');
-	step_us(OA_APP_CLEAR_QUIET_US + 1000u);
-	key_after('Y', 1000u);
-	key_after('x', 1000u);
-	step_us(OA_APP_CLEAR_QUIET_US + 1000u);
+	fake_unit_step_us(&u, OA_APP_CLEAR_QUIET_US + 1000u);
+	fake_unit_key_after(&u, 'Y', 1000u);
+	fake_unit_key_after(&u, 'x', 1000u);
+	fake_unit_step_us(&u, OA_APP_CLEAR_QUIET_US + 1000u);
 	OA_CHECK(latched());
 	/* a byte right after the 'R' (not a lone key): no prompt */
-	fake_serial_clear_tx(&ser);
-	step_us(OA_APP_CLEAR_QUIET_US + 1000u);
-	key_after('R', 1000u);
-	key_after('R', 1000u);
-	step_us(OA_APP_CLEAR_QUIET_US + 1000u);
-	OA_CHECK(!tx_contains("Clear"));
+	fake_serial_clear_tx(&u.ser);
+	fake_unit_step_us(&u, OA_APP_CLEAR_QUIET_US + 1000u);
+	fake_unit_key_after(&u, 'R', 1000u);
+	fake_unit_key_after(&u, 'R', 1000u);
+	fake_unit_step_us(&u, OA_APP_CLEAR_QUIET_US + 1000u);
+	OA_CHECK(!fake_unit_tx_contains(&u, "Clear"));
 	/* a 'Y' with no quiet line before it */
 	lone_key('R');
-	key_after('Y', 1000u);
-	key_after('Y', 1000u);
-	step_us(OA_APP_CLEAR_QUIET_US + 1000u);
+	fake_unit_key_after(&u, 'Y', 1000u);
+	fake_unit_key_after(&u, 'Y', 1000u);
+	fake_unit_step_us(&u, OA_APP_CLEAR_QUIET_US + 1000u);
 	OA_CHECK(latched());
 	/* the prompt times out */
 	lone_key('R');
-	step_us(OA_APP_CLEAR_PROMPT_US);
+	fake_unit_step_us(&u, OA_APP_CLEAR_PROMPT_US);
 	lone_key('Y');
 	OA_CHECK(latched());
-	OA_CHECK(!host_has_drives());
+	OA_CHECK(!fake_unit_host_has_drives(&u));
 	/* and the sequence still works afterwards */
 	lone_key('R');
 	lone_key('Y');
 	OA_CHECK(!latched());
-	OA_CHECK(host_has_drives());
+	OA_CHECK(fake_unit_host_has_drives(&u));
 }
 
 static uint32_t rng;
@@ -281,23 +240,23 @@ static void latch_random_byte_streams_never_leave(void)
 
 				ry_pairs += (prev == 'R' && c == 'Y') ? 1u : 0u;
 				prev = (unsigned char)c;
-				fake_serial_feed(&ser, &c, 1);
+				fake_serial_feed(&u.ser, &c, 1);
 				if (rnd(3u) != 0u) {
-					step_us(rnd(3001u));
+					fake_unit_step_us(&u, rnd(3001u));
 				}
-				if (!latched() || host_has_drives()) {
+				if (!latched() || fake_unit_host_has_drives(&u)) {
 					printf("  stream %d byte %u left the latch\n", stream,
 					       (unsigned)i);
 					oa_test_failures++;
 					return;
 				}
 			}
-			step_us(OA_APP_CLEAR_QUIET_US + 1000u); /* the burst ends */
-			step_us(OA_APP_CLEAR_QUIET_US + 1000u);
+			fake_unit_step_us(&u, OA_APP_CLEAR_QUIET_US + 1000u); /* the burst ends */
+			fake_unit_step_us(&u, OA_APP_CLEAR_QUIET_US + 1000u);
 			OA_CHECK(latched());
-			OA_CHECK(!host_has_drives());
-			if (ser.tx_len > FAKE_TX_MAX - 1024) {
-				ser.tx_len = 0;
+			OA_CHECK(!fake_unit_host_has_drives(&u));
+			if (u.ser.tx_len > FAKE_TX_MAX - 1024) {
+				u.ser.tx_len = 0;
 			}
 		}
 	}
@@ -309,8 +268,8 @@ static void latch_random_byte_streams_never_leave(void)
 static void latch_stop_is_read_back_as_a_state(void)
 {
 	fault_by_move_timeout();
-	OA_CHECK(oa_app_stop_verified(&app));
-	OA_CHECK_EQ(oa_app_last_event(&app, NULL), OA_APP_EVENT_FAULT_MOVE);
+	OA_CHECK(oa_app_stop_verified(&u.app));
+	OA_CHECK_EQ(oa_app_last_event(&u.app, NULL), OA_APP_EVENT_FAULT_MOVE);
 }
 
 static void latch_a_drive_still_moving_is_a_stop_fault(void)
@@ -318,43 +277,43 @@ static void latch_a_drive_still_moving_is_a_stop_fault(void)
 	uint32_t t0;
 
 	boot_running();
-	frame(VIEW_LEFT);
-	frame(VIEW_LEFT);
-	frame(VIEW_LEFT);
-	OA_CHECK_EQ(oa_app_get_state(&app), OA_APP_STATE_MOVING);
-	pia.regs[1][R_ACT_VEL_LSB] = 0xFBu; /* drive B still turning at -5 counts per sample */
-	pia.regs[1][R_ACT_VEL_MSB] = 0xFFu;
-	step_us(60000u);
-	OA_CHECK_EQ(oa_app_get_state(&app), OA_APP_STATE_FAULT);
-	t0 = now;
-	pia.n_tx = 0;
-	while ((uint32_t)(now - t0) < OA_APP_STOP_VERIFY_US - 1000u) {
-		step_us(1000u);
+	fake_unit_frame(&u, VIEW_LEFT);
+	fake_unit_frame(&u, VIEW_LEFT);
+	fake_unit_frame(&u, VIEW_LEFT);
+	OA_CHECK_EQ(oa_app_get_state(&u.app), OA_APP_STATE_MOVING);
+	u.pia.regs[1][R_ACT_VEL_LSB] = 0xFBu; /* drive B still turning at -5 counts per sample */
+	u.pia.regs[1][R_ACT_VEL_MSB] = 0xFFu;
+	fake_unit_step_us(&u, 60000u);
+	OA_CHECK_EQ(oa_app_get_state(&u.app), OA_APP_STATE_FAULT);
+	t0 = u.now;
+	u.pia.n_tx = 0;
+	while ((uint32_t)(u.now - t0) < OA_APP_STOP_VERIFY_US - 1000u) {
+		fake_unit_step_us(&u, 1000u);
 	}
-	OA_CHECK(!oa_app_stop_verified(&app));
-	OA_CHECK_EQ(oa_app_last_event(&app, NULL), OA_APP_EVENT_FAULT_MOVE);
+	OA_CHECK(!oa_app_stop_verified(&u.app));
+	OA_CHECK_EQ(oa_app_last_event(&u.app, NULL), OA_APP_EVENT_FAULT_MOVE);
 	/* the stop is commanded again while it does not read back */
-	OA_CHECK(fake_board_wrote_any(&pia, R_VEL_LSB) && fake_board_wrote_any(&pia, R_VEL_MSB));
-	step_us(1000u);
-	OA_CHECK_EQ(oa_app_last_event(&app, NULL), OA_APP_EVENT_FAULT_STOP);
-	OA_CHECK_EQ(oa_app_latch_cause(&app), OA_APP_EVENT_FAULT_STOP);
-	OA_CHECK_EQ(oa_app_get_counts(&app)->faults, 2);
-	OA_CHECK(tx_contains("FAULT: DRIVES NOT VERIFIED STOPPED"));
+	OA_CHECK(fake_board_wrote_any(&u.pia, R_VEL_LSB) && fake_board_wrote_any(&u.pia, R_VEL_MSB));
+	fake_unit_step_us(&u, 1000u);
+	OA_CHECK_EQ(oa_app_last_event(&u.app, NULL), OA_APP_EVENT_FAULT_STOP);
+	OA_CHECK_EQ(oa_app_latch_cause(&u.app), OA_APP_EVENT_FAULT_STOP);
+	OA_CHECK_EQ(oa_app_get_counts(&u.app)->faults, 2);
+	OA_CHECK(fake_unit_tx_contains(&u, "FAULT: DRIVES NOT VERIFIED STOPPED"));
 	/* the clear sequence is refused while the stop does not read back */
 	lone_key('R');
-	OA_CHECK(tx_contains("\r\nClear fault: stop not verified? Y/N\r\n"));
+	OA_CHECK(fake_unit_tx_contains(&u, "\r\nClear fault: stop not verified? Y/N\r\n"));
 	lone_key('Y');
 	OA_CHECK(latched());
-	OA_CHECK(!host_has_drives());
+	OA_CHECK(!fake_unit_host_has_drives(&u));
 	/* the drive comes to rest: read back, and the sequence clears */
-	pia.regs[1][R_ACT_VEL_LSB] = 0u;
-	pia.regs[1][R_ACT_VEL_MSB] = 0u;
-	step_us(1000u);
-	OA_CHECK(oa_app_stop_verified(&app));
+	u.pia.regs[1][R_ACT_VEL_LSB] = 0u;
+	u.pia.regs[1][R_ACT_VEL_MSB] = 0u;
+	fake_unit_step_us(&u, 1000u);
+	OA_CHECK(oa_app_stop_verified(&u.app));
 	lone_key('R');
 	lone_key('Y');
-	OA_CHECK(host_has_drives());
-	OA_CHECK_EQ(oa_app_get_state(&app), OA_APP_STATE_SCAN);
+	OA_CHECK(fake_unit_host_has_drives(&u));
+	OA_CHECK_EQ(oa_app_get_state(&u.app), OA_APP_STATE_SCAN);
 }
 
 /* The stop's write is read back: a chip whose command velocity does not read 0 is not
@@ -364,29 +323,29 @@ static void latch_stop_write_is_read_back(void)
 	uint32_t t0;
 
 	boot_running();
-	frame(VIEW_LEFT);
-	frame(VIEW_LEFT);
-	frame(VIEW_LEFT);
-	step_us(60000u); /* move timeout: FAULT, stop written */
-	OA_CHECK_EQ(oa_app_get_state(&app), OA_APP_STATE_FAULT);
-	pia.regs[0][R_VEL_MSB] = 0x10u; /* chip A's command velocity read back wrong */
-	step_us(1000u);
-	OA_CHECK(!oa_app_stop_verified(&app));
-	step_us(1000u); /* written again (the fake keeps the write): read back */
-	OA_CHECK(oa_app_stop_verified(&app));
+	fake_unit_frame(&u, VIEW_LEFT);
+	fake_unit_frame(&u, VIEW_LEFT);
+	fake_unit_frame(&u, VIEW_LEFT);
+	fake_unit_step_us(&u, 60000u); /* move timeout: FAULT, stop written */
+	OA_CHECK_EQ(oa_app_get_state(&u.app), OA_APP_STATE_FAULT);
+	u.pia.regs[0][R_VEL_MSB] = 0x10u; /* chip A's command velocity read back wrong */
+	fake_unit_step_us(&u, 1000u);
+	OA_CHECK(!oa_app_stop_verified(&u.app));
+	fake_unit_step_us(&u, 1000u); /* written again (the fake keeps the write): read back */
+	OA_CHECK(oa_app_stop_verified(&u.app));
 	/* a chip that never takes the write */
 	boot_running();
-	frame(VIEW_LEFT);
-	frame(VIEW_LEFT);
-	frame(VIEW_LEFT);
-	step_us(60000u);
-	t0 = now;
-	while ((uint32_t)(now - t0) <= OA_APP_STOP_VERIFY_US) {
-		pia.regs[1][R_VEL_LSB] = 0x22u;
-		step_us(1000u);
+	fake_unit_frame(&u, VIEW_LEFT);
+	fake_unit_frame(&u, VIEW_LEFT);
+	fake_unit_frame(&u, VIEW_LEFT);
+	fake_unit_step_us(&u, 60000u);
+	t0 = u.now;
+	while ((uint32_t)(u.now - t0) <= OA_APP_STOP_VERIFY_US) {
+		u.pia.regs[1][R_VEL_LSB] = 0x22u;
+		fake_unit_step_us(&u, 1000u);
 	}
-	OA_CHECK(!oa_app_stop_verified(&app));
-	OA_CHECK_EQ(oa_app_last_event(&app, NULL), OA_APP_EVENT_FAULT_STOP);
+	OA_CHECK(!oa_app_stop_verified(&u.app));
+	OA_CHECK_EQ(oa_app_last_event(&u.app, NULL), OA_APP_EVENT_FAULT_STOP);
 }
 
 /* --- the bumper and the step watchdog ---------------------------------------------------- */
@@ -409,7 +368,7 @@ static void with_bumper(void)
 
 	bumper_contact = false;
 	bumper_err = 0;
-	OA_CHECK_EQ(oa_app_use_bumper(&app, &in), 0);
+	OA_CHECK_EQ(oa_app_use_bumper(&u.app, &in), 0);
 }
 
 /* Contact in every state the unit can be in with the vehicle moving: the same step stops
@@ -422,58 +381,58 @@ static void latch_bumper_stops_within_one_step(void)
 		boot_running();
 		with_bumper();
 		if (phase >= 1) {
-			frame(VIEW_LEFT); /* POLL */
+			fake_unit_frame(&u, VIEW_LEFT); /* POLL */
 		}
 		if (phase >= 2) {
-			frame(VIEW_LEFT);
-			frame(VIEW_LEFT); /* MOVING */
-			OA_CHECK_EQ(oa_app_get_state(&app), OA_APP_STATE_MOVING);
+			fake_unit_frame(&u, VIEW_LEFT);
+			fake_unit_frame(&u, VIEW_LEFT); /* MOVING */
+			OA_CHECK_EQ(oa_app_get_state(&u.app), OA_APP_STATE_MOVING);
 		}
-		pia.n_tx = 0;
+		u.pia.n_tx = 0;
 		bumper_contact = true;
-		step_us(1000u);
-		OA_CHECK_EQ(oa_app_get_state(&app), OA_APP_STATE_FAULT);
-		OA_CHECK_EQ(oa_app_last_event(&app, NULL), OA_APP_EVENT_FAULT_BUMPER);
-		OA_CHECK(!host_has_drives());
-		OA_CHECK(fake_board_wrote_any(&pia, R_VEL_LSB) &&
-			 fake_board_wrote_any(&pia, R_VEL_MSB));
-		OA_CHECK(tx_contains("BUMPER CONTACT"));
+		fake_unit_step_us(&u, 1000u);
+		OA_CHECK_EQ(oa_app_get_state(&u.app), OA_APP_STATE_FAULT);
+		OA_CHECK_EQ(oa_app_last_event(&u.app, NULL), OA_APP_EVENT_FAULT_BUMPER);
+		OA_CHECK(!fake_unit_host_has_drives(&u));
+		OA_CHECK(fake_board_wrote_any(&u.pia, R_VEL_LSB) &&
+			 fake_board_wrote_any(&u.pia, R_VEL_MSB));
+		OA_CHECK(fake_unit_tx_contains(&u, "BUMPER CONTACT"));
 		/* no clearing while the contact lasts */
 		lone_key('R');
-		OA_CHECK(tx_contains("Clear fault: bumper? Y/N"));
+		OA_CHECK(fake_unit_tx_contains(&u, "Clear fault: bumper? Y/N"));
 		lone_key('Y');
 		OA_CHECK(latched());
 		bumper_contact = false;
 		lone_key('R');
 		lone_key('Y');
-		OA_CHECK(host_has_drives());
+		OA_CHECK(fake_unit_host_has_drives(&u));
 	}
 	/* an unreadable bumper is contact (fail safe) */
 	boot_running();
 	with_bumper();
 	bumper_err = -OA_EIO;
-	step_us(1000u);
-	OA_CHECK_EQ(oa_app_last_event(&app, NULL), OA_APP_EVENT_FAULT_BUMPER);
-	OA_CHECK_EQ(oa_app_last_fault(&app), -OA_EIO);
+	fake_unit_step_us(&u, 1000u);
+	OA_CHECK_EQ(oa_app_last_event(&u.app, NULL), OA_APP_EVENT_FAULT_BUMPER);
+	OA_CHECK_EQ(oa_app_last_fault(&u.app), -OA_EIO);
 }
 
 static void latch_step_watchdog_trips_on_a_stalled_loop(void)
 {
 	boot_running();
-	step_us(OA_APP_STEP_WATCHDOG_US - 1000u);
-	OA_CHECK_EQ(oa_app_get_state(&app), OA_APP_STATE_SCAN);
-	frame(VIEW_LEFT);
-	frame(VIEW_LEFT);
-	frame(VIEW_LEFT);
-	OA_CHECK_EQ(oa_app_get_state(&app), OA_APP_STATE_MOVING);
-	step_us(OA_APP_STEP_WATCHDOG_US);
-	OA_CHECK_EQ(oa_app_get_state(&app), OA_APP_STATE_FAULT);
-	OA_CHECK_EQ(oa_app_last_event(&app, NULL), OA_APP_EVENT_FAULT_WATCHDOG);
-	OA_CHECK(!host_has_drives());
+	fake_unit_step_us(&u, OA_APP_STEP_WATCHDOG_US - 1000u);
+	OA_CHECK_EQ(oa_app_get_state(&u.app), OA_APP_STATE_SCAN);
+	fake_unit_frame(&u, VIEW_LEFT);
+	fake_unit_frame(&u, VIEW_LEFT);
+	fake_unit_frame(&u, VIEW_LEFT);
+	OA_CHECK_EQ(oa_app_get_state(&u.app), OA_APP_STATE_MOVING);
+	fake_unit_step_us(&u, OA_APP_STEP_WATCHDOG_US);
+	OA_CHECK_EQ(oa_app_get_state(&u.app), OA_APP_STATE_FAULT);
+	OA_CHECK_EQ(oa_app_last_event(&u.app, NULL), OA_APP_EVENT_FAULT_WATCHDOG);
+	OA_CHECK(!fake_unit_host_has_drives(&u));
 	/* latched, long gaps are not faults (the operator's pauses) */
-	step_us(OA_APP_STEP_WATCHDOG_US * 10u);
-	OA_CHECK_EQ(oa_app_latch_cause(&app), OA_APP_EVENT_FAULT_WATCHDOG);
-	OA_CHECK_EQ(oa_app_get_counts(&app)->faults, 1);
+	fake_unit_step_us(&u, OA_APP_STEP_WATCHDOG_US * 10u);
+	OA_CHECK_EQ(oa_app_latch_cause(&u.app), OA_APP_EVENT_FAULT_WATCHDOG);
+	OA_CHECK_EQ(oa_app_get_counts(&u.app)->faults, 1);
 }
 
 #define CASE(fn)                                                                                   \

@@ -7,7 +7,7 @@
  */
 #include <string.h>
 
-#include "fake_board.h"
+#include "fake_unit.h"
 #include "oa/app.h"
 #include "oa/err.h"
 #include "oa/nvstore.h"
@@ -46,55 +46,14 @@ static int nv_write(void *ctx, const uint8_t *buf, uint16_t len)
 
 static const struct oa_nvpage_ops nv_ops = {nv_read, nv_write};
 
-static struct oa_app_cfg cfg;
-static struct oa_app app;
-static struct fake_pia pia;
-static struct fake_serial ser;
-static struct fake_fs fs;
+static struct fake_unit u;
 static struct fake_nv nvm;
-static uint32_t now;
-
-static void step_us(uint32_t dt_us)
-{
-	now += dt_us;
-	OA_CHECK_EQ(oa_app_step(&app, now), 0);
-}
-
-static void key_after(char c, uint32_t dt_us)
-{
-	fake_serial_feed(&ser, &c, 1);
-	step_us(dt_us);
-}
 
 static void lone_key(char c)
 {
-	step_us(OA_APP_CLEAR_QUIET_US + 1000u);
-	key_after(c, 1000u);
-	step_us(OA_APP_CLEAR_QUIET_US + 1000u);
-}
-
-static void frame(enum fake_view v)
-{
-	fs.view = v;
-	fs.ready = true;
-	step_us(25000u);
-}
-
-static bool host_has_drives(void)
-{
-	return (pia.pc & FK_HOST) != 0u;
-}
-
-static bool tx_contains(const char *text)
-{
-	size_t n = strlen(text), i;
-
-	for (i = 0; i + n <= ser.tx_len; i++) {
-		if (memcmp(&ser.tx[i], text, n) == 0) {
-			return true;
-		}
-	}
-	return false;
+	fake_unit_step_us(&u, OA_APP_CLEAR_QUIET_US + 1000u);
+	fake_unit_key_after(&u, c, 1000u);
+	fake_unit_step_us(&u, OA_APP_CLEAR_QUIET_US + 1000u);
 }
 
 /* Power on (or reset): the fakes of the board start afresh, the page keeps its bytes. */
@@ -103,12 +62,12 @@ static enum oa_nv_status power_on(bool dialogue)
 	struct oa_app_board b;
 	struct oa_nvpage nv = {&nv_ops, &nvm};
 
-	oa_app_cfg_default(&cfg);
-	cfg.boot_dialogue = dialogue;
-	b = fake_board_reset(&pia, &ser, &fs);
-	now = 1000u;
-	OA_CHECK_EQ(oa_app_init(&app, &cfg, &b), 0);
-	return oa_app_use_nvpage(&app, &nv);
+	oa_app_cfg_default(&u.cfg);
+	u.cfg.boot_dialogue = dialogue;
+	b = fake_board_reset(&u.pia, &u.ser, &u.fs);
+	u.now = 1000u;
+	OA_CHECK_EQ(oa_app_init(&u.app, &u.cfg, &b), 0);
+	return oa_app_use_nvpage(&u.app, &nv);
 }
 
 static void erase(void)
@@ -202,12 +161,12 @@ static void nv_erased_and_older_pages_are_told_apart(void)
 /* Host driving (no dialogue), an obstacle confirmed: the avoidance runs its first turn. */
 static void avoiding(void)
 {
-	step_us(1000u);
-	OA_CHECK_EQ(oa_app_get_state(&app), OA_APP_STATE_SCAN);
-	frame(VIEW_LEFT);
-	frame(VIEW_LEFT);
-	frame(VIEW_LEFT);
-	OA_CHECK_EQ(oa_app_get_state(&app), OA_APP_STATE_MOVING);
+	fake_unit_step_us(&u, 1000u);
+	OA_CHECK_EQ(oa_app_get_state(&u.app), OA_APP_STATE_SCAN);
+	fake_unit_frame(&u, VIEW_LEFT);
+	fake_unit_frame(&u, VIEW_LEFT);
+	fake_unit_frame(&u, VIEW_LEFT);
+	OA_CHECK_EQ(oa_app_get_state(&u.app), OA_APP_STATE_MOVING);
 }
 
 static void nv_reset_mid_avoidance_keeps_the_vehicle_stopped_and_latched(void)
@@ -220,35 +179,35 @@ static void nv_reset_mid_avoidance_keeps_the_vehicle_stopped_and_latched(void)
 	OA_CHECK_EQ(nvm.page[4], 1); /* the flag, raw, at its documented place */
 	/* reset mid-turn, boot dialogue off */
 	OA_CHECK_EQ(power_on(false), OA_NV_OK);
-	OA_CHECK(!host_has_drives()); /* taken at once, before any step */
-	pia.n_tx = 0;
-	step_us(1000u);
-	OA_CHECK_EQ(oa_app_get_state(&app), OA_APP_STATE_FAULT);
-	OA_CHECK_EQ(oa_app_latch_cause(&app), OA_APP_EVENT_FAULT_RESET);
-	OA_CHECK_EQ(oa_app_last_event(&app, NULL), OA_APP_EVENT_FAULT_RESET);
-	OA_CHECK(!host_has_drives());
-	OA_CHECK(oa_app_stop_verified(&app));
+	OA_CHECK(!fake_unit_host_has_drives(&u)); /* taken at once, before any step */
+	u.pia.n_tx = 0;
+	fake_unit_step_us(&u, 1000u);
+	OA_CHECK_EQ(oa_app_get_state(&u.app), OA_APP_STATE_FAULT);
+	OA_CHECK_EQ(oa_app_latch_cause(&u.app), OA_APP_EVENT_FAULT_RESET);
+	OA_CHECK_EQ(oa_app_last_event(&u.app, NULL), OA_APP_EVENT_FAULT_RESET);
+	OA_CHECK(!fake_unit_host_has_drives(&u));
+	OA_CHECK(oa_app_stop_verified(&u.app));
 	/* the host never gets it: frames, clear scenes, any single byte */
 	for (i = 0; i < 20; i++) {
-		frame(i % 2 == 0 ? VIEW_CLEAR : VIEW_LEFT);
-		key_after('C', 1000u);
-		OA_CHECK(!host_has_drives());
+		fake_unit_frame(&u, i % 2 == 0 ? VIEW_CLEAR : VIEW_LEFT);
+		fake_unit_key_after(&u, 'C', 1000u);
+		OA_CHECK(!fake_unit_host_has_drives(&u));
 	}
 	/* a second reset before the operator cleared it: still latched */
 	OA_CHECK_EQ(power_on(false), OA_NV_OK);
-	step_us(1000u);
-	OA_CHECK_EQ(oa_app_latch_cause(&app), OA_APP_EVENT_FAULT_RESET);
-	OA_CHECK(!host_has_drives());
+	fake_unit_step_us(&u, 1000u);
+	OA_CHECK_EQ(oa_app_latch_cause(&u.app), OA_APP_EVENT_FAULT_RESET);
+	OA_CHECK(!fake_unit_host_has_drives(&u));
 	/* the operator clears it: the flag goes, the host drives, the next reset is normal */
 	lone_key('R');
-	OA_CHECK(tx_contains("Clear fault: reset during avoidance? Y/N"));
+	OA_CHECK(fake_unit_tx_contains(&u, "Clear fault: reset during avoidance? Y/N"));
 	lone_key('Y');
-	OA_CHECK(host_has_drives());
+	OA_CHECK(fake_unit_host_has_drives(&u));
 	OA_CHECK_EQ(nvm.page[4], 0);
 	OA_CHECK_EQ(power_on(false), OA_NV_OK);
-	step_us(1000u);
-	OA_CHECK_EQ(oa_app_get_state(&app), OA_APP_STATE_SCAN);
-	OA_CHECK(host_has_drives());
+	fake_unit_step_us(&u, 1000u);
+	OA_CHECK_EQ(oa_app_get_state(&u.app), OA_APP_STATE_SCAN);
+	OA_CHECK(fake_unit_host_has_drives(&u));
 }
 
 static void nv_reset_mid_avoidance_latches_with_the_boot_dialogue_too(void)
@@ -257,11 +216,11 @@ static void nv_reset_mid_avoidance_latches_with_the_boot_dialogue_too(void)
 	(void)power_on(false);
 	avoiding();
 	(void)power_on(true);
-	step_us(1000u);
-	key_after('Q', 1000u);
-	key_after('C', 1000u);
-	OA_CHECK_EQ(oa_app_get_state(&app), OA_APP_STATE_FAULT);
-	OA_CHECK(!host_has_drives());
+	fake_unit_step_us(&u, 1000u);
+	fake_unit_key_after(&u, 'Q', 1000u);
+	fake_unit_key_after(&u, 'C', 1000u);
+	OA_CHECK_EQ(oa_app_get_state(&u.app), OA_APP_STATE_FAULT);
+	OA_CHECK(!fake_unit_host_has_drives(&u));
 }
 
 static void nv_corrupt_or_older_page_gives_defaults_with_a_warning(void)
@@ -279,25 +238,25 @@ static void nv_corrupt_or_older_page_gives_defaults_with_a_warning(void)
 			older_page();
 			OA_CHECK_EQ(power_on(false), OA_NV_OTHER_VERSION);
 		}
-		OA_CHECK_EQ(oa_app_last_event(&app, NULL), OA_APP_EVENT_NV_DEFAULTS);
-		step_us(1000u);
-		OA_CHECK(tx_contains("\r\nSettings page invalid, using defaults\r\n"));
-		OA_CHECK_EQ(oa_app_template(&app)->t3_max_px, 24);
+		OA_CHECK_EQ(oa_app_last_event(&u.app, NULL), OA_APP_EVENT_NV_DEFAULTS);
+		fake_unit_step_us(&u, 1000u);
+		OA_CHECK(fake_unit_tx_contains(&u, "\r\nSettings page invalid, using defaults\r\n"));
+		OA_CHECK_EQ(oa_app_template(&u.app)->t3_max_px, 24);
 		/* never garbage: the defaults, and the flag of a page that fails its checks is not
 		 * believed either way, so the unit runs as after a first start */
-		OA_CHECK_EQ(oa_app_get_state(&app), OA_APP_STATE_SCAN);
+		OA_CHECK_EQ(oa_app_get_state(&u.app), OA_APP_STATE_SCAN);
 	}
 	/* an unreadable page: the same */
 	erase();
 	nvm.fail = 1;
 	OA_CHECK_EQ(power_on(false), OA_NV_CORRUPT);
-	OA_CHECK_EQ(oa_app_last_event(&app, NULL), OA_APP_EVENT_NV_DEFAULTS);
+	OA_CHECK_EQ(oa_app_last_event(&u.app, NULL), OA_APP_EVENT_NV_DEFAULTS);
 	/* an erased page is a first start: no warning */
 	erase();
 	OA_CHECK_EQ(power_on(false), OA_NV_ERASED);
-	step_us(1000u);
-	OA_CHECK(!tx_contains("Settings page"));
-	OA_CHECK(oa_app_last_event(&app, NULL) != OA_APP_EVENT_NV_DEFAULTS);
+	fake_unit_step_us(&u, 1000u);
+	OA_CHECK(!fake_unit_tx_contains(&u, "Settings page"));
+	OA_CHECK(oa_app_last_event(&u.app, NULL) != OA_APP_EVENT_NV_DEFAULTS);
 }
 
 static void nv_learned_template_survives_a_reset(void)
@@ -306,18 +265,18 @@ static void nv_learned_template_survives_a_reset(void)
 
 	erase();
 	(void)power_on(true);
-	step_us(1000u);
-	key_after('L', 1000u);
-	key_after('C', 1000u);
+	fake_unit_step_us(&u, 1000u);
+	fake_unit_key_after(&u, 'L', 1000u);
+	fake_unit_key_after(&u, 'C', 1000u);
 	for (i = 0; i < 8; i++) {
-		frame(VIEW_BOARD);
+		fake_unit_frame(&u, VIEW_BOARD);
 	}
-	OA_CHECK_EQ(oa_app_last_event(&app, NULL), OA_APP_EVENT_LEARNED);
+	OA_CHECK_EQ(oa_app_last_event(&u.app, NULL), OA_APP_EVENT_LEARNED);
 	OA_CHECK(nvm.writes > 0);
-	OA_CHECK_EQ(nvm.page[10], oa_app_template(&app)->t3_max_px);
+	OA_CHECK_EQ(nvm.page[10], oa_app_template(&u.app)->t3_max_px);
 	OA_CHECK_EQ(power_on(false), OA_NV_OK);
-	OA_CHECK_EQ(oa_app_template(&app)->t3_max_px, 7);
-	OA_CHECK_EQ(oa_app_template(&app)->t1_min_px, 1);
+	OA_CHECK_EQ(oa_app_template(&u.app)->t3_max_px, 7);
+	OA_CHECK_EQ(oa_app_template(&u.app)->t1_min_px, 1);
 }
 
 #define CASE(fn)                                                                                   \

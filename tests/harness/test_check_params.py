@@ -19,22 +19,13 @@ import glob
 import json
 import os
 import re
-import subprocess
 import sys
 
-bad = []
-
-
-def check(cond, what):
-    if not cond:
-        bad.append(what)
-        print("FAIL:", what)
-
+import harness_util
+from harness_util import bad, check
 
 def run(*args):
-    p = subprocess.run(list(args), capture_output=True, text=True, timeout=300)
-    print(f"$ {' '.join(args)}\n{p.stdout[-2000:]}{p.stderr[-2000:]}exit {p.returncode}")
-    return p
+    return harness_util.run(*args, timeout=300, tail=2000)
 
 
 def src(a, rel):

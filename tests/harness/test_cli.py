@@ -15,20 +15,7 @@ import re
 import subprocess
 import sys
 
-bad = []
-
-
-def check(cond, what):
-    if not cond:
-        bad.append(what)
-        print("FAIL:", what)
-
-
-def run(*args):
-    p = subprocess.run(list(args), capture_output=True, text=True, timeout=120)
-    print(f"$ {' '.join(args)}\n{p.stdout}{p.stderr}exit {p.returncode}")
-    return p
-
+from harness_util import bad, check, run
 
 def main():
     ap = argparse.ArgumentParser()

@@ -18,16 +18,15 @@ import io
 import json
 import os
 import shutil
-import subprocess
 import sys
+
+import harness_util
 
 csv.field_size_limit(sys.maxsize)  # a SIM_FRAME row holds 65536 pixels
 
 
 def run(*args):
-    p = subprocess.run(list(args), capture_output=True, text=True, timeout=600)
-    print(f"$ {' '.join(args)}\n{p.stdout[-1500:]}{p.stderr[-1500:]}exit {p.returncode}")
-    return p
+    return harness_util.run(*args, timeout=600, tail=1500)
 
 
 def main():

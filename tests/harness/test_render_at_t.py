@@ -15,14 +15,13 @@ import argparse
 import csv
 import io
 import os
-import subprocess
 import sys
+
+import harness_util
 
 
 def run(*args, **kw):
-    p = subprocess.run(list(args), capture_output=True, text=True, timeout=600, **kw)
-    print(f"$ {' '.join(args)}\n{p.stdout[-1500:]}{p.stderr[-1500:]}exit {p.returncode}")
-    return p
+    return harness_util.run(*args, timeout=600, tail=1500, **kw)
 
 
 def pgm(path):

@@ -26,20 +26,10 @@ import subprocess
 import sys
 import time
 
-bad = []
-
-
-def check(cond, what):
-    if not cond:
-        bad.append(what)
-        print("FAIL:", what)
-
+from harness_util import bad, check, run
 
 def sweep(exe, args, timeout=300):
-    cmd = [exe, "sweep", *args]
-    p = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout)
-    print(f"$ {' '.join(cmd)}\n{p.stdout}{p.stderr}exit {p.returncode}")
-    return p
+    return run(exe, "sweep", *args, timeout=timeout)
 
 
 def load(path):

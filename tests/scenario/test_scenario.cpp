@@ -1,5 +1,6 @@
 // Scenario files: every kind of error names the key's JSON path; valid files load with the
 // documented defaults; the geometry helpers give the footprints the world and camera use.
+#include "error_of.hpp"
 #include "scenario/scenario.hpp"
 
 #include <gtest/gtest.h>
@@ -13,17 +14,6 @@ using oa::sil::scenario_error;
 
 namespace
 {
-
-// The message parse_scenario_text throws for `text`, or "" when it loads.
-std::string error_of(const std::string &text)
-{
-	try {
-		parse_scenario_text(text, "t.json");
-	} catch (const scenario_error &e) {
-		return e.what();
-	}
-	return "";
-}
 
 const char *minimal = R"({"name": "m"})";
 

@@ -2,6 +2,7 @@
 // file of unbounded size, parsing quadratic in the number of obstacles, deep nesting, a vehicle
 // that starts inside an obstacle, a wall or outside the aisle. Each is an error naming the JSON
 // path (oa-sil exits 2 with it), found in time linear in the input.
+#include "error_of.hpp"
 #include "scenario/scenario.hpp"
 #include "world/vehicle.hpp"
 
@@ -18,16 +19,6 @@ using oa::sil::scenario_error;
 
 namespace
 {
-
-std::string error_of(const std::string &text)
-{
-	try {
-		parse_scenario_text(text, "t.json");
-	} catch (const scenario_error &e) {
-		return e.what();
-	}
-	return "";
-}
 
 std::string with_obstacle(const std::string &obstacle, const std::string &more = "")
 {
