@@ -24,6 +24,7 @@ import sys
 import harness_util
 from harness_util import bad, check
 
+
 def run(*args):
     return harness_util.run(*args, timeout=300, tail=2000)
 

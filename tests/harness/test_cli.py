@@ -17,6 +17,7 @@ import sys
 
 from harness_util import bad, check, run
 
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--oa-sil", required=True)

@@ -28,6 +28,7 @@ import time
 
 from harness_util import bad, check, run
 
+
 def sweep(exe, args, timeout=300):
     return run(exe, "sweep", *args, timeout=timeout)
 
