@@ -34,6 +34,10 @@ static void boot_running(void)
 	struct oa_app_board b;
 
 	oa_app_cfg_default(&u.cfg);
+	/* the fake chips stand still during a move and jump to its end: no encoder checks
+	 * (tests/fw_app/test_detect.c tests them) */
+	u.cfg.detect.stall_us = 0u;
+	u.cfg.detect.jump_counts_per_ms = 0u;
 	u.cfg.move_timeout_us = 50000u;
 	/* the thesis' rules: a blocked turn halts (SAFE would try the other side first) */
 	u.cfg.avoid.mode = OA_AVOID_MODE_THESIS;
@@ -419,6 +423,7 @@ static void latch_bumper_stops_within_one_step(void)
 static void latch_step_watchdog_trips_on_a_stalled_loop(void)
 {
 	boot_running();
+	u.cfg.frame_timeout_us = 1000000u; /* longer than the gaps: the watchdog is tested alone */
 	fake_unit_step_us(&u, OA_APP_STEP_WATCHDOG_US - 1000u);
 	OA_CHECK_EQ(oa_app_get_state(&u.app), OA_APP_STATE_SCAN);
 	fake_unit_frame(&u, VIEW_LEFT);

@@ -63,6 +63,10 @@ static enum oa_nv_status power_on(bool dialogue)
 	struct oa_nvpage nv = {&nv_ops, &nvm};
 
 	oa_app_cfg_default(&u.cfg);
+	/* the fake chips stand still during a move and jump to its end: no encoder checks
+	 * (tests/fw_app/test_detect.c tests them) */
+	u.cfg.detect.stall_us = 0u;
+	u.cfg.detect.jump_counts_per_ms = 0u;
 	u.cfg.boot_dialogue = dialogue;
 	b = fake_board_reset(&u.pia, &u.ser, &u.fs);
 	u.now = 1000u;

@@ -41,6 +41,7 @@
 #include <stdint.h>
 
 #include "oa/avoid.h"
+#include "oa/detect.h"
 #include "oa/framestore.h"
 #include "oa/hal.h"
 #include "oa/hctl1100.h"
@@ -72,15 +73,17 @@ extern "C" {
 #define OA_APP_CLEAR_QUIET_US 250000u
 /**
  * @brief Software watchdog of the step loop: a gap longer than this between two
- *        oa_app_step() calls while the unit scans or manoeuvres is ::OA_APP_EVENT_FAULT_WATCHDOG.
+ *        oa_app_step() calls while the unit scans or manoeuvres is ::OA_APP_EVENT_FAULT_WATCHDOG
+ *        (the default of the setting oa_detect_cfg::step_watchdog_us).
  */
 #define OA_APP_STEP_WATCHDOG_US 200000u
 /** @brief How long the clear prompt waits for its 'Y' before it is cancelled. */
 #define OA_APP_CLEAR_PROMPT_US 10000000u
-/** @brief Largest |actual velocity| (counts per sample, R34H/R35H) read back as stopped. */
+/** @brief Largest |actual velocity| (counts per sample, R34H/R35H) read back as stopped (the
+ *         default of the setting oa_detect_cfg::stop_vel_counts). */
 #define OA_APP_STOP_VEL_COUNTS 0
-/** @brief A safe stop not read back on both drives within this time is ::OA_APP_EVENT_FAULT_STOP.
- */
+/** @brief A safe stop not read back on both drives within this time is ::OA_APP_EVENT_FAULT_STOP
+ *         (the default of the setting oa_detect_cfg::stop_verify_us). */
 #define OA_APP_STOP_VERIFY_US 1000000u
 
 /** @brief Everything the firmware is configured with; const, owned by the board. */
@@ -90,6 +93,7 @@ struct oa_app_cfg {
 	struct oa_hctl_cfg hctl;     /**< the motor controllers */
 	struct oa_motion_cfg motion; /**< TURN and ADVANCE */
 	struct oa_poll_cfg poll;     /**< the majority poll */
+	struct oa_detect_cfg detect; /**< the fault detectors' bounds (oa/detect.h) */
 	uint32_t move_timeout_us;    /**< a move not finished in this time is a fault, 1..2^31 */
 	uint32_t frame_timeout_us;   /**< no new frame in this time while scanning is a fault */
 	uint8_t settle_frames;	     /**< frames skipped after a move before its poll, 0..10 */
@@ -141,7 +145,13 @@ enum oa_app_event {
 					version; defaults in force */
 	OA_APP_EVENT_FAULT_BUMPER,   /**< bumper contact (or its input unreadable) */
 	OA_APP_EVENT_FAULT_WATCHDOG, /**< the step loop stalled (::OA_APP_STEP_WATCHDOG_US) */
-	OA_APP_EVENT_COUNT,	     /**< number of events (not an event) */
+	OA_APP_EVENT_FAULT_FROZEN,   /**< the camera's picture frozen while the vehicle moves */
+	OA_APP_EVENT_FAULT_IMPLAUSIBLE, /**< frames all dark, all saturated or noise
+					   (oa_app_detect()->bad_kind says which) */
+	OA_APP_EVENT_FAULT_STALL,	/**< a wheel's encoder still while its move runs */
+	OA_APP_EVENT_FAULT_JUMP,	/**< a wheel's encoder jumped further than it can move */
+	OA_APP_EVENT_FAULT_READBACK,	/**< an HCTL-1100 register read back other than written */
+	OA_APP_EVENT_COUNT,		/**< number of events (not an event) */
 };
 
 /** @brief Counters since init. */
@@ -196,6 +206,7 @@ struct oa_app {
 	struct oa_input bumper;		 /**< the bumper input (ops NULL: none) */
 	bool bumper_active;		 /**< the bumper read active at this step */
 	uint32_t last_step_us;		 /**< now_us of the previous step (the watchdog) */
+	struct oa_detect det;		 /**< the fault detectors' state */
 };
 
 /** @brief Type of a settable configuration field. */
@@ -219,7 +230,7 @@ struct oa_app_cfg_field {
 /**
  * @brief Fill a configuration with the listing's defaults.
  * @param[out] cfg vision, avoidance and HCTL-1100 defaults of their modules; TURN 290h (+28h
- *             on right turns), ADVANCE 800h; move timeout 10 s, frame timeout 1 s, one
+ *             on right turns), ADVANCE 800h; move timeout 10 s, frame timeout 100 ms, one
  *             settling frame, the boot dialogue and NUL delimiters on.
  */
 void oa_app_cfg_default(struct oa_app_cfg *cfg);
@@ -370,6 +381,15 @@ enum oa_app_event oa_app_latch_cause(const struct oa_app *app);
  * @return a constant short text ("fault: move timeout", ...); "unknown" otherwise.
  */
 const char *oa_app_cause_name(enum oa_app_event cause);
+
+/**
+ * @brief The fault detectors' state: the last scan's digest and statistics, the kind of the
+ *        last implausible frame (`bad_kind`, enum oa_detect_frame), the wheel of the last
+ *        encoder fault (`wheel`: 0 right, 1 left).
+ * @param[in] app the state.
+ * @return the state, owned by @p app.
+ */
+const struct oa_detect *oa_app_detect(const struct oa_app *app);
 
 /**
  * @brief Whether both drives have read back stopped since the latch.
