@@ -86,13 +86,20 @@ void motor_board::update_bus()
 	pins.rw = pc_bit(pc, w.rw);
 	pins.cs_n = pc_bit(pc, w.cs_a);
 	pins.oe_n = pc_bit(pc, w.oe_a);
-	drive_chip(0, pins);
+	const hctl1100::bus_pins idle{};
+	drive_chip(0, no_ack_[0] ? idle : pins);
 	pins.cs_n = pc_bit(pc, w.cs_b);
 	pins.oe_n = pc_bit(pc, w.oe_b);
-	drive_chip(1, pins);
+	drive_chip(1, no_ack_[1] ? idle : pins);
 
-	const auto a = chips_[0].ad_out();
-	const auto b = chips_[1].ad_out();
+	auto a = chips_[0].ad_out();
+	auto b = chips_[1].ad_out();
+	if (a) {
+		*a ^= read_xor_[0];
+	}
+	if (b) {
+		*b ^= read_xor_[1];
+	}
 	if ((a && b) || (writing && (a || b))) {
 		++contentions_;
 	}
@@ -121,7 +128,9 @@ bool motor_board::host_write(unsigned chip, std::uint8_t reg, std::uint8_t value
 	if (!host_owns_bus()) {
 		return false;
 	}
-	chips_[chip & 1u].bus_write(reg, value);
+	if (!no_ack_[chip & 1u]) {
+		chips_[chip & 1u].bus_write(reg, value);
+	}
 	return true;
 }
 
@@ -130,7 +139,26 @@ std::optional<std::uint8_t> motor_board::host_read(unsigned chip, std::uint8_t r
 	if (!host_owns_bus()) {
 		return std::nullopt;
 	}
-	return chips_[chip & 1u].bus_read(reg);
+	if (no_ack_[chip & 1u]) {
+		return params_.pia.undriven_level;
+	}
+	return static_cast<std::uint8_t>(chips_[chip & 1u].bus_read(reg) ^ read_xor_[chip & 1u]);
+}
+
+void motor_board::set_encoder_frozen(unsigned i, bool frozen)
+{
+	i &= 1u;
+	std::int64_t now = motors_[i].encoder_counts();
+	if (params_.invert_encoder) {
+		now = -now;
+	}
+	if (frozen && !enc_frozen_[i]) {
+		enc_frozen_at_[i] = now;
+	} else if (!frozen && enc_frozen_[i]) {
+		// the counts the motor turned while frozen were never seen: they stay lost
+		enc_offset_[i] += enc_frozen_at_[i] - now;
+	}
+	enc_frozen_[i] = frozen;
 }
 
 void motor_board::feed_and_advance(unsigned i, std::uint32_t clocks)
@@ -140,6 +168,10 @@ void motor_board::feed_and_advance(unsigned i, std::uint32_t clocks)
 	if (params_.invert_encoder) {
 		target = -target;
 	}
+	if (enc_frozen_[i]) {
+		target = enc_frozen_at_[i];
+	}
+	target += enc_offset_[i];
 	std::int64_t delta = target - fed_counts_[i];
 	const std::uint32_t hold = std::max<std::uint32_t>(c.params().encoder_filter_clocks, 1);
 	const std::int64_t fit = clocks / hold;

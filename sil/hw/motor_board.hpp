@@ -105,6 +105,33 @@ class motor_board
 	{
 		return pia_;
 	}
+	// --- injected faults (sil/sim/faults.hpp; none by default) ---------------------------
+	// The 8255's RESET pin (the unit's own reset): every port an input, so port C floats
+	// high and the host owns the board until the 8031 writes a mode word again.
+	void reset_pia()
+	{
+		pia_.reset();
+		update_bus();
+	}
+	// Chip i's bus interface: no_ack: it sees none of the 8031's cycles (writes lost, reads
+	// float to FFh); read_xor: bits flipped in every byte the 8031 reads from it.
+	void set_chip_bus_fault(unsigned i, bool no_ack, std::uint8_t read_xor)
+	{
+		no_ack_[i & 1u] = no_ack;
+		read_xor_[i & 1u] = read_xor;
+		update_bus();
+	}
+	// Chip i's encoder: frozen: the chip sees no edges (the counts it missed stay missed when
+	// the freeze ends); offset: counts added to what the motor's encoder gives (a jump, noise).
+	void set_encoder_frozen(unsigned i, bool frozen);
+	void set_encoder_offset(unsigned i, std::int64_t offset_counts)
+	{
+		enc_offset_[i & 1u] = offset_counts;
+	}
+	std::int64_t encoder_offset(unsigned i) const
+	{
+		return enc_offset_[i & 1u];
+	}
 	// Load torque the world applies at wheel i (N m, opposing positive rotation).
 	void set_wheel_load_torque(unsigned i, double nm)
 	{
@@ -137,6 +164,11 @@ class motor_board
 	std::array<dc_motor, 2> motors_;
 	std::array<double, 2> load_nm_{0.0, 0.0};
 	std::array<std::int64_t, 2> fed_counts_{0, 0};
+	std::array<bool, 2> no_ack_{false, false};
+	std::array<std::uint8_t, 2> read_xor_{0, 0};
+	std::array<bool, 2> enc_frozen_{false, false};
+	std::array<std::int64_t, 2> enc_offset_{0, 0};
+	std::array<std::int64_t, 2> enc_frozen_at_{0, 0}; // motor counts when frozen
 	unsigned contentions_ = 0;
 	std::uint64_t overruns_ = 0;
 };

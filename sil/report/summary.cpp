@@ -70,6 +70,20 @@ nlohmann::ordered_json summary_json(const run_result &r)
 		    {{"t_s", round_to(e.t_s, us)}, {"kind", e.kind}, {"detail", e.detail}});
 	}
 	j["events"] = ev;
+	if (r.has_faults) {
+		ojson fa = ojson::array();
+		for (const auto &f : r.faults) {
+			fa.push_back({{"kind", f.kind},
+				      {"start_s", opt(f.start_s, us)},
+				      {"end_s", opt(f.end_s, us)},
+				      {"detected_at_s", opt(f.detected_at_s, us)},
+				      {"detection_s", opt(f.detection_s, us)},
+				      {"cause", f.cause ? ojson(*f.cause) : ojson(nullptr)},
+				      {"stopped_s", opt(f.stopped_s, us)},
+				      {"restarted", f.restarted}});
+		}
+		j["faults"] = fa;
+	}
 	j["wall_time_s"] = round_to(r.wall_time_s, us);
 	j["realtime_factor"] = round_to(r.realtime_factor, 1);
 	return j;

@@ -263,12 +263,72 @@ void check_start_clear(const scenario &sc)
 	}
 }
 
+// A faults[] entry (already checked against its kind's schema branch, which holds the
+// parameters' defaults).
+fault to_fault(const ojson &f)
+{
+	fault x;
+	x.kind = f["kind"].get<std::string>();
+	const auto &props = scenario_schema()["$defs"]["fault_" + x.kind]["properties"];
+	const auto param = [&](const char *key) -> const ojson * {
+		if (auto it = f.find(key); it != f.end()) {
+			return &*it;
+		}
+		if (auto it = props.find(key); it != props.end() && it->contains("default")) {
+			return &(*it)["default"];
+		}
+		return nullptr;
+	};
+	x.t_s = f["t_s"].get<double>();
+	x.duration_s = value_or(f, "duration_s", x.duration_s);
+	x.after_phase = value_or<std::string>(f, "after_phase", x.after_phase);
+	x.wheel = value_or<std::string>(f, "wheel", x.wheel);
+	if (const ojson *v = param("factor")) {
+		x.factor = v->get<int>();
+	}
+	if (const ojson *v = param("gain")) {
+		x.gain = v->get<double>();
+	}
+	if (const ojson *v = param("counts")) {
+		x.counts = v->get<std::int32_t>();
+	}
+	if (const ojson *v = param("amplitude_counts")) {
+		x.amplitude_counts = v->get<int>();
+	}
+	if (const ojson *v = param("xor_mask")) {
+		x.xor_mask = v->get<int>();
+	}
+	if (const ojson *v = param("rate_bytes_s")) {
+		x.rate_bytes_s = v->get<double>();
+	}
+	if (const ojson *v = param("bytes")) {
+		x.bytes = v->get<int>();
+	}
+	if (const ojson *v = param("corrupt_nv")) {
+		x.corrupt_nv = v->get<bool>();
+	}
+	return x;
+}
+
 } // namespace
 
 const nlohmann::ordered_json &scenario_schema()
 {
 	static const ojson schema = ojson::parse(scenario_schema_text);
 	return schema;
+}
+
+const std::vector<std::string> &fault_kinds()
+{
+	static const std::vector<std::string> kinds = [] {
+		std::vector<std::string> k;
+		for (const auto &b : scenario_schema()["properties"]["faults"]["items"]["oneOf"]) {
+			const std::string ref = b["$ref"].get<std::string>();
+			k.push_back(ref.substr(ref.find("fault_") + 6));
+		}
+		return k;
+	}();
+	return kinds;
 }
 
 const char *to_string(shape_kind s)
@@ -382,12 +442,24 @@ scenario parse_scenario(const nlohmann::ordered_json &doc, const std::string &so
 			sc.floor_markings.push_back(std::move(m));
 		}
 	}
-	if (auto it = doc.find("faults"); it != doc.end() && !it->empty()) {
-		const auto kind = (*it)[0]["kind"].get<std::string>();
-		fail(source_name,
-		     "faults[0].kind: fault kind '" + printable(kind) +
-			 "' is not supported yet (fault injection arrives with a later "
-			 "issue; remove the faults entry)");
+	if (auto it = doc.find("faults"); it != doc.end()) {
+		for (std::size_t i = 0; i < it->size(); ++i) {
+			fault f = to_fault((*it)[i]);
+			// Kinds that act at one instant take duration_s 0; the others last.
+			static const char *const instant[] = {"encoder_jump", "hctl_reset",
+							      "serial_burst", "power_reset",
+							      "brown_out"};
+			const bool is_instant =
+			    std::find(std::begin(instant), std::end(instant), f.kind) !=
+			    std::end(instant);
+			if (!is_instant && !(f.duration_s > 0.0)) {
+				fail(source_name,
+				     json_path_key(json_path_index("faults", i), "duration_s") +
+					 ": must be > 0 for a " + f.kind + " fault, got " +
+					 format_number(f.duration_s));
+			}
+			sc.faults.push_back(std::move(f));
+		}
 	}
 	if (auto it = doc.find("overrides"); it != doc.end()) {
 		if (auto f = it->find("fw"); f != it->end()) {

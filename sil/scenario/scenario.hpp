@@ -79,14 +79,28 @@ struct marking {
 	bool specular = false; // spilt liquid
 };
 
-// A fault injected at t_s. No kind is supported yet: parse_scenario rejects every entry with
-// "faults[i].kind: fault kind '<kind>' is not supported yet" (the fault-injection issue adds
-// them); the struct is here so that the format is fixed.
+// A fault injected at t_s for duration_s (sil/README.md, Fault injection, lists the kinds, what
+// each models and the firmware's detection bound; sil/sim/faults.hpp injects them). Only the
+// fields of its kind are read; the others keep these defaults (schema.json's).
 struct fault {
-	double t_s = 0.0;
-	std::string kind;
+	std::string kind; // camera_off, camera_stuck, ..., brown_out (schema.json $defs fault_*)
+	double t_s = 0.0; // from the start of the run, or from the first entry into after_phase
 	double duration_s = 0.0;
+	std::string after_phase; // empty: t_s from the start; else "turn", "margin", "advance",
+				 // "recover" (the firmware's avoidance phase names)
+	std::string wheel = "left";    // encoder_*, hctl_*, wheel_blocked: "left" or "right"
+	int factor = 4;		       // camera_slow: frame period x factor
+	double gain = 0.0;	       // camera_dark (default 0.05), camera_saturated (8)
+	std::int32_t counts = 4096;    // encoder_jump: the step, counts
+	int amplitude_counts = 50;     // encoder_noisy: +/- offset, counts
+	int xor_mask = 0x10;	       // hctl_readback: bits flipped in each byte read
+	double rate_bytes_s = 100.0;   // serial_garbage: mean bytes per second
+	int bytes = 64;		       // serial_burst: bytes
+	bool corrupt_nv = false;       // brown_out: the flash page is corrupted too
 };
+
+// The kinds a scenario may name, in schema order.
+const std::vector<std::string> &fault_kinds();
 
 // What a run is expected to give; each item unset is not checked. Checked by check_expect()
 // (sil/report/expect.hpp) against the run's summary.
@@ -137,7 +151,7 @@ struct scenario {
 	std::vector<obstacle> obstacles;
 	std::vector<wall> walls;
 	std::vector<marking> floor_markings;
-	std::vector<fault> faults; // always empty after parse_scenario (see struct fault)
+	std::vector<fault> faults; // in file order
 	override_map overrides_fw;
 	override_map overrides_vehicle;
 	override_map overrides_optics; // overrides.optics: struct optics fields (sil/render checks)

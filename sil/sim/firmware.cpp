@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 
 namespace oa::sil
 {
@@ -30,14 +31,28 @@ class app_firmware : public firmware
 			    cfg.source + ": overrides.fw: the firmware rejects this combination "
 					 "of configuration values");
 		}
-		const oa_app_board hw = {oa_board_sil_pia(board), oa_board_sil_framestore(board),
-					 oa_board_sil_serial(board)};
-		if (oa_app_init(&app_, &cfg_, &hw) != 0) {
+		board_ = board;
+		if (!start()) {
 			throw scenario_error(cfg.source + ": the firmware refused to start");
 		}
-		// The board's emulated flash page (erased at the start of a run: a first start).
-		const oa_nvpage nv = oa_board_sil_nvpage(board);
-		(void)oa_app_use_nvpage(&app_, &nv);
+	}
+
+	void restart() override
+	{
+		last_scans_ = 0;
+		have_avoid_ = false;
+		if (!start()) {
+			throw std::logic_error("firmware: a restart failed after a first start");
+		}
+	}
+
+	void clobber_ram(std::uint64_t seed) override
+	{
+		auto *ram = reinterpret_cast<unsigned char *>(&app_);
+		for (std::size_t i = 0; i < sizeof app_; ++i) {
+			seed = seed * 6364136223846793005ULL + 1442695040888963407ULL;
+			ram[i] = static_cast<unsigned char>(seed >> 56);
+		}
 	}
 
 	void step(std::uint32_t now_us) override
@@ -64,6 +79,10 @@ class app_firmware : public firmware
 		s.recovering = av->phase == OA_AVOID_PHASE_RECOVER;
 		s.avoiding = st == OA_APP_STATE_MOVING || st == OA_APP_STATE_SETTLE ||
 			     st == OA_APP_STATE_MOVE_POLL;
+		if (s.halted_cannot_pass || s.halted_fault) {
+			s.latch_cause = oa_app_cause_name(oa_app_latch_cause(&app_));
+			s.stop_verified = oa_app_stop_verified(&app_);
+		}
 		if (s.halted_cannot_pass) {
 			s.fail_reason = oa_avoid_fail_name(av->fail);
 		} else if (s.halted_fault) {
@@ -124,6 +143,21 @@ class app_firmware : public firmware
 	}
 
       private:
+	// oa_app_init() on the board, then its flash page (erased at the start of a run: a
+	// first start; kept over a restart) and its bumper.
+	bool start()
+	{
+		const oa_app_board hw = {oa_board_sil_pia(board_), oa_board_sil_framestore(board_),
+					 oa_board_sil_serial(board_)};
+		if (oa_app_init(&app_, &cfg_, &hw) != 0) {
+			return false;
+		}
+		const oa_nvpage nv = oa_board_sil_nvpage(board_);
+		(void)oa_app_use_nvpage(&app_, &nv);
+		const oa_input bumper = oa_board_sil_bumper(board_);
+		return oa_app_use_bumper(&app_, &bumper) == 0;
+	}
+
 	void set(const std::string &name, double value, const std::string &source)
 	{
 		const std::string key = source + ": overrides.fw." + name;
@@ -155,6 +189,7 @@ class app_firmware : public firmware
 		throw scenario_error(m.str());
 	}
 
+	oa_board_sil *board_ = nullptr;
 	oa_app_cfg cfg_{};
 	oa_app app_{};
 	uint32_t last_scans_ = 0;

@@ -34,6 +34,8 @@ struct fw_status {
 	bool poll_active = false; // confirming (majority poll), vehicle stopped
 	bool recovering = false;  // RECOVER
 	bool avoiding = false;	  // TURNAGV / ADVANCEAGV
+	std::string latch_cause;  // FAULT / HALTED: oa_app_cause_name() of why; empty otherwise
+	bool stop_verified = false; // latched and both drives read back stopped
 };
 
 class firmware
@@ -47,6 +49,12 @@ class firmware
 	virtual bool take_avoid(avoid_sample &out) = 0;
 	// The firmware's state, for its read-only accessors (oa/app.h: oa_app_get_state(), ...).
 	virtual const oa_app &app() const = 0;
+	// Injected power faults (sil/sim/faults.hpp): the unit starts again on the same board
+	// (oa_app_init over whatever its RAM holds, the flash page and the bumper as at the first
+	// start); clobber_ram overwrites the firmware's RAM (its struct oa_app) with seeded bytes
+	// first, as a brown-out leaves it.
+	virtual void restart() = 0;
+	virtual void clobber_ram(std::uint64_t seed) = 0;
 };
 
 // A firmware configuration: oa_app_cfg_set() names and values, applied in order to

@@ -3,6 +3,7 @@
 
 #include "world/world.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -28,8 +29,70 @@ std::string fmt(double v, int prec = 3)
 
 referee::referee(const scenario &sc, const world &w, double front_m, double host_range_m,
 		 observer *obs)
-    : sc_(sc), w_(w), front_m_(front_m), host_range_m_(host_range_m), obs_(obs)
+    : sc_(sc), w_(w), front_m_(front_m), host_range_m_(host_range_m), obs_(obs),
+      fault_start_us_(sc.faults.size(), -1)
 {
+	res_.has_faults = !sc.faults.empty();
+	for (const fault &f : sc.faults) {
+		res_.faults.push_back({});
+		res_.faults.back().kind = f.kind;
+	}
+}
+
+void referee::on_fault(std::int64_t t_us, std::size_t index, bool started)
+{
+	const fault &f = sc_.faults[index];
+	fault_record &r = res_.faults[index];
+	const double t_s = static_cast<double>(t_us) * 1e-6;
+	std::string detail = f.kind;
+	if (f.kind.rfind("encoder_", 0) == 0 || f.kind.rfind("hctl_", 0) == 0 ||
+	    f.kind == "wheel_blocked") {
+		detail += " (" + f.wheel + " wheel)";
+	}
+	if (started) {
+		fault_start_us_[index] = t_us;
+		r.start_s = t_s;
+		emit(t_us, "fault_start", detail + ", faults[" + std::to_string(index) + "]");
+	} else {
+		r.end_s = t_s;
+		emit(t_us, "fault_end", detail + ", faults[" + std::to_string(index) + "]");
+	}
+}
+
+// Per tick: the firmware's detection of each fault that has started (its FAULT latch), then
+// whether the drives stopped and stayed stopped.
+void referee::track_faults(std::int64_t t_us)
+{
+	const double t_s = static_cast<double>(t_us) * 1e-6;
+	const double wheel_m_s = std::max(std::fabs(w_.wheel_ground_speed_m_s(0)),
+					  std::fabs(w_.wheel_ground_speed_m_s(1)));
+	for (std::size_t i = 0; i < res_.faults.size(); ++i) {
+		fault_record &r = res_.faults[i];
+		if (fault_start_us_[i] < 0) {
+			continue;
+		}
+		if (!r.detected_at_s && st_.halted_fault) {
+			r.detected_at_s = t_s;
+			r.detection_s = static_cast<double>(t_us - fault_start_us_[i]) * 1e-6;
+			r.cause = st_.latch_cause;
+			emit(t_us, "fault_detected",
+			     r.kind + ": " + st_.latch_cause + " after " + fmt(*r.detection_s) +
+				 " s");
+		}
+		if (!r.detected_at_s) {
+			continue;
+		}
+		if (!r.stopped_s && wheel_m_s < 0.001) {
+			r.stopped_s = t_s;
+		} else if (r.stopped_s && !r.restarted && (wheel_m_s > 0.005 || !fw_holds_)) {
+			r.restarted = true;
+			emit(t_us, "fault_restart",
+			     r.kind + ": " +
+				 (fw_holds_ ? std::string("a wheel turns again")
+					    : std::string("the drives went back to the host")) +
+				 " without the operator sequence");
+		}
+	}
 }
 
 void referee::emit(std::int64_t t_us, const std::string &kind, const std::string &detail)
@@ -162,6 +225,9 @@ void referee::on_pose(std::int64_t t_us, const pose2d &p, bool trail_sample)
 
 bool referee::decide(std::int64_t t_us, const pose2d &p, bool host_following)
 {
+	if (res_.has_faults) {
+		track_faults(t_us);
+	}
 	if (w_.in_contact()) {
 		const contact_record &cr = w_.contacts().front();
 		outcome_ = run_outcome::collision;

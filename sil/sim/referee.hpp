@@ -18,6 +18,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace oa::sil
 {
@@ -48,6 +49,8 @@ class referee
 	// A host cycle's event (host_event::none: nothing changed); `pickup_y_m` the pick-up's
 	// true lateral coordinate.
 	void on_host(std::int64_t t_us, host_event ev, const pose2d &pose, double pickup_y_m);
+	// An injected fault (scenario faults[index]) started or ended.
+	void on_fault(std::int64_t t_us, std::size_t index, bool started);
 	// After the physics step (t_us already advanced): the vehicle's pose; the trail sample.
 	void on_pose(std::int64_t t_us, const pose2d &pose, bool trail_sample);
 	// Whether the run ends now: a collision or a confirmed halt (decided), the settle time
@@ -72,6 +75,7 @@ class referee
 	void add_marker(marker_kind k, std::int64_t t_us, double x, double y);
 	drive_phase phase_now() const;
 	bool obstacle_ahead(const pose2d &p) const;
+	void track_faults(std::int64_t t_us);
 
 	const scenario &sc_;
 	const world &w_;
@@ -91,6 +95,7 @@ class referee
 	run_outcome outcome_ = run_outcome::timeout;
 	bool decided_ = false;
 	std::array<bool, 2> prev_profile_{false, false};
+	std::vector<std::int64_t> fault_start_us_; // per scenario fault; -1 not started
 };
 
 } // namespace oa::sil

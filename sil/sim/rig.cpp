@@ -49,8 +49,44 @@ bool rig::frozen() const
 	return oa_board_sil_is_frozen(board_.get());
 }
 
+void rig::set_bumper(bool contact)
+{
+	oa_board_sil_set_bumper(board_.get(), contact);
+}
+
+void rig::power_off()
+{
+	powered_ = false;
+	mb_->reset_pia();
+}
+
+void rig::power_on(bool clobber_ram, std::uint64_t seed)
+{
+	if (clobber_ram) {
+		fw_->clobber_ram(seed);
+	}
+	// the 8255 leaves reset with the CPU; the firmware's init writes its mode word
+	mb_->reset_pia();
+	fw_->restart();
+	powered_ = true;
+}
+
+void rig::corrupt_nv(std::uint64_t seed)
+{
+	for (std::size_t i = 0; i < sizeof board_->nv; ++i) {
+		seed = seed * 6364136223846793005ULL + 1442695040888963407ULL;
+		if ((seed >> 60) == 0) { // about one byte in 16
+			board_->nv[i] ^= static_cast<std::uint8_t>(1u << ((seed >> 40) & 7u));
+		}
+	}
+	board_->nv[0] ^= 0x01; // at least one bit, whatever the draws
+}
+
 void rig::step_firmware(std::uint32_t now_us)
 {
+	if (!powered_) {
+		return;
+	}
 	oa_board_sil_tick(board_.get(), now_us);
 	fw_->step(now_us);
 }

@@ -54,6 +54,19 @@ class rig
 	bool serial_feed(std::uint8_t byte);
 	int serial_take();
 
+	// Injected faults (sil/sim/faults.hpp). The bumper's contact; the unit's power: off, the
+	// firmware is not stepped (step_firmware does nothing) and the 8255 is held in reset;
+	// on again, the firmware restarts on the same board (after clobber_ram() for a
+	// brown-out). corrupt_nv flips seeded bits of the flash page.
+	void set_bumper(bool contact);
+	void power_off();
+	void power_on(bool clobber_ram, std::uint64_t seed);
+	bool powered() const
+	{
+		return powered_;
+	}
+	void corrupt_nv(std::uint64_t seed);
+
 	hw::motor_board &motors()
 	{
 		return *mb_;
@@ -75,6 +88,7 @@ class rig
 	std::unique_ptr<hw::motor_board> mb_;
 	std::unique_ptr<oa_board_sil> board_; // 66 KB, mostly the frame store
 	std::unique_ptr<firmware> fw_;
+	bool powered_ = true;
 };
 
 } // namespace oa::sil

@@ -113,6 +113,30 @@ struct marker {
 	double y_m = 0.0;
 };
 
+// One injected fault (scenario "faults", in file order) as the run saw it: summary.json's
+// "faults" array, written only when the scenario has faults. Times in simulated seconds.
+//   start_s, end_s     when the injection began and ended (null: never began / still on at the
+//                      end of the run); an instant kind (encoder_jump, hctl_reset, a 0 s
+//                      power_reset) ends where it starts.
+//   detected_at_s      the first instant at or after start_s the firmware was latched in FAULT
+//                      (its accessors: oa_app_get_state(), oa_app_latch_cause()); null: never.
+//   detection_s        detected_at_s - start_s.
+//   cause              the latch cause as the firmware names it (oa_app_cause_name()).
+//   stopped_s          after the detection, when both wheels first turned slower than 1 mm/s.
+//   restarted          after stopped_s, a wheel turned faster than 5 mm/s or the drives went
+//                      back to the host before the end of the run (no operator sequence is
+//                      sent by a scenario, so either is a restart the unit must not make).
+struct fault_record {
+	std::string kind;
+	std::optional<double> start_s;
+	std::optional<double> end_s;
+	std::optional<double> detected_at_s;
+	std::optional<double> detection_s;
+	std::optional<std::string> cause;
+	std::optional<double> stopped_s;
+	bool restarted = false;
+};
+
 struct run_result {
 	// summary.json, in its key order
 	std::string scenario;
@@ -134,6 +158,8 @@ struct run_result {
 	double wall_time_s = 0.0;     // not deterministic
 	double realtime_factor = 0.0; // sim_time_s / wall_time_s; not deterministic
 	std::vector<run_event> events;
+	bool has_faults = false; // the scenario injects faults: summary.json gets "faults"
+	std::vector<fault_record> faults;
 
 	// for trajectory.png (not in summary.json)
 	std::vector<trail_sample> trail; // every 20 ms of simulated time, and the last instant

@@ -24,6 +24,7 @@
 #include "host/host.hpp"
 #include "render/render.hpp"
 #include "render/scenario_scene.hpp"
+#include "sim/faults.hpp"
 #include "sim/referee.hpp"
 #include "sim/rig.hpp"
 #include "world/noise.hpp"
@@ -142,7 +143,7 @@ class lock_step
 	      rig_(rig_motor_board_params(vp_), firmware_config_of(sc),
 		   opt.obs != nullptr ? tap_to_observer : nullptr, opt.obs),
 	      host_bus_(rig_.motors()), hp_(noisy_host(sc, vp_, nz)), host_(hp_),
-	      ref_(sc, *w_, 0.5 * vp_.length_m, hp_.range_m, opt.obs)
+	      ref_(sc, *w_, 0.5 * vp_.length_m, hp_.range_m, opt.obs), inj_(sc.faults, seed, rig_)
 	{
 		fr_.px.fill(0);
 	}
@@ -153,6 +154,11 @@ class lock_step
 		const auto end_us = static_cast<std::int64_t>(std::llround(sc_.duration_s * 1e6));
 		while (true) {
 			const pose2d pose = w_->pose();
+			if (!inj_.empty()) {
+				for (const auto &tr : inj_.begin_tick(t_us_)) {
+					ref_.on_fault(t_us_, tr.index, tr.started);
+				}
+			}
 			if (t_us_ % frame_us == 0) {
 				step_frame(pose);
 			}
@@ -232,10 +238,12 @@ class lock_step
 					 optic_.letterbox_row0 + optic_.letterbox_rows - 1);
 		}
 		ref_.on_light(t_us_, cam_.lit_columns(s, pose, !frozen), pose);
-		if (!frozen) {
-			rig_.offer_frame(fr_);
+		// what the digitiser gets: the camera's frame, or an injected fault's (or none)
+		const frame *fed = frozen ? nullptr : inj_.camera(fr_);
+		if (fed != nullptr) {
+			rig_.offer_frame(*fed);
 			if (opt_.obs != nullptr) {
-				opt_.obs->on_frame(t_us_, fr_);
+				opt_.obs->on_frame(t_us_, *fed);
 			}
 		}
 	}
@@ -255,6 +263,13 @@ class lock_step
 				serial_pos_ = 0;
 			}
 		}
+		if (!inj_.empty()) {
+			fault_bytes_.clear();
+			inj_.serial(fault_bytes_);
+			for (const std::uint8_t b : fault_bytes_) {
+				(void)rig_.serial_feed(b); // a full queue drops it (an overrun)
+			}
+		}
 		if (opt_.serial_live != nullptr) {
 			const int c = opt_.serial_live->receive();
 			if (c >= 0) {
@@ -265,9 +280,18 @@ class lock_step
 
 	void step_firmware()
 	{
+		if (!rig_.powered()) {
+			return; // an injected power fault: the unit is off
+		}
 		rig_.step_firmware(static_cast<std::uint32_t>(t_us_));
 		firmware &fw = rig_.fw();
-		ref_.on_firmware(fw.status());
+		{
+			fw_status st = fw.status();
+			if (!inj_.empty()) {
+				inj_.on_phase(t_us_, st.phase);
+			}
+			ref_.on_firmware(std::move(st));
+		}
 		for (int c; (c = rig_.serial_take()) >= 0;) {
 			if (opt_.serial_live != nullptr) {
 				opt_.serial_live->send(static_cast<std::uint8_t>(c));
@@ -394,6 +418,8 @@ class lock_step
 	const host_params hp_;
 	host_follower host_;
 	referee ref_;
+	fault_injector inj_;
+	std::vector<std::uint8_t> fault_bytes_;
 	frame fr_;
 	std::int64_t t_us_ = 0;
 	size_t serial_next_ = 0, serial_pos_ = 0;

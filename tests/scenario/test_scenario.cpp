@@ -246,15 +246,57 @@ TEST(Scenario, DuplicateKeyIsAnErrorNamingItsPath)
 		  "t.json: duplicate key 'name' at top level");
 }
 
-TEST(Scenario, FaultKindsAreRejectedAsNotSupportedYet)
+TEST(Scenario, UnknownFaultKindIsRejectedNamingTheKinds)
 {
 	const auto e = error_of(R"({"name": "a", "faults": [{"t_s": 12, "kind": "camera_freeze",
 		"duration_s": 2.0}]})");
-	EXPECT_EQ(
-	    e.rfind("t.json: faults[0].kind: fault kind 'camera_freeze' is not supported yet", 0),
-	    0u)
+	EXPECT_EQ(e.rfind("t.json: faults[0].kind: must be one of camera_off, camera_stuck,", 0),
+		  0u)
 	    << e;
+	EXPECT_NE(e.find("got 'camera_freeze'"), std::string::npos) << e;
 	EXPECT_EQ(error_of(R"({"name": "a", "faults": []})"), "");
+}
+
+TEST(Scenario, FaultEntriesTakeTheirKindsParametersAndDefaults)
+{
+	const scenario sc = parse_scenario_text(R"({"name": "a", "faults": [
+		{"kind": "camera_slow", "t_s": 1, "duration_s": 2},
+		{"kind": "camera_dark", "t_s": 1, "duration_s": 2, "gain": 0.25},
+		{"kind": "camera_saturated", "t_s": 1, "duration_s": 2},
+		{"kind": "encoder_jump", "t_s": 3.5, "wheel": "right", "counts": -100,
+		 "after_phase": "recover"},
+		{"kind": "brown_out", "t_s": 4, "duration_s": 0.1, "corrupt_nv": true}]})",
+						"t.json");
+	ASSERT_EQ(sc.faults.size(), 5u);
+	const auto &defs = oa::sil::scenario_schema()["$defs"];
+	EXPECT_EQ(sc.faults[0].kind, "camera_slow");
+	EXPECT_EQ(sc.faults[0].factor,
+		  defs["fault_camera_slow"]["properties"]["factor"]["default"].get<int>());
+	EXPECT_DOUBLE_EQ(sc.faults[1].gain, 0.25);
+	EXPECT_DOUBLE_EQ(sc.faults[2].gain,
+			 defs["fault_camera_saturated"]["properties"]["gain"]["default"].get<double>());
+	EXPECT_EQ(sc.faults[3].wheel, "right");
+	EXPECT_EQ(sc.faults[3].counts, -100);
+	EXPECT_EQ(sc.faults[3].after_phase, "recover");
+	EXPECT_DOUBLE_EQ(sc.faults[3].t_s, 3.5);
+	EXPECT_DOUBLE_EQ(sc.faults[3].duration_s, 0.0);
+	EXPECT_TRUE(sc.faults[4].corrupt_nv);
+	EXPECT_EQ(oa::sil::fault_kinds().size(), 19u);
+}
+
+TEST(Scenario, BadFaultEntriesAreNamedWithTheirPath)
+{
+	EXPECT_EQ(error_of(R"({"name": "a", "faults": [{"kind": "bumper", "t_s": 1,
+		"duration_s": 1}, {"kind": "wheel_blocked", "t_s": -1, "duration_s": 1}]})"),
+		  "t.json: faults[1].t_s: must be >= 0, got -1");
+	EXPECT_EQ(error_of(R"({"name": "a", "faults": [{"kind": "serial_garbage", "t_s": 1,
+		"duration_s": 1, "rate_bytes_s": 0}]})"),
+		  "t.json: faults[0].rate_bytes_s: must be > 0, got 0");
+	EXPECT_EQ(error_of(R"({"name": "a", "faults": [{"kind": "bumper", "t_s": 1}]})"),
+		  "t.json: faults[0].duration_s: must be > 0 for a bumper fault, got 0");
+	EXPECT_EQ(error_of(R"({"name": "a", "faults": [{"kind": "encoder_noisy", "t_s": 1,
+		"duration_s": 1, "amplitude_counts": 1.5}]})"),
+		  "t.json: faults[0].amplitude_counts: must be an integer, got a number 1.5");
 }
 
 TEST(Scenario, UnreadableFileIsNamed)
