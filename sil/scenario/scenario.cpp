@@ -449,9 +449,8 @@ scenario parse_scenario(const nlohmann::ordered_json &doc, const std::string &so
 			static const char *const instant[] = {"encoder_jump", "hctl_reset",
 							      "serial_burst", "power_reset",
 							      "brown_out"};
-			const bool is_instant =
-			    std::find(std::begin(instant), std::end(instant), f.kind) !=
-			    std::end(instant);
+			const bool is_instant = std::find(std::begin(instant), std::end(instant),
+							  f.kind) != std::end(instant);
 			if (!is_instant && !(f.duration_s > 0.0)) {
 				fail(source_name,
 				     json_path_key(json_path_index("faults", i), "duration_s") +

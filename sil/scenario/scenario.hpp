@@ -86,17 +86,17 @@ struct fault {
 	std::string kind; // camera_off, camera_stuck, ..., brown_out (schema.json $defs fault_*)
 	double t_s = 0.0; // from the start of the run, or from the first entry into after_phase
 	double duration_s = 0.0;
-	std::string after_phase; // empty: t_s from the start; else "turn", "margin", "advance",
-				 // "recover" (the firmware's avoidance phase names)
-	std::string wheel = "left";    // encoder_*, hctl_*, wheel_blocked: "left" or "right"
-	int factor = 4;		       // camera_slow: frame period x factor
-	double gain = 0.0;	       // camera_dark (default 0.05), camera_saturated (8)
-	std::int32_t counts = 4096;    // encoder_jump: the step, counts
-	int amplitude_counts = 50;     // encoder_noisy: +/- offset, counts
-	int xor_mask = 0x10;	       // hctl_readback: bits flipped in each byte read
-	double rate_bytes_s = 100.0;   // serial_garbage: mean bytes per second
-	int bytes = 64;		       // serial_burst: bytes
-	bool corrupt_nv = false;       // brown_out: the flash page is corrupted too
+	std::string after_phase;     // empty: t_s from the start; else "turn", "margin", "advance",
+				     // "recover" (the firmware's avoidance phase names)
+	std::string wheel = "left";  // encoder_*, hctl_*, wheel_blocked: "left" or "right"
+	int factor = 4;		     // camera_slow: frame period x factor
+	double gain = 0.0;	     // camera_dark (default 0.05), camera_saturated (8)
+	std::int32_t counts = 4096;  // encoder_jump: the step, counts
+	int amplitude_counts = 50;   // encoder_noisy: +/- offset, counts
+	int xor_mask = 0x10;	     // hctl_readback: bits flipped in each byte read
+	double rate_bytes_s = 100.0; // serial_garbage: mean bytes per second
+	int bytes = 64;		     // serial_burst: bytes
+	bool corrupt_nv = false;     // brown_out: the flash page is corrupted too
 };
 
 // The kinds a scenario may name, in schema order.

@@ -104,7 +104,8 @@ void fault_injector::start(std::size_t i, std::int64_t t_us)
 	entry &e = st_[i];
 	e.active = true;
 	e.start_us = t_us;
-	e.end_us = instant(f.kind) ? t_us : t_us + std::max<std::int64_t>(to_us(f.duration_s), tick_us);
+	e.end_us =
+	    instant(f.kind) ? t_us : t_us + std::max<std::int64_t>(to_us(f.duration_s), tick_us);
 	auto &mb = rig_.motors();
 	if (f.kind == "camera_stuck") {
 		// the digitiser keeps the last frame it captured (a black one if none yet)
@@ -239,7 +240,8 @@ void fault_injector::serial(std::vector<std::uint8_t> &out)
 		}
 		const fault &f = faults_[i];
 		if (f.kind == "serial_garbage") {
-			// a byte in this character time (1 ms, about 9600 baud) with p = rate x 1 ms
+			// a byte in this character time (1 ms, about 9600 baud) with p = rate x 1
+			// ms
 			const std::uint64_t r = rng_[i].next();
 			if (static_cast<double>(r >> 11) * 0x1.0p-53 < f.rate_bytes_s * 1e-3) {
 				out.push_back(static_cast<std::uint8_t>(rng_[i].next() >> 56));

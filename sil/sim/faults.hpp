@@ -57,9 +57,9 @@ class fault_injector
 		std::int64_t end_us = -1;
 		bool active = false;
 		bool done = false;
-		unsigned chip = 0;	 // the wheel's HCTL-1100 / motor
+		unsigned chip = 0;	  // the wheel's HCTL-1100 / motor
 		std::uint64_t frames = 0; // frame instants since the start (camera_slow)
-		int burst_left = 0;	 // serial_burst
+		int burst_left = 0;	  // serial_burst
 	};
 
 	void start(std::size_t i, std::int64_t t_us);

@@ -31,10 +31,10 @@ struct fw_status {
 	std::string fail_reason;	 // why it halted, for the event detail
 	int turnslog_steps = 0;
 	int deviation_u = 0;
-	bool poll_active = false; // confirming (majority poll), vehicle stopped
-	bool recovering = false;  // RECOVER
-	bool avoiding = false;	  // TURNAGV / ADVANCEAGV
-	std::string latch_cause;  // FAULT / HALTED: oa_app_cause_name() of why; empty otherwise
+	bool poll_active = false;   // confirming (majority poll), vehicle stopped
+	bool recovering = false;    // RECOVER
+	bool avoiding = false;	    // TURNAGV / ADVANCEAGV
+	std::string latch_cause;    // FAULT / HALTED: oa_app_cause_name() of why; empty otherwise
 	bool stop_verified = false; // latched and both drives read back stopped
 };
 

@@ -1,0 +1,246 @@
+#!/usr/bin/env python3
+"""The fault matrix of issue 14: every fault kind of the scenario format injected at three
+phases of an avoidance (host following, turning, returning) into one short scenario, each run
+by `oa-sil run` and its summary.json checked:
+
+  latch   the unit must latch FAULT within the kind's bound (detection_s <= bound), with no
+          collision, both drives stopped and not restarted (no wheel turning again, the drives
+          not handed to the host) until the end of the run (no operator sequence is sent), and
+          the fault's start and its detection in the summary's events (OA_EVENT carries the same);
+  ignore  noise the unit must shrug off (serial line): no latch caused, no collision, the
+          drives not handed back by the noise;
+  host    the fault is on the host's side of the HOST/8031 mux while the host drives (the unit
+          has no access to the chips then): reported, not checked;
+  resume  a power loss while the host drives: the unit must come back scanning, not latched
+          (nothing was in progress), and no collision.
+
+A case the firmware does not meet yet is a known failure, listed in KNOWN with its reason: it
+is printed as such and does not fail the run; any other failing case does (exit 1). A known
+failure that passes is printed as "passes (listed as known)" so that the list gets updated.
+
+  tools/fault_matrix.py --oa-sil build/release/sil/app/oa-sil --out /tmp/fm [--camera
+      geometric|rendered] [--phase following|turning|returning]... [--kind KIND]...
+      [--jobs N] [--markdown]
+
+--markdown prints the table pasted into tests/README.md.
+"""
+import argparse
+import concurrent.futures
+import json
+import os
+import subprocess
+import sys
+
+# The scenario: a box on the wire 4 m ahead, the host at 0.2 m/s; the unit takes the drives at
+# about 9.8 s, turns from 9.9 s and is in RECOVER from about 36 s (geometric camera).
+BASE = {
+    "seed": 1,
+    "duration_s": 45,
+    "host": {"speed_m_s": 0.2},
+    "obstacles": [{"shape": "box", "x_m": 4.0, "y_m": 0.0, "length_m": 0.3, "width_m": 0.4,
+                   "height_m": 0.5, "material": "cardboard"}],
+}
+
+# Phase -> where the fault starts: t_s from the start of the run, or from the firmware's first
+# entry into an avoidance phase.
+PHASES = {
+    "following": {"t_s": 5.0},
+    "turning": {"t_s": 0.3, "after_phase": "turn"},
+    "returning": {"t_s": 0.3, "after_phase": "recover"},
+}
+
+# kind -> (parameters, detection bound in s from the fault's start, why that bound). The
+# bound is when the fault first becomes detectable plus 100 ms (issue 14).
+KINDS = {
+    "camera_off": ({"duration_s": 3.0}, 0.15, "the first missing frame (25 ms) + 100 ms"),
+    "camera_stuck": ({"duration_s": 3.0}, 0.15, "the first repeated frame (25 ms) + 100 ms"),
+    "camera_garbage": ({"duration_s": 3.0}, 0.15, "the first noise frame (25 ms) + 100 ms"),
+    "camera_slow": ({"duration_s": 3.0, "factor": 4}, 0.15,
+                    "the first missing frame (25 ms) + 100 ms"),
+    "camera_dark": ({"duration_s": 3.0}, 0.15, "the first dark frame (25 ms) + 100 ms"),
+    "camera_saturated": ({"duration_s": 3.0}, 0.15,
+                         "the first saturated frame (25 ms) + 100 ms"),
+    "encoder_stop": ({"duration_s": 3.0}, 0.2,
+                     "the count lags a running move by the move tolerance (about 0.1 s) + 100 ms"),
+    "encoder_jump": ({"counts": 4096}, 0.1, "the next position read + 100 ms"),
+    "encoder_noisy": ({"duration_s": 3.0, "amplitude_counts": 50}, 0.1,
+                      "the next position read + 100 ms"),
+    "hctl_no_ack": ({"duration_s": 3.0}, 0.1, "the next bus write read back + 100 ms"),
+    "hctl_readback": ({"duration_s": 3.0}, 0.1, "the next bus write read back + 100 ms"),
+    "hctl_reset": ({}, 0.1, "the next status / position read + 100 ms"),
+    "wheel_blocked": ({"duration_s": 3.0}, 0.2,
+                      "the count lags a running move by the move tolerance (about 0.1 s) + 100 ms"),
+    "serial_garbage": ({"duration_s": 3.0, "rate_bytes_s": 200}, None, "noise: must not act"),
+    "serial_burst": ({"bytes": 256}, None, "noise: must not act"),
+    "serial_break": ({"duration_s": 1.0}, None, "noise: must not act"),
+    "bumper": ({"duration_s": 1.0}, 0.002, "one firmware step (1 ms) + 1 ms"),
+    "power_reset": ({"duration_s": 0.1}, 0.11, "power back after 0.1 s: the first step"),
+    "brown_out": ({"duration_s": 0.1}, 0.11, "power back after 0.1 s: the first step"),
+}
+
+HOST_SIDE = {"encoder_stop", "encoder_jump", "encoder_noisy", "hctl_no_ack", "hctl_readback",
+             "hctl_reset", "wheel_blocked"}
+
+# (kind, phase) -> why the firmware does not meet the case yet. Phase "*": every phase.
+_CAMERA = ("the firmware has only its 1 s frame timeout: no frame counter or content check "
+           "(stale, frozen, implausible frames) yet")
+_MOTION = ("the firmware has no encoder stall / jump check and no HCTL-1100 read-back of "
+           "positions yet: a move that cannot end is caught by the 10 s move timeout only")
+KNOWN = {
+    ("camera_off", "*"): _CAMERA,
+    ("camera_stuck", "*"): _CAMERA,
+    ("camera_garbage", "*"): _CAMERA,
+    ("camera_slow", "*"): _CAMERA,
+    ("camera_dark", "*"): _CAMERA,
+    ("camera_saturated", "*"): _CAMERA,
+    ("encoder_stop", "*"): _MOTION,
+    ("encoder_jump", "*"): _MOTION,
+    ("encoder_noisy", "*"): _MOTION,
+    ("hctl_no_ack", "*"): _MOTION,
+    ("hctl_readback", "*"): _MOTION,
+    ("hctl_reset", "*"): _MOTION,
+    ("wheel_blocked", "*"): _MOTION,
+}
+
+
+def expectation(kind, phase):
+    if kind.startswith("serial_"):
+        return "ignore"
+    if phase == "following" and kind in HOST_SIDE:
+        return "host"
+    if phase == "following" and kind in ("power_reset", "brown_out"):
+        return "resume"
+    return "latch"
+
+
+def known(kind, phase):
+    return KNOWN.get((kind, phase)) or KNOWN.get((kind, "*"))
+
+
+def scenario(kind, phase, camera):
+    params, _, _ = KINDS[kind]
+    sc = json.loads(json.dumps(BASE))
+    sc["name"] = f"fault_{kind}_{phase}_{camera}"
+    sc["camera"] = camera
+    f = {"kind": kind}
+    f.update(PHASES[phase])
+    f.update(params)
+    sc["faults"] = [f]
+    return sc
+
+
+def run_case(oa_sil, out, kind, phase, camera):
+    sc = scenario(kind, phase, camera)
+    d = os.path.join(out, sc["name"])
+    os.makedirs(d, exist_ok=True)
+    path = os.path.join(d, "scenario.json")
+    with open(path, "w") as fh:
+        json.dump(sc, fh, indent=1)
+    r = subprocess.run([oa_sil, "run", path, "--out", d], capture_output=True, text=True)
+    if r.returncode not in (0, 1):
+        return kind, phase, None, f"oa-sil run exit {r.returncode}: {r.stderr.strip()}"
+    with open(os.path.join(d, "summary.json")) as fh:
+        return kind, phase, json.load(fh), None
+
+
+def judge(kind, phase, s):
+    """Returns (ok, detection text, outcome text)."""
+    exp = expectation(kind, phase)
+    f = s["faults"][0]
+    kinds = [e["kind"] for e in s["events"]]
+    det = f["detection_s"]
+    dtext = "-" if det is None else f"{det * 1000:.0f} ms"
+    problems = []
+    if f["start_s"] is None:
+        return False, dtext, "the fault never started (phase not reached)"
+    if "fault_start" not in kinds:
+        problems.append("no fault_start event")
+    if s["collision"]:
+        problems.append("collision")
+    if exp == "latch":
+        _, bound, _ = KINDS[kind]
+        if det is None:
+            problems.append("not detected")
+        else:
+            if det > bound + 1e-9:
+                problems.append(f"detected after {det:.3f} s > {bound} s")
+            if "fault_detected" not in kinds:
+                problems.append("no fault_detected event")
+            if f["stopped_s"] is None:
+                problems.append("drives never stopped")
+            if f["restarted"]:
+                problems.append("restarted without the operator sequence")
+    elif exp == "ignore":
+        if det is not None:
+            problems.append(f"latched ({f['cause']}) on line noise")
+        if "drives_given" in kinds and phase != "following" and s["outcome"] != "rejoined":
+            problems.append("drives handed back by the noise")
+    elif exp == "resume":
+        if det is not None:
+            problems.append(f"latched ({f['cause']}) with nothing in progress")
+    outcome = s["outcome"]
+    if exp == "host":
+        return True, dtext, f"{outcome} (host's drive: not checked)"
+    if problems:
+        return False, dtext, "; ".join(problems)
+    if exp == "latch":
+        return True, dtext, f"latched {f['cause']}, stopped, not restarted"
+    if exp == "ignore":
+        return True, dtext, f"ignored ({outcome})"
+    return True, dtext, f"resumed, not latched ({outcome})"
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--oa-sil", required=True)
+    ap.add_argument("--out", required=True)
+    ap.add_argument("--camera", default="geometric", choices=["geometric", "rendered"])
+    ap.add_argument("--phase", action="append", choices=list(PHASES))
+    ap.add_argument("--kind", action="append", choices=list(KINDS))
+    ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--markdown", action="store_true")
+    a = ap.parse_args()
+    phases = a.phase or list(PHASES)
+    kinds = a.kind or list(KINDS)
+    cases = [(k, p) for k in kinds for p in phases]
+    results = {}
+    with concurrent.futures.ThreadPoolExecutor(max_workers=max(1, a.jobs)) as ex:
+        for kind, phase, s, err in ex.map(lambda c: run_case(a.oa_sil, a.out, c[0], c[1],
+                                                            a.camera), cases):
+            results[(kind, phase)] = (s, err)
+    failed = 0
+    cells = {}
+    for kind, phase in cases:
+        s, err = results[(kind, phase)]
+        if err:
+            ok, dtext, otext = False, "-", err
+        else:
+            ok, dtext, otext = judge(kind, phase, s)
+        k = known(kind, phase)
+        if not ok and k:
+            otext = f"KNOWN FAILURE ({k}): {otext}"
+        elif not ok:
+            otext = f"FAIL: {otext}"
+            failed += 1
+        elif k:
+            otext = f"passes (listed as known: {k}): {otext}"
+        cells[(kind, phase)] = (dtext, otext)
+    if a.markdown:
+        print(f"| kind ({a.camera} camera) | bound | " +
+              " | ".join(phases) + " |")
+        print("|---|---|" + "---|" * len(phases))
+        for kind in kinds:
+            _, bound, _ = KINDS[kind]
+            b = "-" if bound is None else f"{bound * 1000:.0f} ms"
+            row = [f"{cells[(kind, p)][0]}: {cells[(kind, p)][1]}" for p in phases]
+            print(f"| `{kind}` | {b} | " + " | ".join(row) + " |")
+    else:
+        for kind, phase in cases:
+            dtext, otext = cells[(kind, phase)]
+            print(f"{kind:18s} {phase:10s} {dtext:>8s}  {otext}")
+    print(f"{len(cases)} cases, {failed} failed", file=sys.stderr)
+    return 1 if failed else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
