@@ -31,22 +31,24 @@ import os
 import subprocess
 import sys
 
-# The scenario: a box on the wire 4 m ahead, the host at 0.2 m/s; the unit takes the drives at
-# about 9.8 s, turns from 9.9 s and is in RECOVER from about 36 s (geometric camera).
+# The scenario: a box on the wire 2.6 m ahead, the host at 0.2 m/s; the unit takes the drives
+# at about 2.8 s, turns from 2.9 s and is in RECOVER from about 29.3 s (geometric camera; the
+# firmware's default configuration; without faults it rejoins the wire).
 BASE = {
     "seed": 1,
-    "duration_s": 45,
     "host": {"speed_m_s": 0.2},
-    "obstacles": [{"shape": "box", "x_m": 4.0, "y_m": 0.0, "length_m": 0.3, "width_m": 0.4,
+    "obstacles": [{"shape": "box", "x_m": 2.6, "y_m": 0.0, "length_m": 0.3, "width_m": 0.4,
                    "height_m": 0.5, "material": "cardboard"}],
 }
 
-# Phase -> where the fault starts: t_s from the start of the run, or from the firmware's first
-# entry into an avoidance phase.
+# Phase -> where the fault starts (t_s from the start of the run, or from the firmware's first
+# entry into an avoidance phase) and where the run ends (duration_s): about 6 s after the
+# fault's start, so a detection later than that shows as "not detected". A detected fault ends
+# the run 2 s after the latch (the referee's halt confirmation).
 PHASES = {
-    "following": {"t_s": 5.0},
-    "turning": {"t_s": 0.3, "after_phase": "turn"},
-    "returning": {"t_s": 0.3, "after_phase": "recover"},
+    "following": {"t_s": 1.0, "duration_s": 7.0},
+    "turning": {"t_s": 0.3, "after_phase": "turn", "duration_s": 9.5},
+    "returning": {"t_s": 0.3, "after_phase": "recover", "duration_s": 36.0},
 }
 
 # kind -> (parameters, detection bound in s from the fault's start, why that bound). The
@@ -122,8 +124,10 @@ def scenario(kind, phase, camera):
     sc = json.loads(json.dumps(BASE))
     sc["name"] = f"fault_{kind}_{phase}_{camera}"
     sc["camera"] = camera
+    ph = dict(PHASES[phase])
+    sc["duration_s"] = ph.pop("duration_s")
     f = {"kind": kind}
-    f.update(PHASES[phase])
+    f.update(ph)
     f.update(params)
     sc["faults"] = [f]
     return sc
@@ -160,7 +164,7 @@ def judge(kind, phase, s):
     if exp == "latch":
         _, bound, _ = KINDS[kind]
         if det is None:
-            problems.append("not detected")
+            problems.append(f"not detected ({s['outcome']})")
         else:
             if det > bound + 1e-9:
                 problems.append(f"detected after {det:.3f} s > {bound} s")
@@ -186,8 +190,8 @@ def judge(kind, phase, s):
     if exp == "latch":
         return True, dtext, f"latched {f['cause']}, stopped, not restarted"
     if exp == "ignore":
-        return True, dtext, f"ignored ({outcome})"
-    return True, dtext, f"resumed, not latched ({outcome})"
+        return True, dtext, "ignored: no latch"
+    return True, dtext, "resumed scanning, not latched"
 
 
 def main():
@@ -198,10 +202,14 @@ def main():
     ap.add_argument("--phase", action="append", choices=list(PHASES))
     ap.add_argument("--kind", action="append", choices=list(KINDS))
     ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--camera-kinds", action="store_true",
+                    help="only the kinds a camera change matters to (camera_*, bumper, power_*)")
     ap.add_argument("--markdown", action="store_true")
     a = ap.parse_args()
     phases = a.phase or list(PHASES)
     kinds = a.kind or list(KINDS)
+    if a.camera_kinds:
+        kinds = [k for k in kinds if k.startswith("camera_") or k in ("bumper", "power_reset")]
     cases = [(k, p) for k in kinds for p in phases]
     results = {}
     with concurrent.futures.ThreadPoolExecutor(max_workers=max(1, a.jobs)) as ex:
@@ -216,7 +224,7 @@ def main():
             ok, dtext, otext = False, "-", err
         else:
             ok, dtext, otext = judge(kind, phase, s)
-        k = known(kind, phase)
+        k = known(kind, phase) if expectation(kind, phase) != "host" else None
         if not ok and k:
             otext = f"KNOWN FAILURE ({k}): {otext}"
         elif not ok:

@@ -2,7 +2,7 @@
 # sil/README.md says (GoogleTest over the lock-step loop's observer), and every fault kind at
 # three phases of an avoidance is detected within its bound, without a collision, stopped and
 # not restarted (tools/fault_matrix.py; the table in tests/README.md). Geometric camera for
-# every case, the rendered camera for the turning phase.
+# every case, the rendered camera for the camera kinds, the bumper and a reset while turning.
 oa_add_gtest(sil_fault_injection_test SOURCES test_fault_injection.cpp
 	     LIBS sil_sim oa_sil_report LABELS faults sil)
 if(NOT TARGET oa-sil)
@@ -20,5 +20,5 @@ endforeach()
 add_test(NAME faults_matrix_rendered_turning
 	 COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/fault_matrix.py
 		 --oa-sil $<TARGET_FILE:oa-sil> --out ${out}/rendered --camera rendered
-		 --phase turning --jobs 1)
+		 --camera-kinds --phase turning --jobs 1)
 set_tests_properties(faults_matrix_rendered_turning PROPERTIES LABELS faults TIMEOUT 900)
