@@ -51,57 +51,78 @@ PHASES = {
     "returning": {"t_s": 0.3, "after_phase": "recover", "duration_s": 36.0},
 }
 
-# kind -> (parameters, detection bound in s from the fault's start, why that bound). The
-# bound is when the fault first becomes detectable plus 100 ms (issue 14).
+# Detection bounds, s from the fault's start: when the fault first becomes detectable, plus
+# 100 ms (issue 14). While the host drives the firmware scans every frame (25 ms). While it
+# manoeuvres it reads a frame only between moves (the listing's settling frame and poll after
+# each TURN or ADVANCE), so a camera fault becomes detectable only after the move running at
+# its start: the longest move, an ADVANCE of 800h counts at the listing's profile, takes 2304
+# chip samples (0.61 s), then the settling and the poll frame (50 ms). The implausible-frame
+# check wants two bad scans in a row (oa_detect_cfg implausible_frames 2): two moves then.
+_CAM_ONE = {"following": 0.15, "turning": 0.76, "returning": 0.76}
+_CAM_TWO = {"following": 0.15, "turning": 1.42, "returning": 1.42}
+_CAM_ONE_WHY = ("a frame late (25 ms) + 100 ms while following; while manoeuvring after the "
+                "move running (up to 0.61 s) and its settling and poll frames (50 ms)")
+_CAM_TWO_WHY = ("two bad scans in a row: 2 frames + 100 ms while following; while manoeuvring "
+                "two moves with their frames (2 x 0.66 s) + 100 ms")
+_BUS = 0.101
+_BUS_WHY = "read at the next firmware step (1 ms) + 100 ms"
+_STALL = 0.201
+_STALL_WHY = ("the count unchanged for the stall time (100 ms, oa_detect_cfg stall_us) "
+              "from the next step + 100 ms")
+
+# kind -> (parameters, detection bound (s, or per phase), why that bound).
 KINDS = {
-    "camera_off": ({"duration_s": 3.0}, 0.15, "the first missing frame (25 ms) + 100 ms"),
-    "camera_stuck": ({"duration_s": 3.0}, 0.15, "the first repeated frame (25 ms) + 100 ms"),
-    "camera_garbage": ({"duration_s": 3.0}, 0.15, "the first noise frame (25 ms) + 100 ms"),
-    "camera_slow": ({"duration_s": 3.0, "factor": 4}, 0.15,
-                    "the first missing frame (25 ms) + 100 ms"),
-    "camera_dark": ({"duration_s": 3.0}, 0.15, "the first dark frame (25 ms) + 100 ms"),
-    "camera_saturated": ({"duration_s": 3.0}, 0.15,
-                         "the first saturated frame (25 ms) + 100 ms"),
-    "encoder_stop": ({"duration_s": 3.0}, 0.2,
-                     "the count lags a running move by the move tolerance (about 0.1 s) + 100 ms"),
-    "encoder_jump": ({"counts": 4096}, 0.1, "the next position read + 100 ms"),
-    "encoder_noisy": ({"duration_s": 3.0, "amplitude_counts": 50}, 0.1,
-                      "the next position read + 100 ms"),
-    "hctl_no_ack": ({"duration_s": 3.0}, 0.1, "the next bus write read back + 100 ms"),
-    "hctl_readback": ({"duration_s": 3.0}, 0.1, "the next bus write read back + 100 ms"),
-    "hctl_reset": ({}, 0.1, "the next status / position read + 100 ms"),
-    "wheel_blocked": ({"duration_s": 3.0}, 0.2,
-                      "the count lags a running move by the move tolerance (about 0.1 s) + 100 ms"),
+    "camera_off": ({"duration_s": 3.0}, _CAM_ONE, _CAM_ONE_WHY),
+    "camera_stuck": ({"duration_s": 3.0}, _CAM_ONE, _CAM_ONE_WHY),
+    "camera_garbage": ({"duration_s": 3.0}, _CAM_TWO, _CAM_TWO_WHY),
+    "camera_slow": ({"duration_s": 3.0, "factor": 4}, _CAM_ONE, _CAM_ONE_WHY),
+    "camera_dark": ({"duration_s": 3.0}, _CAM_TWO, _CAM_TWO_WHY),
+    "camera_saturated": ({"duration_s": 3.0}, _CAM_TWO, _CAM_TWO_WHY),
+    "encoder_stop": ({"duration_s": 3.0}, _STALL, _STALL_WHY),
+    "encoder_jump": ({"counts": 4096}, _BUS, _BUS_WHY),
+    "encoder_noisy": ({"duration_s": 3.0, "amplitude_counts": 50}, _BUS, _BUS_WHY),
+    "hctl_no_ack": ({"duration_s": 3.0}, _STALL, _STALL_WHY + " (the reads float to FFh)"),
+    "hctl_readback": ({"duration_s": 3.0}, _BUS, _BUS_WHY),
+    "hctl_reset": ({}, _STALL, _STALL_WHY + " (the chip idles, its wheel stops)"),
+    "wheel_blocked": ({"duration_s": 3.0}, _STALL, _STALL_WHY),
     "serial_garbage": ({"duration_s": 3.0, "rate_bytes_s": 200}, None, "noise: must not act"),
     "serial_burst": ({"bytes": 256}, None, "noise: must not act"),
     "serial_break": ({"duration_s": 1.0}, None, "noise: must not act"),
     "bumper": ({"duration_s": 1.0}, 0.002, "one firmware step (1 ms) + 1 ms"),
-    "power_reset": ({"duration_s": 0.1}, 0.11, "power back after 0.1 s: the first step"),
-    "brown_out": ({"duration_s": 0.1}, 0.11, "power back after 0.1 s: the first step"),
+    "power_reset": ({"duration_s": 0.1}, 0.11, "power back after 0.1 s: its first step"),
+    "brown_out": ({"duration_s": 0.1}, 0.11, "power back after 0.1 s: its first step"),
 }
+
+
+def bound_of(kind, phase):
+    b = KINDS[kind][1]
+    return b.get(phase) if isinstance(b, dict) else b
+
 
 HOST_SIDE = {"encoder_stop", "encoder_jump", "encoder_noisy", "hctl_no_ack", "hctl_readback",
              "hctl_reset", "wheel_blocked"}
 
 # (kind, phase) -> why the firmware does not meet the case yet. Phase "*": every phase.
-_CAMERA = ("the firmware has only its 1 s frame timeout: no frame counter or content check "
-           "(stale, frozen, implausible frames) yet")
-_MOTION = ("the firmware has no encoder stall / jump check and no HCTL-1100 read-back of "
-           "positions yet: a move that cannot end is caught by the 10 s move timeout only")
+_STILL = ("a frozen frame is told from a still scene only when the frame has structure (a "
+          "code in view, or a turn between the frames): the bare floor ahead gives the same "
+          "frame stuck or not")
+_SLOW = ("a frame every 100 ms (factor 4) stays inside the firmware's 100 ms frame timeout "
+         "and nothing checks the frame rate: the unit works on at a quarter of the rate")
+_SAT = ("not flagged by the firmware's saturated-frame check (darkest letterbox column >= "
+        "248): the vision still finds the codes in the 252..255 band and avoids")
+_NOISY = ("detected (encoder jump), but the stop holds velocity 0 in the chips' closed loop: "
+          "the noisy count then drives the wheel again (the stop does not idle the chips)")
+_NOACK = ("detected (encoder stall), but the stop never reaches a chip that does not "
+          "acknowledge: its wheel runs and settles on its last command")
 KNOWN = {
-    ("camera_off", "*"): _CAMERA,
-    ("camera_stuck", "*"): _CAMERA,
-    ("camera_garbage", "*"): _CAMERA,
-    ("camera_slow", "*"): _CAMERA,
-    ("camera_dark", "*"): _CAMERA,
-    ("camera_saturated", "*"): _CAMERA,
-    ("encoder_stop", "*"): _MOTION,
-    ("encoder_jump", "*"): _MOTION,
-    ("encoder_noisy", "*"): _MOTION,
-    ("hctl_no_ack", "*"): _MOTION,
-    ("hctl_readback", "*"): _MOTION,
-    ("hctl_reset", "*"): _MOTION,
-    ("wheel_blocked", "*"): _MOTION,
+    ("camera_stuck", "following"): _STILL,
+    ("camera_stuck", "returning"): _STILL,
+    ("camera_slow", "*"): _SLOW,
+    ("camera_saturated", "*"): _SAT,
+    ("encoder_noisy", "turning"): _NOISY,
+    ("encoder_noisy", "returning"): _NOISY,
+    ("hctl_no_ack", "turning"): _NOACK,
+    ("hctl_no_ack", "returning"): _NOACK,
 }
 
 
@@ -162,7 +183,7 @@ def judge(kind, phase, s):
     if s["collision"]:
         problems.append("collision")
     if exp == "latch":
-        _, bound, _ = KINDS[kind]
+        bound = bound_of(kind, phase)
         if det is None:
             problems.append(f"not detected ({s['outcome']})")
         else:
@@ -234,14 +255,16 @@ def main():
             otext = f"passes (listed as known: {k}): {otext}"
         cells[(kind, phase)] = (dtext, otext)
     if a.markdown:
-        print(f"| kind ({a.camera} camera) | bound | " +
-              " | ".join(phases) + " |")
-        print("|---|---|" + "---|" * len(phases))
+        print(f"| kind ({a.camera} camera) | " + " | ".join(phases) + " |")
+        print("|---|" + "---|" * len(phases))
         for kind in kinds:
-            _, bound, _ = KINDS[kind]
-            b = "-" if bound is None else f"{bound * 1000:.0f} ms"
-            row = [f"{cells[(kind, p)][0]}: {cells[(kind, p)][1]}" for p in phases]
-            print(f"| `{kind}` | {b} | " + " | ".join(row) + " |")
+            row = []
+            for p in phases:
+                b = bound_of(kind, p)
+                btext = "" if b is None or expectation(kind, p) != "latch" else \
+                    f" (bound {b * 1000:.0f} ms)"
+                row.append(f"{cells[(kind, p)][0]}{btext}: {cells[(kind, p)][1]}")
+            print(f"| `{kind}` | " + " | ".join(row) + " |")
     else:
         for kind, phase in cases:
             dtext, otext = cells[(kind, phase)]

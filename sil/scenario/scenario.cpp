@@ -289,6 +289,9 @@ fault to_fault(const ojson &f)
 	if (const ojson *v = param("gain")) {
 		x.gain = v->get<double>();
 	}
+	if (const ojson *v = param("level")) {
+		x.level = v->get<int>();
+	}
 	if (const ojson *v = param("counts")) {
 		x.counts = v->get<std::int32_t>();
 	}

@@ -90,7 +90,8 @@ struct fault {
 				     // "recover" (the firmware's avoidance phase names)
 	std::string wheel = "left";  // encoder_*, hctl_*, wheel_blocked: "left" or "right"
 	int factor = 4;		     // camera_slow: frame period x factor
-	double gain = 0.0;	     // camera_dark (default 0.05), camera_saturated (8)
+	double gain = 0.0;	     // camera_dark: every pixel x gain (default 0.02)
+	int level = 252;	     // camera_saturated: every pixel at least this
 	std::int32_t counts = 4096;  // encoder_jump: the step, counts
 	int amplitude_counts = 50;   // encoder_noisy: +/- offset, counts
 	int xor_mask = 0x10;	     // hctl_readback: bits flipped in each byte read

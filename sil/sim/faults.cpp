@@ -217,9 +217,12 @@ const frame *fault_injector::camera(const frame &rendered)
 			if (out != work_.get()) {
 				*work_ = *out;
 			}
+			const bool dark = f.kind == "camera_dark";
+			const auto level = static_cast<std::uint8_t>(f.level);
 			for (auto &px : work_->px) {
-				px = static_cast<std::uint8_t>(
-				    std::min(255L, std::lround(f.gain * static_cast<double>(px))));
+				px = dark ? static_cast<std::uint8_t>(
+						std::lround(f.gain * static_cast<double>(px)))
+					  : std::max(px, level);
 			}
 			out = work_.get();
 		}

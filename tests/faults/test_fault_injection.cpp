@@ -156,7 +156,7 @@ TEST(FaultInjection, CameraGarbageDarkAndSaturatedTransformTheFrame)
 		mean += g.px[i];
 		same += g.px[i] == orig.px[i];
 		EXPECT_EQ(d.px[i], std::lround(0.05 * orig.px[i])) << i;
-		EXPECT_EQ(s.px[i], std::min(255L, std::lround(8.0 * orig.px[i]))) << i;
+		EXPECT_EQ(s.px[i], std::max<int>(orig.px[i], 252)) << i;
 		if (HasFailure()) {
 			break;
 		}

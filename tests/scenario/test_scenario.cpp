@@ -273,9 +273,8 @@ TEST(Scenario, FaultEntriesTakeTheirKindsParametersAndDefaults)
 	EXPECT_EQ(sc.faults[0].factor,
 		  defs["fault_camera_slow"]["properties"]["factor"]["default"].get<int>());
 	EXPECT_DOUBLE_EQ(sc.faults[1].gain, 0.25);
-	EXPECT_DOUBLE_EQ(
-	    sc.faults[2].gain,
-	    defs["fault_camera_saturated"]["properties"]["gain"]["default"].get<double>());
+	EXPECT_EQ(sc.faults[2].level,
+		  defs["fault_camera_saturated"]["properties"]["level"]["default"].get<int>());
 	EXPECT_EQ(sc.faults[3].wheel, "right");
 	EXPECT_EQ(sc.faults[3].counts, -100);
 	EXPECT_EQ(sc.faults[3].after_phase, "recover");
