@@ -136,7 +136,14 @@ def expectation(kind, phase):
     return "latch"
 
 
-def known(kind, phase):
+# Kinds whose known failure is the geometric camera's only (the rendered camera's frames are
+# flagged).
+GEOMETRIC_ONLY = {"camera_saturated"}
+
+
+def known(kind, phase, camera):
+    if kind in GEOMETRIC_ONLY and camera != "geometric":
+        return None
     return KNOWN.get((kind, phase)) or KNOWN.get((kind, "*"))
 
 
@@ -239,20 +246,27 @@ def main():
             results[(kind, phase)] = (s, err)
     failed = 0
     cells = {}
+    notes = []
     for kind, phase in cases:
         s, err = results[(kind, phase)]
         if err:
             ok, dtext, otext = False, "-", err
         else:
             ok, dtext, otext = judge(kind, phase, s)
-        k = known(kind, phase) if expectation(kind, phase) != "host" else None
+        k = known(kind, phase, a.camera) if expectation(kind, phase) != "host" else None
+        if k and a.markdown:
+            if k not in notes:
+                notes.append(k)
+            ref = f"[{notes.index(k) + 1}]"
+        else:
+            ref = f"({k})"
         if not ok and k:
-            otext = f"KNOWN FAILURE ({k}): {otext}"
+            otext = f"KNOWN FAILURE {ref}: {otext}"
         elif not ok:
             otext = f"FAIL: {otext}"
             failed += 1
         elif k:
-            otext = f"passes (listed as known: {k}): {otext}"
+            otext = f"passes (listed as known {ref}): {otext}"
         cells[(kind, phase)] = (dtext, otext)
     if a.markdown:
         print(f"| kind ({a.camera} camera) | " + " | ".join(phases) + " |")
@@ -265,6 +279,9 @@ def main():
                     f" (bound {b * 1000:.0f} ms)"
                 row.append(f"{cells[(kind, p)][0]}{btext}: {cells[(kind, p)][1]}")
             print(f"| `{kind}` | " + " | ".join(row) + " |")
+        print()
+        for i, n in enumerate(notes):
+            print(f"[{i + 1}] {n}.  ")
     else:
         for kind, phase in cases:
             dtext, otext = cells[(kind, phase)]
