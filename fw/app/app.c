@@ -51,6 +51,8 @@ const char *oa_app_state_name(enum oa_app_state state)
 		return "halted";
 	case OA_APP_STATE_FAULT:
 		return "fault";
+	case OA_APP_STATE_APPROACH:
+		return "approach";
 	default:
 		return "unknown";
 	}
@@ -97,6 +99,8 @@ const char *oa_app_event_text(enum oa_app_event event)
 		return "fault: bumper contact, stopped, drives kept";
 	case OA_APP_EVENT_FAULT_WATCHDOG:
 		return "fault: step loop stalled, stopped, drives kept";
+	case OA_APP_EVENT_FAILED_WIRE:
+		return "FAILED: wire not found by the search, stopped, drives kept";
 	default:
 		return "unknown";
 	}
@@ -123,6 +127,8 @@ const char *oa_app_cause_name(enum oa_app_event cause)
 		return "fault: bumper";
 	case OA_APP_EVENT_FAULT_WATCHDOG:
 		return "fault: step watchdog";
+	case OA_APP_EVENT_FAILED_WIRE:
+		return "FAILED: wire not found";
 	default:
 		return "unknown";
 	}
@@ -181,6 +187,11 @@ enum oa_app_event oa_app_latch_cause(const struct oa_app *app)
 bool oa_app_stop_verified(const struct oa_app *app)
 {
 	return app->stop_verified;
+}
+
+const struct oa_approach *oa_app_approach(const struct oa_app *app)
+{
+	return &app->approach;
 }
 
 bool oa_app_has_drives(const struct oa_app *app)
@@ -418,6 +429,118 @@ static void announce_phase(struct oa_app *app)
 	app->shown_phase = ph;
 }
 
+/* SAFE, after a move finished: dead-reckon from the actual positions the driver read when it
+ * saw the move finished (counts since the move began; no further bus cycle, so the bus
+ * traffic is the same as without odometry). */
+static void odometry_after_move(struct oa_app *app)
+{
+	if (app->cfg->avoid.mode == OA_AVOID_MODE_SAFE) {
+		(void)oa_odom_update(&app->pose, &app->cfg->odom,
+				     app->hctl.actual_counts[OA_HCTL_MOTOR_A],
+				     app->hctl.actual_counts[OA_HCTL_MOTOR_B]);
+	}
+}
+
+/* Back on the path: the report, the drives to the host, the page's flag cleared. */
+static void finish_avoidance(struct oa_app *app, uint32_t now_us)
+{
+	report(app);
+	oa_term_message(&app->term, OA_TERM_MSG_HANDED_BACK);
+	hand_back(app, OA_APP_EVENT_DONE, now_us);
+	if (app->state == OA_APP_STATE_SCAN) {
+		nv_save(app, false);
+	}
+}
+
+/* SAFE with the final approach on and a guidance sensor on the board. */
+static bool use_approach(const struct oa_app *app)
+{
+	return app->cfg->avoid.mode == OA_AVOID_MODE_SAFE && app->cfg->final_approach &&
+	       app->guidance.ops != NULL && app->guidance.ops->read != NULL;
+}
+
+/* u (50 mm / 256) to um. */
+static int32_t u_to_um(uint16_t u)
+{
+	return (int32_t)(((uint32_t)u * 50000u + 128u) / 256u);
+}
+
+static void start_approach(struct oa_app *app, uint32_t now_us)
+{
+	const struct oa_avoid_cfg *av = &app->cfg->avoid;
+
+	oa_approach_start(&app->approach, &app->cfg->approach, &app->cfg->odom,
+			  u_to_um(oa_avoid_side_limit_u(av, OA_SIDE_LEFT)),
+			  -u_to_um(oa_avoid_side_limit_u(av, OA_SIDE_RIGHT)), now_us);
+	app->approach_moving = false;
+	enter(app, OA_APP_STATE_APPROACH, now_us);
+}
+
+/* APPROACH, every step: the move's completion (and its odometry), a guidance reading, one
+ * step of the approach machine, and what it says: a move, the hand-back, or a halt. */
+static void step_approach(struct oa_app *app, uint32_t now_us)
+{
+	struct oa_approach_in in;
+	struct oa_approach_out out;
+	int rc;
+
+	in.move_done = false;
+	if (app->approach_moving) {
+		bool finished = false;
+
+		rc = oa_hctl_move_finished(&app->hctl, &finished);
+		if (rc != 0) {
+			fault(app, OA_APP_EVENT_FAULT_IO, rc, now_us);
+			return;
+		}
+		if (!finished) {
+			if (elapsed(now_us, app->since_us, app->cfg->move_timeout_us)) {
+				fault(app, OA_APP_EVENT_FAULT_MOVE, -OA_ETIMEDOUT, now_us);
+			}
+			return;
+		}
+		app->approach_moving = false;
+		odometry_after_move(app);
+		in.move_done = true;
+	}
+	in.now_us = now_us;
+	in.pose = app->pose;
+	in.reading.detected = false;
+	in.reading.offset_mm = 0;
+	if (app->guidance.ops->read(app->guidance.ctx, &in.reading.detected,
+				    &in.reading.offset_mm) != 0) {
+		in.reading.detected = false; /* unreadable: not detected */
+	}
+	(void)oa_approach_step(&app->approach, &in, &out);
+	switch (out.cmd) {
+	case OA_APPROACH_CMD_WAIT:
+		return;
+	case OA_APPROACH_CMD_MOVE:
+		rc = oa_hctl_move_trapezoid(&app->hctl, out.right_counts, out.left_counts);
+		if (rc != 0) {
+			fault(app, OA_APP_EVENT_FAULT_IO, rc, now_us);
+			return;
+		}
+		app->approach_moving = true;
+		app->since_us = now_us;
+		return;
+	case OA_APPROACH_CMD_DONE:
+		finish_avoidance(app, now_us);
+		return;
+	case OA_APPROACH_CMD_FAILED:
+	default:
+		rc = stop_both(app);
+		oa_term_puts(&app->term, "\r\nFAILED: WIRE NOT FOUND");
+		report(app);
+		emit(app, OA_APP_EVENT_FAILED_WIRE);
+		latch(app, OA_APP_STATE_HALTED, OA_APP_EVENT_FAILED_WIRE, rc, now_us);
+		if (rc != 0) {
+			fault(app, OA_APP_EVENT_FAULT_IO, rc, now_us);
+		}
+		return;
+	}
+}
+
 /* One decision of the avoidance with the scan after the last move (or the poll's). */
 static void decide(struct oa_app *app, const struct oa_avoid_scan *scan, uint32_t now_us)
 {
@@ -427,6 +550,9 @@ static void decide(struct oa_app *app, const struct oa_avoid_scan *scan, uint32_
 
 	in.scan = *scan;
 	in.move_done = true;
+	if (app->cfg->avoid.mode == OA_AVOID_MODE_SAFE && app->cfg->odometry) {
+		oa_avoid_set_pose(&app->avoid, &app->pose);
+	}
 	if (oa_avoid_step(&app->avoid, &in, &out) != 0) {
 		fault(app, OA_APP_EVENT_FAULT_IO, -OA_EINVAL, now_us);
 		return;
@@ -445,12 +571,11 @@ static void decide(struct oa_app *app, const struct oa_avoid_scan *scan, uint32_
 		enter(app, OA_APP_STATE_MOVING, now_us);
 		return;
 	case OA_AVOID_CMD_DONE:
-		report(app);
-		oa_term_message(&app->term, OA_TERM_MSG_HANDED_BACK);
-		hand_back(app, OA_APP_EVENT_DONE, now_us);
-		if (app->state == OA_APP_STATE_SCAN) {
-			nv_save(app, false);
+		if (use_approach(app)) {
+			start_approach(app, now_us);
+			return;
 		}
+		finish_avoidance(app, now_us);
 		return;
 	case OA_AVOID_CMD_FAILED: {
 		bool turn = oa_avoid_fail_is_turn(out.fail);
@@ -658,6 +783,7 @@ static void on_key(struct oa_app *app, uint8_t c, uint32_t now_us)
 	case OA_APP_STATE_MOVING:
 	case OA_APP_STATE_SETTLE:
 	case OA_APP_STATE_MOVE_POLL:
+	case OA_APP_STATE_APPROACH:
 		return; /* ignored: garbage on the line does nothing */
 	default:
 		/* a state outside the enum (corrupt RAM): a safe stop, recorded */
@@ -781,6 +907,7 @@ static void step_poll(struct oa_app *app, uint32_t now_us, bool after_move)
 	emit(app, OA_APP_EVENT_AVOIDING);
 	nv_save(app, true);
 	oa_avoid_start(&app->avoid);
+	oa_odom_reset(&app->pose);
 	app->shown_phase = OA_AVOID_PHASE_IDLE;
 	decide(app, oa_poll_scan(&app->poll), now_us);
 }
@@ -805,6 +932,7 @@ static void step_moving(struct oa_app *app, uint32_t now_us)
 	} else {
 		app->counts.turns++;
 	}
+	odometry_after_move(app);
 	app->settle_left = app->cfg->settle_frames;
 	enter(app, app->settle_left > 0u ? OA_APP_STATE_SETTLE : OA_APP_STATE_MOVE_POLL, now_us);
 	oa_poll_begin(&app->poll);
@@ -849,6 +977,15 @@ int oa_app_init(struct oa_app *app, const struct oa_app_cfg *cfg, const struct o
 	return 0;
 }
 
+int oa_app_use_guidance(struct oa_app *app, const struct oa_guidance *guidance)
+{
+	if (app == NULL || guidance == NULL) {
+		return -OA_EINVAL;
+	}
+	app->guidance = *guidance;
+	return 0;
+}
+
 int oa_app_use_bumper(struct oa_app *app, const struct oa_input *bumper)
 {
 	if (app == NULL || bumper == NULL) {
@@ -868,7 +1005,8 @@ static bool latched_state(enum oa_app_state st)
 static bool watched_state(enum oa_app_state st)
 {
 	return st == OA_APP_STATE_SCAN || st == OA_APP_STATE_POLL || st == OA_APP_STATE_MOVING ||
-	       st == OA_APP_STATE_SETTLE || st == OA_APP_STATE_MOVE_POLL;
+	       st == OA_APP_STATE_SETTLE || st == OA_APP_STATE_MOVE_POLL ||
+	       st == OA_APP_STATE_APPROACH;
 }
 
 /* The levels above the avoidance, first in every step: the bumper, the loop's watchdog. */
@@ -957,6 +1095,9 @@ int oa_app_step(struct oa_app *app, uint32_t now_us)
 		break;
 	case OA_APP_STATE_MOVE_POLL:
 		step_poll(app, now_us, true);
+		break;
+	case OA_APP_STATE_APPROACH:
+		step_approach(app, now_us);
 		break;
 	default:
 		fault(app, OA_APP_EVENT_FAULT_IO, -OA_EINVAL, now_us);

@@ -23,13 +23,18 @@ void oa_app_cfg_default(struct oa_app_cfg *cfg)
 	cfg->settle_frames = 1u;
 	cfg->boot_dialogue = true;
 	cfg->nul_delimiter = true;
+	oa_odom_cfg_default(&cfg->odom);
+	cfg->odometry = false;
+	oa_approach_cfg_default(&cfg->approach);
+	cfg->final_approach = true;
 }
 
 int oa_app_cfg_check(const struct oa_app_cfg *cfg)
 {
 	if (cfg == NULL || oa_vision_cfg_check(&cfg->vision) != 0 ||
 	    oa_avoid_cfg_check(&cfg->avoid) != 0 || oa_motion_cfg_check(&cfg->motion) != 0 ||
-	    oa_hctl_cfg_check(&cfg->hctl) != 0) {
+	    oa_hctl_cfg_check(&cfg->hctl) != 0 || oa_odom_cfg_check(&cfg->odom) != 0 ||
+	    oa_approach_cfg_check(&cfg->approach) != 0) {
 		return -OA_EINVAL;
 	}
 	if (cfg->move_timeout_us < 1u || cfg->move_timeout_us > OA_APP_TIMEOUT_US_MAX ||
@@ -94,6 +99,36 @@ static const struct oa_app_cfg_field fields[] = {
 	  "frames skipped after a move"),
     FIELD("boot_dialogue", boot_dialogue, B, 0, 1, "learning-sequence offer at reset"),
     FIELD("nul_delimiter", nul_delimiter, B, 0, 1, "0 byte after each message (listing)"),
+    FIELD("odometry", odometry, B, 0, 1,
+	  "SAFE: RECOVER decides on the odometry's deviation (1) or the nominal one (0)"),
+    FIELD("odo_counts_per_m", odom.counts_per_m, I, OA_ODOM_COUNTS_PER_M_MIN,
+	  OA_ODOM_COUNTS_PER_M_MAX, "odometry: counts per metre of wheel travel (40960)"),
+    FIELD("odo_track_um", odom.track_um, I, OA_ODOM_TRACK_UM_MIN, OA_ODOM_TRACK_UM_MAX,
+	  "odometry: distance between the wheels, um (367000)"),
+    FIELD("final_approach", final_approach, B, 0, 1,
+	  "SAFE: find and null the wire with the guidance sensor before handing back (1)"),
+    FIELD("approach_pickup_ahead_mm", approach.pickup_ahead_mm, U, 0, OA_APPROACH_PICKUP_MM_MAX,
+	  "approach: the pick-up's distance ahead of the axle, mm (300)"),
+    FIELD("approach_samples", approach.samples, U, 1, OA_APPROACH_SAMPLES_MAX,
+	  "approach: guidance readings averaged per decision (16)"),
+    FIELD("approach_tolerance_mm", approach.tolerance_mm, U, 1, OA_APPROACH_TOLERANCE_MM_MAX,
+	  "approach: hand back within this lateral offset, mm (2)"),
+    FIELD("approach_angle_deg", approach.angle_deg, U, 1, OA_APPROACH_ANGLE_DEG_MAX,
+	  "approach: heading of a correction's advance, degrees (15)"),
+    FIELD("approach_max_moves", approach.max_moves, U, 1, OA_APPROACH_MOVES_MAX,
+	  "approach: corrections before handing back with the wire detected (6)"),
+    FIELD("approach_heading_tol_bam", approach.heading_tol_bam, U, 0, OA_APPROACH_HEADING_TOL_MAX,
+	  "approach: hand back within this |heading|, 1/65536 turn (18 = 0.1 degree)"),
+    FIELD("approach_settle_us", approach.settle_us, U, 0, OA_APPROACH_SETTLE_US_MAX,
+	  "approach: wait after a move before sampling, us (100000)"),
+    FIELD("approach_sample_us", approach.sample_us, U, 0, OA_APPROACH_SAMPLE_US_MAX,
+	  "approach: least interval between guidance samples, us (20000)"),
+    FIELD("search_step_mm", approach.search_step_mm, U, 10, OA_APPROACH_SEARCH_STEP_MM_MAX,
+	  "wire search: lateral step, mm (150; offsets +s, -s, +2s, ...)"),
+    FIELD("search_legs", approach.search_legs, U, 0, OA_APPROACH_SEARCH_LEGS_MAX,
+	  "wire search: legs before halting wire_not_found (6)"),
+    FIELD("search_angle_deg", approach.search_angle_deg, U, 1, OA_APPROACH_ANGLE_DEG_MAX,
+	  "wire search: heading of a leg's advance, degrees (45)"),
     FIELD("vision_row0", vision.row0, U, 0, 255, "first letterbox row (246)"),
     FIELD("vision_rows_log2", vision.rows_log2, U, 0, OA_VISION_ROWS_LOG2_MAX,
 	  "log2 of letterbox rows (3)"),

@@ -170,6 +170,8 @@ int oa_hctl_init(struct oa_hctl *h, const struct oa_pia *pia, const struct oa_hc
 	h->has_drives = false;
 	h->target_counts[0] = 0;
 	h->target_counts[1] = 0;
+	h->actual_counts[0] = 0;
+	h->actual_counts[1] = 0;
 	rc = oa_pia_set_mode(&h->pia, OA_PIA_MODE0_A_IN_BC_OUT);
 	if (rc != 0) {
 		return rc;
@@ -638,6 +640,7 @@ static int motor_finished(struct oa_hctl *h, enum oa_hctl_motor m, bool *finishe
 	if (rc != 0) {
 		return rc;
 	}
+	h->actual_counts[m] = actual; /* odometry reads it back without another bus cycle */
 	/* Both are 24-bit values, so the difference cannot overflow int32_t. */
 	err = h->target_counts[m] - actual;
 	if (err < 0) {

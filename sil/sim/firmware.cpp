@@ -3,6 +3,7 @@
 
 #include "oa/app.h"
 #include "oa/err.h"
+#include "world/vehicle.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -35,6 +36,9 @@ class app_firmware : public firmware
 		if (oa_app_init(&app_, &cfg_, &hw) != 0) {
 			throw scenario_error(cfg.source + ": the firmware refused to start");
 		}
+		// The host's guidance sensor (the harness sets its reading every host cycle).
+		const oa_guidance g = oa_board_sil_guidance(board);
+		(void)oa_app_use_guidance(&app_, &g);
 		// The board's emulated flash page (erased at the start of a run: a first start).
 		const oa_nvpage nv = oa_board_sil_nvpage(board);
 		(void)oa_app_use_nvpage(&app_, &nv);
@@ -63,8 +67,10 @@ class app_firmware : public firmware
 		s.poll_active = st == OA_APP_STATE_POLL;
 		s.recovering = av->phase == OA_AVOID_PHASE_RECOVER;
 		s.avoiding = st == OA_APP_STATE_MOVING || st == OA_APP_STATE_SETTLE ||
-			     st == OA_APP_STATE_MOVE_POLL;
-		if (s.halted_cannot_pass) {
+			     st == OA_APP_STATE_MOVE_POLL || st == OA_APP_STATE_APPROACH;
+		if (s.halted_cannot_pass && oa_app_latch_cause(&app_) == OA_APP_EVENT_FAILED_WIRE) {
+			s.fail_reason = oa_approach_fail_name(oa_app_approach(&app_)->fail);
+		} else if (s.halted_cannot_pass) {
 			s.fail_reason = oa_avoid_fail_name(av->fail);
 		} else if (s.halted_fault) {
 			s.fail_reason =
@@ -196,6 +202,26 @@ std::vector<std::pair<std::string, double>> firmware_overrides(const scenario &s
 	if (left_u != right_u) {
 		out.emplace_back("aisle_limit_left_u", static_cast<double>(left_u));
 		out.emplace_back("aisle_limit_right_u", static_cast<double>(right_u));
+	}
+	// The odometry's wheel geometry from the scenario's nominal vehicle (what the unit's
+	// installer would measure; the noise model's diameter mismatch is not in it), given only
+	// when it differs from the firmware's defaults by more than 0.01 % (the default vehicle's
+	// 40960.7 counts/m is the firmware's 40960), so that recorded vectors keep their
+	// configuration. A bad vehicle override is reported by the world, not here.
+	vehicle_params vp;
+	for (const auto &kv : sc.overrides_vehicle) {
+		try {
+			set_vehicle_param(vp, kv.first, kv.second);
+		} catch (const std::invalid_argument &) {
+		}
+	}
+	const double counts_per_m = vp.counts_per_wheel_rev() / (M_PI * vp.wheel_diameter_m);
+	const double track_um = vp.track_m * 1e6;
+	if (std::fabs(counts_per_m / 40960.0 - 1.0) > 1e-4) {
+		out.emplace_back("odo_counts_per_m", static_cast<double>(std::lround(counts_per_m)));
+	}
+	if (std::fabs(track_um / 367000.0 - 1.0) > 1e-4) {
+		out.emplace_back("odo_track_um", static_cast<double>(std::lround(track_um)));
 	}
 	out.insert(out.end(), sc.overrides_fw.begin(), sc.overrides_fw.end());
 	return out;

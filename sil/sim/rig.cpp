@@ -1,6 +1,8 @@
 // The rig (sil/sim/rig.hpp): the firmware on the sil board over the motor-board emulator.
 #include "sim/rig.hpp"
 
+#include <algorithm>
+
 #include "hw/pia_adapter.hpp"
 #include "world/vehicle.hpp"
 
@@ -53,6 +55,12 @@ void rig::step_firmware(std::uint32_t now_us)
 {
 	oa_board_sil_tick(board_.get(), now_us);
 	fw_->step(now_us);
+}
+
+void rig::set_guidance(bool detected, int offset_mm)
+{
+	oa_board_sil_set_guidance(board_.get(), detected,
+				  static_cast<std::int16_t>(std::clamp(offset_mm, -32768, 32767)));
 }
 
 bool rig::serial_feed(std::uint8_t byte)

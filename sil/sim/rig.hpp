@@ -52,6 +52,9 @@ class rig
 	// Serial port: queue a byte for the firmware (false: the receive queue is full); take the
 	// oldest byte it sent (-1: none).
 	bool serial_feed(std::uint8_t byte);
+	// The guidance sensor's reading the board gives the firmware (the host's pick-up): the
+	// wire within range, and the pick-up's offset from it, mm, + when left of it.
+	void set_guidance(bool detected, int offset_mm);
 	int serial_take();
 
 	hw::motor_board &motors()

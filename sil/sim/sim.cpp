@@ -157,6 +157,9 @@ class lock_step
 				step_frame(pose);
 			}
 			step_serial();
+			if (t_us_ % hp_.cycle_us == 0) {
+				step_guidance(pose);
+			}
 			step_firmware();
 			const bool host_bus_now = step_drives(pose);
 			if (t_us_ % hp_.cycle_us == 0) {
@@ -288,6 +291,15 @@ class lock_step
 				opt_.obs->on_avoid(as);
 			}
 		}
+	}
+
+	// The unit's guidance sensor: the host's pick-up (range, offset, + left of the wire) with
+	// its noise, sampled at the host's cycle and held on the board between samples.
+	void step_guidance(const pose2d &pose)
+	{
+		const double pickup_y = pose.y_m + hp_.pickup_x_m * std::sin(pose.heading_rad);
+		const std::optional<double> m = host_.measure(nz_.guidance_y_m(pickup_y));
+		rig_.set_guidance(m.has_value(), m ? static_cast<int>(std::lround(*m * 1000.0)) : 0);
 	}
 
 	// Who holds the drives (the HOST/8031 line) and whether a profiled move started.

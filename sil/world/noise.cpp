@@ -127,6 +127,7 @@ double factor(std::uint64_t run_seed, const std::string &name, double sigma)
 noise_model::noise_model(const scenario &sc, std::uint64_t run_seed)
     : p_(make_noise_params(sc.world_noise, sc.world_noise_overrides, sc.source)), seed_(run_seed),
       pickup_rng_(noise_stream_seed(run_seed, "host_pickup_noise")),
+      guidance_rng_(noise_stream_seed(run_seed, "guidance_pickup_noise")),
       camera_rng_(noise_stream_seed(run_seed, "camera_noise"))
 {
 	for (const auto &f : noise_param_fields()) {
@@ -207,6 +208,18 @@ double noise_model::pickup_y_m(double true_y_m)
 	double e = pickup_bias_m_;
 	if (p_.host_pickup_noise_m > 0.0) {
 		e += p_.host_pickup_noise_m * pickup_rng_.normal();
+	}
+	return true_y_m + e;
+}
+
+double noise_model::guidance_y_m(double true_y_m)
+{
+	if (p_.host_pickup_noise_m <= 0.0 && p_.host_pickup_bias_m <= 0.0) {
+		return true_y_m;
+	}
+	double e = pickup_bias_m_;
+	if (p_.host_pickup_noise_m > 0.0) {
+		e += p_.host_pickup_noise_m * guidance_rng_.normal();
 	}
 	return true_y_m + e;
 }

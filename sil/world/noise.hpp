@@ -111,6 +111,10 @@ class noise_model
 	// The lateral offset the pick-up reports this host cycle for the true one (bias + white
 	// noise added; exactly the true one when the noise is off).
 	double pickup_y_m(double true_y_m);
+	// The same pick-up as the unit's guidance sensor reads it (sil/README.md): the same bias,
+	// white noise of the same deviation from its own stream ("guidance_pickup_noise"), so
+	// that reading it never changes the host's draws.
+	double guidance_y_m(double true_y_m);
 	// Applies gain and sensor noise to rows row0..row1 (inclusive) of a camera frame.
 	void apply_camera(frame &f, int row0, int row1);
 
@@ -121,6 +125,7 @@ class noise_model
 	double wheel_ratio_ = 1.0, lateral_mu_factor_ = 1.0, caster_factor_ = 1.0;
 	double host_speed_factor_ = 1.0, pickup_bias_m_ = 0.0, camera_gain_ = 1.0;
 	noise_rng pickup_rng_;
+	noise_rng guidance_rng_;
 	noise_rng camera_rng_;
 };
 

@@ -16,3 +16,6 @@ target_include_directories(test_fw_latch PRIVATE ${PROJECT_SOURCE_DIR}/tests/fw_
 oa_add_fw_test(test_fw_nv SOURCES test_nv.c fakes.c fake_board.c
 	       ${PROJECT_SOURCE_DIR}/tests/fw_hctl/fake_pia.c LABELS app)
 target_include_directories(test_fw_nv PRIVATE ${PROJECT_SOURCE_DIR}/tests/fw_hctl)
+oa_add_fw_test(test_fw_approach SOURCES test_approach_app.c fakes.c fake_board.c
+	       ${PROJECT_SOURCE_DIR}/tests/fw_hctl/fake_pia.c LABELS app)
+target_include_directories(test_fw_approach PRIVATE ${PROJECT_SOURCE_DIR}/tests/fw_hctl)

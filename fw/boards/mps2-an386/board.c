@@ -224,6 +224,29 @@ struct oa_input oa_board_bumper(struct oa_board *b)
 	return in;
 }
 
+/* --- guidance sensor (stub) ----------------------------------------------------------- */
+
+static int board_guidance_read(void *ctx, bool *detected, int16_t *offset_mm)
+{
+	(void)ctx;
+	*detected = false;
+	*offset_mm = 0;
+	return 0;
+}
+
+static const struct oa_guidance_ops board_guidance_ops = {
+    board_guidance_read,
+};
+
+struct oa_guidance oa_board_guidance(struct oa_board *b)
+{
+	struct oa_guidance g;
+
+	g.ops = &board_guidance_ops;
+	g.ctx = b;
+	return g;
+}
+
 uint32_t oa_board_now_us(struct oa_board *b)
 {
 	uint32_t value = b->timer[TIMER_VALUE];

@@ -87,6 +87,18 @@ struct oa_nvpage oa_board_nvpage(struct oa_board *b);
 struct oa_input oa_board_bumper(struct oa_board *b);
 
 /**
+ * @brief The guidance sensor (the host's wire pick-up), for oa_app_use_guidance().
+ *
+ * A stub: this board has no pick-up input, so the sensor always reads "wire not detected".
+ * With it, SAFE's final approach never hands the drives back after an avoidance: it runs its
+ * bounded search and halts with ::OA_APP_EVENT_FAILED_WIRE (the safe side). A real unit wires
+ * the host's pick-up signal here.
+ * @param[in] b board state (after oa_board_init()).
+ * @return a sensor that always reads not detected; ctx is @p b.
+ */
+struct oa_guidance oa_board_guidance(struct oa_board *b);
+
+/**
  * @brief Read the tick: the free-running microsecond clock (wraps at 2^32).
  * @param[in,out] b board state.
  * @return microseconds since oa_board_init().

@@ -13,6 +13,7 @@ int main(void)
 	struct oa_app_board board;
 	struct oa_nvpage nv;
 	struct oa_input bumper;
+	struct oa_guidance guidance;
 
 	oa_board_init(&b, &board);
 	oa_app_cfg_default(&cfg);
@@ -23,6 +24,8 @@ int main(void)
 	(void)oa_app_use_nvpage(&app, &nv);
 	bumper = oa_board_bumper(&b);
 	(void)oa_app_use_bumper(&app, &bumper);
+	guidance = oa_board_guidance(&b);
+	(void)oa_app_use_guidance(&app, &guidance);
 	for (;;) {
 		(void)oa_app_step(&app, oa_board_now_us(&b));
 	}

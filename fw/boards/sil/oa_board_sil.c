@@ -209,6 +209,30 @@ void oa_board_sil_set_bumper(struct oa_board_sil *b, bool active)
 	b->bumper = active;
 }
 
+static int sil_guidance_read(void *ctx, bool *detected, int16_t *offset_mm)
+{
+	const struct oa_board_sil *b = ctx;
+
+	*detected = b->wire_detected;
+	*offset_mm = b->wire_offset_mm;
+	return 0;
+}
+
+static const struct oa_guidance_ops sil_guidance_ops = {sil_guidance_read};
+
+struct oa_guidance oa_board_sil_guidance(struct oa_board_sil *b)
+{
+	struct oa_guidance g = {&sil_guidance_ops, b};
+
+	return g;
+}
+
+void oa_board_sil_set_guidance(struct oa_board_sil *b, bool detected, int16_t offset_mm)
+{
+	b->wire_detected = detected;
+	b->wire_offset_mm = offset_mm;
+}
+
 struct oa_pia oa_board_sil_pia(struct oa_board_sil *b)
 {
 	struct oa_pia p = {&sil_pia_ops, b};

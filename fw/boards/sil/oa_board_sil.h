@@ -23,6 +23,7 @@
 #include <stdbool.h>
 #include <stdint.h>
 
+#include "oa/guidance.h"
 #include "oa/hal.h"
 #include "oa/input.h"
 #include "oa/nvpage.h"
@@ -86,6 +87,9 @@ struct oa_board_sil {
 	uint8_t nv[OA_NVPAGE_SIZE];	  /**< the emulated flash page (FFh = erased) */
 	uint32_t nv_writes;		  /**< page writes (erase + program) so far */
 	bool bumper;			  /**< the bumper's contact is made */
+	bool wire_detected;		  /**< guidance: the wire is within the pick-up's range */
+	int16_t wire_offset_mm;		  /**< guidance: the pick-up's offset from the wire, mm,
+					       + when left of it */
 };
 
 /**
@@ -147,6 +151,24 @@ struct oa_input oa_board_sil_bumper(struct oa_board_sil *b);
  * @param[in] active true: contact.
  */
 void oa_board_sil_set_bumper(struct oa_board_sil *b, bool active);
+
+/**
+ * @brief The board's guidance-sensor input (the host's wire pick-up), for
+ *        oa_app_use_guidance().
+ * @param[in] b the board.
+ * @return a sensor that reads oa_board_sil::wire_detected and oa_board_sil::wire_offset_mm;
+ *         ctx is @p b.
+ */
+struct oa_guidance oa_board_sil_guidance(struct oa_board_sil *b);
+
+/**
+ * @brief Set the guidance sensor's reading (the harness does, every step, from the host's
+ *        pick-up model).
+ * @param[in,out] b the board.
+ * @param[in] detected the wire is within the pick-up's range.
+ * @param[in] offset_mm the pick-up's lateral offset from the wire, mm, + when left of it.
+ */
+void oa_board_sil_set_guidance(struct oa_board_sil *b, bool detected, int16_t offset_mm);
 
 /**
  * @brief Offer a new camera frame to the digitiser (the harness calls this every 25 ms).

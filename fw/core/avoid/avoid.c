@@ -308,6 +308,14 @@ void oa_avoid_start(struct oa_avoid *sm)
 	sm->restarts = 0;
 	sm->other_side = false;
 	sm->crossing = false;
+	oa_odom_reset(&sm->pose);
+	sm->pose_valid = false;
+}
+
+void oa_avoid_set_pose(struct oa_avoid *sm, const struct oa_pose *pose)
+{
+	sm->pose = *pose;
+	sm->pose_valid = true;
 }
 
 static void set_cmd(struct oa_avoid *sm, struct oa_avoid_out *out, enum oa_avoid_cmd cmd)
@@ -362,6 +370,10 @@ static enum oa_avoid_fail complete_move(struct oa_avoid *sm)
 		return OA_AVOID_FAIL_INTERNAL;
 	}
 	sm->pending = OA_AVOID_CMD_STOP;
+	if (rc == 0 && sm->cfg->mode == OA_AVOID_MODE_SAFE && sm->pose_valid) {
+		/* SAFE: the deviation the wheels actually made (oa_avoid_set_pose()) */
+		sm->nav.deviation_u = oa_odom_y_u(&sm->pose);
+	}
 	return rc == 0 ? OA_AVOID_FAIL_NONE : OA_AVOID_FAIL_RANGE;
 }
 

@@ -40,14 +40,17 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "oa/approach.h"
 #include "oa/avoid.h"
 #include "oa/framestore.h"
+#include "oa/guidance.h"
 #include "oa/hal.h"
 #include "oa/hctl1100.h"
 #include "oa/input.h"
 #include "oa/motion.h"
 #include "oa/nvpage.h"
 #include "oa/nvstore.h"
+#include "oa/odom.h"
 #include "oa/pia.h"
 #include "oa/poll.h"
 #include "oa/settings.h"
@@ -95,6 +98,16 @@ struct oa_app_cfg {
 	uint8_t settle_frames;	     /**< frames skipped after a move before its poll, 0..10 */
 	bool boot_dialogue;	     /**< run the learning-sequence offer at reset (listing) */
 	bool nul_delimiter;	     /**< end each message with a 0 byte (listing) */
+	struct oa_odom_cfg odom;     /**< wheel geometry of the odometry (oa/odom.h) */
+	struct oa_approach_cfg approach; /**< SAFE: final approach and wire search */
+	bool final_approach;	     /**< SAFE: run the approach before every hand-back after
+					  an avoidance (default; needs the guidance sensor,
+					  oa_app_use_guidance()); false: hand back at DONE */
+	bool odometry;		     /**< SAFE: the avoidance decides on the deviation
+					  dead-reckoned from the wheels' actual counts
+					  (oa_avoid_set_pose()); false (default): on the thesis'
+					  nominal 5 degree / 50 mm sum. The pose itself is
+					  always kept with SAFE (oa_app::pose) */
 };
 
 /** @brief The board's hardware, as ops structs (see oa/hal.h and oa/pia.h). */
@@ -117,6 +130,8 @@ enum oa_app_state {
 	OA_APP_STATE_MOVE_POLL, /**< polling after a move */
 	OA_APP_STATE_HALTED,	/**< avoidance FAILED: stopped, drives kept */
 	OA_APP_STATE_FAULT,	/**< a fault: stopped, drives kept */
+	OA_APP_STATE_APPROACH,	/**< SAFE: final approach / wire search before the hand-back
+				     (oa/approach.h) */
 };
 
 /** @brief Events, in the order they can happen; the newest is kept with a sequence number. */
@@ -141,6 +156,8 @@ enum oa_app_event {
 					version; defaults in force */
 	OA_APP_EVENT_FAULT_BUMPER,   /**< bumper contact (or its input unreadable) */
 	OA_APP_EVENT_FAULT_WATCHDOG, /**< the step loop stalled (::OA_APP_STEP_WATCHDOG_US) */
+	OA_APP_EVENT_FAILED_WIRE,    /**< SAFE: the wire search ended without the wire: stopped,
+					drives kept (HALTED) */
 	OA_APP_EVENT_COUNT,	     /**< number of events (not an event) */
 };
 
@@ -196,6 +213,10 @@ struct oa_app {
 	struct oa_input bumper;		 /**< the bumper input (ops NULL: none) */
 	bool bumper_active;		 /**< the bumper read active at this step */
 	uint32_t last_step_us;		 /**< now_us of the previous step (the watchdog) */
+	struct oa_pose pose;		 /**< odometry since the avoidance began (oa/odom.h) */
+	struct oa_guidance guidance;	 /**< the host's guidance sensor (ops NULL: none) */
+	struct oa_approach approach;	 /**< SAFE: the final approach (APPROACH state) */
+	bool approach_moving;		 /**< APPROACH: a move of the approach is running */
 };
 
 /** @brief Type of a settable configuration field. */
@@ -409,6 +430,29 @@ enum oa_nv_status oa_app_use_nvpage(struct oa_app *app, const struct oa_nvpage *
  * @retval -OA_EINVAL a NULL argument.
  */
 int oa_app_use_bumper(struct oa_app *app, const struct oa_input *bumper);
+
+/**
+ * @brief Use the host's guidance sensor (the wire pick-up) for SAFE's final approach.
+ *
+ * Call after oa_app_init(). With ::OA_AVOID_MODE_SAFE and oa_app_cfg::final_approach, when
+ * the avoidance machine ends DONE the supervisor enters ::OA_APP_STATE_APPROACH and runs
+ * oa/approach.h with a reading of the sensor every step: the drives go back only with the
+ * wire detected and its offset nulled; a search that does not find it halts (HALTED,
+ * ::OA_APP_EVENT_FAILED_WIRE, drives kept). Without a sensor (ops NULL) the hand-back at DONE
+ * is the thesis' (unchecked).
+ * @param[in,out] app the state.
+ * @param[in] guidance the sensor (copied); ops NULL: none.
+ * @retval 0 in use.
+ * @retval -OA_EINVAL a NULL argument.
+ */
+int oa_app_use_guidance(struct oa_app *app, const struct oa_guidance *guidance);
+
+/**
+ * @brief The final approach's state (valid in and after ::OA_APP_STATE_APPROACH).
+ * @param[in] app the state.
+ * @return the approach machine.
+ */
+const struct oa_approach *oa_app_approach(const struct oa_app *app);
 
 /**
  * @brief Load persisted settings (a record saved by oa_app_save_settings()).

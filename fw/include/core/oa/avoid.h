@@ -30,6 +30,7 @@
 #include <stdint.h>
 
 #include "oa/nav.h"
+#include "oa/odom.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -197,6 +198,9 @@ struct oa_avoid {
 	bool other_side;		/**< SAFE: the other side is being tried (once) */
 	bool crossing;			/**< SAFE: turning back through the path to the other
 					     side; TESTTURN waits until the heading is on it */
+	struct oa_pose pose;		/**< SAFE: the odometry pose last given with
+					     oa_avoid_set_pose() (zero until then) */
+	bool pose_valid;		/**< SAFE: oa_avoid_set_pose() was called since start */
 };
 
 /**
@@ -234,6 +238,20 @@ int oa_avoid_init(struct oa_avoid *sm, const struct oa_avoid_cfg *cfg);
  * @param[in,out] sm an initialised machine, in any phase.
  */
 void oa_avoid_start(struct oa_avoid *sm);
+
+/**
+ * @brief SAFE: give the machine the odometry pose after the move that has just finished
+ *        (oa/odom.h, from the wheels' actual counts); call before oa_avoid_step().
+ *
+ * With ::OA_AVOID_MODE_SAFE, when the next oa_avoid_step() accounts for the finished move,
+ * the deviation it decides on (oa_nav::deviation_u) is the pose's y in u (oa_odom_y_u())
+ * instead of the nominal sum of the thesis' sine table; the heading stays in 5 degree steps.
+ * With THESIS the pose is kept but not used (the listing's dead reckoning, bit-exact).
+ *
+ * @param[in,out] sm the machine.
+ * @param[in] pose the pose in the avoidance's frame (zeroed at oa_avoid_start()).
+ */
+void oa_avoid_set_pose(struct oa_avoid *sm, const struct oa_pose *pose);
 
 /**
  * @brief Advance the machine by one decision.

@@ -1,0 +1,230 @@
+/* SAFE's final approach and wire search (oa/approach.h) against a small world: the vehicle's
+ * true pose moved by the commanded wheel counts with the world's own geometry (a track 1 %
+ * wider than the firmware believes, so its odometry is wrong), and a pick-up 300 mm ahead of
+ * the axle that sees the wire (y = 0) within +-100 mm. */
+#include <stddef.h>
+
+#include "oa/approach.h"
+#include "oa/err.h"
+#include "oa/odom.h"
+#include "oa_test.h"
+
+#define RANGE_UM 100000
+#define PICKUP_MM 300
+
+struct world {
+	struct oa_pose truth;	 /* the vehicle's true pose */
+	struct oa_pose believed; /* the firmware's odometry */
+	struct oa_odom_cfg geo;	 /* the world's geometry */
+	struct oa_odom_cfg fw;	 /* the firmware's geometry */
+	bool wire_missing;	 /* the pick-up never sees the wire */
+	int moves;
+	int32_t min_y_um, max_y_um; /* extremes of the true y */
+};
+
+static void world_init(struct world *w, int32_t y_um, int32_t heading_bam)
+{
+	oa_odom_cfg_default(&w->fw);
+	w->geo = w->fw;
+	w->geo.track_um = 370670; /* 1 % wider: every turn is 1 % short */
+	oa_odom_reset(&w->truth);
+	w->truth.y_um = y_um;
+	w->truth.heading_bam = heading_bam;
+	oa_odom_reset(&w->believed);
+	w->believed.heading_bam = heading_bam;
+	w->wire_missing = false;
+	w->moves = 0;
+	w->min_y_um = y_um;
+	w->max_y_um = y_um;
+}
+
+static struct oa_approach_reading pickup(const struct world *w)
+{
+	struct oa_approach_reading r;
+	int32_t y = w->truth.y_um +
+		    (int32_t)((int64_t)PICKUP_MM * 1000 * oa_odom_sin_q15(w->truth.heading_bam) /
+			      OA_ODOM_Q15_ONE);
+
+	r.detected = !w->wire_missing && y <= RANGE_UM && y >= -RANGE_UM;
+	r.offset_mm = (int16_t)(r.detected ? y / 1000 : 0);
+	return r;
+}
+
+/* Steps of 1 ms until DONE or FAILED (or the step budget); moves finish at once. */
+static enum oa_approach_cmd run(struct world *w, struct oa_approach *ap, int max_steps)
+{
+	struct oa_approach_in in;
+	struct oa_approach_out out;
+	bool moved = false;
+	int t;
+
+	for (t = 1; t <= max_steps; t++) {
+		in.now_us = (uint32_t)t * 1000u;
+		in.move_done = moved;
+		in.pose = w->believed;
+		in.reading = pickup(w);
+		moved = false;
+		OA_CHECK_EQ(oa_approach_step(ap, &in, &out), 0);
+		if (out.cmd == OA_APPROACH_CMD_MOVE) {
+			(void)oa_odom_update(&w->truth, &w->geo, out.right_counts, out.left_counts);
+			(void)oa_odom_update(&w->believed, &w->fw, out.right_counts,
+					     out.left_counts);
+			if (w->truth.y_um < w->min_y_um) {
+				w->min_y_um = w->truth.y_um;
+			}
+			if (w->truth.y_um > w->max_y_um) {
+				w->max_y_um = w->truth.y_um;
+			}
+			w->moves++;
+			moved = true;
+		} else if (out.cmd == OA_APPROACH_CMD_DONE || out.cmd == OA_APPROACH_CMD_FAILED) {
+			return out.cmd;
+		}
+	}
+	return OA_APPROACH_CMD_WAIT;
+}
+
+static int32_t abs32(int32_t v)
+{
+	return v < 0 ? -v : v;
+}
+
+static void approach_nulls_a_30_mm_offset(void)
+{
+	struct oa_approach_cfg cfg;
+	struct oa_approach ap;
+	struct world w;
+
+	oa_approach_cfg_default(&cfg);
+	OA_CHECK_EQ(oa_approach_cfg_check(&cfg), 0);
+	world_init(&w, 30000, 0);
+	oa_approach_start(&ap, &cfg, &w.fw, 1000000, -1000000, 0u);
+	OA_CHECK_EQ(run(&w, &ap, 60000), OA_APPROACH_CMD_DONE);
+	/* within the 2 mm tolerance plus the reading's 1 mm rounding */
+	OA_CHECK(abs32(w.truth.y_um) <= 3000);
+	OA_CHECK(w.moves >= 3);
+	OA_CHECK(abs32(w.believed.heading_bam) <= (int32_t)cfg.heading_tol_bam);
+}
+
+static void approach_accounts_for_the_pickup_ahead_of_the_axle(void)
+{
+	struct oa_approach_cfg cfg;
+	struct oa_approach ap;
+	struct world w;
+
+	/* heading 2 degrees (364 bam), axle on the wire: the pick-up reads 300 sin 2 = 10.5 mm;
+	 * nulling the reading alone would leave the axle 10 mm right of the wire */
+	oa_approach_cfg_default(&cfg);
+	world_init(&w, 0, 364);
+	oa_approach_start(&ap, &cfg, &w.fw, 1000000, -1000000, 0u);
+	OA_CHECK_EQ(run(&w, &ap, 60000), OA_APPROACH_CMD_DONE);
+	OA_CHECK(abs32(w.truth.y_um) <= 3000);
+}
+
+static void approach_without_the_wire_searches_within_the_aisle_and_fails(void)
+{
+	struct oa_approach_cfg cfg;
+	struct oa_approach ap;
+	struct world w;
+
+	oa_approach_cfg_default(&cfg);
+	world_init(&w, 0, 0);
+	w.wire_missing = true;
+	/* aisle: 400 mm left, 200 mm right: legs +150, -150, +300, -200 (clipped), +400
+	 * (clipped), -200 (clipped) */
+	oa_approach_start(&ap, &cfg, &w.fw, 400000, -200000, 0u);
+	OA_CHECK_EQ(run(&w, &ap, 600000), OA_APPROACH_CMD_FAILED);
+	OA_CHECK_EQ(ap.fail, OA_APPROACH_FAIL_WIRE_NOT_FOUND);
+	OA_CHECK_EQ(ap.legs, cfg.search_legs);
+	/* three moves a leg at most; the true y within the aisle (4 % for the world's
+	 * geometry) */
+	OA_CHECK(w.moves <= 3 * (int)cfg.search_legs);
+	OA_CHECK(w.moves >= 6);
+	OA_CHECK(w.max_y_um <= 400000 + 16000);
+	OA_CHECK(w.max_y_um >= 400000 - 16000);
+	OA_CHECK(w.min_y_um >= -200000 - 8000);
+	OA_CHECK(w.min_y_um <= -150000);
+	/* once failed it stays failed */
+	{
+		struct oa_approach_in in = {0u, false, {0, 0, 0}, {true, 0}};
+		struct oa_approach_out out;
+
+		OA_CHECK_EQ(oa_approach_step(&ap, &in, &out), 0);
+		OA_CHECK_EQ(out.cmd, OA_APPROACH_CMD_FAILED);
+	}
+}
+
+static void approach_search_finds_a_wire_200_mm_off(void)
+{
+	struct oa_approach_cfg cfg;
+	struct oa_approach ap;
+	struct world w;
+
+	/* the vehicle 200 mm right of the wire (out of range); dead reckoning thinks 0: the
+	 * first leg (+150 mm) brings the wire into range, then the approach nulls it */
+	oa_approach_cfg_default(&cfg);
+	world_init(&w, -200000, 0);
+	oa_approach_start(&ap, &cfg, &w.fw, 1000000, -1000000, 0u);
+	OA_CHECK_EQ(run(&w, &ap, 600000), OA_APPROACH_CMD_DONE);
+	OA_CHECK_EQ(ap.legs, 1);
+	OA_CHECK(abs32(w.truth.y_um) <= 3000);
+}
+
+static void approach_needs_every_sample_detected(void)
+{
+	struct oa_approach_cfg cfg;
+	struct oa_approach ap;
+	struct oa_approach_in in = {0u, false, {0, 0, 0}, {true, 0}};
+	struct oa_approach_out out;
+	struct oa_odom_cfg geo;
+	int i;
+
+	/* 16 samples at 20 ms after the 100 ms settle; one of them (in 200..224 ms) not detected:
+	 * a search leg (a move), not a hand-back */
+	oa_approach_cfg_default(&cfg);
+	oa_odom_cfg_default(&geo);
+	oa_approach_start(&ap, &cfg, &geo, 1000000, -1000000, 0u);
+	for (i = 0; i <= 100 + 16 * 20; i++) {
+		in.now_us = (uint32_t)i * 1000u;
+		in.reading.detected = i < 200 || i >= 225;
+		OA_CHECK_EQ(oa_approach_step(&ap, &in, &out), 0);
+		OA_CHECK(out.cmd != OA_APPROACH_CMD_DONE);
+		if (out.cmd == OA_APPROACH_CMD_MOVE) {
+			break;
+		}
+	}
+	OA_CHECK_EQ(out.cmd, OA_APPROACH_CMD_MOVE);
+	OA_CHECK_EQ(ap.legs, 1);
+}
+
+static void approach_cfg_ranges(void)
+{
+	struct oa_approach_cfg cfg;
+
+	oa_approach_cfg_default(&cfg);
+	cfg.samples = 0u;
+	OA_CHECK_EQ(oa_approach_cfg_check(&cfg), -OA_EINVAL);
+	oa_approach_cfg_default(&cfg);
+	cfg.angle_deg = OA_APPROACH_ANGLE_DEG_MAX + 1u;
+	OA_CHECK_EQ(oa_approach_cfg_check(&cfg), -OA_EINVAL);
+	oa_approach_cfg_default(&cfg);
+	cfg.search_step_mm = 9u;
+	OA_CHECK_EQ(oa_approach_cfg_check(&cfg), -OA_EINVAL);
+	OA_CHECK_EQ(oa_approach_cfg_check(NULL), -OA_EINVAL);
+	OA_CHECK_EQ(oa_approach_step(NULL, NULL, NULL), -OA_EINVAL);
+}
+
+int main(void)
+{
+	static const struct oa_test_case cases[] = {
+	    {"approach_nulls_a_30_mm_offset", approach_nulls_a_30_mm_offset},
+	    {"approach_accounts_for_the_pickup_ahead_of_the_axle",
+	     approach_accounts_for_the_pickup_ahead_of_the_axle},
+	    {"approach_without_the_wire_searches_within_the_aisle_and_fails",
+	     approach_without_the_wire_searches_within_the_aisle_and_fails},
+	    {"approach_search_finds_a_wire_200_mm_off", approach_search_finds_a_wire_200_mm_off},
+	    {"approach_needs_every_sample_detected", approach_needs_every_sample_detected},
+	    {"approach_cfg_ranges", approach_cfg_ranges},
+	};
+	return oa_test_run("approach", cases, OA_TEST_COUNT(cases));
+}
