@@ -473,6 +473,7 @@ static void start_approach(struct oa_app *app, uint32_t now_us)
 			  u_to_um(oa_avoid_side_limit_u(av, OA_SIDE_LEFT)),
 			  -u_to_um(oa_avoid_side_limit_u(av, OA_SIDE_RIGHT)), now_us);
 	app->approach_moving = false;
+	app->approach_settling = false;
 	enter(app, OA_APP_STATE_APPROACH, now_us);
 }
 
@@ -485,7 +486,7 @@ static void step_approach(struct oa_app *app, uint32_t now_us)
 	int rc;
 
 	in.move_done = false;
-	if (app->approach_moving) {
+	if (app->approach_moving && !app->approach_settling) {
 		bool finished = false;
 
 		rc = oa_hctl_move_finished(&app->hctl, &finished);
@@ -499,8 +500,31 @@ static void step_approach(struct oa_app *app, uint32_t now_us)
 			}
 			return;
 		}
+		/* "finished" is within tolerance_counts of the target: the wheels settle for
+		 * settle_us before their positions are read back for the odometry (a small move
+		 * may be reported finished before it has begun) */
+		app->approach_settling = true;
+		app->since_us = now_us;
+		return;
+	}
+	if (app->approach_moving) {
+		int32_t right = 0;
+		int32_t left = 0;
+
+		if (!elapsed(now_us, app->since_us, app->cfg->approach.settle_us)) {
+			return;
+		}
+		rc = oa_hctl_read_actual_position(&app->hctl, OA_HCTL_MOTOR_A, &right);
+		if (rc == 0) {
+			rc = oa_hctl_read_actual_position(&app->hctl, OA_HCTL_MOTOR_B, &left);
+		}
+		if (rc != 0) {
+			fault(app, OA_APP_EVENT_FAULT_IO, rc, now_us);
+			return;
+		}
+		(void)oa_odom_update(&app->pose, &app->cfg->odom, right, left);
 		app->approach_moving = false;
-		odometry_after_move(app);
+		app->approach_settling = false;
 		in.move_done = true;
 	}
 	in.now_us = now_us;

@@ -123,6 +123,8 @@ static const struct oa_app_cfg_field fields[] = {
 	  "approach: wait after a move before sampling, us (100000)"),
     FIELD("approach_sample_us", approach.sample_us, U, 0, OA_APPROACH_SAMPLE_US_MAX,
 	  "approach: least interval between guidance samples, us (20000)"),
+    FIELD("approach_calib_mm", approach.calib_mm, U, 0, OA_APPROACH_CALIB_MM_MAX,
+	  "approach: heading calibration advance, mm (300; 0 = trust the odometry)"),
     FIELD("search_step_mm", approach.search_step_mm, U, 10, OA_APPROACH_SEARCH_STEP_MM_MAX,
 	  "wire search: lateral step, mm (150; offsets +s, -s, +2s, ...)"),
     FIELD("search_legs", approach.search_legs, U, 0, OA_APPROACH_SEARCH_LEGS_MAX,

@@ -119,21 +119,37 @@ static void avoid_to_done(bool with_sensor)
 static int run_approach(int max_steps)
 {
 	int moves = 0;
+	bool was_moving = false;
 	int i;
 
 	for (i = 0; i < max_steps && oa_app_get_state(&app) == OA_APP_STATE_APPROACH; i++) {
 		if (app.approach_moving) {
 			fake_board_finish_move(&pia);
-			moves++;
+			if (!was_moving) {
+				moves++;
+			}
 		}
+		was_moving = app.approach_moving;
 		step();
 	}
 	return moves;
 }
 
+/* Steps until the approach commands a move (or 1000 steps). */
+static void until_move(void)
+{
+	int i;
+
+	for (i = 0; i < 1000 && !app.approach_moving; i++) {
+		step();
+	}
+	OA_CHECK(app.approach_moving);
+}
+
 static void app_safe_nulls_the_heading_then_hands_back(void)
 {
 	setup(OA_AVOID_MODE_SAFE);
+	cfg.approach.calib_mm = 0; /* trust the odometry's heading */
 	wire.detected = true;
 	wire.offset_mm = 0;
 	avoid_to_done(true);
@@ -143,14 +159,7 @@ static void app_safe_nulls_the_heading_then_hands_back(void)
 	/* the right turn was 290h + 28h counts, the left 290h: the wheels say the heading is
 	 * 2 * 28h counts clockwise of the path; after the 100 ms settle and 16 samples the
 	 * approach turns back by 28h = 40 counts each wheel (right forward) */
-	{
-		int i;
-
-		for (i = 0; i < 1000 && !app.approach_moving; i++) {
-			step();
-		}
-	}
-	OA_CHECK(app.approach_moving);
+	until_move();
 	OA_CHECK_EQ(final_pos(0), 40);
 	OA_CHECK_EQ(final_pos(1), -40);
 	OA_CHECK(wire.reads >= 16);
@@ -159,6 +168,24 @@ static void app_safe_nulls_the_heading_then_hands_back(void)
 	OA_CHECK_EQ(oa_app_last_event(&app, NULL), OA_APP_EVENT_DONE);
 	OA_CHECK(host_has_drives());
 	OA_CHECK_EQ(fake_pia_violations(&pia), 0);
+}
+
+static void app_safe_calibrates_the_heading_on_the_wire(void)
+{
+	setup(OA_AVOID_MODE_SAFE);
+	wire.detected = true;
+	wire.offset_mm = 0;
+	avoid_to_done(true);
+	/* first the heading calibration: 300 mm straight = 12288 counts each wheel; the
+	 * offset stays 0 over it, so the true heading is 0 (the odometry's -56 bam is the
+	 * wheels' belief) and no turn follows: handed back after that one move */
+	until_move();
+	OA_CHECK_EQ(final_pos(0), 12288);
+	OA_CHECK_EQ(final_pos(1), 12288);
+	OA_CHECK_EQ(run_approach(5000), 1);
+	OA_CHECK_EQ(oa_app_last_event(&app, NULL), OA_APP_EVENT_DONE);
+	OA_CHECK(host_has_drives());
+	OA_CHECK_EQ(oa_app_approach(&app)->heading_bias_bam, 56);
 }
 
 static void app_safe_without_the_wire_searches_and_halts_with_the_drives(void)
@@ -224,6 +251,8 @@ int main(void)
 	static const struct oa_test_case cases[] = {
 	    {"app_safe_nulls_the_heading_then_hands_back",
 	     app_safe_nulls_the_heading_then_hands_back},
+	    {"app_safe_calibrates_the_heading_on_the_wire",
+	     app_safe_calibrates_the_heading_on_the_wire},
 	    {"app_safe_without_the_wire_searches_and_halts_with_the_drives",
 	     app_safe_without_the_wire_searches_and_halts_with_the_drives},
 	    {"app_safe_without_a_sensor_hands_back_at_done",

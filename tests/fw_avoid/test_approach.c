@@ -121,6 +121,28 @@ static void approach_accounts_for_the_pickup_ahead_of_the_axle(void)
 	OA_CHECK(abs32(w.truth.y_um) <= 3000);
 }
 
+static void approach_measures_a_heading_the_odometry_cannot_see(void)
+{
+	struct oa_approach_cfg cfg;
+	struct oa_approach ap;
+	struct world w;
+
+	/* true heading 1.5 degrees (273 bam), the odometry believes 0 (a wheel mismatch turned
+	 * it unseen), axle 20 mm left: the pick-up reads 20 + 300 sin 1.5 = 27.9 mm. With the
+	 * odometry's heading alone the axle would end 7.9 mm right of the wire; the
+	 * calibration advance measures the heading from the change of the offset */
+	oa_approach_cfg_default(&cfg);
+	world_init(&w, 20000, 273);
+	w.believed.heading_bam = 0;
+	oa_approach_start(&ap, &cfg, &w.fw, 1000000, -1000000, 0u);
+	OA_CHECK_EQ(run(&w, &ap, 60000), OA_APPROACH_CMD_DONE);
+	OA_CHECK(ap.bias_valid);
+	/* the reading's 1 mm resolution over the 300 mm advance: +-0.2 degree (36 bam) */
+	OA_CHECK(ap.heading_bias_bam >= 273 - 40 && ap.heading_bias_bam <= 273 + 40);
+	OA_CHECK(abs32(w.truth.heading_bam) <= 40);
+	OA_CHECK(abs32(w.truth.y_um) <= 3000);
+}
+
 static void approach_without_the_wire_searches_within_the_aisle_and_fails(void)
 {
 	struct oa_approach_cfg cfg;
@@ -220,6 +242,8 @@ int main(void)
 	    {"approach_nulls_a_30_mm_offset", approach_nulls_a_30_mm_offset},
 	    {"approach_accounts_for_the_pickup_ahead_of_the_axle",
 	     approach_accounts_for_the_pickup_ahead_of_the_axle},
+	    {"approach_measures_a_heading_the_odometry_cannot_see",
+	     approach_measures_a_heading_the_odometry_cannot_see},
 	    {"approach_without_the_wire_searches_within_the_aisle_and_fails",
 	     approach_without_the_wire_searches_within_the_aisle_and_fails},
 	    {"approach_search_finds_a_wire_200_mm_off", approach_search_finds_a_wire_200_mm_off},

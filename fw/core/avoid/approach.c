@@ -16,6 +16,9 @@ enum state {
 	ST_FAILED,     /* the search ended without the wire */
 };
 
+/* 65536 / (2 pi) * 1000: binary-angle units per radian, times 1000, rounded. */
+#define BAM_X1000_PER_RAD 10430378LL
+
 static int32_t abs32(int32_t v)
 {
 	return v < 0 ? -v : v;
@@ -39,6 +42,7 @@ void oa_approach_cfg_default(struct oa_approach_cfg *cfg)
 	cfg->heading_tol_bam = 18u;
 	cfg->settle_us = 100000u;
 	cfg->sample_us = 20000u;
+	cfg->calib_mm = 300u;
 }
 
 int oa_approach_cfg_check(const struct oa_approach_cfg *cfg)
@@ -53,7 +57,8 @@ int oa_approach_cfg_check(const struct oa_approach_cfg *cfg)
 	    cfg->search_angle_deg > OA_APPROACH_ANGLE_DEG_MAX ||
 	    cfg->heading_tol_bam > OA_APPROACH_HEADING_TOL_MAX ||
 	    cfg->settle_us > OA_APPROACH_SETTLE_US_MAX ||
-	    cfg->sample_us > OA_APPROACH_SAMPLE_US_MAX) {
+	    cfg->sample_us > OA_APPROACH_SAMPLE_US_MAX ||
+	    cfg->calib_mm > OA_APPROACH_CALIB_MM_MAX) {
 		return -OA_EINVAL;
 	}
 	return 0;
@@ -79,20 +84,26 @@ void oa_approach_start(struct oa_approach *ap, const struct oa_approach_cfg *cfg
 	ap->right_limit_um = right_limit_um > 0 ? 0 : right_limit_um;
 	ap->last_y_um = 0;
 	ap->fail = OA_APPROACH_FAIL_NONE;
+	ap->calibrating = false;
+	ap->bias_valid = false;
+	ap->heading_bias_bam = 0;
+	ap->cal_mean_um = 0;
+	ap->cal_heading_bam = 0;
 }
 
-/* Plan a lateral shift by dy_um: turn to heading sign(dy) * angle, advance |dy| / sin(angle),
- * turn back to heading 0 (+ heading is anticlockwise, towards + y). */
+/* Plan a lateral shift by dy_um: turn to (true) heading sign(dy) * angle, advance
+ * |dy| / sin(angle), turn back to (true) heading 0 (+ heading is anticlockwise, towards + y).
+ * Headings are planned in the odometry's terms: true heading - heading_bias_bam. */
 static void plan_shift(struct oa_approach *ap, int32_t dy_um, uint32_t angle_deg)
 {
 	int32_t a = deg_to_bam(angle_deg);
 	int64_t s = (int64_t)abs32(dy_um) * OA_ODOM_Q15_ONE / (int64_t)oa_odom_sin_q15(a);
 
-	ap->plan_heading_bam[0] = dy_um >= 0 ? a : -a;
+	ap->plan_heading_bam[0] = (dy_um >= 0 ? a : -a) - ap->heading_bias_bam;
 	ap->plan_advance_um[0] = 0;
 	ap->plan_heading_bam[1] = 0;
 	ap->plan_advance_um[1] = (int32_t)s;
-	ap->plan_heading_bam[2] = 0;
+	ap->plan_heading_bam[2] = -ap->heading_bias_bam;
 	ap->plan_advance_um[2] = 0;
 	ap->plan_len = 3u;
 	ap->plan_next = 0u;
@@ -100,10 +111,22 @@ static void plan_shift(struct oa_approach *ap, int32_t dy_um, uint32_t angle_deg
 
 static void plan_turn_to_zero(struct oa_approach *ap)
 {
-	ap->plan_heading_bam[0] = 0;
+	ap->plan_heading_bam[0] = -ap->heading_bias_bam;
 	ap->plan_advance_um[0] = 0;
 	ap->plan_len = 1u;
 	ap->plan_next = 0u;
+}
+
+/* The heading calibration: a straight advance between two rounds of samples. */
+static void plan_calibration(struct oa_approach *ap, int32_t mean_um, int32_t heading_bam)
+{
+	ap->plan_heading_bam[0] = 0;
+	ap->plan_advance_um[0] = (int32_t)ap->cfg->calib_mm * 1000;
+	ap->plan_len = 1u;
+	ap->plan_next = 0u;
+	ap->calibrating = true;
+	ap->cal_mean_um = mean_um;
+	ap->cal_heading_bam = heading_bam;
 }
 
 static void settle(struct oa_approach *ap, uint32_t now_us)
@@ -155,21 +178,42 @@ static void decide(struct oa_approach *ap, const struct oa_approach_in *in,
 	if (ap->all_detected) {
 		int32_t n = (int32_t)ap->nsamples;
 		int32_t mean_um = (ap->sum_mm * 1000 + (ap->sum_mm >= 0 ? n / 2 : -n / 2)) / n;
-		int32_t lead_um = (int32_t)(((int64_t)cfg->pickup_ahead_mm * 1000 *
-						 oa_odom_sin_q15(in->pose.heading_bam)) /
-						OA_ODOM_Q15_ONE);
-		int32_t y = mean_um - lead_um;
-		bool lateral_ok = abs32(y) <= (int32_t)cfg->tolerance_mm * 1000;
+		int32_t heading;
+		int32_t lead_um;
+		int32_t y;
+		bool lateral_ok;
+		bool heading_ok;
 
+		if (ap->calibrating) {
+			/* the offset changed by calib * sin(true heading) over the straight
+			 * advance: true heading (small angle) = change / calib radians */
+			int64_t d = (int64_t)mean_um - (int64_t)ap->cal_mean_um;
+
+			ap->calibrating = false;
+			ap->heading_bias_bam =
+			    (int32_t)(d * BAM_X1000_PER_RAD / ((int64_t)cfg->calib_mm * 1000000)) -
+			    ap->cal_heading_bam;
+			ap->bias_valid = true;
+		}
+		heading = in->pose.heading_bam + ap->heading_bias_bam;
+		lead_um = (int32_t)(((int64_t)cfg->pickup_ahead_mm * 1000 *
+				     oa_odom_sin_q15(heading)) /
+				    OA_ODOM_Q15_ONE);
+		y = mean_um - lead_um;
+		lateral_ok = abs32(y) <= (int32_t)cfg->tolerance_mm * 1000;
+		heading_ok = abs32(heading) <= (int32_t)cfg->heading_tol_bam;
 		ap->last_y_um = y;
-		if ((lateral_ok && abs32(in->pose.heading_bam) <= (int32_t)cfg->heading_tol_bam) ||
+		if ((lateral_ok && heading_ok && (ap->bias_valid || cfg->calib_mm == 0u)) ||
 		    ap->moves >= cfg->max_moves) {
 			ap->state = (uint8_t)ST_DONE;
 			out->cmd = OA_APPROACH_CMD_DONE;
 			return;
 		}
 		ap->moves++;
-		if (lateral_ok) {
+		if (!ap->bias_valid && cfg->calib_mm > 0u &&
+		    abs32(mean_um) <= OA_APPROACH_CALIB_OFFSET_MM * 1000) {
+			plan_calibration(ap, mean_um, in->pose.heading_bam);
+		} else if (lateral_ok) {
 			plan_turn_to_zero(ap);
 		} else {
 			plan_shift(ap, -y, cfg->angle_deg);

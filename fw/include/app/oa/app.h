@@ -217,6 +217,8 @@ struct oa_app {
 	struct oa_guidance guidance;	 /**< the host's guidance sensor (ops NULL: none) */
 	struct oa_approach approach;	 /**< SAFE: the final approach (APPROACH state) */
 	bool approach_moving;		 /**< APPROACH: a move of the approach is running */
+	bool approach_settling;		 /**< APPROACH: the move finished, the wheels settle
+					      before their positions are read back */
 };
 
 /** @brief Type of a settable configuration field. */

@@ -13,14 +13,19 @@
  *    oa_approach_cfg::samples readings of the guidance sensor, one every
  *    oa_approach_cfg::sample_us (at most one per step).
  * 2. Wire detected in every sample: the axle's lateral offset is estimated as
- *    y = mean(offset) - pickup_ahead * sin(heading) (the pick-up sits ahead of the axle; the
- *    heading is the odometry's, oa/odom.h). Within oa_approach_cfg::tolerance_mm and with
- *    |heading| <= oa_approach_cfg::heading_tol_bam: finished, hand back. Otherwise one
- *    correction: a turn on the spot to heading -sign(y) * angle_deg, an advance of
- *    |y| / sin(angle_deg), a turn back to heading 0 (or, when y is already within the
- *    tolerance, the turn to heading 0 alone); then sample again. After
- *    oa_approach_cfg::max_moves corrections the drives go back with the wire detected,
- *    whatever the remaining offset.
+ *    y = mean(offset) - pickup_ahead * sin(heading) (the pick-up sits ahead of the axle).
+ *    The heading is the odometry's (oa/odom.h) plus a bias measured by the heading
+ *    calibration: the odometry cannot see a wheel-diameter mismatch, which turns the true
+ *    heading by a degree or two over a manoeuvre, and 300 mm * sin(1 degree) is 5 mm. The
+ *    calibration is a straight advance of oa_approach_cfg::calib_mm between two rounds of
+ *    samples (made first, once, when |mean offset| <= #OA_APPROACH_CALIB_OFFSET_MM): the true
+ *    heading is asin(change of the offset / calib_mm), taken as the small angle.
+ *    Within oa_approach_cfg::tolerance_mm, with |heading| <= oa_approach_cfg::heading_tol_bam
+ *    and the calibration made: finished, hand back. Otherwise one correction: a turn on the
+ *    spot to heading -sign(y) * angle_deg, an advance of |y| / sin(angle_deg), a turn back to
+ *    heading 0 (or, when y is already within the tolerance, the turn to heading 0 alone);
+ *    then sample again. After oa_approach_cfg::max_moves corrections (the calibration is
+ *    one) the drives go back with the wire detected, whatever the remaining offset.
  * 3. Wire not detected in every sample: one search leg, a lateral shift (the same three
  *    moves at oa_approach_cfg::search_angle_deg) to the next of the odometry offsets +s, -s,
  *    +2s, -2s, ... (s = oa_approach_cfg::search_step_mm; + is left) from where dead reckoning
@@ -68,6 +73,11 @@ extern "C" {
 #define OA_APPROACH_SETTLE_US_MAX 2000000u
 /** @brief Largest oa_approach_cfg::sample_us. */
 #define OA_APPROACH_SAMPLE_US_MAX 1000000u
+/** @brief Largest oa_approach_cfg::calib_mm. */
+#define OA_APPROACH_CALIB_MM_MAX 2000u
+/** @brief The heading calibration is made only with |mean offset| within this, mm (so that
+ *         the wire stays in the pick-up's range over the advance); beyond, a shift first. */
+#define OA_APPROACH_CALIB_OFFSET_MM 50
 /** @brief Largest |offset_mm| of a reading the machine accepts as detected. */
 #define OA_APPROACH_OFFSET_MM_MAX 1000
 
@@ -85,6 +95,8 @@ struct oa_approach_cfg {
 	uint32_t settle_us;	  /**< wait after a move before sampling, us, 0..2000000 */
 	uint32_t sample_us;	  /**< least interval between two samples, us, 0..1000000
 				       (the simulated pick-up: a new sample every 20 ms) */
+	uint16_t calib_mm;	  /**< heading calibration: straight advance between two
+				       rounds, mm, 0..2000 (0 = none: the odometry's heading) */
 };
 
 /** @brief One reading of the guidance sensor (the host's wire pick-up). */
@@ -147,13 +159,19 @@ struct oa_approach {
 	int32_t left_limit_um;		    /**< search: largest y, um */
 	int32_t right_limit_um;		    /**< search: least y (negative), um */
 	int32_t last_y_um;		    /**< the last estimate of the axle's offset, um */
+	bool calibrating;		    /**< the plan is the heading calibration's advance */
+	bool bias_valid;		    /**< heading_bias_bam has been measured */
+	int32_t heading_bias_bam;	    /**< true heading - odometry heading, 1/65536 turn */
+	int32_t cal_mean_um;		    /**< calibration: the mean offset before the advance */
+	int32_t cal_heading_bam;	    /**< calibration: the odometry heading during it */
 	enum oa_approach_fail fail;	    /**< why FAILED */
 };
 
 /**
  * @brief Fill a configuration: pick-up 300 mm ahead, 16 samples, 2 mm, 15 degrees, 6
  *        corrections, search steps of 150 mm at 45 degrees, 6 legs, heading within
- *        0.1 degree (18), settle 100 ms, a sample every 20 ms.
+ *        0.1 degree (18), settle 100 ms, a sample every 20 ms, calibration
+ *        advance 300 mm.
  * @param[out] cfg the configuration.
  */
 void oa_approach_cfg_default(struct oa_approach_cfg *cfg);
