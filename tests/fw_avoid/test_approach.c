@@ -158,9 +158,9 @@ static void approach_without_the_wire_searches_within_the_aisle_and_fails(void)
 	OA_CHECK_EQ(run(&w, &ap, 600000), OA_APPROACH_CMD_FAILED);
 	OA_CHECK_EQ(ap.fail, OA_APPROACH_FAIL_WIRE_NOT_FOUND);
 	OA_CHECK_EQ(ap.legs, cfg.search_legs);
-	/* three moves a leg at most; the true y within the aisle (4 % for the world's
-	 * geometry) */
-	OA_CHECK(w.moves <= 3 * (int)cfg.search_legs);
+	/* a turn, an advance (over 400 mm in pieces) and a turn back a leg; the true y within
+	 * the aisle (4 % for the world's geometry) */
+	OA_CHECK(w.moves <= 5 * (int)cfg.search_legs);
 	OA_CHECK(w.moves >= 6);
 	OA_CHECK(w.max_y_um <= 400000 + 16000);
 	OA_CHECK(w.max_y_um >= 400000 - 16000);

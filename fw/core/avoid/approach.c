@@ -85,6 +85,7 @@ void oa_approach_start(struct oa_approach *ap, const struct oa_approach_cfg *cfg
 	ap->last_y_um = 0;
 	ap->fail = OA_APPROACH_FAIL_NONE;
 	ap->calibrating = false;
+	ap->piece_left = false;
 	ap->bias_valid = false;
 	ap->heading_bias_bam = 0;
 	ap->cal_mean_um = 0;
@@ -144,10 +145,21 @@ static void issue_next(struct oa_approach *ap, const struct oa_approach_in *in,
 		int32_t c;
 
 		if (ap->plan_advance_um[i] != 0) {
-			c = oa_odom_advance_counts(ap->odom, ap->plan_advance_um[i]);
+			/* long advances in pieces, each well within the move timeout */
+			int32_t piece = ap->plan_advance_um[i];
+
+			if (piece > OA_APPROACH_ADVANCE_PIECE_UM) {
+				piece = OA_APPROACH_ADVANCE_PIECE_UM;
+			} else if (piece < -OA_APPROACH_ADVANCE_PIECE_UM) {
+				piece = -OA_APPROACH_ADVANCE_PIECE_UM;
+			}
+			ap->plan_advance_um[i] -= piece;
+			ap->piece_left = ap->plan_advance_um[i] != 0;
+			c = oa_odom_advance_counts(ap->odom, piece);
 			out->right_counts = c;
 			out->left_counts = c;
 		} else {
+			ap->piece_left = false;
 			int32_t dh = ap->plan_heading_bam[i] - in->pose.heading_bam;
 
 			if (dh > 32768) {
@@ -260,7 +272,9 @@ int oa_approach_step(struct oa_approach *ap, const struct oa_approach_in *in,
 	switch ((enum state)ap->state) {
 	case ST_MOVING:
 		if (in->move_done) {
-			ap->plan_next++;
+			if (!ap->piece_left) {
+				ap->plan_next++;
+			}
 			issue_next(ap, in, out);
 		}
 		return 0;

@@ -78,6 +78,9 @@ extern "C" {
 /** @brief The heading calibration is made only with |mean offset| within this, mm (so that
  *         the wire stays in the pick-up's range over the advance); beyond, a shift first. */
 #define OA_APPROACH_CALIB_OFFSET_MM 50
+/** @brief Longest advance of one move, um: a longer one is made in pieces (400 mm is 16384
+ *         counts, about 4.5 s at the listing's trapezoid, within the 10 s move timeout). */
+#define OA_APPROACH_ADVANCE_PIECE_UM 400000
 /** @brief Largest |offset_mm| of a reading the machine accepts as detected. */
 #define OA_APPROACH_OFFSET_MM_MAX 1000
 
@@ -160,6 +163,7 @@ struct oa_approach {
 	int32_t right_limit_um;		    /**< search: least y (negative), um */
 	int32_t last_y_um;		    /**< the last estimate of the axle's offset, um */
 	bool calibrating;		    /**< the plan is the heading calibration's advance */
+	bool piece_left;		    /**< the advance running has pieces still to go */
 	bool bias_valid;		    /**< heading_bias_bam has been measured */
 	int32_t heading_bias_bam;	    /**< true heading - odometry heading, 1/65536 turn */
 	int32_t cal_mean_um;		    /**< calibration: the mean offset before the advance */
