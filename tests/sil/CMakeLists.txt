@@ -92,3 +92,14 @@ oa_sil_reject(generate_bad_family "FAMILY: unknown family 'flying_saucer'" gener
 	      --n 3 --out ${out}/invalid/generate_bad_family)
 oa_sil_reject(generate_bad_n "--n: must be in 1\\.\\.100000, got 0" generate thin --n 0
 	      --out ${out}/invalid/generate_bad_n)
+
+# Issue 13, the return to the wire (SAFE): a wheel-diameter mismatch dead reckoning cannot see
+# is nulled with the guidance sensor (the thesis' hand-back is 62 mm off, 0.20 m and stranded
+# with 0.6 %); a wire not found halts with the drives kept, never a stranded host.
+oa_sil_scenario_test(issue13/wheel_mismatch --outcome rejoined --collision false
+		     --host-reacquired true --max-final-dev 0.005 --no-event host_stranded)
+oa_sil_scenario_test(issue13/wheel_mismatch_stranded --outcome rejoined --collision false
+		     --host-reacquired true --max-final-dev 0.005 --no-event host_stranded)
+oa_sil_scenario_test(issue13/wire_not_found --outcome halted_cannot_pass --collision false
+		     --event cannot_pass=wire_not_found --no-event host_stranded
+		     --no-event drives_given)

@@ -5,6 +5,7 @@ the command line (independent of the scenario's own expect block):
   check_run.py --oa-sil EXE --scenario FILE --out DIR [--outcome O] [--collision true|false]
                [--host-reacquired true|false] [--detected true|false]
                [--max-final-dev M] [--max-abs-dev M] [--side left|right] [--max-false N]
+               [--event KIND=DETAIL]... [--no-event KIND]...
 
 Also checks the contract of DESIGN.md section 5: every summary.json field present with its
 type, one summary line on stdout, a PNG picture. Exit 0 when all hold, 1 otherwise.
@@ -56,6 +57,10 @@ def main():
     ap.add_argument("--max-abs-dev", type=float)
     ap.add_argument("--side", choices=["left", "right"])
     ap.add_argument("--max-false", type=int)
+    ap.add_argument("--event", action="append", default=[],
+                    help="KIND=DETAIL: an event of that kind and detail must be in summary.json")
+    ap.add_argument("--no-event", action="append", default=[],
+                    help="KIND: no event of that kind may be in summary.json")
     a = ap.parse_args()
 
     proc = subprocess.run([a.oa_sil, "run", a.scenario, "--out", a.out],
@@ -119,6 +124,15 @@ def main():
     if a.max_false is not None:
         want("false_detections", s["false_detections"], s["false_detections"] <= a.max_false,
              f"<= {a.max_false}")
+    events = s.get("events", [])
+    for ev in a.event:
+        kind, _, detail = ev.partition("=")
+        want("events", [e for e in events if e.get("kind") == kind],
+             any(e.get("kind") == kind and e.get("detail") == detail for e in events),
+             f"an event {kind} '{detail}'")
+    for kind in a.no_event:
+        got = [e for e in events if e.get("kind") == kind]
+        want("events", got, not got, f"no event {kind}")
     for b in bad:
         print("FAIL:", b)
     return 1 if bad else 0

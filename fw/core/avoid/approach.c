@@ -98,7 +98,8 @@ void oa_approach_start(struct oa_approach *ap, const struct oa_approach_cfg *cfg
 static void plan_shift(struct oa_approach *ap, int32_t dy_um, uint32_t angle_deg)
 {
 	int32_t a = deg_to_bam(angle_deg);
-	int64_t s = (int64_t)abs32(dy_um) * OA_ODOM_Q15_ONE / (int64_t)oa_odom_sin_q15(a);
+	int64_t s = oa_odom_div_round((int64_t)abs32(dy_um) * OA_ODOM_Q15_ONE,
+				      (uint32_t)oa_odom_sin_q15(a));
 
 	ap->plan_heading_bam[0] = (dy_um >= 0 ? a : -a) - ap->heading_bias_bam;
 	ap->plan_advance_um[0] = 0;
@@ -203,14 +204,15 @@ static void decide(struct oa_approach *ap, const struct oa_approach_in *in,
 
 			ap->calibrating = false;
 			ap->heading_bias_bam =
-			    (int32_t)(d * BAM_X1000_PER_RAD / ((int64_t)cfg->calib_mm * 1000000)) -
+			    (int32_t)oa_odom_div_round(d * BAM_X1000_PER_RAD,
+						       (uint32_t)cfg->calib_mm * 1000000u) -
 			    ap->cal_heading_bam;
 			ap->bias_valid = true;
 		}
 		heading = in->pose.heading_bam + ap->heading_bias_bam;
-		lead_um = (int32_t)(((int64_t)cfg->pickup_ahead_mm * 1000 *
-				     oa_odom_sin_q15(heading)) /
-				    OA_ODOM_Q15_ONE);
+		lead_um = (int32_t)oa_odom_div_round((int64_t)cfg->pickup_ahead_mm * 1000 *
+							 oa_odom_sin_q15(heading),
+						     (uint32_t)OA_ODOM_Q15_ONE);
 		y = mean_um - lead_um;
 		lateral_ok = abs32(y) <= (int32_t)cfg->tolerance_mm * 1000;
 		heading_ok = abs32(heading) <= (int32_t)cfg->heading_tol_bam;

@@ -29,10 +29,37 @@ static const uint16_t sin_q15[65] = {
 };
 /* clang-format on */
 
-/* n / d rounded half away from zero; d > 0. */
-static int64_t div_round(int64_t n, int64_t d)
+/* n / d, restoring division one bit at a time: no 64-bit divide from the compiler's
+ * library (its __aeabi_ldivmod costs 860 bytes of flash on the Cortex-M4). d > 0. */
+static uint64_t udiv64(uint64_t n, uint32_t d)
 {
-	return n >= 0 ? (n + d / 2) / d : -((-n + d / 2) / d);
+	uint64_t q = 0u;
+	uint64_t r = 0u;
+	int i;
+
+	for (i = 0; i < 64; i++) {
+		r = (r << 1) | (n >> 63);
+		n <<= 1;
+		q <<= 1;
+		if (r >= d) {
+			r -= d;
+			q |= 1u;
+		}
+	}
+	return q;
+}
+
+int64_t oa_odom_div_round(int64_t n, uint32_t d)
+{
+	uint64_t m = n >= 0 ? (uint64_t)n : (uint64_t)0u - (uint64_t)n;
+	uint64_t q = udiv64(m + d / 2u, d);
+
+	return n >= 0 ? (int64_t)q : -(int64_t)q;
+}
+
+static int64_t div_round(int64_t n, uint32_t d)
+{
+	return oa_odom_div_round(n, d);
 }
 
 static int32_t sat32(int64_t v, int *rc)
@@ -111,9 +138,10 @@ int oa_odom_update(struct oa_pose *pose, const struct oa_odom_cfg *cfg, int32_t 
 	    left_counts > OA_ODOM_COUNTS_MAX || left_counts < -OA_ODOM_COUNTS_MAX) {
 		return -OA_EINVAL;
 	}
-	dist_um = div_round(sum * 500000LL, (int64_t)cfg->counts_per_m);
-	dheading = div_round(diff * BAM_X1E6_PER_RAD,
-			     (int64_t)cfg->counts_per_m * (int64_t)cfg->track_um);
+	dist_um = div_round(sum * 500000LL, (uint32_t)cfg->counts_per_m);
+	/* / (counts_per_m * track_um) in two steps: within one unit of the rounded quotient */
+	dheading = div_round(div_round(diff * BAM_X1E6_PER_RAD, (uint32_t)cfg->counts_per_m),
+			     (uint32_t)cfg->track_um);
 	mid = (int32_t)((int64_t)pose->heading_bam + div_round(dheading, 2));
 	pose->x_um = sat32((int64_t)pose->x_um +
 			       div_round(dist_um * (int64_t)oa_odom_cos_q15(mid), OA_ODOM_Q15_ONE),
@@ -127,7 +155,7 @@ int oa_odom_update(struct oa_pose *pose, const struct oa_odom_cfg *cfg, int32_t 
 
 int16_t oa_odom_y_u(const struct oa_pose *pose)
 {
-	int64_t u = div_round((int64_t)pose->y_um * 256LL, UM_PER_256U);
+	int64_t u = div_round((int64_t)pose->y_um * 256LL, (uint32_t)UM_PER_256U);
 
 	if (u > INT16_MAX) {
 		return INT16_MAX;
@@ -140,12 +168,14 @@ int16_t oa_odom_y_u(const struct oa_pose *pose)
 
 int32_t oa_odom_turn_counts(const struct oa_odom_cfg *cfg, int32_t dheading_bam)
 {
-	return (int32_t)div_round((int64_t)dheading_bam * (int64_t)cfg->track_um *
-				      (int64_t)cfg->counts_per_m,
-				  2LL * BAM_X1E6_PER_RAD);
+	/* dheading * 2 pi / 65536 * track / 2 * counts_per_m / 1e6
+	 * = dheading * track * pi * counts_per_m / (1e6 * 65536), pi as 355 / 113 (8.5e-8) */
+	int64_t t = div_round((int64_t)dheading_bam * (int64_t)cfg->track_um * 355, 113u);
+
+	return (int32_t)div_round(div_round(t * (int64_t)cfg->counts_per_m, 1000000u), 65536u);
 }
 
 int32_t oa_odom_advance_counts(const struct oa_odom_cfg *cfg, int32_t dist_um)
 {
-	return (int32_t)div_round((int64_t)dist_um * (int64_t)cfg->counts_per_m, 1000000LL);
+	return (int32_t)div_round((int64_t)dist_um * (int64_t)cfg->counts_per_m, 1000000u);
 }

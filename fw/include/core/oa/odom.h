@@ -27,7 +27,9 @@
  * error is below 3 parts in 32768. Integer only, no float.
  *
  * Overflow: each update takes counts within the HCTL-1100's 24-bit range (|counts| <=
- * 2^23); products are formed in 64 bits (the quotients fit 32 bits for any such move).
+ * 2^23); products are formed in 64 bits (the quotients fit 32 bits for any such move) and
+ * divided by oa_odom_div_round() (the heading change in two steps, by counts_per_m and by
+ * track_um: within one unit of the exact rounded value).
  */
 #ifndef OA_ODOM_H
 #define OA_ODOM_H
@@ -129,6 +131,15 @@ int32_t oa_odom_cos_q15(int32_t bam);
  * @return y in u, INT16_MIN..INT16_MAX.
  */
 int16_t oa_odom_y_u(const struct oa_pose *pose);
+
+/**
+ * @brief n / d rounded half away from zero, in integer steps (no 64-bit divide from the
+ *        compiler's library).
+ * @param[in] n the dividend.
+ * @param[in] d the divisor, > 0.
+ * @return the rounded quotient.
+ */
+int64_t oa_odom_div_round(int64_t n, uint32_t d);
 
 /**
  * @brief Counts each wheel travels (right +, left -) for a turn on the spot.
