@@ -218,7 +218,8 @@ std::vector<std::pair<std::string, double>> firmware_overrides(const scenario &s
 	const double counts_per_m = vp.counts_per_wheel_rev() / (M_PI * vp.wheel_diameter_m);
 	const double track_um = vp.track_m * 1e6;
 	if (std::fabs(counts_per_m / 40960.0 - 1.0) > 1e-4) {
-		out.emplace_back("odo_counts_per_m", static_cast<double>(std::lround(counts_per_m)));
+		out.emplace_back("odo_counts_per_m",
+				 static_cast<double>(std::lround(counts_per_m)));
 	}
 	if (std::fabs(track_um / 367000.0 - 1.0) > 1e-4) {
 		out.emplace_back("odo_track_um", static_cast<double>(std::lround(track_um)));

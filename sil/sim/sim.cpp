@@ -299,7 +299,8 @@ class lock_step
 	{
 		const double pickup_y = pose.y_m + hp_.pickup_x_m * std::sin(pose.heading_rad);
 		const std::optional<double> m = host_.measure(nz_.guidance_y_m(pickup_y));
-		rig_.set_guidance(m.has_value(), m ? static_cast<int>(std::lround(*m * 1000.0)) : 0);
+		rig_.set_guidance(m.has_value(),
+				  m ? static_cast<int>(std::lround(*m * 1000.0)) : 0);
 	}
 
 	// Who holds the drives (the HOST/8031 line) and whether a profiled move started.

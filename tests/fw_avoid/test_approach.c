@@ -9,7 +9,7 @@
 #include "oa/odom.h"
 #include "oa_test.h"
 
-#define RANGE_UM 100000
+#define RANGE_UM  100000
 #define PICKUP_MM 300
 
 struct world {
@@ -41,9 +41,9 @@ static void world_init(struct world *w, int32_t y_um, int32_t heading_bam)
 static struct oa_approach_reading pickup(const struct world *w)
 {
 	struct oa_approach_reading r;
-	int32_t y = w->truth.y_um +
-		    (int32_t)((int64_t)PICKUP_MM * 1000 * oa_odom_sin_q15(w->truth.heading_bam) /
-			      OA_ODOM_Q15_ONE);
+	int32_t y =
+	    w->truth.y_um + (int32_t)((int64_t)PICKUP_MM * 1000 *
+				      oa_odom_sin_q15(w->truth.heading_bam) / OA_ODOM_Q15_ONE);
 
 	r.detected = !w->wire_missing && y <= RANGE_UM && y >= -RANGE_UM;
 	r.offset_mm = (int16_t)(r.detected ? y / 1000 : 0);

@@ -7,8 +7,9 @@
 #include "oa/odom.h"
 #include "oa_test.h"
 
-#define CHECK_NEAR(a, b, tol) OA_CHECK((long long)(a) - (long long)(b) <= (long long)(tol) && \
-				       (long long)(b) - (long long)(a) <= (long long)(tol))
+#define CHECK_NEAR(a, b, tol)                                                                      \
+	OA_CHECK((long long)(a) - (long long)(b) <= (long long)(tol) &&                            \
+		 (long long)(b) - (long long)(a) <= (long long)(tol))
 
 static struct oa_odom_cfg geometry(void)
 {

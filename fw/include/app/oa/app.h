@@ -100,14 +100,14 @@ struct oa_app_cfg {
 	bool nul_delimiter;	     /**< end each message with a 0 byte (listing) */
 	struct oa_odom_cfg odom;     /**< wheel geometry of the odometry (oa/odom.h) */
 	struct oa_approach_cfg approach; /**< SAFE: final approach and wire search */
-	bool final_approach;	     /**< SAFE: run the approach before every hand-back after
-					  an avoidance (default; needs the guidance sensor,
-					  oa_app_use_guidance()); false: hand back at DONE */
-	bool odometry;		     /**< SAFE: the avoidance decides on the deviation
-					  dead-reckoned from the wheels' actual counts
-					  (oa_avoid_set_pose()); false (default): on the thesis'
-					  nominal 5 degree / 50 mm sum. The pose itself is
-					  always kept with SAFE (oa_app::pose) */
+	bool final_approach;		 /**< SAFE: run the approach before every hand-back after
+					      an avoidance (default; needs the guidance sensor,
+					      oa_app_use_guidance()); false: hand back at DONE */
+	bool odometry;			 /**< SAFE: the avoidance decides on the deviation
+					      dead-reckoned from the wheels' actual counts
+					      (oa_avoid_set_pose()); false (default): on the thesis'
+					      nominal 5 degree / 50 mm sum. The pose itself is
+					      always kept with SAFE (oa_app::pose) */
 };
 
 /** @brief The board's hardware, as ops structs (see oa/hal.h and oa/pia.h). */

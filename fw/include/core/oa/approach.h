@@ -106,14 +106,14 @@ struct oa_approach_cfg {
 struct oa_approach_reading {
 	bool detected;	   /**< the wire is within the pick-up's range */
 	int16_t offset_mm; /**< the pick-up's lateral offset from the wire, mm, + when the
-			        pick-up is left of the wire (valid when detected) */
+				pick-up is left of the wire (valid when detected) */
 };
 
 /** @brief Why the approach failed. */
 enum oa_approach_fail {
-	OA_APPROACH_FAIL_NONE = 0,	    /**< not failed */
+	OA_APPROACH_FAIL_NONE = 0,	     /**< not failed */
 	OA_APPROACH_FAIL_WIRE_NOT_FOUND = 1, /**< the search ended without the wire */
-	OA_APPROACH_FAIL_INTERNAL = 2,	    /**< corrupt state (never expected) */
+	OA_APPROACH_FAIL_INTERNAL = 2,	     /**< corrupt state (never expected) */
 };
 
 /** @brief What the supervisor is to do after a step. */
@@ -145,30 +145,30 @@ struct oa_approach_out {
 
 /** @brief State, owned by the caller; read for telemetry, change only through the functions. */
 struct oa_approach {
-	const struct oa_approach_cfg *cfg;  /**< configuration, not copied */
-	const struct oa_odom_cfg *odom;	    /**< wheel geometry, not copied */
-	uint8_t state;			    /**< private: the machine's state */
-	uint8_t plan_len;		    /**< moves in the plan */
-	uint8_t plan_next;		    /**< next move of the plan */
+	const struct oa_approach_cfg *cfg;		/**< configuration, not copied */
+	const struct oa_odom_cfg *odom;			/**< wheel geometry, not copied */
+	uint8_t state;					/**< private: the machine's state */
+	uint8_t plan_len;				/**< moves in the plan */
+	uint8_t plan_next;				/**< next move of the plan */
 	int32_t plan_heading_bam[OA_APPROACH_PLAN_MAX]; /**< per move: heading to turn to */
 	int32_t plan_advance_um[OA_APPROACH_PLAN_MAX];	/**< per move: advance (0 = turn) */
-	uint8_t nsamples;		    /**< samples taken in this round */
-	bool all_detected;		    /**< every sample of this round saw the wire */
-	int32_t sum_mm;			    /**< sum of this round's offsets, mm */
-	uint8_t moves;			    /**< corrections made */
-	uint8_t legs;			    /**< search legs made */
-	uint32_t since_us;		    /**< when the last move finished (settling) */
-	uint32_t sample_at_us;		    /**< when the last sample was taken */
-	int32_t left_limit_um;		    /**< search: largest y, um */
-	int32_t right_limit_um;		    /**< search: least y (negative), um */
-	int32_t last_y_um;		    /**< the last estimate of the axle's offset, um */
-	bool calibrating;		    /**< the plan is the heading calibration's advance */
-	bool piece_left;		    /**< the advance running has pieces still to go */
-	bool bias_valid;		    /**< heading_bias_bam has been measured */
-	int32_t heading_bias_bam;	    /**< true heading - odometry heading, 1/65536 turn */
-	int32_t cal_mean_um;		    /**< calibration: the mean offset before the advance */
-	int32_t cal_heading_bam;	    /**< calibration: the odometry heading during it */
-	enum oa_approach_fail fail;	    /**< why FAILED */
+	uint8_t nsamples;				/**< samples taken in this round */
+	bool all_detected;	    /**< every sample of this round saw the wire */
+	int32_t sum_mm;		    /**< sum of this round's offsets, mm */
+	uint8_t moves;		    /**< corrections made */
+	uint8_t legs;		    /**< search legs made */
+	uint32_t since_us;	    /**< when the last move finished (settling) */
+	uint32_t sample_at_us;	    /**< when the last sample was taken */
+	int32_t left_limit_um;	    /**< search: largest y, um */
+	int32_t right_limit_um;	    /**< search: least y (negative), um */
+	int32_t last_y_um;	    /**< the last estimate of the axle's offset, um */
+	bool calibrating;	    /**< the plan is the heading calibration's advance */
+	bool piece_left;	    /**< the advance running has pieces still to go */
+	bool bias_valid;	    /**< heading_bias_bam has been measured */
+	int32_t heading_bias_bam;   /**< true heading - odometry heading, 1/65536 turn */
+	int32_t cal_mean_um;	    /**< calibration: the mean offset before the advance */
+	int32_t cal_heading_bam;    /**< calibration: the odometry heading during it */
+	enum oa_approach_fail fail; /**< why FAILED */
 };
 
 /**

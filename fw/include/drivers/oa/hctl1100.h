@@ -141,8 +141,8 @@ struct oa_hctl {
 	bool has_drives;			   /**< true: the 8031 side owns the board */
 	int32_t target_counts[OA_HCTL_NUM_MOTORS]; /**< final position of the last move */
 	int32_t actual_counts[OA_HCTL_NUM_MOTORS]; /**< actual positions read by the last
-						        oa_hctl_move_finished() (counts since
-						        the move began; index: motor) */
+							oa_hctl_move_finished() (counts since
+							the move began; index: motor) */
 };
 
 /**
