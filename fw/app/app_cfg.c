@@ -24,13 +24,18 @@ void oa_app_cfg_default(struct oa_app_cfg *cfg)
 	cfg->settle_frames = 1u;
 	cfg->boot_dialogue = true;
 	cfg->nul_delimiter = true;
+	oa_odom_cfg_default(&cfg->odom);
+	cfg->odometry = false;
+	oa_approach_cfg_default(&cfg->approach);
+	cfg->final_approach = true;
 }
 
 int oa_app_cfg_check(const struct oa_app_cfg *cfg)
 {
 	if (cfg == NULL || oa_vision_cfg_check(&cfg->vision) != 0 ||
 	    oa_avoid_cfg_check(&cfg->avoid) != 0 || oa_motion_cfg_check(&cfg->motion) != 0 ||
-	    oa_hctl_cfg_check(&cfg->hctl) != 0 || oa_detect_cfg_check(&cfg->detect) != 0) {
+	    oa_hctl_cfg_check(&cfg->hctl) != 0 || oa_detect_cfg_check(&cfg->detect) != 0 ||
+	    oa_odom_cfg_check(&cfg->odom) != 0 || oa_approach_cfg_check(&cfg->approach) != 0) {
 		return -OA_EINVAL;
 	}
 	if (cfg->move_timeout_us < 1u || cfg->move_timeout_us > OA_APP_TIMEOUT_US_MAX ||
@@ -117,6 +122,36 @@ static const struct oa_app_cfg_field fields[] = {
 	  "stop verified within, us (1000000)"),
     FIELD("step_watchdog_us", detect.step_watchdog_us, U, 1, OA_DETECT_TIME_US_MAX,
 	  "step gap: fault, us (200000)"),
+    FIELD("odometry", odometry, B, 0, 1, "SAFE: RECOVER on the odometry's deviation (0)"),
+    FIELD("odo_counts_per_m", odom.counts_per_m, I, OA_ODOM_COUNTS_PER_M_MIN,
+	  OA_ODOM_COUNTS_PER_M_MAX, "counts per m of wheel travel (40960)"),
+    FIELD("odo_track_um", odom.track_um, I, OA_ODOM_TRACK_UM_MIN, OA_ODOM_TRACK_UM_MAX,
+	  "wheel track, um (367000)"),
+    FIELD("final_approach", final_approach, B, 0, 1, "SAFE: find the wire before hand-back (1)"),
+    FIELD("approach_pickup_ahead_mm", approach.pickup_ahead_mm, U, 0, OA_APPROACH_PICKUP_MM_MAX,
+	  "pick-up ahead of the axle, mm (300)"),
+    FIELD("approach_samples", approach.samples, U, 1, OA_APPROACH_SAMPLES_MAX,
+	  "guidance readings averaged (16)"),
+    FIELD("approach_tolerance_mm", approach.tolerance_mm, U, 1, OA_APPROACH_TOLERANCE_MM_MAX,
+	  "hand back within, mm (2)"),
+    FIELD("approach_angle_deg", approach.angle_deg, U, 1, OA_APPROACH_ANGLE_DEG_MAX,
+	  "correction heading, degrees (15)"),
+    FIELD("approach_max_moves", approach.max_moves, U, 1, OA_APPROACH_MOVES_MAX,
+	  "corrections at most (6)"),
+    FIELD("approach_heading_tol_bam", approach.heading_tol_bam, U, 0, OA_APPROACH_HEADING_TOL_MAX,
+	  "hand back within, 1/65536 turn (18)"),
+    FIELD("approach_settle_us", approach.settle_us, U, 0, OA_APPROACH_SETTLE_US_MAX,
+	  "settle after a move, us (100000)"),
+    FIELD("approach_sample_us", approach.sample_us, U, 0, OA_APPROACH_SAMPLE_US_MAX,
+	  "guidance sample interval, us (20000)"),
+    FIELD("approach_calib_mm", approach.calib_mm, U, 0, OA_APPROACH_CALIB_MM_MAX,
+	  "heading calibration advance, mm (300)"),
+    FIELD("search_step_mm", approach.search_step_mm, U, 10, OA_APPROACH_SEARCH_STEP_MM_MAX,
+	  "search lateral step, mm (150)"),
+    FIELD("search_legs", approach.search_legs, U, 0, OA_APPROACH_SEARCH_LEGS_MAX,
+	  "search legs, then halt (6)"),
+    FIELD("search_angle_deg", approach.search_angle_deg, U, 1, OA_APPROACH_ANGLE_DEG_MAX,
+	  "search leg heading, degrees (45)"),
     FIELD("vision_row0", vision.row0, U, 0, 255, "first letterbox row (246)"),
     FIELD("vision_rows_log2", vision.rows_log2, U, 0, OA_VISION_ROWS_LOG2_MAX,
 	  "log2 of letterbox rows (3)"),

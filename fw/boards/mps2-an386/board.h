@@ -116,6 +116,16 @@ void oa_board_watchdog_start(struct oa_board *b, uint32_t timeout_us);
  * @param[in,out] b board state.
  */
 void oa_board_watchdog_kick(struct oa_board *b);
+ * @brief The guidance sensor (the host's wire pick-up), for oa_app_use_guidance().
+ *
+ * A stub: this board has no pick-up input, so the sensor always reads "wire not detected".
+ * With it, SAFE's final approach never hands the drives back after an avoidance: it runs its
+ * bounded search and halts with ::OA_APP_EVENT_FAILED_WIRE (the safe side). A real unit wires
+ * the host's pick-up signal here.
+ * @param[in] b board state (after oa_board_init()).
+ * @return a sensor that always reads not detected; ctx is @p b.
+ */
+struct oa_guidance oa_board_guidance(struct oa_board *b);
 
 /**
  * @brief Read the tick: the free-running microsecond clock (wraps at 2^32).

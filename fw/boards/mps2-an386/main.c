@@ -13,6 +13,7 @@ int main(void)
 	struct oa_app_board board;
 	struct oa_nvpage nv;
 	struct oa_input bumper;
+	struct oa_guidance guidance;
 
 	oa_board_init(&b, &board);
 	oa_app_cfg_default(&cfg);
@@ -25,6 +26,8 @@ int main(void)
 	(void)oa_app_use_bumper(&app, &bumper);
 	/* the hardware watchdog: a step loop that hangs (no kick for 100 ms) traps in the NMI */
 	oa_board_watchdog_start(&b, OA_BOARD_WDOG_TIMEOUT_US);
+	guidance = oa_board_guidance(&b);
+	(void)oa_app_use_guidance(&app, &guidance);
 	for (;;) {
 		(void)oa_app_step(&app, oa_board_now_us(&b));
 		oa_board_watchdog_kick(&b);
