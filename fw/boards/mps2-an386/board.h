@@ -116,6 +116,8 @@ void oa_board_watchdog_start(struct oa_board *b, uint32_t timeout_us);
  * @param[in,out] b board state.
  */
 void oa_board_watchdog_kick(struct oa_board *b);
+
+/**
  * @brief The guidance sensor (the host's wire pick-up), for oa_app_use_guidance().
  *
  * A stub: this board has no pick-up input, so the sensor always reads "wire not detected".
