@@ -107,6 +107,8 @@ static const struct oa_app_cfg_field fields[] = {
 	  "mid view also sets: 0 left, 1 right, 2 neither"),
     FIELD("vision_learn_last_col", vision.learn_last_col, U, 0, 255,
 	  "calibration uses groups up to this column (239)"),
+    FIELD("vision_learn_first_col", vision.learn_first_col, U, 0, 255,
+	  "calibration looks for groups from this column (0; the listing's 7640h: 64)"),
     FIELD("t1_min_px", vision.tmpl.t1_min_px, U, 0, 255, "default template T1 min, px (2)"),
     FIELD("t1_max_px", vision.tmpl.t1_max_px, U, 0, 255, "default template T1 max, px (6)"),
     FIELD("t2_min_px", vision.tmpl.t2_min_px, U, 0, 255, "default template T2 min, px (2)"),

@@ -70,6 +70,16 @@ nlohmann::ordered_json summary_json(const run_result &r)
 		    {{"t_s", round_to(e.t_s, us)}, {"kind", e.kind}, {"detail", e.detail}});
 	}
 	j["events"] = ev;
+	if (r.timing) {
+		const timing_figures &f = *r.timing;
+		j["timing"] = {{"model", f.model},
+			       {"detection_scan_s", opt(f.detection_scan_s, us)},
+			       {"avoidance_scan_s", opt(f.avoidance_scan_s, us)},
+			       {"turn_period_s", opt(f.turn_period_s, us)},
+			       {"turn_periods", f.turn_periods},
+			       {"advance_period_s", opt(f.advance_period_s, us)},
+			       {"advance_periods", f.advance_periods}};
+	}
 	j["wall_time_s"] = round_to(r.wall_time_s, us);
 	j["realtime_factor"] = round_to(r.realtime_factor, 1);
 	return j;

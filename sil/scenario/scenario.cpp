@@ -304,6 +304,12 @@ scenario parse_scenario(const nlohmann::ordered_json &doc, const std::string &so
 		sc.host_speed_m_s = value_or(*it, "speed_m_s", sc.host_speed_m_s);
 	}
 	sc.camera = value_or<std::string>(doc, "camera", sc.camera);
+	sc.timing = value_or<std::string>(doc, "timing", sc.timing);
+	sc.timing_explicit = doc.contains("timing");
+	sc.timing_scan_cycles = value_or(doc, "timing_scan_cycles", sc.timing_scan_cycles);
+	sc.timing_clock_hz = value_or(doc, "timing_clock_hz", sc.timing_clock_hz);
+	sc.timing_baud = value_or(doc, "timing_baud", sc.timing_baud);
+	sc.timing_report_bytes = value_or(doc, "timing_report_bytes", sc.timing_report_bytes);
 	if (auto it = doc.find("aisle"); it != doc.end()) {
 		sc.aisle_left_m = value_or(*it, "left_m", sc.aisle_left_m);
 		sc.aisle_right_m = value_or(*it, "right_m", sc.aisle_right_m);

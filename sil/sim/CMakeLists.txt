@@ -1,6 +1,6 @@
 # The lock-step simulation loop: world, motor board, host, camera and the firmware on the sil
 # board, on one simulated clock.
-add_library(sil_sim STATIC sim.cpp referee.cpp firmware.cpp rig.cpp)
+add_library(sil_sim STATIC sim.cpp referee.cpp firmware.cpp rig.cpp timing.cpp)
 target_link_libraries(sil_sim PUBLIC sil_world sil_camera sil_host sil_hw sil_render sil_render_scenario
 		      oa_sil_scenario oa_board_sil oa_fw)
 target_include_directories(sil_sim PUBLIC ${PROJECT_SOURCE_DIR}/sil)

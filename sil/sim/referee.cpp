@@ -113,6 +113,9 @@ void referee::on_drives(std::int64_t t_us, bool host_bus_now, const std::array<b
 	}
 	host_had_bus_ = host_bus_now;
 	// first avoidance motor command: a profiled move started while the unit holds the drives
+	if (fw_holds_ && (profile[0] || profile[1]) && !prev_profile_[0] && !prev_profile_[1]) {
+		moves_.emplace_back(t_us, '?');
+	}
 	for (unsigned i = 0; i < 2; ++i) {
 		if (fw_holds_ && profile[i] && !prev_profile_[i] && t_avoid_cmd_ < 0) {
 			t_avoid_cmd_ = t_us;
@@ -120,6 +123,50 @@ void referee::on_drives(std::int64_t t_us, bool host_bus_now, const std::array<b
 		}
 		prev_profile_[i] = profile[i];
 	}
+}
+
+void referee::note_moves(const fw_status &st)
+{
+	const bool turned = st.turns > st_.turns, advanced = st.advances > st_.advances;
+	if ((turned || advanced) && !moves_.empty() && moves_.back().second == '?') {
+		moves_.back().second = turned ? 'T' : 'A';
+	}
+}
+
+void referee::on_capture(std::int64_t t_us, int lit_columns)
+{
+	if (lit_columns > 0 && t_capture_lit_ < 0) {
+		t_capture_lit_ = t_us;
+	}
+}
+
+timing_figures referee::timing_now() const
+{
+	timing_figures f;
+	f.model = sc_.timing;
+	const std::int64_t t_seen = sc_.timing == "8031" ? t_capture_lit_ : t_in_light_;
+	if (t_seen >= 0 && t_taken_first_ >= t_seen) {
+		f.detection_scan_s = static_cast<double>(t_taken_first_ - t_seen) * 1e-6;
+	}
+	if (t_seen >= 0 && t_avoid_cmd_ >= t_seen) {
+		f.avoidance_scan_s = static_cast<double>(t_avoid_cmd_ - t_seen) * 1e-6;
+	}
+	std::int64_t sum_turn = 0, sum_adv = 0;
+	for (std::size_t i = 1; i < moves_.size(); ++i) {
+		const char k = moves_[i - 1].second;
+		if (k == moves_[i].second && (k == 'T' || k == 'A')) {
+			const std::int64_t d = moves_[i].first - moves_[i - 1].first;
+			(k == 'T' ? sum_turn : sum_adv) += d;
+			++(k == 'T' ? f.turn_periods : f.advance_periods);
+		}
+	}
+	if (f.turn_periods > 0) {
+		f.turn_period_s = static_cast<double>(sum_turn) * 1e-6 / f.turn_periods;
+	}
+	if (f.advance_periods > 0) {
+		f.advance_period_s = static_cast<double>(sum_adv) * 1e-6 / f.advance_periods;
+	}
+	return f;
 }
 
 void referee::on_host(std::int64_t t_us, host_event ev, const pose2d &pose, double pickup_y_m)
@@ -227,6 +274,9 @@ run_result referee::finish(std::int64_t t_us, const pose2d &pend)
 	res.max_deviation_m = max_dev_;
 	if (t_reacquired_ >= 0 && t_taken_first_ >= 0) {
 		res.rejoin_time_s = static_cast<double>(t_reacquired_ - t_taken_first_) * 1e-6;
+	}
+	if (sc_.timing_explicit) {
+		res.timing = timing_now();
 	}
 	res.turns = st_.turns;
 	res.advances = st_.advances;

@@ -39,8 +39,11 @@ class referee
 	// After the firmware step: what the firmware reports about itself.
 	void on_firmware(const fw_status &st)
 	{
+		note_moves(st);
 		st_ = st;
 	}
+	// 8031 timing: a frame was captured at t_us (for the detection's scan latency).
+	void on_capture(std::int64_t t_us, int lit_columns);
 	// After the firmware step: who holds the drives, and each chip's PROF pin (a profiled
 	// move running).
 	void on_drives(std::int64_t t_us, bool host_owns_bus, const std::array<bool, 2> &profile,
@@ -69,6 +72,8 @@ class referee
 
       private:
 	void emit(std::int64_t t_us, const std::string &kind, const std::string &detail);
+	void note_moves(const fw_status &st);
+	timing_figures timing_now() const;
 	void add_marker(marker_kind k, std::int64_t t_us, double x, double y);
 	drive_phase phase_now() const;
 	bool obstacle_ahead(const pose2d &p) const;
@@ -91,6 +96,9 @@ class referee
 	run_outcome outcome_ = run_outcome::timeout;
 	bool decided_ = false;
 	std::array<bool, 2> prev_profile_{false, false};
+	// every avoidance move's start and kind ('T' turn, 'A' advance, '?' not finished yet)
+	std::vector<std::pair<std::int64_t, char>> moves_;
+	std::int64_t t_capture_lit_ = -1; // first captured frame with the obstacle in the light
 };
 
 } // namespace oa::sil

@@ -113,6 +113,21 @@ struct marker {
 	double y_m = 0.0;
 };
 
+// The chapter 9.3 response figures (thesis: about 0.8 s detection, 2.4-2.48 s to the first
+// avoidance move, one TURN or ADVANCE every 2 s), in summary.json's "timing" only when the
+// scenario names its timing model (sil/sim/timing.hpp); the two responses are the summary's
+// detection_response_s and avoidance_response_s.
+struct timing_figures {
+	std::string model;			  // "modern" or "8031"
+	// From the first frame showing the obstacle (8031: the first captured one; modern: the
+	// first frame instant with the obstacle in the light) to the drives taken / first move.
+	std::optional<double> detection_scan_s;
+	std::optional<double> avoidance_scan_s;
+	std::optional<double> turn_period_s;	  // mean start-to-start, TURN followed by TURN
+	std::optional<double> advance_period_s;	  // mean start-to-start, ADVANCE by ADVANCE
+	int turn_periods = 0, advance_periods = 0; // how many intervals each mean has
+};
+
 struct run_result {
 	// summary.json, in its key order
 	std::string scenario;
@@ -134,6 +149,7 @@ struct run_result {
 	double wall_time_s = 0.0;     // not deterministic
 	double realtime_factor = 0.0; // sim_time_s / wall_time_s; not deterministic
 	std::vector<run_event> events;
+	std::optional<timing_figures> timing; // only when the scenario sets "timing"
 
 	// for trajectory.png (not in summary.json)
 	std::vector<trail_sample> trail; // every 20 ms of simulated time, and the last instant

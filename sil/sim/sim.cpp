@@ -26,6 +26,7 @@
 #include "render/scenario_scene.hpp"
 #include "sim/referee.hpp"
 #include "sim/rig.hpp"
+#include "sim/timing.hpp"
 #include "world/noise.hpp"
 #include "world/world.hpp"
 
@@ -142,7 +143,7 @@ class lock_step
 	      rig_(rig_motor_board_params(vp_), firmware_config_of(sc),
 		   opt.obs != nullptr ? tap_to_observer : nullptr, opt.obs),
 	      host_bus_(rig_.motors()), hp_(noisy_host(sc, vp_, nz)), host_(hp_),
-	      ref_(sc, *w_, 0.5 * vp_.length_m, hp_.range_m, opt.obs)
+	      ref_(sc, *w_, 0.5 * vp_.length_m, hp_.range_m, opt.obs), cpu_(scenario_timing(sc))
 	{
 		fr_.px.fill(0);
 	}
@@ -156,6 +157,7 @@ class lock_step
 			if (t_us_ % frame_us == 0) {
 				step_frame(pose);
 			}
+			release_frame();
 			step_serial();
 			step_firmware();
 			const bool host_bus_now = step_drives(pose);
@@ -219,10 +221,29 @@ class lock_step
 		}
 	}
 
-	// The camera frame and the ground truth of the same instant.
+	// The camera frame and the ground truth of the same instant. With the 8031 timing model
+	// the frame is captured only when the processor takes one, and reaches the firmware
+	// (release_frame) when its scan time is up.
 	void step_frame(const pose2d &pose)
 	{
 		const scene s = w_->scene_now();
+		if (cpu_.enabled()) {
+			const fw_status st = rig_.fw().status();
+			const bool capture = cpu_.may_capture(t_us_, st.scanning);
+			if (capture) {
+				render_frame(s, pose);
+				cpu_.captured(t_us_, st.next_scan_decides);
+				if (opt_.obs != nullptr) {
+					opt_.obs->on_frame(t_us_, fr_);
+				}
+			}
+			const int lit = cam_.lit_columns(s, pose, capture);
+			ref_.on_light(t_us_, lit, pose);
+			if (capture) {
+				ref_.on_capture(t_us_, lit);
+			}
+			return;
+		}
 		const bool frozen = rig_.frozen();
 		if (!frozen) {
 			cam_.cam->render(s, pose, static_cast<double>(t_us_) * 1e-6,
@@ -237,6 +258,23 @@ class lock_step
 			if (opt_.obs != nullptr) {
 				opt_.obs->on_frame(t_us_, fr_);
 			}
+		}
+	}
+
+	void render_frame(const scene &s, const pose2d &pose)
+	{
+		cam_.cam->render(s, pose, static_cast<double>(t_us_) * 1e-6, optic_.letterbox_row0,
+				 optic_.letterbox_row0 + optic_.letterbox_rows - 1, fr_);
+		nz_.apply_camera(fr_, optic_.letterbox_row0,
+				 optic_.letterbox_row0 + optic_.letterbox_rows - 1);
+	}
+
+	// 8031 timing: the held frame reaches the frame store when its scan time is up.
+	void release_frame()
+	{
+		if (cpu_.release_due(t_us_)) {
+			cpu_.offered(rig_.fw().status().scans);
+			rig_.offer_frame(fr_);
 		}
 	}
 
@@ -267,12 +305,15 @@ class lock_step
 	{
 		rig_.step_firmware(static_cast<std::uint32_t>(t_us_));
 		firmware &fw = rig_.fw();
-		ref_.on_firmware(fw.status());
-		for (int c; (c = rig_.serial_take()) >= 0;) {
+		const fw_status now = fw.status();
+		ref_.on_firmware(now);
+		int serial_bytes = 0;
+		for (int c; (c = rig_.serial_take()) >= 0; ++serial_bytes) {
 			if (opt_.serial_live != nullptr) {
 				opt_.serial_live->send(static_cast<std::uint8_t>(c));
 			}
 		}
+		cpu_.after_step(t_us_, now.scans, serial_bytes);
 		if (opt_.obs != nullptr) {
 			scan_sample ss;
 			ss.utime = t_us_;
@@ -394,6 +435,7 @@ class lock_step
 	const host_params hp_;
 	host_follower host_;
 	referee ref_;
+	processor_time cpu_;
 	frame fr_;
 	std::int64_t t_us_ = 0;
 	size_t serial_next_ = 0, serial_pos_ = 0;

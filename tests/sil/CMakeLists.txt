@@ -92,3 +92,9 @@ oa_sil_reject(generate_bad_family "FAMILY: unknown family 'flying_saucer'" gener
 	      --n 3 --out ${out}/invalid/generate_bad_family)
 oa_sil_reject(generate_bad_n "--n: must be in 1\\.\\.100000, got 0" generate thin --n 0
 	      --out ${out}/invalid/generate_bad_n)
+
+# Chapter 9.3's response times with the 8031 timing model, and the modern unit's beside them.
+add_test(NAME sil_thesis93_timing_8031
+	 COMMAND ${Python3_EXECUTABLE} ${here}/check_timing93.py --oa-sil $<TARGET_FILE:oa-sil>
+		 --scenario ${sil_dir}/thesis93_timing.json --out ${out}/thesis93_timing)
+set_tests_properties(sil_thesis93_timing_8031 PROPERTIES LABELS sil TIMEOUT 600)

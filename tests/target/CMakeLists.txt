@@ -74,6 +74,16 @@ if(EXISTS ${PROJECT_SOURCE_DIR}/fw/include/core/oa/vision.h)
 			 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/mcs51
 			 -P ${CMAKE_CURRENT_SOURCE_DIR}/mcs51/run_s51.cmake)
 	set_tests_properties(mcs51_scan_cycles PROPERTIES LABELS "target;mcs51" TIMEOUT 300)
+	# The harness' 8031 timing model takes its default scan cost from this measurement.
+	add_test(NAME mcs51_scan_cycles_are_the_timing_model_default
+		 COMMAND ${CMAKE_COMMAND} -DS51=${OA_S51}
+			 -DIHX=${CMAKE_CURRENT_BINARY_DIR}/mcs51/scan51.ihx
+			 -DMEM=${CMAKE_CURRENT_BINARY_DIR}/mcs51/scan51.mem
+			 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/mcs51/timing
+			 -DSCHEMA=${PROJECT_SOURCE_DIR}/sil/scenario/schema.json
+			 -P ${CMAKE_CURRENT_SOURCE_DIR}/mcs51/run_s51.cmake)
+	set_tests_properties(mcs51_scan_cycles_are_the_timing_model_default PROPERTIES
+		LABELS "target;mcs51" TIMEOUT 300)
 endif()
 
 # The firmware image itself under QEMU: it offers the learning sequence on the semihosting

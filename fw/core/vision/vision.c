@@ -29,6 +29,7 @@ void oa_vision_cfg_default(struct oa_vision_cfg *cfg)
 	cfg->right_col = OA_VISION_RIGHT_COL_DEFAULT;
 	cfg->centre_side = OA_VISION_SIDE_LEFT;
 	cfg->learn_last_col = OA_VISION_LEARN_LAST_COL_DEFAULT;
+	cfg->learn_first_col = OA_VISION_LEARN_FIRST_COL_DEFAULT;
 }
 
 int oa_vision_template_check(const struct oa_vision_template *tmpl)
@@ -57,7 +58,7 @@ int oa_vision_cfg_check(const struct oa_vision_cfg *cfg)
 	    cfg->centre_side != OA_VISION_SIDE_NONE) {
 		return -OA_EINVAL;
 	}
-	if (cfg->left_col > cfg->right_col) {
+	if (cfg->left_col > cfg->right_col || cfg->learn_first_col > cfg->learn_last_col) {
 		return -OA_EINVAL;
 	}
 	return oa_vision_template_check(&cfg->tmpl);
@@ -410,7 +411,7 @@ int oa_vision_learn_add(struct oa_vision_learn *learn, const struct oa_vision_cf
 	uint8_t lo[3] = {0xffu, 0xffu, 0xffu};
 	uint8_t hi[3] = {0u, 0u, 0u};
 	struct oa_vision_group g;
-	uint_fast16_t from = 0u;
+	uint_fast16_t from;
 	bool seen = false;
 	uint8_t i;
 	int err = oa_vision_cfg_check(cfg);
@@ -418,6 +419,7 @@ int oa_vision_learn_add(struct oa_vision_learn *learn, const struct oa_vision_cf
 	if (err != 0) {
 		return err;
 	}
+	from = cfg->learn_first_col; /* the learning window's first column */
 	if (learn->frames >= OA_VISION_LEARN_FRAMES) {
 		return -OA_EBUSY;
 	}

@@ -89,3 +89,21 @@ endif()
 if(sp_dec GREATER 127)
 	message(FATAL_ERROR "internal stack overflowed the 8031's 128 bytes (SP 0x${sp})")
 endif()
+# -DSCHEMA=<sil/scenario/schema.json>: the harness' 8031 timing model (scenario "timing":
+# "8031") costs each scan timing_scan_cycles machine cycles; its documented default must be
+# this measurement (within 1 %: update the default when the vision core's cost changes).
+if(DEFINED SCHEMA)
+	file(READ ${SCHEMA} schema)
+	string(JSON model_cycles GET "${schema}" properties timing_scan_cycles default)
+	math(EXPR diff "${model_cycles} - ${machine_cycles}")
+	if(diff LESS 0)
+		math(EXPR diff "0 - ${diff}")
+	endif()
+	math(EXPR permille "${diff} * 1000 / ${machine_cycles}")
+	message(STATUS "timing model: timing_scan_cycles default ${model_cycles}, uCsim"
+		       " ${machine_cycles} machine cycles (${permille} per mille apart)")
+	if(permille GREATER 10)
+		message(FATAL_ERROR "sil/scenario/schema.json timing_scan_cycles default"
+				    " ${model_cycles} is not the uCsim measurement ${machine_cycles}")
+	endif()
+endif()

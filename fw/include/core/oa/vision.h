@@ -63,6 +63,16 @@ extern "C" {
 #define OA_VISION_RIGHT_COL_DEFAULT 170u
 /** @brief Default last column of a group used for calibration (the listing's 239). */
 #define OA_VISION_LEARN_LAST_COL_DEFAULT 239u
+/**
+ * @brief Default first column where calibration starts looking for groups: 0, the whole
+ *        letterbox (keeps every recorded calibration and replay as it was).
+ */
+#define OA_VISION_LEARN_FIRST_COL_DEFAULT 0u
+/**
+ * @brief The listing's first calibration column: its learn loop reads the peaks array from
+ *        the 7640h pointer, column 40h = 64 of the line at 7600h.
+ */
+#define OA_VISION_LEARN_FIRST_COL_LISTING 64u
 /** @brief Number of frames a calibration averages (sum >> 3). */
 #define OA_VISION_LEARN_FRAMES 8u
 
@@ -136,6 +146,12 @@ struct oa_vision_cfg {
 	uint8_t right_col; /**< rightmost code column >= right_col -> from the right (170) */
 	enum oa_vision_side centre_side; /**< flag also set for a mid-view obstacle (LEFT) */
 	uint8_t learn_last_col;		 /**< calibration uses groups ending at or before (239) */
+	/**
+	 * First column of the calibration's window: groups are searched from this column on
+	 * (0, the default; OA_VISION_LEARN_FIRST_COL_LISTING = 64 the listing's); at most
+	 * learn_last_col.
+	 */
+	uint8_t learn_first_col;
 };
 
 /** @brief One group of turning points max1, min1, max2, min2 and its features. */
@@ -183,7 +199,8 @@ struct oa_vision {
  *        oa_vision_learn_begin().
  *
  * Each frame contributes the min and max of T1, T2, T3 over its groups with `T1 < T3 &&
- * T2 < T3` that end at or before `learn_last_col`; the eight frames' minima and maxima are
+ * T2 < T3` that start at or after `learn_first_col` and end at or before `learn_last_col`
+ * (the learning window); the eight frames' minima and maxima are
  * averaged with 16-bit sums (`sum >> 3`, no overflow: 8 * 255 < 2^16).
  */
 struct oa_vision_learn {
