@@ -135,11 +135,11 @@ struct scenario {
 	// The processor-time model (sil/sim/timing.hpp): "modern" (none) or "8031".
 	std::string timing = "modern";
 	bool timing_explicit = false; // the file names "timing" (summary.json then has "timing")
-	std::int64_t timing_scan_cycles = 795522; // uCsim, ctest mcs51_scan_cycles
+	std::int64_t timing_scan_cycles = 795658; // uCsim, ctest mcs51_scan_cycles
 	std::int64_t timing_clock_hz = 12000000;
 	std::int64_t timing_baud = 4800;
 	std::int64_t timing_report_bytes = 254; // the listing's AGV STATUS REPORT
-	double aisle_left_m = 1.5;	 // > aisle_right_m
+	double aisle_left_m = 1.5;		// > aisle_right_m
 	double aisle_right_m = -1.5;
 	std::vector<obstacle> obstacles;
 	std::vector<wall> walls;

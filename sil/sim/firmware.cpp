@@ -67,9 +67,8 @@ class app_firmware : public firmware
 		s.scanning = st == OA_APP_STATE_SCAN || st == OA_APP_STATE_POLL ||
 			     st == OA_APP_STATE_SETTLE || st == OA_APP_STATE_MOVE_POLL ||
 			     st == OA_APP_STATE_LEARN;
-		s.next_scan_decides =
-		    st == OA_APP_STATE_MOVE_POLL &&
-		    !cfg_.poll.early_exit && oa_app_poll(&app_)->scans + 1u >= OA_POLL_SCANS;
+		s.next_scan_decides = st == OA_APP_STATE_MOVE_POLL && !cfg_.poll.early_exit &&
+				      oa_app_poll(&app_)->scans + 1u >= OA_POLL_SCANS;
 		if (s.halted_cannot_pass) {
 			s.fail_reason = oa_avoid_fail_name(av->fail);
 		} else if (s.halted_fault) {

@@ -31,10 +31,10 @@ struct fw_status {
 	std::string fail_reason;	 // why it halted, for the event detail
 	int turnslog_steps = 0;
 	int deviation_u = 0;
-	bool poll_active = false; // confirming (majority poll), vehicle stopped
-	bool recovering = false;  // RECOVER
-	bool avoiding = false;	  // TURNAGV / ADVANCEAGV
-	bool scanning = false;	  // waits for a frame (SCAN, POLL, SETTLE, MOVE_POLL, LEARN)
+	bool poll_active = false;	// confirming (majority poll), vehicle stopped
+	bool recovering = false;	// RECOVER
+	bool avoiding = false;		// TURNAGV / ADVANCEAGV
+	bool scanning = false;		// waits for a frame (SCAN, POLL, SETTLE, MOVE_POLL, LEARN)
 	bool next_scan_decides = false; // the next scan completes a poll after a move (of
 					// OA_POLL_SCANS, no early exit): the firmware decides on it
 };

@@ -118,13 +118,13 @@ struct marker {
 // scenario names its timing model (sil/sim/timing.hpp); the two responses are the summary's
 // detection_response_s and avoidance_response_s.
 struct timing_figures {
-	std::string model;			  // "modern" or "8031"
+	std::string model; // "modern" or "8031"
 	// From the first frame showing the obstacle (8031: the first captured one; modern: the
 	// first frame instant with the obstacle in the light) to the drives taken / first move.
 	std::optional<double> detection_scan_s;
 	std::optional<double> avoidance_scan_s;
-	std::optional<double> turn_period_s;	  // mean start-to-start, TURN followed by TURN
-	std::optional<double> advance_period_s;	  // mean start-to-start, ADVANCE by ADVANCE
+	std::optional<double> turn_period_s;	   // mean start-to-start, TURN followed by TURN
+	std::optional<double> advance_period_s;	   // mean start-to-start, ADVANCE by ADVANCE
 	int turn_periods = 0, advance_periods = 0; // how many intervals each mean has
 };
 

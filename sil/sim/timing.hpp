@@ -30,10 +30,10 @@ namespace oa::sil
 {
 
 struct timing_params {
-	bool processor = false;	      // false: "modern", no processor time
-	std::int64_t scan_ns = 0;     // one scan
-	std::int64_t wait_ns = 0;     // the listing's frame wait after a scan
-	std::int64_t byte_ns = 0;     // one serial byte, 8N1
+	bool processor = false;	       // false: "modern", no processor time
+	std::int64_t scan_ns = 0;      // one scan
+	std::int64_t wait_ns = 0;      // the listing's frame wait after a scan
+	std::int64_t byte_ns = 0;      // one serial byte, 8N1
 	std::int64_t report_bytes = 0; // the listing's status report
 };
 

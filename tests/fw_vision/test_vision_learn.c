@@ -173,6 +173,39 @@ static void vision_set_template_rejects_min_above_max_and_keeps_the_old(void)
 	OA_CHECK_EQ(v.tmpl.t3_max_px, 12);
 }
 
+/* The learning window's first column (vision_learn_first_col): 0 by default, the whole line;
+ * the listing's 64 (its learn loop reads the peaks array from 7640h) leaves out a group whose
+ * first maximum lies left of it. A first column past the last is rejected. */
+static void vision_learn_window_starts_at_learn_first_col(void)
+{
+	struct oa_vision_template t = {0, 0, 0, 0, 0, 0};
+	uint32_t f, pass;
+
+	for (pass = 0; pass < 2u; pass++) {
+		setup();
+		if (pass == 1u) {
+			cfg.learn_first_col = OA_VISION_LEARN_FIRST_COL_LISTING;
+		}
+		for (f = 0; f < 8u; f++) {
+			clear();
+			group(20, 3, 3, 8);  /* left of column 64 */
+			group(70, 2, 2, 12); /* inside both windows */
+			OA_CHECK_EQ(oa_vision_learn_add(&learn, &cfg, &r), 0);
+		}
+		OA_CHECK_EQ(oa_vision_learn_finish(&learn, &t), 0);
+		if (pass == 0u) {
+			CHECK_TEMPLATE(t, 2, 3, 2, 3, 8, 12);
+		} else {
+			CHECK_TEMPLATE(t, 2, 2, 2, 2, 12, 12);
+		}
+	}
+	OA_CHECK_EQ(OA_VISION_LEARN_FIRST_COL_DEFAULT, 0);
+	OA_CHECK_EQ(OA_VISION_LEARN_FIRST_COL_LISTING, 0x40);
+	setup();
+	cfg.learn_first_col = 240u; /* past learn_last_col 239 */
+	OA_CHECK_EQ(oa_vision_learn_add(&learn, &cfg, &r), -OA_EINVAL);
+}
+
 int main(void)
 {
 	static const struct oa_test_case cases[] = {
@@ -188,6 +221,8 @@ int main(void)
 	     vision_learn_begin_discards_an_earlier_calibration},
 	    {"vision_set_template_rejects_min_above_max_and_keeps_the_old",
 	     vision_set_template_rejects_min_above_max_and_keeps_the_old},
+	    {"vision_learn_window_starts_at_learn_first_col",
+	     vision_learn_window_starts_at_learn_first_col},
 	};
 	return oa_test_run("vision_learn", cases, OA_TEST_COUNT(cases));
 }

@@ -12,8 +12,11 @@
  *
  * Scans follow moves: the scan passed with `move_done` is the first one taken after the move
  * finished, as in the thesis' Pascal model, where each TURN and ADVANCE redraws the vehicle and
- * checks the light pattern. (The 8031 listing scans when a move starts; the decisions it takes
- * from that scan are the same.)
+ * checks the light pattern. The 8031 listing's order is not the same: its `turnleft` and
+ * `turnright` run `triplescan` before they write the move (the scan that decides the next
+ * turn is taken before this turn, not after it), and `straightmove` starts the ADVANCE and
+ * scans while it runs, so the listing acts on a view one move older than this machine's and
+ * its decisions can differ (one turn more or less at the edge of an obstacle).
  *
  * Sides of a scan: a scan is "from the left" when its left flag is set and neither centre nor
  * right is; "from the right" likewise; anything else that is detected (centre, or both sides,
