@@ -68,6 +68,10 @@ static void boot_running(void)
 	struct oa_app_board b;
 
 	oa_app_cfg_default(&cfg);
+	/* the fake chips stand still during a move and jump to its end: no encoder checks
+	 * (tests/fw_app/test_detect.c tests them) */
+	cfg.detect.stall_us = 0u;
+	cfg.detect.jump_counts_per_ms = 0u;
 	cfg.move_timeout_us = 50000u;
 	/* the thesis' rules: a blocked turn halts (SAFE would try the other side first) */
 	cfg.avoid.mode = OA_AVOID_MODE_THESIS;
@@ -460,6 +464,7 @@ static void latch_bumper_stops_within_one_step(void)
 static void latch_step_watchdog_trips_on_a_stalled_loop(void)
 {
 	boot_running();
+	cfg.frame_timeout_us = 1000000u; /* longer than the gaps: the watchdog is tested alone */
 	step_us(OA_APP_STEP_WATCHDOG_US - 1000u);
 	OA_CHECK_EQ(oa_app_get_state(&app), OA_APP_STATE_SCAN);
 	frame(VIEW_LEFT);
