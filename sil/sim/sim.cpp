@@ -28,6 +28,7 @@
 #include "sim/referee.hpp"
 #include "sim/overrides.hpp"
 #include "sim/rig.hpp"
+#include "sim/timing.hpp"
 #include "world/noise.hpp"
 #include "world/world.hpp"
 
@@ -127,7 +128,8 @@ class lock_step
 	      rig_(rig_motor_board_params(vp_), firmware_config_of(sc),
 		   opt.obs != nullptr ? tap_to_observer : nullptr, opt.obs),
 	      host_bus_(rig_.motors()), hp_(noisy_host(sc, vp_, nz)), host_(hp_),
-	      ref_(sc, *w_, 0.5 * vp_.length_m, hp_.range_m, opt.obs), inj_(sc.faults, seed, rig_)
+	      ref_(sc, *w_, 0.5 * vp_.length_m, hp_.range_m, opt.obs), inj_(sc.faults, seed, rig_),
+	      cpu_(scenario_timing(sc))
 	{
 		fr_.px.fill(0);
 	}
@@ -146,6 +148,7 @@ class lock_step
 			if (t_us_ % frame_us == 0) {
 				step_frame(pose);
 			}
+			release_frame();
 			step_serial();
 			if (t_us_ % hp_.cycle_us == 0) {
 				step_guidance(pose);
@@ -212,10 +215,29 @@ class lock_step
 		}
 	}
 
-	// The camera frame and the ground truth of the same instant.
+	// The camera frame and the ground truth of the same instant. With the 8031 timing model
+	// the frame is captured only when the processor takes one, and reaches the firmware
+	// (release_frame) when its scan time is up.
 	void step_frame(const pose2d &pose)
 	{
 		const scene s = w_->scene_now();
+		if (cpu_.enabled()) {
+			const fw_status st = rig_.fw().status();
+			const bool capture = cpu_.may_capture(t_us_, st.scanning);
+			if (capture) {
+				render_frame(s, pose);
+				cpu_.captured(t_us_, st.next_scan_decides);
+				if (opt_.obs != nullptr) {
+					opt_.obs->on_frame(t_us_, fr_);
+				}
+			}
+			const int lit = cam_.lit_columns(s, pose, capture);
+			ref_.on_light(t_us_, lit, pose);
+			if (capture) {
+				ref_.on_capture(t_us_, lit);
+			}
+			return;
+		}
 		const bool frozen = rig_.frozen();
 		if (!frozen) {
 			cam_.cam->render(s, pose, static_cast<double>(t_us_) * 1e-6,
@@ -232,6 +254,23 @@ class lock_step
 			if (opt_.obs != nullptr) {
 				opt_.obs->on_frame(t_us_, *fed);
 			}
+		}
+	}
+
+	void render_frame(const scene &s, const pose2d &pose)
+	{
+		cam_.cam->render(s, pose, static_cast<double>(t_us_) * 1e-6, optic_.letterbox_row0,
+				 optic_.letterbox_row0 + optic_.letterbox_rows - 1, fr_);
+		nz_.apply_camera(fr_, optic_.letterbox_row0,
+				 optic_.letterbox_row0 + optic_.letterbox_rows - 1);
+	}
+
+	// 8031 timing: the held frame reaches the frame store when its scan time is up.
+	void release_frame()
+	{
+		if (cpu_.release_due(t_us_)) {
+			cpu_.offered(rig_.fw().status().scans);
+			rig_.offer_frame(fr_);
 		}
 	}
 
@@ -272,18 +311,18 @@ class lock_step
 		}
 		rig_.step_firmware(static_cast<std::uint32_t>(t_us_));
 		firmware &fw = rig_.fw();
-		{
-			fw_status st = fw.status();
-			if (!inj_.empty()) {
-				inj_.on_phase(t_us_, st.phase);
-			}
-			ref_.on_firmware(std::move(st));
+		const fw_status now = fw.status();
+		if (!inj_.empty()) {
+			inj_.on_phase(t_us_, now.phase);
 		}
-		for (int c; (c = rig_.serial_take()) >= 0;) {
+		ref_.on_firmware(now);
+		int serial_bytes = 0;
+		for (int c; (c = rig_.serial_take()) >= 0; ++serial_bytes) {
 			if (opt_.serial_live != nullptr) {
 				opt_.serial_live->send(static_cast<std::uint8_t>(c));
 			}
 		}
+		cpu_.after_step(t_us_, now.scans, serial_bytes);
 		if (opt_.obs != nullptr) {
 			scan_sample ss;
 			ss.utime = t_us_;
@@ -417,6 +456,7 @@ class lock_step
 	referee ref_;
 	fault_injector inj_;
 	std::vector<std::uint8_t> fault_bytes_;
+	processor_time cpu_;
 	frame fr_;
 	std::int64_t t_us_ = 0;
 	size_t serial_next_ = 0, serial_pos_ = 0;

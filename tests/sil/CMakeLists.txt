@@ -127,3 +127,8 @@ oa_sil_scenario_test(issue13/wheel_mismatch_stranded --outcome rejoined --collis
 oa_sil_scenario_test(issue13/wire_not_found --outcome halted_cannot_pass --collision false
 		     --event cannot_pass=wire_not_found --no-event host_stranded
 		     --no-event drives_given)
+# Chapter 9.3's response times with the 8031 timing model, and the modern unit's beside them.
+add_test(NAME sil_thesis93_timing_8031
+	 COMMAND ${Python3_EXECUTABLE} ${here}/check_timing93.py --oa-sil $<TARGET_FILE:oa-sil>
+		 --scenario ${sil_dir}/thesis93_timing.json --out ${out}/thesis93_timing)
+set_tests_properties(sil_thesis93_timing_8031 PROPERTIES LABELS sil TIMEOUT 600)
