@@ -118,7 +118,8 @@ OA_SIL_COMMAND([](CLI::App &app) {
 					 "(and world.noise_overrides: noise) can set: range, "
 					 "default, unit and meaning");
 	sub->add_option("group", *group, "fw, vehicle, optics, render or noise")->required();
-	sub->add_flag("--json", *json, "Print a JSON array (name, min, min_exclusive, max, default, type, doc)");
+	sub->add_flag("--json", *json,
+		      "Print a JSON array (name, min, min_exclusive, max, default, type, doc)");
 	sub->footer("Exit codes: 0 done, 2 an unknown group.\nExample: oa-sil params vehicle");
 	return oa::sil::command{sub, [group, json] { return params_command(*group, *json); }};
 });

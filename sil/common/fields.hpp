@@ -48,7 +48,8 @@ inline const char *field_type_name(field_type t)
 inline std::string field_value_text(field_type t, double v)
 {
 	std::ostringstream s;
-	if (t != field_type::number && std::isfinite(v) && v == std::floor(v) && std::fabs(v) < 1e18) {
+	if (t != field_type::number && std::isfinite(v) && v == std::floor(v) &&
+	    std::fabs(v) < 1e18) {
 		s << static_cast<long long>(v);
 	} else {
 		s << v;
@@ -113,8 +114,8 @@ template <class T> struct field_table {
 	{
 		std::vector<field_info> out;
 		for (const auto &f : fields) {
-			out.push_back(
-			    {f.name, f.min, f.max, f.min_exclusive, f.type, f.get(defaults), f.doc});
+			out.push_back({f.name, f.min, f.max, f.min_exclusive, f.type,
+				       f.get(defaults), f.doc});
 		}
 		return out;
 	}

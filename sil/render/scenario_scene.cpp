@@ -9,20 +9,36 @@ namespace oa::sil
 const field_table<optics> &optics_fields()
 {
 	using O = optics;
-	static const field_table<O> table{O{}, {
-	    member_field("mount_x_m", &O::mount_x_m, 0.0, 2.0, "camera and projector ahead of the vehicle centre, m"),
-	    member_field("camera_z_m", &O::camera_z_m, 0.0, 2.0, "camera height above the floor, m", field_type::number, true),
-	    member_field("camera_pitch_deg", &O::camera_pitch_deg, -45.0, 45.0, "camera pitch, degrees, positive up"),
-	    member_field("camera_hfov_deg", &O::camera_hfov_deg, 5.0, 120.0, "camera horizontal field of view, degrees", field_type::number, true),
-	    member_field("camera_vfov_deg", &O::camera_vfov_deg, 5.0, 120.0, "camera vertical field of view, degrees", field_type::number, true),
-	    member_field("projector_z_m", &O::projector_z_m, 0.0, 3.0, "projector height above the floor (above the camera), m", field_type::number, true),
-	    member_field("projector_pitch_deg", &O::projector_pitch_deg, -89.0, 0.0, "projector pitch, degrees, negative down"),
-	    member_field("projector_vfov_deg", &O::projector_vfov_deg, 1.0, 90.0, "projector vertical beam angle, degrees", field_type::number, true),
-	    member_field("projector_hfov_deg", &O::projector_hfov_deg, 5.0, 120.0, "projector horizontal beam angle, degrees", field_type::number, true),
-	    member_field("letterbox_row0", &O::letterbox_row0, 0.0, 255.0, "first frame row the firmware reads, px", field_type::integer),
-	    member_field("letterbox_rows", &O::letterbox_rows, 1.0, 256.0, "letterbox rows the firmware reads, px", field_type::integer),
-	    member_field("code_period_px", &O::code_period_px, 2.0, 64.0, "code period in the image at the detection range, px", field_type::number, true),
-	}};
+	static const field_table<O> table{
+	    O{},
+	    {
+		member_field("mount_x_m", &O::mount_x_m, 0.0, 2.0,
+			     "camera and projector ahead of the vehicle centre, m"),
+		member_field("camera_z_m", &O::camera_z_m, 0.0, 2.0,
+			     "camera height above the floor, m", field_type::number, true),
+		member_field("camera_pitch_deg", &O::camera_pitch_deg, -45.0, 45.0,
+			     "camera pitch, degrees, positive up"),
+		member_field("camera_hfov_deg", &O::camera_hfov_deg, 5.0, 120.0,
+			     "camera horizontal field of view, degrees", field_type::number, true),
+		member_field("camera_vfov_deg", &O::camera_vfov_deg, 5.0, 120.0,
+			     "camera vertical field of view, degrees", field_type::number, true),
+		member_field("projector_z_m", &O::projector_z_m, 0.0, 3.0,
+			     "projector height above the floor (above the camera), m",
+			     field_type::number, true),
+		member_field("projector_pitch_deg", &O::projector_pitch_deg, -89.0, 0.0,
+			     "projector pitch, degrees, negative down"),
+		member_field("projector_vfov_deg", &O::projector_vfov_deg, 1.0, 90.0,
+			     "projector vertical beam angle, degrees", field_type::number, true),
+		member_field("projector_hfov_deg", &O::projector_hfov_deg, 5.0, 120.0,
+			     "projector horizontal beam angle, degrees", field_type::number, true),
+		member_field("letterbox_row0", &O::letterbox_row0, 0.0, 255.0,
+			     "first frame row the firmware reads, px", field_type::integer),
+		member_field("letterbox_rows", &O::letterbox_rows, 1.0, 256.0,
+			     "letterbox rows the firmware reads, px", field_type::integer),
+		member_field("code_period_px", &O::code_period_px, 2.0, 64.0,
+			     "code period in the image at the detection range, px",
+			     field_type::number, true),
+	    }};
 	return table;
 }
 
@@ -42,31 +58,67 @@ optics scenario_optics(const scenario &sc)
 const field_table<render_params> &render_fields()
 {
 	using R = render_params;
-	static const field_table<R> table{R{}, {
-	    member_field("ambient", &R::ambient, 0.0, 100.0, "ambient irradiance, relative units"),
-	    member_field("projector_irradiance_1m", &R::projector_irradiance_1m, 0.0, 1000.0, "projector irradiance at 1 m, clear mask, square to the beam, relative units"),
-	    member_field("background_albedo", &R::background_albedo, 0.0, 1.0, "what a ray that hits nothing sees (far walls), albedo 0..1"),
-	    member_field("projector_width_px", &R::projector_width_px, 16.0, 8192.0, "projector mask width, mask px", field_type::integer),
-	    member_field("projector_height_px", &R::projector_height_px, 2.0, 4096.0, "projector mask height, mask px", field_type::integer),
-	    member_field("mask_bar_frac", &R::mask_bar_frac, 0.0, 0.45, "each bright bar of the code, fraction of a period", field_type::number, true),
-	    member_field("mask_gap_frac", &R::mask_gap_frac, 0.0, 0.45, "narrow dark gap between the two bars, fraction of a period", field_type::number, true),
-	    member_field("mask_dark_transmission", &R::mask_dark_transmission, 0.0, 1.0, "transmission of the dark parts of the slide, 0..1"),
-	    member_field("projector_blur_px", &R::projector_blur_px, 0.0, 20.0, "projector defocus (sigma), mask px"),
-	    member_field("period_reference_m", &R::period_reference_m, 0.1, 5.0, "distance at which the code period is code_period_px in the image, m"),
-	    member_field("supersample", &R::supersample, 1.0, 8.0, "sub-rays per pixel along each axis (box filtered), count", field_type::integer),
-	    member_field("optics_blur_px", &R::optics_blur_px, 0.0, 10.0, "horizontal lens blur (sigma), camera px; 0 for none"),
-	    member_field("noise_grey", &R::noise_grey, 0.0, 50.0, "sensor noise (standard deviation), grey levels"),
-	    member_field("iris_target_grey", &R::iris_target_grey, 0.0, 255.0, "mean grey the auto-iris holds, grey levels", field_type::number, true),
-	    member_field("iris_settle_s", &R::iris_settle_s, 0.0, 10.0, "auto-iris settling time (30x light step to 5 %), s", field_type::number, true),
-	    member_field("iris_gain_min", &R::iris_gain_min, 0.0, 1e6, "auto-iris gain fully closed, grey levels per unit radiance", field_type::number, true),
-	    member_field("iris_gain_max", &R::iris_gain_max, 0.0, 1e6, "auto-iris gain fully open (darkness), grey levels per unit radiance", field_type::number, true),
-	    member_field("iris_start_settled", &R::iris_start_settled, 0.0, 1.0, "1: the first frame at the settled exposure, 0: at iris_initial_gain, bool", field_type::integer),
-	    member_field("iris_initial_gain", &R::iris_initial_gain, 0.0, 1e6, "auto-iris gain of the first frame when not settled, grey levels per unit "
-		     "radiance", field_type::number, true),
-	    member_field("bars_period_m", &R::bars_period_m, 0.001, 1.0, "uniform_bars texture: one bright + one dark bar, m"),
-	    member_field("bars_contrast", &R::bars_contrast, 0.0, 1.0, "uniform_bars: dark bar albedo = (1 - contrast) * bright, 0..1"),
-	    member_field("text_height_m", &R::text_height_m, 0.005, 1.0, "text texture: cap height, m"),
-	}};
+	static const field_table<R> table{
+	    R{},
+	    {
+		member_field("ambient", &R::ambient, 0.0, 100.0,
+			     "ambient irradiance, relative units"),
+		member_field(
+		    "projector_irradiance_1m", &R::projector_irradiance_1m, 0.0, 1000.0,
+		    "projector irradiance at 1 m, clear mask, square to the beam, relative units"),
+		member_field("background_albedo", &R::background_albedo, 0.0, 1.0,
+			     "what a ray that hits nothing sees (far walls), albedo 0..1"),
+		member_field("projector_width_px", &R::projector_width_px, 16.0, 8192.0,
+			     "projector mask width, mask px", field_type::integer),
+		member_field("projector_height_px", &R::projector_height_px, 2.0, 4096.0,
+			     "projector mask height, mask px", field_type::integer),
+		member_field("mask_bar_frac", &R::mask_bar_frac, 0.0, 0.45,
+			     "each bright bar of the code, fraction of a period",
+			     field_type::number, true),
+		member_field("mask_gap_frac", &R::mask_gap_frac, 0.0, 0.45,
+			     "narrow dark gap between the two bars, fraction of a period",
+			     field_type::number, true),
+		member_field("mask_dark_transmission", &R::mask_dark_transmission, 0.0, 1.0,
+			     "transmission of the dark parts of the slide, 0..1"),
+		member_field("projector_blur_px", &R::projector_blur_px, 0.0, 20.0,
+			     "projector defocus (sigma), mask px"),
+		member_field("period_reference_m", &R::period_reference_m, 0.1, 5.0,
+			     "distance at which the code period is code_period_px in the image, m"),
+		member_field("supersample", &R::supersample, 1.0, 8.0,
+			     "sub-rays per pixel along each axis (box filtered), count",
+			     field_type::integer),
+		member_field("optics_blur_px", &R::optics_blur_px, 0.0, 10.0,
+			     "horizontal lens blur (sigma), camera px; 0 for none"),
+		member_field("noise_grey", &R::noise_grey, 0.0, 50.0,
+			     "sensor noise (standard deviation), grey levels"),
+		member_field("iris_target_grey", &R::iris_target_grey, 0.0, 255.0,
+			     "mean grey the auto-iris holds, grey levels", field_type::number,
+			     true),
+		member_field("iris_settle_s", &R::iris_settle_s, 0.0, 10.0,
+			     "auto-iris settling time (30x light step to 5 %), s",
+			     field_type::number, true),
+		member_field("iris_gain_min", &R::iris_gain_min, 0.0, 1e6,
+			     "auto-iris gain fully closed, grey levels per unit radiance",
+			     field_type::number, true),
+		member_field("iris_gain_max", &R::iris_gain_max, 0.0, 1e6,
+			     "auto-iris gain fully open (darkness), grey levels per unit radiance",
+			     field_type::number, true),
+		member_field(
+		    "iris_start_settled", &R::iris_start_settled, 0.0, 1.0,
+		    "1: the first frame at the settled exposure, 0: at iris_initial_gain, bool",
+		    field_type::integer),
+		member_field(
+		    "iris_initial_gain", &R::iris_initial_gain, 0.0, 1e6,
+		    "auto-iris gain of the first frame when not settled, grey levels per unit "
+		    "radiance",
+		    field_type::number, true),
+		member_field("bars_period_m", &R::bars_period_m, 0.001, 1.0,
+			     "uniform_bars texture: one bright + one dark bar, m"),
+		member_field("bars_contrast", &R::bars_contrast, 0.0, 1.0,
+			     "uniform_bars: dark bar albedo = (1 - contrast) * bright, 0..1"),
+		member_field("text_height_m", &R::text_height_m, 0.005, 1.0,
+			     "text texture: cap height, m"),
+	    }};
 	return table;
 }
 

@@ -83,6 +83,7 @@ nlohmann::ordered_json summary_json(const run_result &r)
 				      {"restarted", f.restarted}});
 		}
 		j["faults"] = fa;
+	}
 	if (r.timing) {
 		const timing_figures &f = *r.timing;
 		j["timing"] = {{"model", f.model},

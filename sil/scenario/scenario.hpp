@@ -86,8 +86,9 @@ struct fault {
 	std::string kind; // camera_off, camera_stuck, ..., brown_out (schema.json $defs fault_*)
 	double t_s = 0.0; // from the start of the run, or from the first entry into after_phase
 	double duration_s = 0.0;
-	std::string after_phase; // empty: t_s from the start; else "turn", "margin", "advance",
-				 // "recover" (the firmware's avoidance phase names)
+	// after_phase: empty, t_s from the start; else "turn", "margin", "advance" or "recover"
+	// (the firmware's avoidance phase names)
+	std::string after_phase;
 	std::string wheel = "left";  // encoder_*, hctl_*, wheel_blocked: "left" or "right"
 	int factor = 4;		     // camera_slow: frame period x factor
 	double gain = 0.0;	     // camera_dark: every pixel x gain (default 0.02)

@@ -36,10 +36,7 @@ struct fw_status {
 	bool avoiding = false;	    // TURNAGV / ADVANCEAGV
 	std::string latch_cause;    // FAULT / HALTED: oa_app_cause_name() of why; empty otherwise
 	bool stop_verified = false; // latched and both drives read back stopped
-	bool poll_active = false;	// confirming (majority poll), vehicle stopped
-	bool recovering = false;	// RECOVER
-	bool avoiding = false;		// TURNAGV / ADVANCEAGV
-	bool scanning = false;		// waits for a frame (SCAN, POLL, SETTLE, MOVE_POLL, LEARN)
+	bool scanning = false;	    // waits for a frame (SCAN, POLL, SETTLE, MOVE_POLL, LEARN)
 	bool next_scan_decides = false; // the next scan completes a poll after a move (of
 					// OA_POLL_SCANS, no early exit): the firmware decides on it
 };

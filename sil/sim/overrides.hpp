@@ -18,8 +18,8 @@ namespace oa::sil
 
 // One group as oa-sil params lists it.
 struct override_group {
-	std::string name;		// fw, vehicle, optics, render, noise
-	std::string key;		// the scenario's key: "overrides.fw", "world.noise_overrides"
+	std::string name; // fw, vehicle, optics, render, noise
+	std::string key;  // the scenario's key: "overrides.fw", "world.noise_overrides"
 	std::vector<field_info> fields; // the table, in its order, with each field's default
 };
 

@@ -135,6 +135,8 @@ struct fault_record {
 	std::optional<std::string> cause;
 	std::optional<double> stopped_s;
 	bool restarted = false;
+};
+
 // The chapter 9.3 response figures (thesis: about 0.8 s detection, 2.4-2.48 s to the first
 // avoidance move, one TURN or ADVANCE every 2 s), in summary.json's "timing" only when the
 // scenario names its timing model (sil/sim/timing.hpp); the two responses are the summary's

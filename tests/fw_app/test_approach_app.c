@@ -45,6 +45,11 @@ static const struct oa_guidance_ops fake_guidance_ops = {fake_guidance_read};
 static void setup(enum oa_avoid_mode mode)
 {
 	oa_app_cfg_default(&cfg);
+	/* the fake chips stand still during a move and jump to its end: no encoder checks
+	 * (tests/fw_app/test_detect.c tests them) */
+	cfg.detect.stall_us = 0u;
+	cfg.detect.jump_counts_per_ms = 0u;
+	cfg.detect.frozen_moves = 0u; /* the fake camera's picture ignores the moves */
 	cfg.avoid.mode = mode;
 	cfg.avoid.enough_advances = 1;
 	cfg.avoid.margin_turns = 0;

@@ -297,7 +297,8 @@ static void latch_a_drive_still_moving_is_a_stop_fault(void)
 	OA_CHECK(!oa_app_stop_verified(&u.app));
 	OA_CHECK_EQ(oa_app_last_event(&u.app, NULL), OA_APP_EVENT_FAULT_MOVE);
 	/* the stop is commanded again while it does not read back */
-	OA_CHECK(fake_board_wrote_any(&u.pia, R_VEL_LSB) && fake_board_wrote_any(&u.pia, R_VEL_MSB));
+	OA_CHECK(fake_board_wrote_any(&u.pia, R_VEL_LSB) &&
+		 fake_board_wrote_any(&u.pia, R_VEL_MSB));
 	fake_unit_step_us(&u, 1000u);
 	OA_CHECK_EQ(oa_app_last_event(&u.app, NULL), OA_APP_EVENT_FAULT_STOP);
 	OA_CHECK_EQ(oa_app_latch_cause(&u.app), OA_APP_EVENT_FAULT_STOP);

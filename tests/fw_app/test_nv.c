@@ -244,7 +244,8 @@ static void nv_corrupt_or_older_page_gives_defaults_with_a_warning(void)
 		}
 		OA_CHECK_EQ(oa_app_last_event(&u.app, NULL), OA_APP_EVENT_NV_DEFAULTS);
 		fake_unit_step_us(&u, 1000u);
-		OA_CHECK(fake_unit_tx_contains(&u, "\r\nSettings page invalid, using defaults\r\n"));
+		OA_CHECK(
+		    fake_unit_tx_contains(&u, "\r\nSettings page invalid, using defaults\r\n"));
 		OA_CHECK_EQ(oa_app_template(&u.app)->t3_max_px, 24);
 		/* never garbage: the defaults, and the flag of a page that fails its checks is not
 		 * believed either way, so the unit runs as after a first start */

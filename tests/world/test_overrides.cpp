@@ -18,8 +18,8 @@ namespace
 // The error check_overrides() gives for `json`'s overrides, or "" when it accepts them.
 std::string error_of(const std::string &group_json)
 {
-	const std::string json = R"({"name": "t", "camera": "geometric", "duration_s": 1, )" +
-				 group_json + "}";
+	const std::string json =
+	    R"({"name": "t", "camera": "geometric", "duration_s": 1, )" + group_json + "}";
 	try {
 		check_overrides(parse_scenario_text(json, "t.json"));
 	} catch (const scenario_error &e) {
@@ -43,32 +43,34 @@ std::string noise_error_of(const override_map &ov)
 
 TEST(Overrides, UnknownNameSameWordingInEveryGroup)
 {
-	EXPECT_EQ(error_of(R"("overrides": {"fw": {"nosuch": 1}})")
-		      .rfind("t.json: overrides.fw.nosuch: unknown field (one of enough_advances ", 0),
-		  0u);
+	EXPECT_EQ(
+	    error_of(R"("overrides": {"fw": {"nosuch": 1}})")
+		.rfind("t.json: overrides.fw.nosuch: unknown field (one of enough_advances ", 0),
+	    0u);
 	EXPECT_EQ(error_of(R"("overrides": {"vehicle": {"nosuch": 1}})")
 		      .rfind("t.json: overrides.vehicle.nosuch: unknown field (one of mass_kg ", 0),
 		  0u);
-	EXPECT_EQ(error_of(R"("overrides": {"optics": {"nosuch": 1}})")
-		      .rfind("t.json: overrides.optics.nosuch: unknown field (one of mount_x_m ", 0),
-		  0u);
+	EXPECT_EQ(
+	    error_of(R"("overrides": {"optics": {"nosuch": 1}})")
+		.rfind("t.json: overrides.optics.nosuch: unknown field (one of mount_x_m ", 0),
+	    0u);
 	EXPECT_EQ(error_of(R"("overrides": {"render": {"nosuch": 1}})")
 		      .rfind("t.json: overrides.render.nosuch: unknown field (one of ambient ", 0),
 		  0u);
 	// (a scenario file's world.noise_overrides meets the schema's names and ranges first)
-	EXPECT_EQ(
-	    noise_error_of({{"nosuch", 1.0}})
-		.rfind("t.json: world.noise_overrides.nosuch: unknown field (one of "
-		       "wheel_diameter_ratio_sigma ",
-		       0),
-	    0u);
+	EXPECT_EQ(noise_error_of({{"nosuch", 1.0}})
+		      .rfind("t.json: world.noise_overrides.nosuch: unknown field (one of "
+			     "wheel_diameter_ratio_sigma ",
+			     0),
+		  0u);
 }
 
 TEST(Overrides, RangeAndIntegerSameWordingInEveryGroup)
 {
-	EXPECT_EQ(error_of(R"("overrides": {"fw": {"hctl_pwm_init": 256}})"),
-		  "t.json: overrides.fw.hctl_pwm_init: must be in [0, 255] (PWM after reset (100)), "
-		  "got 256");
+	EXPECT_EQ(
+	    error_of(R"("overrides": {"fw": {"hctl_pwm_init": 256}})"),
+	    "t.json: overrides.fw.hctl_pwm_init: must be in [0, 255] (PWM after reset (100)), "
+	    "got 256");
 	EXPECT_EQ(error_of(R"("overrides": {"fw": {"hctl_pwm_init": 2.5}})"),
 		  "t.json: overrides.fw.hctl_pwm_init: must be an integer, got 2.5");
 	EXPECT_EQ(error_of(R"("overrides": {"vehicle": {"mass_kg": 1}})"),

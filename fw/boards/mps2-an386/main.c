@@ -24,7 +24,8 @@ int main(void)
 	(void)oa_app_use_nvpage(&app, &nv);
 	bumper = oa_board_bumper(&b);
 	(void)oa_app_use_bumper(&app, &bumper);
-	/* the hardware watchdog: a step loop that hangs (no kick for OA_BOARD_WDOG_TIMEOUT_US) traps in the NMI */
+	/* the hardware watchdog: a step loop that hangs (no kick for OA_BOARD_WDOG_TIMEOUT_US)
+	 * traps in the NMI */
 	oa_board_watchdog_start(&b, OA_BOARD_WDOG_TIMEOUT_US);
 	guidance = oa_board_guidance(&b);
 	(void)oa_app_use_guidance(&app, &guidance);

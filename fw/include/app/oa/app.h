@@ -166,9 +166,9 @@ enum oa_app_event {
 	OA_APP_EVENT_FAULT_STALL,	/**< a wheel's encoder still while its move runs */
 	OA_APP_EVENT_FAULT_JUMP,	/**< a wheel's encoder jumped further than it can move */
 	OA_APP_EVENT_FAULT_READBACK,	/**< an HCTL-1100 register read back other than written */
-	OA_APP_EVENT_FAILED_WIRE,    /**< SAFE: the wire search ended without the wire: stopped,
-					drives kept (HALTED) */
-	OA_APP_EVENT_COUNT,	     /**< number of events (not an event) */
+	OA_APP_EVENT_FAILED_WIRE,	/**< SAFE: the wire search ended without the wire: stopped,
+					   drives kept (HALTED) */
+	OA_APP_EVENT_COUNT,		/**< number of events (not an event) */
 };
 
 /** @brief Counters since init. */
