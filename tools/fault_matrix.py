@@ -108,20 +108,13 @@ _STILL = ("a frozen frame is told from a still scene only when the frame has str
           "frame stuck or not")
 _SLOW = ("a frame every 100 ms (factor 4) stays inside the firmware's 100 ms frame timeout "
          "and nothing checks the frame rate: the unit works on at a quarter of the rate")
-_SAT = ("not flagged by the firmware's saturated-frame check (darkest letterbox column >= "
-        "248): the vision still finds the codes in the 252..255 band and avoids")
-_NOISY = ("detected (encoder jump), but the stop holds velocity 0 in the chips' closed loop: "
-          "the noisy count then drives the wheel again (the stop does not idle the chips)")
 _NOACK = ("detected (encoder stall), but the stop never reaches a chip that does not "
-          "acknowledge: its wheel runs and settles on its last command")
+          "acknowledge: its wheel runs and settles on its last command (a real unit needs a "
+          "power relay on the drives that the firmware can open)")
 KNOWN = {
     ("camera_stuck", "following"): _STILL,
     ("camera_stuck", "returning"): _STILL,
     ("camera_slow", "*"): _SLOW,
-    ("camera_saturated", "*"): _SAT,
-    ("encoder_noisy", "turning"): _NOISY,
-    ("encoder_noisy", "returning"): _NOISY,
-    ("hctl_no_ack", "turning"): _NOACK,
     ("hctl_no_ack", "returning"): _NOACK,
 }
 
@@ -136,14 +129,7 @@ def expectation(kind, phase):
     return "latch"
 
 
-# Kinds whose known failure is the geometric camera's only (the rendered camera's frames are
-# flagged).
-GEOMETRIC_ONLY = {"camera_saturated"}
-
-
 def known(kind, phase, camera):
-    if kind in GEOMETRIC_ONLY and camera != "geometric":
-        return None
     return KNOWN.get((kind, phase)) or KNOWN.get((kind, "*"))
 
 

@@ -737,6 +737,26 @@ static bool drives_read_stopped(struct oa_app *app)
 	return va >= -lim && va <= lim && vb >= -lim && vb <= lim;
 }
 
+/* A verified stop leaves both chips in Init/Idle with a motor command of 0 (0 V): the closed
+ * loop no longer holds the wheels at zero velocity, so an encoder that fails later (noisy
+ * counts) cannot drive a wheel again. The worm drives cannot be back-driven, so the stopped
+ * vehicle stays where it is. The host re-initialises both chips when it gets the drives. */
+static int idle_both(struct oa_app *app)
+{
+	int rc = oa_hctl_init_idle(&app->hctl, OA_HCTL_MOTOR_A);
+
+	if (rc == 0) {
+		rc = oa_hctl_init_idle(&app->hctl, OA_HCTL_MOTOR_B);
+	}
+	if (rc == 0) {
+		rc = oa_hctl_set_motor_command(&app->hctl, OA_HCTL_MOTOR_A, 0);
+	}
+	if (rc == 0) {
+		rc = oa_hctl_set_motor_command(&app->hctl, OA_HCTL_MOTOR_B, 0);
+	}
+	return rc;
+}
+
 /* FAULT / HALTED, every step: keep the drives, read the stop back until both drives are
  * still (a stop not read back within OA_APP_STOP_VERIFY_US is a fault of its own, and the
  * stop is commanded again every step until it reads back), and run the clear sequence's
@@ -748,7 +768,8 @@ static void step_latched(struct oa_app *app, uint32_t now_us)
 	}
 	if (!app->stop_verified) {
 		if (app->stop_err == 0 && drives_read_stopped(app)) {
-			app->stop_verified = true;
+			app->stop_err = idle_both(app);
+			app->stop_verified = app->stop_err == 0;
 		} else {
 			app->stop_err = stop_both(app);
 			if (!app->stop_reported &&

@@ -54,6 +54,8 @@ std::string describe(const oa::fw_io_record_t &r)
 		return "serial receive";
 	case oa::fw_io_record_t::OP_SERIAL_TX:
 		return "serial send " + hex(r.value);
+	case oa::fw_io_record_t::OP_GUIDANCE:
+		return "guidance read";
 	default:
 		return "unknown record op " + std::to_string(r.op);
 	}
@@ -175,6 +177,9 @@ class board_replayer
 				}
 			} else if (r.op == oa::fw_io_record_t::OP_SERIAL_RX && r.result >= 0) {
 				oa_board_sil_serial_feed(b, static_cast<uint8_t>(r.result));
+			} else if (r.op == oa::fw_io_record_t::OP_GUIDANCE) {
+				oa_board_sil_set_guidance(b, r.value != 0,
+							  static_cast<int16_t>(r.result));
 			}
 		}
 	}

@@ -330,6 +330,7 @@ oa::fw_io_t encode_fw_io(const fw_io_step &step)
 			break;
 		case oa::fw_io_record_t::OP_SERIAL_RX:
 		case oa::fw_io_record_t::OP_SERIAL_TX:
+		case oa::fw_io_record_t::OP_GUIDANCE:
 			b.push_back(static_cast<uint8_t>(r.value));
 			put16(b, sat16(r.result));
 			break;
@@ -412,6 +413,7 @@ fw_io_step decode_fw_io(const oa::fw_io_t &msg)
 			break;
 		case oa::fw_io_record_t::OP_SERIAL_RX:
 		case oa::fw_io_record_t::OP_SERIAL_TX:
+		case oa::fw_io_record_t::OP_GUIDANCE:
 			need(3);
 			r.value = u8();
 			r.result = s16();

@@ -63,10 +63,10 @@ def main():
 
     tables = {
         "fw": re.findall(r'FIELD\("(\w+)"', src(a, "fw/app/app_cfg.c")),
-        "vehicle": re.findall(r'member_field\("(\w+)", &V::', src(a, "sil/world/vehicle.cpp")),
-        "optics": re.findall(r'member_field\("(\w+)", &O::', src(a, "sil/render/scenario_scene.cpp")),
-        "render": re.findall(r'member_field\("(\w+)", &R::', src(a, "sil/render/scenario_scene.cpp")),
-        "noise": re.findall(r'member_field\("(\w+)", &P::', src(a, "sil/world/noise.cpp")),
+        "vehicle": re.findall(r'member_field\(\s*"(\w+)",\s*&V::', src(a, "sil/world/vehicle.cpp")),
+        "optics": re.findall(r'member_field\(\s*"(\w+)",\s*&O::', src(a, "sil/render/scenario_scene.cpp")),
+        "render": re.findall(r'member_field\(\s*"(\w+)",\s*&R::', src(a, "sil/render/scenario_scene.cpp")),
+        "noise": re.findall(r'member_field\(\s*"(\w+)",\s*&P::', src(a, "sil/world/noise.cpp")),
     }
     inits = {
         "vehicle": initialisers(src(a, "sil/world/vehicle.hpp"), "vehicle_params"),

@@ -20,6 +20,16 @@ add_test(NAME telemetry_replay_of_a_recorded_run_is_identical
 		 ${CMAKE_CURRENT_SOURCE_DIR}/tamper_log.py)
 set_tests_properties(telemetry_replay_of_a_recorded_run_is_identical PROPERTIES
 		     LABELS "sil;telemetry" TIMEOUT 900)
+# The same through SAFE's final approach: its guidance readings are on the I/O tap too (the
+# log of a run that reached the approach replayed as DIFFERENT before they were).
+add_test(NAME telemetry_replay_through_the_final_approach_is_identical
+	 COMMAND ${CMAKE_COMMAND} -E env OA_LCMTYPES_PYDIR=${OA_LCMTYPES_PYDIR}
+		 ${CMAKE_CURRENT_SOURCE_DIR}/replay_test.sh $<TARGET_FILE:oa-sil>
+		 ${PROJECT_SOURCE_DIR}/sil/scenarios/issue13/wheel_mismatch.json
+		 ${CMAKE_CURRENT_BINARY_DIR}/replay_approach ${Python3_EXECUTABLE}
+		 ${CMAKE_CURRENT_SOURCE_DIR}/tamper_log.py)
+set_tests_properties(telemetry_replay_through_the_final_approach_is_identical PROPERTIES
+		     LABELS "sil;telemetry" TIMEOUT 900)
 
 # The lcm-spy test's decoder: lcm-spy's own type database over the project's jar.
 find_package(Java COMPONENTS Development REQUIRED)

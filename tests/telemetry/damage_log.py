@@ -72,7 +72,7 @@ def first_line(io):
             at += 7
         elif op == 4:
             at += 1
-        elif op in (5, 6):
+        elif op in (5, 6, 8):  # serial receive, send, guidance read
             at += 4
         else:
             raise ValueError("unknown record op %d" % op)

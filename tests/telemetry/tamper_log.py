@@ -51,7 +51,7 @@ def tamper(io_bytes, what):
                 at += length
         elif op == 4:  # release
             pass
-        elif op in (5, 6):  # serial receive, send: value, result
+        elif op in (5, 6, 8):  # serial receive, send, guidance read: value, result
             at += 3
         else:
             raise ValueError("unknown record op %d" % op)

@@ -215,6 +215,7 @@ static int sil_guidance_read(void *ctx, bool *detected, int16_t *offset_mm)
 
 	*detected = b->wire_detected;
 	*offset_mm = b->wire_offset_mm;
+	tap_simple(b, OA_BOARD_SIL_IO_GUIDANCE, 0, b->wire_detected ? 1u : 0u, b->wire_offset_mm);
 	return 0;
 }
 

@@ -45,7 +45,9 @@ enum oa_board_sil_io_kind {
 	OA_BOARD_SIL_IO_FS_RELEASE = 4, /**< frame-store release */
 	OA_BOARD_SIL_IO_SERIAL_RX = 5,	/**< serial getc; `result` is the byte or -OA_EAGAIN */
 	OA_BOARD_SIL_IO_SERIAL_TX = 6,	/**< serial putc of `value`; `result` its return code */
-	OA_BOARD_SIL_IO_TICK = 7, /**< the harness is about to step the firmware at `now_us` */
+	OA_BOARD_SIL_IO_TICK = 7,     /**< the harness is about to step the firmware at `now_us` */
+	OA_BOARD_SIL_IO_GUIDANCE = 8, /**< guidance read: `value` 1 when the wire is detected,
+					 `result` the pick-up's offset, mm */
 };
 
 /** @brief One I/O tap record; fields that do not apply to the kind are 0 (or NULL). */
