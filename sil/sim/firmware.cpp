@@ -207,14 +207,8 @@ std::vector<std::pair<std::string, double>> firmware_overrides(const scenario &s
 	// installer would measure; the noise model's diameter mismatch is not in it), given only
 	// when it differs from the firmware's defaults by more than 0.01 % (the default vehicle's
 	// 40960.7 counts/m is the firmware's 40960), so that recorded vectors keep their
-	// configuration. A bad vehicle override is reported by the world, not here.
-	vehicle_params vp;
-	for (const auto &kv : sc.overrides_vehicle) {
-		try {
-			set_vehicle_param(vp, kv.first, kv.second);
-		} catch (const std::invalid_argument &) {
-		}
-	}
+	// configuration. A bad vehicle override is the same scenario_error here as in the world.
+	const vehicle_params vp = scenario_vehicle(sc);
 	const double counts_per_m = vp.counts_per_wheel_rev() / (M_PI * vp.wheel_diameter_m);
 	const double track_um = vp.track_m * 1e6;
 	if (std::fabs(counts_per_m / 40960.0 - 1.0) > 1e-4) {
