@@ -1,39 +1,39 @@
 /*
- * Frame-store driver: the letterbox lines of one frame, read through the board's
- * struct oa_framestore_ops into the caller's result and summed by the vision core.
+ * Frame-store driver: the letterbox of one frame, taken through the board's
+ * struct oa_framestore_ops into the caller's result, and the vision core's pipeline on it.
  * See oa/framestore.h for the contract.
  */
 #include "oa/framestore.h"
 
 #include "oa/err.h"
 
-/* N lines from row0, each read into out->turning and added to the column sums. */
-static int framestore_read_letterbox(const struct oa_vision_cfg *cfg,
-				     const struct oa_framestore *fs, struct oa_vision_result *out)
+int oa_framestore_letterbox_lines(void *ctx, oa_framestore_line_fn read_line, uint16_t row0,
+				  uint8_t rows_log2, OA_XDATA struct oa_vision_result *out)
 {
-	uint_fast16_t rows = (uint_fast16_t)(1u << cfg->rows_log2);
+	uint_fast16_t rows = (uint_fast16_t)(1u << rows_log2);
 	uint_fast16_t r;
 
 	oa_vision_letterbox_begin(out);
 	for (r = 0u; r < rows; r++) {
-		uint16_t row = (uint16_t)(cfg->row0 + r);
+		int err =
+		    read_line(ctx, (uint16_t)(row0 + r), out->turning, (uint16_t)OA_VISION_WIDTH);
 
-		if (fs->ops->read_line(fs->ctx, row, out->turning, (uint16_t)OA_VISION_WIDTH) !=
-		    0) {
-			return -OA_EIO;
+		if (err != 0) {
+			return err;
 		}
 		oa_vision_letterbox_add(out, out->turning);
 	}
-	oa_vision_letterbox_end(out, cfg->rows_log2);
+	oa_vision_letterbox_end(out, rows_log2);
 	return 0;
 }
 
 int oa_framestore_scan(struct oa_vision *v, const struct oa_framestore *fs,
-		       struct oa_vision_result *out)
+		       OA_XDATA struct oa_vision_result *out)
 {
+	const struct oa_vision_cfg *cfg = v->cfg;
 	/* The configuration is the caller's and may have changed since init: check it before
 	 * it sizes the reads. */
-	int err = oa_vision_cfg_check(v->cfg);
+	int err = oa_vision_cfg_check(cfg);
 
 	if (err != 0) {
 		return err;
@@ -45,10 +45,10 @@ int oa_framestore_scan(struct oa_vision *v, const struct oa_framestore *fs,
 	if (err != 0) {
 		return -OA_EIO;
 	}
-	err = framestore_read_letterbox(v->cfg, fs, out);
+	err = fs->ops->read_letterbox(fs->ctx, cfg->row0, cfg->rows_log2, out);
 	fs->ops->release(fs->ctx);
 	if (err != 0) {
-		return err;
+		return -OA_EIO;
 	}
 	return oa_vision_scan_finish(v, out);
 }

@@ -56,7 +56,14 @@ static void fs_release(void *ctx)
 	((struct fuzz_store *)ctx)->frozen = 0;
 }
 
-static const struct oa_framestore_ops fuzz_ops = {fs_freeze, fs_read_line, fs_release};
+/* The letterbox op over the line reader above, as a line-by-line store implements it. */
+static int fs_read_letterbox(void *ctx, uint16_t row0, uint8_t rows_log2,
+			     struct oa_vision_result *out)
+{
+	return oa_framestore_letterbox_lines(ctx, fs_read_line, row0, rows_log2, out);
+}
+
+static const struct oa_framestore_ops fuzz_ops = {fs_freeze, fs_read_letterbox, fs_release};
 
 static void check_result(const struct oa_vision_cfg *cfg, const struct oa_vision_result *r)
 {

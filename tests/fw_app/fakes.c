@@ -166,7 +166,14 @@ static void fs_release(void *ctx)
 	f->releases++;
 }
 
-static const struct oa_framestore_ops fs_ops = {fs_freeze, fs_read_line, fs_release};
+/* The letterbox op over the line reader above, as a line-by-line store implements it. */
+static int fs_read_letterbox(void *ctx, uint16_t row0, uint8_t rows_log2,
+			     struct oa_vision_result *out)
+{
+	return oa_framestore_letterbox_lines(ctx, fs_read_line, row0, rows_log2, out);
+}
+
+static const struct oa_framestore_ops fs_ops = {fs_freeze, fs_read_letterbox, fs_release};
 
 struct oa_framestore fake_fs_bind(struct fake_fs *f)
 {

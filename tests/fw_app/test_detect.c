@@ -74,7 +74,14 @@ static void pic_release(void *ctx)
 	((struct pic *)ctx)->frozen = false;
 }
 
-static const struct oa_framestore_ops pic_ops = {pic_freeze, pic_read_line, pic_release};
+/* The letterbox op over the line reader above, as a line-by-line store implements it. */
+static int pic_read_letterbox(void *ctx, uint16_t row0, uint8_t rows_log2,
+			      struct oa_vision_result *out)
+{
+	return oa_framestore_letterbox_lines(ctx, pic_read_line, row0, rows_log2, out);
+}
+
+static const struct oa_framestore_ops pic_ops = {pic_freeze, pic_read_letterbox, pic_release};
 
 /* Pictures. Bars 8 px wide, 8 px apart (no code: the template's T1 is at most 6 px),
  * shifted by `shift` columns: a textured scene that moves when the shift changes. */

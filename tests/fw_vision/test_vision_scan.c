@@ -65,7 +65,14 @@ static void fake_release(void *ctx)
 	record(ctx, CALL_RELEASE, 0);
 }
 
-static const struct oa_framestore_ops fake_ops = {fake_freeze, fake_read_line, fake_release};
+/* The letterbox op over the line reader above, as a line-by-line store implements it. */
+static int fake_read_letterbox(void *ctx, uint16_t row0, uint8_t rows_log2,
+			       struct oa_vision_result *out)
+{
+	return oa_framestore_letterbox_lines(ctx, fake_read_line, row0, rows_log2, out);
+}
+
+static const struct oa_framestore_ops fake_ops = {fake_freeze, fake_read_letterbox, fake_release};
 
 static struct fake_fs fake;
 static struct oa_framestore fs = {&fake_ops, &fake};

@@ -254,7 +254,15 @@ static int rp_serial_putc(void *ctx, uint8_t c)
 }
 
 static const struct oa_pia_ops rp_pia_ops = {rp_pia_write, rp_pia_read};
-static const struct oa_framestore_ops rp_fs_ops = {rp_fs_freeze, rp_fs_read_line, rp_fs_release};
+/* The letterbox op over the line reader above, as a line-by-line store implements it. */
+static int rp_fs_read_letterbox(void *ctx, uint16_t row0, uint8_t rows_log2,
+				struct oa_vision_result *out)
+{
+	return oa_framestore_letterbox_lines(ctx, rp_fs_read_line, row0, rows_log2, out);
+}
+
+static const struct oa_framestore_ops rp_fs_ops = {rp_fs_freeze, rp_fs_read_letterbox,
+						   rp_fs_release};
 static const struct oa_serial_ops rp_serial_ops = {rp_serial_getc, rp_serial_putc};
 
 /* Reads the header and applies its configuration overrides; 0 or a message printed. */

@@ -67,23 +67,21 @@ static int board_fs_freeze(void *ctx)
 	return 0;
 }
 
-static int board_fs_read_line(void *ctx, uint16_t row, uint8_t *line, uint16_t len)
+static int board_fs_read_letterbox(void *ctx, uint16_t row0, uint8_t rows_log2,
+				   struct oa_vision_result *out)
 {
 	struct oa_board *b = ctx;
-	const volatile uint8_t *src;
-	uint16_t i;
 
-	if (row >= 256u || len > 256u) {
+	if (rows_log2 > OA_VISION_ROWS_LOG2_MAX || row0 + (1u << rows_log2) > 256u) {
 		return -OA_EINVAL;
 	}
 	if (b->fs_frozen == 0u) {
 		return -OA_EIO;
 	}
-	src = b->fs + (uint32_t)row * 256u;
-	for (i = 0u; i < len; i++) {
-		line[i] = src[i];
-	}
-	return 0;
+	/* Frozen, the store does not change until release, so it is read as plain memory:
+	 * column by column in the store's window itself, no line copied. */
+	return oa_vision_average((const uint8_t *)(uintptr_t)(b->fs + (uint32_t)row0 * 256u),
+				 rows_log2, out->average);
 }
 
 static void board_fs_release(void *ctx)
@@ -97,7 +95,7 @@ static void board_fs_release(void *ctx)
 
 static const struct oa_framestore_ops board_fs_ops = {
     board_fs_freeze,
-    board_fs_read_line,
+    board_fs_read_letterbox,
     board_fs_release,
 };
 

@@ -4,6 +4,7 @@
 #include <string.h>
 
 #include "oa/err.h"
+#include "oa/framestore.h"
 
 static void tap_emit(const struct oa_board_sil *b, const struct oa_board_sil_io *io)
 {
@@ -83,6 +84,14 @@ static int fs_read_line(void *ctx, uint16_t row, uint8_t *line, uint16_t len)
 	return rc;
 }
 
+/* The letterbox line by line through fs_read_line(), so the tap sees one FS_LINE record per
+ * row exactly as when the driver read the lines itself (the replay vectors are unchanged). */
+static int fs_read_letterbox(void *ctx, uint16_t row0, uint8_t rows_log2,
+			     struct oa_vision_result *out)
+{
+	return oa_framestore_letterbox_lines(ctx, fs_read_line, row0, rows_log2, out);
+}
+
 static void fs_release(void *ctx)
 {
 	struct oa_board_sil *b = ctx;
@@ -130,7 +139,7 @@ static const struct oa_pia_ops sil_pia_ops = {
 
 static const struct oa_framestore_ops sil_fs_ops = {
     .freeze = fs_freeze,
-    .read_line = fs_read_line,
+    .read_letterbox = fs_read_letterbox,
     .release = fs_release,
 };
 

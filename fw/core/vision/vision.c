@@ -88,82 +88,123 @@ int oa_vision_set_template(struct oa_vision *v, const struct oa_vision_template 
 	return 0;
 }
 
-int oa_vision_average(const uint8_t *lines, uint8_t rows_log2, uint8_t average[OA_VISION_WIDTH])
+/*
+ * Sum of one column over `rows` (1..256, a power of two) rows, each a line (256 bytes) after the
+ * one before: eight rows a step when there are at least eight (the default letterbox: one step,
+ * every offset a constant, so the Cortex-M4 loads with immediate offsets and the 8031 adds a
+ * constant to DPTR's high byte), else one row a step. A function of its own so that SDCC
+ * keeps the pointer and the count in registers; other compilers inline it.
+ */
+static uint_fast16_t vision_column_sum(const OA_XDATA uint8_t *p, uint_fast16_t rows)
+{
+	uint_fast16_t sum = 0u; /* <= 256 * 255 = 65280: 16 bits suffice */
+	uint8_t n;
+
+	if (rows >= 8u) {
+		n = (uint8_t)(rows >> 3); /* 1..32 steps of eight rows */
+		do {
+			sum = (uint_fast16_t)(sum + p[0] + p[256] + p[512] + p[768] + p[1024] +
+					      p[1280] + p[1536] + p[1792]);
+			p += 8u * OA_VISION_WIDTH;
+		} while (--n != 0u);
+	} else {
+		n = (uint8_t)rows; /* 1, 2 or 4 */
+		do {
+			sum = (uint_fast16_t)(sum + *p);
+			p += OA_VISION_WIDTH;
+		} while (--n != 0u);
+	}
+	return sum;
+}
+
+int oa_vision_average(const OA_XDATA uint8_t *lines, uint8_t rows_log2, OA_XDATA uint8_t *average)
 {
 	uint_fast16_t rows;
-	uint_fast16_t c;
+	uint8_t c = 0u;
 
 	if (rows_log2 > OA_VISION_ROWS_LOG2_MAX) {
 		return -OA_EINVAL;
 	}
 	rows = (uint_fast16_t)(1u << rows_log2);
-	for (c = 0u; c < OA_VISION_WIDTH; c++) {
-		uint_fast16_t sum = 0u; /* <= 256 * 255 = 65280: 16 bits suffice */
-		uint_fast16_t r;
-
-		for (r = 0u; r < rows; r++) {
-			sum = (uint_fast16_t)(sum + lines[(size_t)r * OA_VISION_WIDTH + c]);
-		}
-		/* sum >> rows_log2 <= 255 */
-		average[c] = (uint8_t)(sum >> rows_log2);
-	}
+	/* Column by column (256, an 8-bit counter that wraps to 0); sum >> rows_log2 <= 255. */
+	do {
+		average[c] = (uint8_t)(vision_column_sum(lines + c, rows) >> rows_log2);
+		c++;
+	} while (c != 0u);
 	return 0;
 }
 
-int oa_vision_lowpass(const uint8_t x[OA_VISION_WIDTH], uint8_t shift, uint8_t y[OA_VISION_WIDTH])
+int oa_vision_lowpass(const OA_XDATA uint8_t *x, uint8_t shift, OA_XDATA uint8_t *y)
 {
-	uint_fast16_t prev = 0u; /* y[-1] = 0 */
+	uint8_t prev = 0u; /* y[-1] = 0 */
+	uint8_t gain;
 	uint_fast16_t c;
 
 	if (shift > OA_VISION_FILTER_SHIFT_MAX) {
 		return -OA_EINVAL;
 	}
+	gain = (uint8_t)((1u << shift) - 1u); /* 2^k - 1 <= 255 */
 	for (c = 0u; c < OA_VISION_WIDTH; c++) {
-		/* (2^k - 1) * prev as (prev << k) - prev, no multiply: x + that <= 255 * 2^k
-		 * <= 65280 for k <= 8, so 16 bits suffice; the result is <= max(x, prev). */
-		uint_fast16_t acc =
-		    (uint_fast16_t)(x[c] + (uint_fast16_t)((uint_fast16_t)(prev << shift) - prev));
+		/*
+		 * x + (2^k - 1) * prev <= 255 * 2^k <= 65280 for k <= 8, so 16 bits suffice; the
+		 * result is <= max(x, prev). prev * gain is an 8 x 8 bit product of two bytes
+		 * (MUL AB on the 8031) that never overflows even a 16-bit int: gain <= 127 for
+		 * k <= 7, and for k = 8 prev stays 0 (x >> 8 = 0).
+		 */
+		uint_fast16_t acc = (uint_fast16_t)(x[c] + (uint_fast16_t)(prev * gain));
 
-		prev = (uint_fast16_t)(acc >> shift);
-		y[c] = (uint8_t)prev;
+		prev = (uint8_t)(acc >> shift);
+		y[c] = prev;
 	}
 	return 0;
 }
 
-void oa_vision_turning(const uint8_t x[OA_VISION_WIDTH], uint8_t turning[OA_VISION_WIDTH])
+void oa_vision_turning(const OA_XDATA uint8_t *x, OA_XDATA uint8_t *turning)
 {
+	/* A window of five columns slides along the line: x[c-2], x[c-1], x[c], x[c+1] held,
+	 * x[c+2] read, so each column is read once. */
+	uint8_t l2 = x[0];
+	uint8_t l1 = x[1];
+	uint8_t m = x[2];
+	uint8_t r1 = x[3];
 	uint_fast16_t c;
 
-	for (c = 0u; c < OA_VISION_WIDTH; c++) {
-		turning[c] = (uint8_t)OA_VISION_TURN_NONE;
-	}
+	turning[0] = (uint8_t)OA_VISION_TURN_NONE;
+	turning[1] = (uint8_t)OA_VISION_TURN_NONE;
 	for (c = OA_VISION_TURN_FIRST_COL; c <= OA_VISION_TURN_LAST_COL; c++) {
+		uint8_t r2 = x[c + 2u];
+		uint8_t t = (uint8_t)OA_VISION_TURN_NONE;
+
 		/*
 		 * The thesis' rule (section 5.3), strict on both sides. The 8031 listing
 		 * (locatepeaks) tests maxima with >=, which marks every column of a flat run as
 		 * a maximum; that floods the parser with false maxima on a plain surface, so the
 		 * text's rule is kept.
 		 */
-		if (x[c] < x[c - 2u] && x[c] < x[c + 2u]) {
-			turning[c] = (uint8_t)OA_VISION_TURN_MIN;
-		} else if (x[c] > x[c - 2u] && x[c] > x[c + 2u]) {
-			turning[c] = (uint8_t)OA_VISION_TURN_MAX;
+		if (m < l2) {
+			if (m < r2) {
+				t = (uint8_t)OA_VISION_TURN_MIN;
+			}
+		} else if (m > l2 && m > r2) {
+			t = (uint8_t)OA_VISION_TURN_MAX;
 		}
+		turning[c] = t;
+		l2 = l1;
+		l1 = m;
+		m = r1;
+		r1 = r2;
 	}
+	turning[OA_VISION_TURN_LAST_COL + 1u] = (uint8_t)OA_VISION_TURN_NONE;
+	turning[OA_VISION_TURN_LAST_COL + 2u] = (uint8_t)OA_VISION_TURN_NONE;
 }
 
-/* First column >= from whose marker is kind, or -1 when the line ends first. */
-static int vision_find(const uint8_t turning[OA_VISION_WIDTH], uint_fast16_t from,
-		       enum oa_vision_turn kind)
+/* First column >= from marked kind; OA_VISION_WIDTH or more when the line ends first. */
+static uint_fast16_t vision_next(const OA_XDATA uint8_t *turning, uint_fast16_t from, uint8_t kind)
 {
-	uint_fast16_t c;
-
-	for (c = from; c < OA_VISION_WIDTH; c++) {
-		if (turning[c] == (uint8_t)kind) {
-			return (int)c;
-		}
+	while (from < OA_VISION_WIDTH && turning[from] != kind) {
+		from++;
 	}
-	return -1;
+	return from;
 }
 
 static uint8_t vision_u8_min(uint8_t a, uint8_t b)
@@ -176,40 +217,36 @@ static uint8_t vision_u8_max(uint8_t a, uint8_t b)
 	return a > b ? a : b;
 }
 
-int oa_vision_group_at(const uint8_t turning[OA_VISION_WIDTH],
-		       const uint8_t filtered[OA_VISION_WIDTH], uint8_t from_col,
-		       struct oa_vision_group *group)
+/* The group of the four columns max1 < min1 < max2 < min2 (all inside the line). */
+static void vision_group_fill(struct oa_vision_group *group, const OA_XDATA uint8_t *filtered,
+			      uint8_t max1, uint8_t min1, uint8_t max2, uint8_t min2)
 {
-	int max1 = vision_find(turning, from_col, OA_VISION_TURN_MAX);
-	int min1;
-	int max2;
-	int min2;
-
-	if (max1 < 0) {
-		return -OA_ERANGE;
-	}
-	min1 = vision_find(turning, (uint_fast16_t)(max1 + 1), OA_VISION_TURN_MIN);
-	if (min1 < 0) {
-		return -OA_ERANGE;
-	}
-	max2 = vision_find(turning, (uint_fast16_t)(min1 + 1), OA_VISION_TURN_MAX);
-	if (max2 < 0) {
-		return -OA_ERANGE;
-	}
-	min2 = vision_find(turning, (uint_fast16_t)(max2 + 1), OA_VISION_TURN_MIN);
-	if (min2 < 0) {
-		return -OA_ERANGE;
-	}
-	/* All four are columns 0..255 in increasing order, so every difference fits a byte. */
-	group->max1_col = (uint8_t)max1;
-	group->min1_col = (uint8_t)min1;
-	group->max2_col = (uint8_t)max2;
-	group->min2_col = (uint8_t)min2;
+	/* Increasing columns 0..255, so every difference fits a byte. */
+	group->max1_col = max1;
+	group->min1_col = min1;
+	group->max2_col = max2;
+	group->min2_col = min2;
 	group->t1_px = (uint8_t)(min1 - max1);
 	group->t2_px = (uint8_t)(max2 - min1);
 	group->t3_px = (uint8_t)(min2 - max2);
 	group->contrast_grey = (int16_t)((int)vision_u8_min(filtered[max1], filtered[max2]) -
 					 (int)vision_u8_max(filtered[min1], filtered[min2]));
+}
+
+int oa_vision_group_at(const OA_XDATA uint8_t *turning, const OA_XDATA uint8_t *filtered,
+		       uint8_t from_col, struct oa_vision_group *group)
+{
+	/* Each search starts after the one before; a search past the line's end stays there. */
+	uint_fast16_t max1 = vision_next(turning, from_col, (uint8_t)OA_VISION_TURN_MAX);
+	uint_fast16_t min1 = vision_next(turning, max1 + 1u, (uint8_t)OA_VISION_TURN_MIN);
+	uint_fast16_t max2 = vision_next(turning, min1 + 1u, (uint8_t)OA_VISION_TURN_MAX);
+	uint_fast16_t min2 = vision_next(turning, max2 + 1u, (uint8_t)OA_VISION_TURN_MIN);
+
+	if (min2 >= OA_VISION_WIDTH) {
+		return -OA_ERANGE;
+	}
+	vision_group_fill(group, filtered, (uint8_t)max1, (uint8_t)min1, (uint8_t)max2,
+			  (uint8_t)min2);
 	return 0;
 }
 
@@ -253,7 +290,7 @@ static uint_fast16_t vision_next_from(enum oa_vision_grouping grouping,
  * are tested, so a full view reports left and right (the listing's header comment lists
  * "5 or 7 if obstacle is filling field of view", i.e. both bits).
  */
-void oa_vision_code_map(const struct oa_vision_cfg *cfg, struct oa_vision_result *r)
+void oa_vision_code_map(const struct oa_vision_cfg *cfg, OA_XDATA struct oa_vision_result *r)
 {
 	r->detected = r->code_count > 0u;
 	r->left = false;
@@ -279,7 +316,7 @@ void oa_vision_code_map(const struct oa_vision_cfg *cfg, struct oa_vision_result
 }
 
 void oa_vision_codes(const struct oa_vision_cfg *cfg, const struct oa_vision_template *tmpl,
-		     struct oa_vision_result *r)
+		     OA_XDATA struct oa_vision_result *r)
 {
 	struct oa_vision_group g;
 	uint_fast16_t from = 0u;
@@ -303,7 +340,7 @@ void oa_vision_codes(const struct oa_vision_cfg *cfg, const struct oa_vision_tem
 }
 
 int oa_vision_process(const struct oa_vision_cfg *cfg, const struct oa_vision_template *tmpl,
-		      struct oa_vision_result *r)
+		      OA_XDATA struct oa_vision_result *r)
 {
 	int err = oa_vision_cfg_check(cfg);
 
@@ -321,7 +358,7 @@ int oa_vision_process(const struct oa_vision_cfg *cfg, const struct oa_vision_te
 }
 
 int oa_vision_process_lines(const struct oa_vision_cfg *cfg, const struct oa_vision_template *tmpl,
-			    const uint8_t *lines, struct oa_vision_result *r)
+			    const OA_XDATA uint8_t *lines, OA_XDATA struct oa_vision_result *r)
 {
 	int err = oa_vision_cfg_check(cfg);
 
@@ -341,7 +378,7 @@ int oa_vision_process_lines(const struct oa_vision_cfg *cfg, const struct oa_vis
  * acc->filtered, while the line being added may sit in acc->turning. All three are
  * overwritten by the later stages, so a scan needs no RAM beyond the result.
  */
-void oa_vision_letterbox_begin(struct oa_vision_result *acc)
+void oa_vision_letterbox_begin(OA_XDATA struct oa_vision_result *acc)
 {
 	uint_fast16_t c;
 
@@ -351,37 +388,35 @@ void oa_vision_letterbox_begin(struct oa_vision_result *acc)
 	}
 }
 
-void oa_vision_letterbox_add(struct oa_vision_result *acc, const uint8_t *line)
+void oa_vision_letterbox_add(OA_XDATA struct oa_vision_result *restrict acc,
+			     const OA_XDATA uint8_t *restrict line)
 {
-	uint8_t *pl = acc->average;
-	uint8_t *ph = acc->filtered;
-	const uint8_t *px = line;
 	uint_fast16_t c;
 
+	/* restrict: line is not written here (it may be acc->turning), so compilers may add
+	 * many columns at once (SSE2 at gcc -O2: 16). */
 	for (c = 0u; c < OA_VISION_WIDTH; c++) {
 		/* byte add with carry into the high byte: cheap on 8-bit cores */
-		uint_fast16_t sum = (uint_fast16_t)*pl + *px++;
+		uint_fast16_t sum = (uint_fast16_t)(acc->average[c] + line[c]);
 
-		*pl++ = (uint8_t)(sum & 0xffu);
-		*ph = (uint8_t)(*ph + (sum >> 8));
-		ph++;
+		acc->average[c] = (uint8_t)(sum & 0xffu);
+		acc->filtered[c] = (uint8_t)(acc->filtered[c] + (sum >> 8));
 	}
 }
 
-void oa_vision_letterbox_end(struct oa_vision_result *acc, uint8_t rows_log2)
+void oa_vision_letterbox_end(OA_XDATA struct oa_vision_result *restrict acc, uint8_t rows_log2)
 {
-	uint8_t *lo = acc->average;
-	const uint8_t *hi = acc->filtered;
 	uint_fast16_t c;
 
 	for (c = 0u; c < OA_VISION_WIDTH; c++) {
-		uint_fast16_t sum = ((uint_fast16_t)hi[c] << 8) | lo[c];
+		uint_fast16_t sum =
+		    (uint_fast16_t)(((uint_fast16_t)acc->filtered[c] << 8) | acc->average[c]);
 
-		lo[c] = (uint8_t)(sum >> rows_log2);
+		acc->average[c] = (uint8_t)(sum >> rows_log2);
 	}
 }
 
-int oa_vision_scan_finish(struct oa_vision *v, struct oa_vision_result *out)
+int oa_vision_scan_finish(struct oa_vision *v, OA_XDATA struct oa_vision_result *out)
 {
 	int err = oa_vision_process(v->cfg, &v->tmpl, out);
 
@@ -405,7 +440,7 @@ void oa_vision_learn_begin(struct oa_vision_learn *learn)
 }
 
 int oa_vision_learn_add(struct oa_vision_learn *learn, const struct oa_vision_cfg *cfg,
-			const struct oa_vision_result *frame)
+			const OA_XDATA struct oa_vision_result *frame)
 {
 	/* Per-frame extremes start as in the listing's learn loop: min 255, max 0. */
 	uint8_t lo[3] = {0xffu, 0xffu, 0xffu};

@@ -5,23 +5,23 @@
 # the 8031's 128 bytes of internal RAM. (s51's exit status is always 0, so it is not used.)
 # Stages, by breakpoints at the entries of the public vision functions (addresses from the
 # map): letterbox (frame store reads and column sums) | checks | low-pass | turning points |
-# groups, template and code map (the first oa_vision_group_at call to the end mark).
+# groups, template and code map (oa_vision_codes() to the end mark).
 get_filename_component(map ${IHX} DIRECTORY)
 file(READ ${map}/scan51.map mapfile)
 set(stage_addr "")
-foreach(fn oa_vision_process oa_vision_lowpass oa_vision_turning oa_vision_group_at)
+foreach(fn oa_vision_process oa_vision_lowpass oa_vision_turning oa_vision_codes)
 	if(NOT mapfile MATCHES "C: +0*([0-9A-Fa-f]+) +_${fn} ")
 		message(FATAL_ERROR "${fn} not in ${map}/scan51.map")
 	endif()
 	list(APPEND stage_addr 0x${CMAKE_MATCH_1})
 endforeach()
-list(GET stage_addr 3 group_at_addr)
+list(GET stage_addr 3 codes_addr)
 set(cmds "break sfr w 0xa9\n")
 foreach(a IN LISTS stage_addr)
 	string(APPEND cmds "break ${a}\n")
 endforeach()
 string(APPEND cmds "run\nstate\nrun\nstate\nrun\nstate\nrun\nstate\nrun\nstate\n")
-string(APPEND cmds "clear ${group_at_addr}\nrun\nstate\nrun\nstate\nquit\n")
+string(APPEND cmds "clear ${codes_addr}\nrun\nstate\nrun\nstate\nquit\n")
 file(WRITE ${WORK}/s51_commands.txt "${cmds}")
 execute_process(COMMAND ${S51} -t 8031 -I if=xram[0xffff] ${IHX}
 		INPUT_FILE ${WORK}/s51_commands.txt OUTPUT_VARIABLE out ERROR_VARIABLE err

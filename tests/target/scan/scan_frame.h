@@ -4,6 +4,8 @@
 
 #include <stdint.h>
 
+#include "oa/memspace.h"
+
 #define SCAN_FRAME_ROW0 246u
 #define SCAN_FRAME_ROWS 8u
 
@@ -16,8 +18,9 @@
 #define SCAN_EXPECT_RIGHT      0
 #define SCAN_EXPECT_DIGEST     0x9DC3u
 
-/* Rows SCAN_FRAME_ROW0 .. SCAN_FRAME_ROW0 + 7 of the test frame. */
-static const uint8_t scan_frame_lines[SCAN_FRAME_ROWS * 256u] = {
+/* Rows SCAN_FRAME_ROW0 .. SCAN_FRAME_ROW0 + 7 of the test frame, in external data
+ * memory on the 8031 (OA_XDATA), where the board's frame store is. */
+static const OA_XDATA uint8_t scan_frame_lines[SCAN_FRAME_ROWS * 256u] = {
     35,	 35,  44,  42, 46,  44,	 46,  38, 35,  42,  45,	 40, 38,  46,  42,  47, 43,  35,  38,  47,
     44,	 47,  47,  48, 40,  38,	 48,  37, 38,  37,  37,	 40, 42,  47,  41,  41, 39,  44,  42,  46,
     39,	 42,  43,  50, 46,  50,	 51,  42, 45,  45,  51,	 51, 46,  42,  46,  50, 44,  45,  42,  45,

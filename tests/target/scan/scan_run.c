@@ -11,21 +11,19 @@ static int scan_fs_freeze(void *ctx)
 	return 0;
 }
 
-static int scan_fs_read_line(void *ctx, uint16_t row, uint8_t *line, uint16_t len)
+/* The letterbox from the store's memory, column by column, as a memory-mapped board does. */
+static int scan_fs_read_letterbox(void *ctx, uint16_t row0, uint8_t rows_log2,
+				  OA_XDATA struct oa_vision_result *out)
 {
 	struct scan_run *s = ctx;
-	const uint8_t *src;
-	uint16_t i;
 
-	if (row < SCAN_FRAME_ROW0 || row >= SCAN_FRAME_ROW0 + SCAN_FRAME_ROWS || len > 256u) {
+	if (row0 < SCAN_FRAME_ROW0 || rows_log2 > 3u ||
+	    row0 + (1u << rows_log2) > SCAN_FRAME_ROW0 + SCAN_FRAME_ROWS) {
 		s->bad_rows++;
 		return -OA_EINVAL;
 	}
-	src = &scan_frame_lines[(uint16_t)(row - SCAN_FRAME_ROW0) * 256u];
-	for (i = 0u; i < len; i++) {
-		line[i] = src[i];
-	}
-	return 0;
+	return oa_vision_average(&scan_frame_lines[(uint16_t)(row0 - SCAN_FRAME_ROW0) * 256u],
+				 rows_log2, out->average);
 }
 
 static void scan_fs_release(void *ctx)
@@ -35,7 +33,7 @@ static void scan_fs_release(void *ctx)
 
 static const struct oa_framestore_ops scan_fs_ops = {
     scan_fs_freeze,
-    scan_fs_read_line,
+    scan_fs_read_letterbox,
     scan_fs_release,
 };
 
@@ -51,7 +49,10 @@ int scan_run_init(struct scan_run *s)
 
 int scan_run_once(struct scan_run *s)
 {
-	return oa_framestore_scan(&s->vision, &s->fs, &s->result);
+	/* s is in external data memory on the 8031 (the result fits nowhere else), so its result
+	 * may be passed as the firmware's OA_XDATA pointer. */
+	return oa_framestore_scan(&s->vision, &s->fs,
+				  (OA_XDATA struct oa_vision_result *)&s->result);
 }
 
 static uint16_t scan_crc(uint16_t crc, const uint8_t *p, uint16_t n)

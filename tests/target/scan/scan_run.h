@@ -19,7 +19,7 @@ struct scan_run {
 	struct oa_framestore fs;
 	struct oa_vision_result result;
 	uint16_t frames;   /* frames frozen so far */
-	uint16_t bad_rows; /* read_line calls for rows the test frame does not hold */
+	uint16_t bad_rows; /* letterbox requests for rows the test frame does not hold */
 };
 
 /* Default configuration, vision state and frame store; returns oa_vision_init()'s code. */

@@ -27,6 +27,8 @@
 #include <stdbool.h>
 #include <stdint.h>
 
+#include "oa/memspace.h"
+
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -262,7 +264,7 @@ int oa_vision_set_template(struct oa_vision *v, const struct oa_vision_template 
  * then oa_vision_scan_finish().
  * @param[out] acc result used as the accumulator.
  */
-void oa_vision_letterbox_begin(struct oa_vision_result *acc);
+void oa_vision_letterbox_begin(OA_XDATA struct oa_vision_result *acc);
 
 /**
  * @brief Add one line of 256 pixels to the letterbox column sums (byte add with carry).
@@ -270,14 +272,14 @@ void oa_vision_letterbox_begin(struct oa_vision_result *acc);
  * @param[in]     line 256 grey levels; may be `acc->turning`, the buffer a frame-store scan
  *                     reads each line into (no other member of `acc` may hold it).
  */
-void oa_vision_letterbox_add(struct oa_vision_result *acc, const uint8_t *line);
+void oa_vision_letterbox_add(OA_XDATA struct oa_vision_result *acc, const OA_XDATA uint8_t *line);
 
 /**
  * @brief End a letterbox accumulation: `average[c] = sum[c] >> rows_log2`, truncated.
  * @param[in,out] acc       accumulator holding the sums of 2^rows_log2 lines.
  * @param[in]     rows_log2 log2 of the number of lines added, 0..8.
  */
-void oa_vision_letterbox_end(struct oa_vision_result *acc, uint8_t rows_log2);
+void oa_vision_letterbox_end(OA_XDATA struct oa_vision_result *acc, uint8_t rows_log2);
 
 /**
  * @brief Run the pipeline after the letterbox on `out->average` with the configuration and
@@ -287,7 +289,7 @@ void oa_vision_letterbox_end(struct oa_vision_result *acc, uint8_t rows_log2);
  * @retval 0 done.
  * @retval -OA_EINVAL the configuration is invalid.
  */
-int oa_vision_scan_finish(struct oa_vision *v, struct oa_vision_result *out);
+int oa_vision_scan_finish(struct oa_vision *v, OA_XDATA struct oa_vision_result *out);
 
 /**
  * @brief Average N consecutive lines column by column (the letterbox).
@@ -300,7 +302,7 @@ int oa_vision_scan_finish(struct oa_vision *v, struct oa_vision_result *out);
  * @retval 0 done.
  * @retval -OA_EINVAL rows_log2 above 8.
  */
-int oa_vision_average(const uint8_t *lines, uint8_t rows_log2, uint8_t average[OA_VISION_WIDTH]);
+int oa_vision_average(const OA_XDATA uint8_t *lines, uint8_t rows_log2, OA_XDATA uint8_t *average);
 
 /**
  * @brief Recursive low-pass along the line: `y[c] = (x[c] + (2^k - 1) * y[c-1]) >> k`,
@@ -316,7 +318,7 @@ int oa_vision_average(const uint8_t *lines, uint8_t rows_log2, uint8_t average[O
  * @retval 0 done.
  * @retval -OA_EINVAL shift above 8.
  */
-int oa_vision_lowpass(const uint8_t x[OA_VISION_WIDTH], uint8_t shift, uint8_t y[OA_VISION_WIDTH]);
+int oa_vision_lowpass(const OA_XDATA uint8_t *x, uint8_t shift, OA_XDATA uint8_t *y);
 
 /**
  * @brief Mark turning points with the thesis' strict rule (section 5.3).
@@ -327,7 +329,7 @@ int oa_vision_lowpass(const uint8_t x[OA_VISION_WIDTH], uint8_t shift, uint8_t y
  * @param[in]  x       256 filtered grey levels.
  * @param[out] turning 256 enum oa_vision_turn values; may not alias @p x.
  */
-void oa_vision_turning(const uint8_t x[OA_VISION_WIDTH], uint8_t turning[OA_VISION_WIDTH]);
+void oa_vision_turning(const OA_XDATA uint8_t *x, OA_XDATA uint8_t *turning);
 
 /**
  * @brief Find the group whose first maximum is the first maximum at or after a column.
@@ -339,9 +341,8 @@ void oa_vision_turning(const uint8_t x[OA_VISION_WIDTH], uint8_t turning[OA_VISI
  * @retval -OA_ERANGE no maximum at or after @p from_col, or the line ends before the group's
  *         fourth point (a group cut off by the end of the line is never a code).
  */
-int oa_vision_group_at(const uint8_t turning[OA_VISION_WIDTH],
-		       const uint8_t filtered[OA_VISION_WIDTH], uint8_t from_col,
-		       struct oa_vision_group *group);
+int oa_vision_group_at(const OA_XDATA uint8_t *turning, const OA_XDATA uint8_t *filtered,
+		       uint8_t from_col, struct oa_vision_group *group);
 
 /**
  * @brief Test a group against the template and the configured least contrast.
@@ -364,7 +365,7 @@ bool oa_vision_group_is_code(const struct oa_vision_cfg *cfg, const struct oa_vi
  * @param[in,out] r    `turning` and `filtered` in; `code_cols` and `code_count` out.
  */
 void oa_vision_codes(const struct oa_vision_cfg *cfg, const struct oa_vision_template *tmpl,
-		     struct oa_vision_result *r);
+		     OA_XDATA struct oa_vision_result *r);
 
 /**
  * @brief Stage 5: the code map, from the code columns to the region flags.
@@ -375,7 +376,7 @@ void oa_vision_codes(const struct oa_vision_cfg *cfg, const struct oa_vision_tem
  * @param[in,out] r   `code_cols` and `code_count` in; `leftmost_col`, `rightmost_col`,
  *                    `left`, `centre`, `right`, `detected` out.
  */
-void oa_vision_code_map(const struct oa_vision_cfg *cfg, struct oa_vision_result *r);
+void oa_vision_code_map(const struct oa_vision_cfg *cfg, OA_XDATA struct oa_vision_result *r);
 
 /**
  * @brief Run stages 2 to 5 on a letterbox average already in `r->average`.
@@ -388,7 +389,7 @@ void oa_vision_code_map(const struct oa_vision_cfg *cfg, struct oa_vision_result
  * @retval -OA_EINVAL invalid configuration or template (@p r untouched).
  */
 int oa_vision_process(const struct oa_vision_cfg *cfg, const struct oa_vision_template *tmpl,
-		      struct oa_vision_result *r);
+		      OA_XDATA struct oa_vision_result *r);
 
 /**
  * @brief Run the whole pipeline on raw letterbox lines held in memory.
@@ -401,7 +402,7 @@ int oa_vision_process(const struct oa_vision_cfg *cfg, const struct oa_vision_te
  * @retval -OA_EINVAL invalid configuration or template.
  */
 int oa_vision_process_lines(const struct oa_vision_cfg *cfg, const struct oa_vision_template *tmpl,
-			    const uint8_t *lines, struct oa_vision_result *r);
+			    const OA_XDATA uint8_t *lines, OA_XDATA struct oa_vision_result *r);
 
 /**
  * @brief Start a calibration; any earlier one is discarded.
@@ -420,7 +421,7 @@ void oa_vision_learn_begin(struct oa_vision_learn *learn);
  * @retval -OA_EINVAL invalid configuration.
  */
 int oa_vision_learn_add(struct oa_vision_learn *learn, const struct oa_vision_cfg *cfg,
-			const struct oa_vision_result *frame);
+			const OA_XDATA struct oa_vision_result *frame);
 
 /**
  * @brief Finish a calibration: average the eight frames' minima and maxima.

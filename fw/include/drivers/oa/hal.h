@@ -12,7 +12,8 @@
 
 #include <stdint.h>
 
-#include "oa/pia.h" /* struct oa_pia_ops, enum oa_pia_port, struct oa_pia */
+#include "oa/pia.h"    /* struct oa_pia_ops, enum oa_pia_port, struct oa_pia */
+#include "oa/vision.h" /* struct oa_vision_result, OA_XDATA */
 
 #ifdef __cplusplus
 extern "C" {
@@ -21,8 +22,11 @@ extern "C" {
 /**
  * @brief Frame store operations (the video digitiser's 256 x 256 x 8-bit memory).
  *
- * The firmware freezes the store, reads the lines it needs one by one, and releases it so the
- * digitiser can capture again. Lines are streamed: no whole frame is ever held in RAM.
+ * The firmware freezes the store, takes the letterbox of the frozen frame (the column means
+ * of a few consecutive rows) and releases it so the digitiser can capture again. No whole
+ * frame is ever held in RAM: the board sums the rows where they are (a memory-mapped store
+ * column by column with oa_vision_average(), a line-by-line source with
+ * oa_framestore_letterbox_lines() of oa/framestore.h).
  */
 struct oa_framestore_ops {
 	/**
@@ -33,16 +37,20 @@ struct oa_framestore_ops {
 	 */
 	int (*freeze)(void *ctx);
 	/**
-	 * @brief Copy row @p row (0 = top) of the frozen frame, @p len pixels from column 0, to
-	 *        @p line.
+	 * @brief The letterbox of the frozen frame: for every column c = 0..255,
+	 *        `out->average[c] = (sum of pixel(row, c) for row0 <= row < row0 + 2^rows_log2)
+	 *        >> rows_log2` (truncated; the sums fit 16 bits), as oa_vision_average() computes
+	 *        it on the rows laid out one after the other.
 	 * @param[in,out] ctx the board's frame store state (struct oa_framestore::ctx).
-	 * @param[in] row frame row, 0..255 (0 = top).
-	 * @param[out] line @p len pixels, 8-bit grey levels 0..255.
-	 * @param[in] len pixels to copy from column 0, at most 256.
-	 * @return 0, or -OA_EINVAL when the row or length is outside the frame, -OA_EIO when no
-	 *         frame is frozen.
+	 * @param[in] row0 first row, 0 = top; row0 + 2^rows_log2 <= 256.
+	 * @param[in] rows_log2 log2 of the number of rows, 0..8.
+	 * @param[out] out `average` written; `filtered` and `turning` may be used as scratch
+	 *             (overwritten), every other member untouched.
+	 * @return 0, or -OA_EINVAL when the rows are outside the frame, -OA_EIO when no frame is
+	 *         frozen or a row could not be read (`out->average` is then unspecified).
 	 */
-	int (*read_line)(void *ctx, uint16_t row, uint8_t *line, uint16_t len);
+	int (*read_letterbox)(void *ctx, uint16_t row0, uint8_t rows_log2,
+			      OA_XDATA struct oa_vision_result *out);
 	/**
 	 * @brief Release the frozen frame; the digitiser captures again.
 	 * @param[in,out] ctx the board's frame store state (struct oa_framestore::ctx).
