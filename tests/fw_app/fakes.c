@@ -4,6 +4,7 @@
 #include <string.h>
 
 #include "oa/err.h"
+#include "oa/framestore.h"
 #include "oa_test.h"
 
 void fake_serial_reset(struct fake_serial *s)

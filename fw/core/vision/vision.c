@@ -88,47 +88,39 @@ int oa_vision_set_template(struct oa_vision *v, const struct oa_vision_template 
 	return 0;
 }
 
-/*
- * Sum of one column over `rows` (1..256, a power of two) rows, each a line (256 bytes) after the
- * one before: eight rows a step when there are at least eight (the default letterbox: one step,
- * every offset a constant, so the Cortex-M4 loads with immediate offsets and the 8031 adds a
- * constant to DPTR's high byte), else one row a step. A function of its own so that SDCC
- * keeps the pointer and the count in registers; other compilers inline it.
- */
-static uint_fast16_t vision_column_sum(const OA_XDATA uint8_t *p, uint_fast16_t rows)
-{
-	uint_fast16_t sum = 0u; /* <= 256 * 255 = 65280: 16 bits suffice */
-	uint8_t n;
-
-	if (rows >= 8u) {
-		n = (uint8_t)(rows >> 3); /* 1..32 steps of eight rows */
-		do {
-			sum = (uint_fast16_t)(sum + p[0] + p[256] + p[512] + p[768] + p[1024] +
-					      p[1280] + p[1536] + p[1792]);
-			p += 8u * OA_VISION_WIDTH;
-		} while (--n != 0u);
-	} else {
-		n = (uint8_t)rows; /* 1, 2 or 4 */
-		do {
-			sum = (uint_fast16_t)(sum + *p);
-			p += OA_VISION_WIDTH;
-		} while (--n != 0u);
-	}
-	return sum;
-}
-
 int oa_vision_average(const OA_XDATA uint8_t *lines, uint8_t rows_log2, OA_XDATA uint8_t *average)
 {
-	uint_fast16_t rows;
+	/* With eight rows or more, eight rows a step: every offset a constant, so the
+	 * Cortex-M4 loads with immediate offsets and the 8031 adds a constant to DPTR's high
+	 * byte. Fewer rows: one row a step. All in one loop, no call per column (SDCC's
+	 * reentrant calls cost more than the column's eight reads). */
+	uint8_t by8 = rows_log2 >= 3u;
+	uint8_t steps;
 	uint8_t c = 0u;
 
 	if (rows_log2 > OA_VISION_ROWS_LOG2_MAX) {
 		return -OA_EINVAL;
 	}
-	rows = (uint_fast16_t)(1u << rows_log2);
+	steps = (uint8_t)(by8 ? 1u << (rows_log2 - 3u) : 1u << rows_log2); /* 1..32 */
 	/* Column by column (256, an 8-bit counter that wraps to 0); sum >> rows_log2 <= 255. */
 	do {
-		average[c] = (uint8_t)(vision_column_sum(lines + c, rows) >> rows_log2);
+		const OA_XDATA uint8_t *p = lines + c;
+		uint_fast16_t sum = 0u; /* <= 256 * 255 = 65280: 16 bits suffice */
+		uint_fast8_t n = steps;
+
+		if (by8) {
+			do {
+				sum = (uint_fast16_t)(sum + p[0] + p[256] + p[512] + p[768] +
+						      p[1024] + p[1280] + p[1536] + p[1792]);
+				p += 8u * OA_VISION_WIDTH;
+			} while (--n != 0u);
+		} else {
+			do {
+				sum = (uint_fast16_t)(sum + *p);
+				p += OA_VISION_WIDTH;
+			} while (--n != 0u);
+		}
+		average[c] = (uint8_t)(sum >> rows_log2);
 		c++;
 	} while (c != 0u);
 	return 0;
