@@ -223,6 +223,50 @@ static void vision_turning_zigzag_of_period_4(void)
 	}
 }
 
+/*
+ * Every row count 1..256: the column-by-column letterbox (oa_vision_average(), eight rows a
+ * step from 8 rows on) and the line-by-line one (oa_vision_letterbox_add(), what a
+ * line-by-line frame store uses) both equal the plain mean computed here, on noise with
+ * every grey level and on the all-255 edge.
+ */
+static void vision_average_and_line_by_line_letterbox_equal_the_mean_for_every_row_count(void)
+{
+	static struct oa_vision_result acc;
+	uint32_t state = 1992u;
+	uint32_t i;
+	uint8_t k;
+	int fill_255;
+
+	for (fill_255 = 0; fill_255 < 2; fill_255++) {
+		for (i = 0; i < 256u * W; i++) {
+			state = state * 1103515245u + 12345u;
+			lines[i] = fill_255 ? 255u : (uint8_t)(state >> 16);
+		}
+		for (k = 0; k <= OA_VISION_ROWS_LOG2_MAX; k++) {
+			uint32_t rows = 1u << k;
+			uint32_t c;
+			uint32_t r;
+
+			OA_CHECK_EQ(oa_vision_average(lines, k, avg), 0);
+			oa_vision_letterbox_begin(&acc);
+			for (r = 0; r < rows; r++) {
+				memcpy(acc.turning, &lines[r * W], W);
+				oa_vision_letterbox_add(&acc, acc.turning);
+			}
+			oa_vision_letterbox_end(&acc, k);
+			for (c = 0; c < W; c++) {
+				uint32_t sum = 0;
+
+				for (r = 0; r < rows; r++) {
+					sum += lines[r * W + c];
+				}
+				OA_CHECK_EQ(avg[c], sum >> k);
+				OA_CHECK_EQ(acc.average[c], sum >> k);
+			}
+		}
+	}
+}
+
 int main(void)
 {
 	static const struct oa_test_case cases[] = {
@@ -233,6 +277,8 @@ int main(void)
 	    {"vision_average_of_one_row_is_the_row", vision_average_of_one_row_is_the_row},
 	    {"vision_average_rejects_more_than_256_rows",
 	     vision_average_rejects_more_than_256_rows},
+	    {"vision_average_and_line_by_line_letterbox_equal_the_mean_for_every_row_count",
+	     vision_average_and_line_by_line_letterbox_equal_the_mean_for_every_row_count},
 	    {"vision_lowpass_step_follows_the_recurrence_and_settles_below_255",
 	     vision_lowpass_step_follows_the_recurrence_and_settles_below_255},
 	    {"vision_lowpass_spike_decays_by_three_quarters",
