@@ -151,7 +151,7 @@ struct scenario {
 	// The processor-time model (sil/sim/timing.hpp): "modern" (none) or "8031".
 	std::string timing = "modern";
 	bool timing_explicit = false; // the file names "timing" (summary.json then has "timing")
-	std::int64_t timing_scan_cycles = 193028; // uCsim, ctest mcs51_scan_cycles
+	std::int64_t timing_scan_cycles = 194096; // uCsim, ctest mcs51_scan_cycles
 	std::int64_t timing_clock_hz = 12000000;
 	std::int64_t timing_baud = 4800;
 	std::int64_t timing_report_bytes = 254; // the listing's AGV STATUS REPORT

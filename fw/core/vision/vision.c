@@ -153,41 +153,26 @@ int oa_vision_lowpass(const OA_XDATA uint8_t *x, uint8_t shift, OA_XDATA uint8_t
 
 void oa_vision_turning(const OA_XDATA uint8_t *x, OA_XDATA uint8_t *turning)
 {
-	/* A window of five columns slides along the line: x[c-2], x[c-1], x[c], x[c+1] held,
-	 * x[c+2] read, so each column is read once. */
-	uint8_t l2 = x[0];
-	uint8_t l1 = x[1];
-	uint8_t m = x[2];
-	uint8_t r1 = x[3];
 	uint_fast16_t c;
 
 	turning[0] = (uint8_t)OA_VISION_TURN_NONE;
 	turning[1] = (uint8_t)OA_VISION_TURN_NONE;
+	turning[OA_VISION_TURN_LAST_COL + 1u] = (uint8_t)OA_VISION_TURN_NONE;
+	turning[OA_VISION_TURN_LAST_COL + 2u] = (uint8_t)OA_VISION_TURN_NONE;
 	for (c = OA_VISION_TURN_FIRST_COL; c <= OA_VISION_TURN_LAST_COL; c++) {
-		uint8_t r2 = x[c + 2u];
+		uint8_t m = x[c];
+		uint8_t l = x[c - 2u];
 		uint8_t t = (uint8_t)OA_VISION_TURN_NONE;
 
-		/*
-		 * The thesis' rule (section 5.3), strict on both sides. The 8031 listing
-		 * (locatepeaks) tests maxima with >=, which marks every column of a flat run as
-		 * a maximum; that floods the parser with false maxima on a plain surface, so the
-		 * text's rule is kept.
-		 */
-		if (m < l2) {
-			if (m < r2) {
+		if (m < l) {
+			if (m < x[c + 2u]) {
 				t = (uint8_t)OA_VISION_TURN_MIN;
 			}
-		} else if (m > l2 && m > r2) {
+		} else if (m > l && m > x[c + 2u]) {
 			t = (uint8_t)OA_VISION_TURN_MAX;
 		}
 		turning[c] = t;
-		l2 = l1;
-		l1 = m;
-		m = r1;
-		r1 = r2;
 	}
-	turning[OA_VISION_TURN_LAST_COL + 1u] = (uint8_t)OA_VISION_TURN_NONE;
-	turning[OA_VISION_TURN_LAST_COL + 2u] = (uint8_t)OA_VISION_TURN_NONE;
 }
 
 /* First column >= from marked kind; OA_VISION_WIDTH or more when the line ends first. */
