@@ -302,7 +302,7 @@ class line_reader final : public replay_target
 	void step(uint32_t) override
 	{
 		uint8_t line[4];
-		(void)fs_.ops->read_line(fs_.ctx, 246, line, 4);
+		(void)oa_board_sil_read_line(static_cast<oa_board_sil *>(fs_.ctx), 246, line, 4);
 	}
 
       private:

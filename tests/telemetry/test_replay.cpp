@@ -38,7 +38,8 @@ class toy_fw final : public replay_target
 		}
 		if (fs_.ops->freeze(fs_.ctx) == 0) {
 			uint8_t line[4];
-			if (fs_.ops->read_line(fs_.ctx, 246, line, 4) == 0) {
+			if (oa_board_sil_read_line(static_cast<oa_board_sil *>(fs_.ctx), 246, line,
+						   4) == 0) {
 				oa::scan_t s{};
 				s.utime = now_us;
 				s.scan_count = scans_++;

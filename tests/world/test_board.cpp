@@ -56,8 +56,8 @@ TEST_F(fixture, FreezeWithoutANewFrameSaysTryAgain)
 {
 	const oa_framestore fs = oa_board_sil_framestore(b.get());
 	EXPECT_EQ(fs.ops->freeze(fs.ctx), -OA_EAGAIN);
-	uint8_t line[256];
-	EXPECT_EQ(fs.ops->read_line(fs.ctx, 0, line, 256), -OA_EIO);
+	oa_vision_result r{};
+	EXPECT_EQ(fs.ops->read_letterbox(fs.ctx, 0, 0, &r), -OA_EIO);
 }
 
 TEST_F(fixture, FrozenFrameStaysWhileHeldAndNewFramesAreDropped)
@@ -68,18 +68,18 @@ TEST_F(fixture, FrozenFrameStaysWhileHeldAndNewFramesAreDropped)
 	EXPECT_TRUE(oa_board_sil_is_frozen(b.get()));
 	std::vector<uint8_t> other(256 * 256, 9);
 	EXPECT_EQ(oa_board_sil_capture(b.get(), other.data()), -OA_EBUSY);
-	uint8_t line[256];
-	ASSERT_EQ(fs.ops->read_line(fs.ctx, 250, line, 256), 0);
-	EXPECT_EQ(line[0], 250);
-	EXPECT_EQ(line[255], 250);
+	oa_vision_result r{};
+	ASSERT_EQ(fs.ops->read_letterbox(fs.ctx, 250, 0, &r), 0);
+	EXPECT_EQ(r.average[0], 250);
+	EXPECT_EQ(r.average[255], 250);
 	fs.ops->release(fs.ctx);
 	// released: the same frame is not given twice
 	EXPECT_EQ(fs.ops->freeze(fs.ctx), -OA_EAGAIN);
 	ASSERT_EQ(oa_board_sil_capture(b.get(), other.data()), 0);
 	ASSERT_EQ(fs.ops->freeze(fs.ctx), 0);
-	ASSERT_EQ(fs.ops->read_line(fs.ctx, 250, line, 256), 0);
-	EXPECT_EQ(line[0], 9);
-	EXPECT_EQ(fs.ops->read_line(fs.ctx, 256, line, 256), -OA_EINVAL);
+	ASSERT_EQ(fs.ops->read_letterbox(fs.ctx, 250, 0, &r), 0);
+	EXPECT_EQ(r.average[0], 9);
+	EXPECT_EQ(fs.ops->read_letterbox(fs.ctx, 255, 1, &r), -OA_EINVAL); // rows 255 and 256
 	EXPECT_EQ(b->frames_dropped, 1u);
 }
 

@@ -84,6 +84,11 @@ static int fs_read_line(void *ctx, uint16_t row, uint8_t *line, uint16_t len)
 	return rc;
 }
 
+int oa_board_sil_read_line(struct oa_board_sil *b, uint16_t row, uint8_t *line, uint16_t len)
+{
+	return fs_read_line(b, row, line, len);
+}
+
 /* The letterbox line by line through fs_read_line(), so the tap sees one FS_LINE record per
  * row exactly as when the driver read the lines itself (the replay vectors are unchanged). */
 static int fs_read_letterbox(void *ctx, uint16_t row0, uint8_t rows_log2,

@@ -122,6 +122,18 @@ struct oa_pia oa_board_sil_pia(struct oa_board_sil *b);
 struct oa_framestore oa_board_sil_framestore(struct oa_board_sil *b);
 
 /**
+ * @brief Read part of one line of the frozen frame, as the frame store's `read_letterbox` op
+ *        reads each of its rows (the same FS_LINE tap record), for tests and tools that look
+ *        at a few pixels.
+ * @param[in]  b    the board.
+ * @param[in]  row  frame row, 0..255.
+ * @param[out] line @p len pixels from column 0.
+ * @param[in]  len  pixels, at most 256.
+ * @return 0, -OA_EINVAL for a row or length outside the frame, -OA_EIO when no frame is frozen.
+ */
+int oa_board_sil_read_line(struct oa_board_sil *b, uint16_t row, uint8_t *line, uint16_t len);
+
+/**
  * @brief The board's serial port, for the firmware's terminal.
  * @param[in] b the board.
  * @return a serial port on the board's queues; ctx is @p b.
