@@ -1,5 +1,6 @@
 # Host test suites. Each folder under tests/ with a CMakeLists.txt adds its own tests.
-# Labels: unit (firmware C tests), sil (scenarios through oa-sil), docs, format, tools, target.
+# Labels: unit (firmware C tests), sil (scenarios through oa-sil), docs, format, tools, target;
+# readme, campaign and thesis (whole-command tests) run in the system workflow, not in dev.
 add_subdirectory(unit)
 file(GLOB children LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}
      ${CMAKE_CURRENT_SOURCE_DIR}/*)

@@ -7,23 +7,19 @@
 // and one totals line. Ctrl-C stops the runs and writes the table so far, marked interrupted.
 // Exit 0 all expectations met (or only known failures failed), 1 one or more not met, 2 bad
 // input (a file, or a scenario the simulation rejected), 130 interrupted.
+#include "batch_common.hpp"
 #include "command.hpp"
 #include "run_common.hpp"
 #include "sim/overrides.hpp"
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <atomic>
 #include <cstdio>
-#include <fstream>
 #include <iostream>
 #include <map>
 #include <memory>
-#include <mutex>
 #include <set>
 #include <sstream>
-#include <thread>
 
 namespace
 {
@@ -158,60 +154,6 @@ std::vector<std::uint64_t> parse_seeds(const std::string &spec)
 	return seeds;
 }
 
-// Applies "a.b.c=VALUE" to the scenario document: VALUE as JSON (a number, true, "text", ...),
-// else as a string; objects on the path are made when missing, a number indexes an array.
-void apply_set(nlohmann::ordered_json &doc, const std::string &spec)
-{
-	const auto eq = spec.find('=');
-	if (eq == std::string::npos || eq == 0) {
-		throw usage_error("--set: expected KEY.PATH=VALUE, got '" + spec + "'");
-	}
-	const std::string path = spec.substr(0, eq);
-	const std::string text = spec.substr(eq + 1);
-	nlohmann::ordered_json value;
-	try {
-		value = nlohmann::ordered_json::parse(text);
-	} catch (const nlohmann::json::exception &) {
-		value = text;
-	}
-	nlohmann::ordered_json *at = &doc;
-	std::stringstream keys(path);
-	std::string key;
-	std::string walked;
-	while (std::getline(keys, key, '.')) {
-		if (key.empty()) {
-			throw usage_error("--set: '" + path + "': empty key");
-		}
-		walked += (walked.empty() ? "" : ".") + key;
-		if (at->is_array()) {
-			if (key.find_first_not_of("0123456789") != std::string::npos ||
-			    key.size() > 6 || std::stoul(key) >= at->size()) {
-				throw usage_error("--set: '" + walked +
-						  "': no such element of the array");
-			}
-			at = &(*at)[std::stoul(key)];
-		} else if (at->is_object() || at->is_null()) {
-			at = &(*at)[key];
-		} else {
-			throw usage_error("--set: '" + walked +
-					  "': " + walked.substr(0, walked.rfind('.')) +
-					  " is not an object");
-		}
-	}
-	*at = value;
-}
-
-std::string read_text(const std::string &path)
-{
-	std::ifstream in(path, std::ios::binary);
-	std::ostringstream s;
-	s << in.rdbuf();
-	if (!in && !in.eof()) {
-		throw usage_error(path + ": cannot read");
-	}
-	return s.str();
-}
-
 // The names a run folder cannot have: they would leave the output folder or overwrite the
 // sweep's own files.
 void check_run_name(const std::string &name, const std::string &file)
@@ -339,30 +281,6 @@ std::string csv(const std::vector<sweep_item> &items)
 	return s.str();
 }
 
-std::string html_escape(const std::string &v)
-{
-	std::string o;
-	for (char c : v) {
-		switch (c) {
-		case '&':
-			o += "&amp;";
-			break;
-		case '<':
-			o += "&lt;";
-			break;
-		case '>':
-			o += "&gt;";
-			break;
-		case '"':
-			o += "&quot;";
-			break;
-		default:
-			o += c;
-		}
-	}
-	return o;
-}
-
 // index.html: the totals, the table (failed first) with links to each run's files, and a
 // contact sheet of every trajectory picture in the same order. Self-contained, no script.
 std::string index_html(std::vector<const sweep_item *> order, const std::string &totals,
@@ -428,22 +346,6 @@ std::string index_html(std::vector<const sweep_item *> order, const std::string 
 	return h.str();
 }
 
-void write_text_atomic(const fs::path &path, const std::string &text)
-{
-	const fs::path tmp = path.parent_path() / ("." + path.filename().string() + ".tmp");
-	{
-		std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-		out << text;
-		out.close();
-		if (!out) {
-			std::error_code ec;
-			fs::remove(tmp, ec);
-			throw usage_error(path.string() + ": cannot write");
-		}
-	}
-	commit_file(tmp, path);
-}
-
 // What a previous sweep into the same folder left of this sweep's outputs: its tables, and the
 // files of the runs this sweep makes again (their folders are made again when they start).
 void clear_previous(const fs::path &out, const std::vector<sweep_item> &items)
@@ -461,52 +363,6 @@ void clear_previous(const fs::path &out, const std::vector<sweep_item> &items)
 		fs::remove(d, ec); // only when empty
 	}
 }
-
-class progress
-{
-      public:
-	explicit progress(std::size_t total) : total_(total), tty_(isatty(STDERR_FILENO) != 0)
-	{
-	}
-	void done(const sweep_item &it)
-	{
-		std::lock_guard<std::mutex> lock(m_);
-		++done_;
-		std::string what = it.result ? to_string(it.result->outcome) : "error";
-		if (it.st == status::not_met) {
-			what += ", expect not met";
-		} else if (it.st == status::known_failure) {
-			what += ", known failure";
-		}
-		if (tty_) {
-			const int width = 30;
-			const int filled = static_cast<int>(width * done_ / total_);
-			std::cerr << "\r[" << std::string(static_cast<std::size_t>(filled), '#')
-				  << std::string(static_cast<std::size_t>(width - filled), '.')
-				  << "] " << done_ << "/" << total_ << "  " << it.name << ": "
-				  << what << "\x1b[K" << std::flush;
-			if (done_ == total_) {
-				std::cerr << "\n";
-			}
-		} else {
-			std::cerr << "[" << done_ << "/" << total_ << "] " << it.name << ": "
-				  << what << "\n";
-		}
-	}
-	void stopped()
-	{
-		std::lock_guard<std::mutex> lock(m_);
-		if (tty_ && done_ != total_) {
-			std::cerr << "\n";
-		}
-	}
-
-      private:
-	std::mutex m_;
-	std::size_t total_;
-	std::size_t done_ = 0;
-	bool tty_;
-};
 
 std::vector<sweep_item> load_items(const sweep_args &a)
 {
@@ -566,45 +422,38 @@ int sweep_command(const sweep_args &a)
 	std::atomic<bool> &stop_requested = stop_flag();
 	auto signals = std::make_unique<stop_on_signals>();
 
-	unsigned jobs = a.jobs != 0 ? a.jobs : std::max(1u, std::thread::hardware_concurrency());
-	jobs = std::min<unsigned>(jobs, static_cast<unsigned>(items.size()));
 	progress bar(items.size());
-	std::atomic<std::size_t> next{0};
-	auto worker = [&]() {
-		for (std::size_t i = next++; i < items.size() && !stop_requested.load();
-		     i = next++) {
-			auto &it = items[i];
-			try {
-				const std::string dir = (out / it.name).string();
-				make_output_dir(dir, "--out");
-				run_options opt;
-				opt.seed = it.seed;
-				opt.stop = &stop_requested;
-				it.result = run_checked(it.sc, opt);
-				write_outputs(it.sc, *it.result, dir);
-				if (it.result->outcome == run_outcome::interrupted) {
-					it.st = status::interrupted;
-				} else {
-					it.failures = check_expect(it.sc.expect, *it.result);
-					it.st = it.failures.empty()	     ? status::met
-						: it.sc.expect.known_failure ? status::known_failure
-									     : status::not_met;
-				}
-			} catch (const std::exception &e) {
-				it.result.reset();
-				it.error = e.what();
-				it.st = status::error;
+	run_parallel(items.size(), a.jobs, stop_requested, [&](std::size_t i) {
+		auto &it = items[i];
+		try {
+			const std::string dir = (out / it.name).string();
+			make_output_dir(dir, "--out");
+			run_options opt;
+			opt.seed = it.seed;
+			opt.stop = &stop_requested;
+			it.result = run_checked(it.sc, opt);
+			write_outputs(it.sc, *it.result, dir);
+			if (it.result->outcome == run_outcome::interrupted) {
+				it.st = status::interrupted;
+			} else {
+				it.failures = check_expect(it.sc.expect, *it.result);
+				it.st = it.failures.empty()	     ? status::met
+					: it.sc.expect.known_failure ? status::known_failure
+								     : status::not_met;
 			}
-			bar.done(it);
+		} catch (const std::exception &e) {
+			it.result.reset();
+			it.error = e.what();
+			it.st = status::error;
 		}
-	};
-	std::vector<std::thread> pool;
-	for (unsigned j = 0; j < jobs; ++j) {
-		pool.emplace_back(worker);
-	}
-	for (auto &t : pool) {
-		t.join();
-	}
+		std::string what = it.result ? to_string(it.result->outcome) : "error";
+		if (it.st == status::not_met) {
+			what += ", expect not met";
+		} else if (it.st == status::known_failure) {
+			what += ", known failure";
+		}
+		bar.done(it.name, what);
+	});
 	const bool interrupted = stop_requested.load();
 	if (interrupted) {
 		bar.stopped();

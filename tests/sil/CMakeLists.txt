@@ -132,3 +132,28 @@ add_test(NAME sil_thesis93_timing_8031
 	 COMMAND ${Python3_EXECUTABLE} ${here}/check_timing93.py --oa-sil $<TARGET_FILE:oa-sil>
 		 --scenario ${sil_dir}/thesis93_timing.json --out ${out}/thesis93_timing)
 set_tests_properties(sil_thesis93_timing_8031 PROPERTIES LABELS sil TIMEOUT 600)
+
+# The thesis' experiments side by side (issue 16): `oa-sil thesis` runs every experiment with
+# both policies once (the fixture), then one test per experiment checks the thesis'
+# qualitative result from the summaries with its own rules, and the page is opened in headless
+# Chromium. Label thesis: the system workflow (release build), as the campaign tests; about
+# 2 minutes of runs on 2 cores.
+set(thesis_ids fig832a fig832b fig832c t92_card t92_matt_black t92_gloss_white t92_markings
+	       t92_spill t92_bars_default t92_bars_learned t93_timing t936 t938 t939
+	       t94_accuracy t94_nowall t944 t945)
+add_test(NAME thesis_report_runs_every_experiment
+	 COMMAND ${Python3_EXECUTABLE} ${here}/check_thesis.py run --oa-sil $<TARGET_FILE:oa-sil>
+		 --scenarios ${sil_dir} --out ${out}/thesis)
+set_tests_properties(thesis_report_runs_every_experiment PROPERTIES LABELS thesis TIMEOUT 3000
+		     FIXTURES_SETUP thesis_report_dir)
+foreach(id ${thesis_ids})
+	add_test(NAME thesis_${id}
+		 COMMAND ${Python3_EXECUTABLE} ${here}/check_thesis.py ${id} --out ${out}/thesis)
+	set_tests_properties(thesis_${id} PROPERTIES LABELS thesis TIMEOUT 60
+			     FIXTURES_REQUIRED thesis_report_dir)
+endforeach()
+add_test(NAME thesis_index_html_in_headless_chromium
+	 COMMAND ${Python3_EXECUTABLE} ${here}/check_thesis_page.py --index ${out}/thesis/index.html
+		 --out ${out}/thesis_chromium)
+set_tests_properties(thesis_index_html_in_headless_chromium PROPERTIES LABELS thesis
+		     TIMEOUT 300 FIXTURES_REQUIRED thesis_report_dir SKIP_RETURN_CODE 77)
