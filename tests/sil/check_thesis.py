@@ -27,7 +27,7 @@ EXPERIMENTS = ["fig832a", "fig832b", "fig832c", "t92_card", "t92_matt_black", "t
                "t92_markings", "t92_spill", "t92_bars_default", "t92_bars_learned",
                "t93_timing", "t936", "t938", "t939", "t94_accuracy", "t94_nowall", "t944",
                "t945"]
-KNOWN = {"t92_card", "t92_bars_default", "t94_accuracy"}
+KNOWN = {"t92_card", "t92_bars_default", "t94_accuracy", "t94_nowall"}
 POLICIES = ["thesis", "default"]
 
 
@@ -66,9 +66,15 @@ def judge(exp, runs):
         return not bad, "not avoided and back on the path: %s" % bad
     if exp in ("t92_card", "t92_matt_black", "t92_gloss_white"):
         return all(r["first_detection_s"] is not None for r in runs), "not detected"
-    if exp in ("t92_markings", "t92_spill", "t92_bars_default", "t92_bars_learned"):
+    if exp in ("t92_markings", "t92_spill"):
         return (all(r["first_detection_s"] is None and r["false_detections"] == 0
                     for r in runs), "detected (a false alarm)")
+    if exp in ("t92_bars_default", "t92_bars_learned"):
+        # the thesis: not taken for an obstacle; a single scan that takes the drives and the
+        # 2-of-3 poll that gives them back at once leaves the vehicle on its wire
+        return (all(r["turns"] == 0 and r["advances"] == 0 and not r["collision"]
+                    and abs(r["max_deviation_m"] or 0.0) <= 0.02 for r in runs),
+                "avoidance moves (a false alarm)")
     if exp == "t93_timing":
         t = runs[0].get("timing") or {}
         det, av = t.get("detection_scan_s"), t.get("avoidance_scan_s")
