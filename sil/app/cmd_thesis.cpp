@@ -86,6 +86,9 @@ struct experiment {
 	// Why the harness is known to give another result, when it is (the verdict "differs"
 	// is then expected); empty: the experiment must reproduce.
 	const char *known_difference;
+	// A key set in every file of the experiment (KEY.PATH=VALUE, as sweep --set), after the
+	// policy's; null: none.
+	const char *set = nullptr;
 };
 
 const std::vector<experiment> &experiments()
@@ -125,6 +128,19 @@ const std::vector<experiment> &experiments()
 	     judge::avoided,
 	     0.0,
 	     ""},
+	    {"fig832_listing",
+	     "8.3, appendix 3",
+	     "8.3.2a-c",
+	     "figure 8.3.2 in the listing's order (scan before each move)",
+	     "figure 8.3.2 is the Pascal model, which scans after each move; the 8031 listing "
+	     "scans before each turn and during each advance (setting listing_order 1)",
+	     "all three rejoined, no collision; the numbers against fig832a-c's",
+	     {"thesis/fig832a_one.json", "thesis/fig832b_two.json", "thesis/fig832c_three.json"},
+	     {},
+	     judge::avoided,
+	     0.0,
+	     "",
+	     "overrides.fw.listing_order=1"},
 	    {"t92_card",
 	     "9.2",
 	     "9.2.1, 9.2.2",
@@ -600,9 +616,14 @@ std::vector<run_item> load_items(const thesis_args &a, std::vector<std::size_t> 
 							  x.id + ")");
 				}
 				scenario sc = load_scenario(path);
-				if (policies[p].set[0] != '\0') {
+				if (policies[p].set[0] != '\0' || x.set != nullptr) {
 					auto doc = nlohmann::ordered_json::parse(read_text(path));
-					apply_set(doc, policies[p].set, "policy");
+					if (policies[p].set[0] != '\0') {
+						apply_set(doc, policies[p].set, "policy");
+					}
+					if (x.set != nullptr) {
+						apply_set(doc, x.set, x.id);
+					}
 					sc = parse_scenario(doc, path);
 				}
 				check_overrides(sc);
@@ -699,6 +720,7 @@ nlohmann::ordered_json thesis_json(const std::vector<experiment_result> &res,
 		e["how"] = x.how;
 		e["files"] = x.files;
 		e["seeds"] = x.seeds;
+		e["set"] = x.set != nullptr ? nlohmann::ordered_json(x.set) : nullptr;
 		e["known_difference"] =
 		    x.known_difference[0] ? nlohmann::ordered_json(x.known_difference) : nullptr;
 		for (std::size_t p = 0; p < n_policies; ++p) {

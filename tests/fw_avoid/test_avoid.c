@@ -573,6 +573,55 @@ static void avoid_corrupt_phase_fails_loudly(void)
 	OA_CHECK_EQ(out.fail, OA_AVOID_FAIL_INTERNAL);
 }
 
+/* The listing's order (appendix 3): `turnright` runs `triplescan` before it writes the turn and
+ * `straightmove` scans while the ADVANCE runs, so each decision after a move sees the view from
+ * before that move. Worked by hand from TURNAGV / ADVANCEAGV: the view clears after the first
+ * turn; the Pascal order then makes its two margin turns (3 turns, then ADVANCE), the listing
+ * still sees the obstacle and turns once more in TURNAGV before them (4 turns). During
+ * ADVANCEAGV an obstacle that appears after an advance is acted on one advance later. */
+static void avoid_listing_order_decides_on_the_scan_before_each_move(void)
+{
+	static const enum oa_avoid_cmd pascal[] = {OA_AVOID_CMD_TURN_RIGHT, OA_AVOID_CMD_TURN_RIGHT,
+						   OA_AVOID_CMD_TURN_RIGHT, OA_AVOID_CMD_ADVANCE,
+						   OA_AVOID_CMD_TURN_RIGHT};
+	static const enum oa_avoid_cmd listing[] = {
+	    OA_AVOID_CMD_TURN_RIGHT, OA_AVOID_CMD_TURN_RIGHT, OA_AVOID_CMD_TURN_RIGHT,
+	    OA_AVOID_CMD_TURN_RIGHT, OA_AVOID_CMD_ADVANCE,    OA_AVOID_CMD_ADVANCE,
+	    OA_AVOID_CMD_TURN_RIGHT};
+	/* the scans after each move: the centre obstacle, clear from the first turn on, and a
+	 * centre obstacle again after the first advance */
+	const struct oa_avoid_scan seen_p[] = {CENTRE, CLEAR, CLEAR, CLEAR, CENTRE};
+	const struct oa_avoid_scan seen_l[] = {CENTRE, CLEAR, CLEAR, CLEAR, CLEAR, CENTRE, CLEAR};
+	size_t i;
+
+	setup();
+	OA_CHECK(!cfg.listing_order);
+	begin();
+	for (i = 0; i < sizeof pascal / sizeof pascal[0]; i++) {
+		OA_CHECK_EQ(step(seen_p[i], i > 0).cmd, pascal[i]);
+	}
+	OA_CHECK_EQ(sm.turns, 4);
+	setup();
+	cfg.listing_order = true;
+	OA_CHECK_EQ(oa_avoid_cfg_check(&cfg), 0);
+	begin();
+	for (i = 0; i < sizeof listing / sizeof listing[0]; i++) {
+		OA_CHECK_EQ(step(seen_l[i], i > 0).cmd, listing[i]);
+		if (i == 1) {
+			/* still in TURNAGV on the view before the first turn, not in its margin */
+			OA_CHECK_EQ(sm.phase, OA_AVOID_PHASE_TURN);
+		}
+	}
+	OA_CHECK_EQ(sm.turns, 5);
+	OA_CHECK_EQ(sm.advances, 2);
+	OA_CHECK_EQ(sm.restarts, 1);
+	/* the last view before this turn was clear: the turn after it is a margin turn, whatever
+	 * is seen after it (and a step while the move runs keeps nothing) */
+	OA_CHECK_EQ(step(CENTRE, false).cmd, OA_AVOID_CMD_WAIT);
+	OA_CHECK_EQ(step(CENTRE, true).cmd, OA_AVOID_CMD_TURN_RIGHT);
+	OA_CHECK_EQ(sm.phase, OA_AVOID_PHASE_MARGIN);
+}
+
 static void avoid_names_phases_and_reasons(void)
 {
 	OA_CHECK(strcmp(oa_avoid_phase_name(OA_AVOID_PHASE_RECOVER), "recover") == 0);
@@ -624,6 +673,7 @@ int main(void)
 	    CASE(avoid_obstacle_after_recover_turn_abandons_before_advancing),
 	    CASE(avoid_start_resets_a_finished_machine),
 	    CASE(avoid_corrupt_phase_fails_loudly),
+	    CASE(avoid_listing_order_decides_on_the_scan_before_each_move),
 	    CASE(avoid_names_phases_and_reasons),
 	};
 	return oa_test_run("avoid", cases, OA_TEST_COUNT(cases));

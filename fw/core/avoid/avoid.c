@@ -116,6 +116,7 @@ void oa_avoid_cfg_default(struct oa_avoid_cfg *cfg)
 	cfg->aisle_right_u = 0u;
 	cfg->side_room_margin_u = 256u;
 	cfg->side_extent_margin_col = 16u;
+	cfg->listing_order = false;
 }
 
 int oa_avoid_cfg_check(const struct oa_avoid_cfg *cfg)
@@ -702,7 +703,14 @@ int oa_avoid_step(struct oa_avoid *sm, const struct oa_avoid_in *in, struct oa_a
 			fail(sm, out, why);
 			return 0;
 		}
+		if (sm->cfg->listing_order) {
+			/* the listing: decide on the view before the move that has finished */
+			sm->scan = sm->before;
+			sm->before = in->scan;
+			return decide(sm, out);
+		}
 	}
 	sm->scan = in->scan;
+	sm->before = in->scan;
 	return decide(sm, out);
 }

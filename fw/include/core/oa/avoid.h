@@ -16,7 +16,12 @@
  * `turnright` run `triplescan` before they write the move (the scan that decides the next
  * turn is taken before this turn, not after it), and `straightmove` starts the ADVANCE and
  * scans while it runs, so the listing acts on a view one move older than this machine's and
- * its decisions can differ (one turn more or less at the edge of an obstacle).
+ * its decisions can differ (one turn more or less at the edge of an obstacle). Setting
+ * `listing_order` (oa_avoid_cfg::listing_order) selects the listing's order: each decision
+ * after a move is made on the scan passed with the decision before it (the view before that
+ * move, as `triplescan` in `turnleft` / `turnright` and during `straightmove` sees it), and
+ * the scan passed now is kept for the next decision. The first decision of a manoeuvre uses
+ * its own scan in both orders (the listing's detection scan).
  *
  * Sides of a scan: a scan is "from the left" when its left flag is set and neither centre nor
  * right is; "from the right" likewise; anything else that is detected (centre, or both sides,
@@ -151,6 +156,10 @@ struct oa_avoid_cfg {
 	uint8_t side_extent_margin_col; /**< SAFE side choice: the code columns decide when
 					     the obstacle reaches further to one side of the view
 					     centre by more than this, columns, 0..255 (16) */
+	/** Setting `listing_order`, 0 or 1: false (default) decides after each move on the scan
+	 * taken after it (the Pascal model); true on the scan taken before it (the 8031
+	 * listing's order, meant for policy THESIS). */
+	bool listing_order;
 };
 
 /** @brief A scan result as the machine needs it (the vision unit's region flags). */
@@ -204,6 +213,8 @@ struct oa_avoid {
 	struct oa_pose pose;		/**< SAFE: the odometry pose last given with
 					     oa_avoid_set_pose() (zero until then) */
 	bool pose_valid;		/**< SAFE: oa_avoid_set_pose() was called since start */
+	struct oa_avoid_scan before;	/**< listing order: the scan of the last decision, the view
+					     before the move under way */
 };
 
 /**
