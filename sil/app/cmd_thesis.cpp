@@ -715,7 +715,7 @@ nlohmann::ordered_json thesis_json(const std::vector<experiment_result> &res,
 		e["section"] = x.section;
 		e["figure"] = x.figure;
 		e["title"] = x.title;
-		e["thesis"] = x.thesis;
+		e["thesis_reports"] = x.thesis;
 		e["judge"] = judge_name(x.kind);
 		e["how"] = x.how;
 		e["files"] = x.files;
@@ -787,7 +787,9 @@ std::string index_html(const std::vector<experiment_result> &res, const std::str
 				     : "not run")
 			  << html_escape(er.judged[p].numbers) << "</td>";
 		}
-		h << "<td class=\"verdict\">" << html_escape(er.verdict) << "</td></tr>\n";
+		h << "<td class=\"verdict\"><b>" << html_escape(er.verdict)
+		  << "</b><br><small class=\"reason\">" << html_escape(er.reason)
+		  << "</small></td></tr>\n";
 	}
 	h << "</tbody></table>\n";
 	for (const auto &er : res) {

@@ -138,7 +138,7 @@ set_tests_properties(sil_thesis93_timing_8031 PROPERTIES LABELS sil TIMEOUT 600)
 # qualitative result from the summaries with its own rules, and the page is opened in headless
 # Chromium. Label thesis: the system workflow (release build), as the campaign tests; about
 # 2 minutes of runs on 2 cores.
-set(thesis_ids fig832a fig832b fig832c t92_card t92_matt_black t92_gloss_white t92_markings
+set(thesis_ids fig832a fig832b fig832c fig832_listing t92_card t92_matt_black t92_gloss_white t92_markings
 	       t92_spill t92_bars_default t92_bars_learned t93_timing t936 t938 t939
 	       t94_accuracy t94_nowall t944 t945)
 add_test(NAME thesis_report_runs_every_experiment

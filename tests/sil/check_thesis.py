@@ -23,7 +23,7 @@ import sys
 
 # The experiments and what the thesis reports (chapter 8.3, 9.2-9.4); the ones the harness'
 # optics cannot reproduce are in KNOWN with the difference they must show instead.
-EXPERIMENTS = ["fig832a", "fig832b", "fig832c", "t92_card", "t92_matt_black", "t92_gloss_white",
+EXPERIMENTS = ["fig832a", "fig832b", "fig832c", "fig832_listing", "t92_card", "t92_matt_black", "t92_gloss_white",
                "t92_markings", "t92_spill", "t92_bars_default", "t92_bars_learned",
                "t93_timing", "t936", "t938", "t939", "t94_accuracy", "t94_nowall", "t944",
                "t945"]
@@ -57,13 +57,28 @@ def halt_reason(r):
     return next((e["detail"] for e in r["events"] if e["kind"] == "cannot_pass"), None)
 
 
-def judge(exp, runs):
+def judge(exp, runs, out, pol):
     """(holds, why) for the thesis' qualitative result on one policy's runs."""
     if not runs:
         return False, "no runs"
     if exp in ("fig832a", "fig832b", "fig832c", "t939"):
         bad = [r["scenario"] for r in runs if not rejoined(r)]
         return not bad, "not avoided and back on the path: %s" % bad
+    if exp == "fig832_listing":
+        # the three set-ups of figure 8.3.2 in the listing's order: each avoided, and the
+        # order makes a difference against the Pascal order's rows fig832a-c
+        bad = [r["scenario"] for r in runs if not rejoined(r)]
+        if bad or len(runs) != 3:
+            return False, "not avoided and back on the path: %s" % bad
+        pascal = [summaries(out, e, pol)[0] for e in ("fig832a", "fig832b", "fig832c")]
+        for r, q in zip(runs, pascal):
+            print("%-8s %s: listing order %d turns, %d advances, max dev %.0f mm; Pascal "
+                  "order %d turns, %d advances, max dev %.0f mm"
+                  % (pol, r["scenario"], r["turns"], r["advances"], r["max_deviation_m"] * 1e3,
+                     q["turns"], q["advances"], q["max_deviation_m"] * 1e3))
+        same = all(r["turns"] == q["turns"] and r["advances"] == q["advances"]
+                   for r, q in zip(runs, pascal))
+        return not same, "the listing's order changes nothing"
     if exp in ("t92_card", "t92_matt_black", "t92_gloss_white"):
         return all(r["first_detection_s"] is not None for r in runs), "not detected"
     if exp in ("t92_markings", "t92_spill"):
@@ -171,7 +186,7 @@ def check_one(a):
         runs = summaries(a.out, a.mode, pol)
         for r in runs:
             print("%-8s %s" % (pol, numbers(r)))
-        holds, why = judge(a.mode, runs)
+        holds, why = judge(a.mode, runs, a.out, pol)
         print("%-8s thesis' result %s%s" % (pol, "holds" if holds else "does not hold",
                                             "" if holds else ": " + why))
         if pol == "thesis":

@@ -4,8 +4,8 @@
   check_thesis_page.py --index OUT/index.html --out DIR
 
 --dump-dom gives the DOM as the browser built it: the table has one row per experiment of
-thesis.json (beside the page), in its order, each with the thesis' section and figure, both
-policies' cells and a verdict cell of "reproduced" or "differs" matching thesis.json; every
+thesis.json (beside the page), in its order, each with the thesis' section, figure and reported result, both
+policies' cells and a verdict cell of "reproduced" or "differs" with its reason, matching thesis.json; every
 picture the page shows exists beside it, and each experiment's section shows at least one
 trajectory per policy. --screenshot gives a 1200x900 picture that holds the verdict colours
 (green reproduced rows, red differs rows). Exit 77 (skipped) when there is no chromium.
@@ -93,8 +93,13 @@ def main():
             continue
         if cells[1] != e["section"] or cells[2] != e["figure"]:
             bad.append(f"{e['id']}: section/figure {cells[1:3]}")
-        if cells[6] not in ("reproduced", "differs") or cells[6] != e["verdict"]:
-            bad.append(f"{e['id']}: verdict cell {cells[6]!r}, thesis.json {e['verdict']!r}")
+        if cells[3] != e["thesis_reports"]:
+            bad.append(f"{e['id']}: thesis cell {cells[3][:40]!r}")
+        verdict = cells[6].split()[0] if cells[6] else ""
+        if verdict not in ("reproduced", "differs") or verdict != e["verdict"]:
+            bad.append(f"{e['id']}: verdict cell {cells[6][:40]!r}, thesis.json {e['verdict']!r}")
+        if e["reason"] not in cells[6]:
+            bad.append(f"{e['id']}: the verdict cell does not give the reason")
         if r["class"] != e["verdict"]:
             bad.append(f"{e['id']}: row class {r['class']}")
         for c in cells[4:6]:
