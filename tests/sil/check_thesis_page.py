@@ -7,7 +7,7 @@
 thesis.json (beside the page), in its order, each with the thesis' section, figure and reported result, both
 policies' cells and a verdict cell of "reproduced" or "differs" with its reason, matching thesis.json; every
 picture the page shows exists beside it, and each experiment's section shows at least one
-trajectory per policy. --screenshot gives a 1200x900 picture that holds the verdict colours
+trajectory per policy. --screenshot gives a 1400x4000 picture (the whole table) that holds the verdict colours
 (green reproduced rows, red differs rows). Exit 77 (skipped) when there is no chromium.
 """
 import argparse
@@ -95,8 +95,8 @@ def main():
             bad.append(f"{e['id']}: section/figure {cells[1:3]}")
         if cells[3] != e["thesis_reports"]:
             bad.append(f"{e['id']}: thesis cell {cells[3][:40]!r}")
-        verdict = cells[6].split()[0] if cells[6] else ""
-        if verdict not in ("reproduced", "differs") or verdict != e["verdict"]:
+        verdict = next((v for v in ("reproduced", "differs") if cells[6].startswith(v)), "")
+        if verdict != e["verdict"]:
             bad.append(f"{e['id']}: verdict cell {cells[6][:40]!r}, thesis.json {e['verdict']!r}")
         if e["reason"] not in cells[6]:
             bad.append(f"{e['id']}: the verdict cell does not give the reason")
@@ -117,7 +117,7 @@ def main():
     shot = os.path.join(a.out, "index.png")
     if os.path.exists(shot):
         os.remove(shot)
-    chromium(exe, [f"--screenshot={shot}", "--window-size=1200,900", url])
+    chromium(exe, [f"--screenshot={shot}", "--window-size=1400,4000", url])
     if not os.path.isfile(shot):
         bad.append("no screenshot")
     else:
