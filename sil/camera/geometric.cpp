@@ -2,15 +2,26 @@
 #include "common/units.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <vector>
 
 namespace oa::sil
 {
 
+// The parts of a column's ray that depend only on the column (not on the pose): the azimuth,
+// its sine and cosine, and the code's level where the column sees a lit obstacle.
+struct geometric_columns {
+	std::array<double, frame_width_px> az_rad{}, cos_az{}, sin_az{};
+	std::array<std::uint8_t, frame_width_px> code_level{};
+};
+
 namespace
 {
+
+using column_table = geometric_columns;
 
 using units::pi;
 constexpr double deg = pi / 180.0;
@@ -77,15 +88,53 @@ struct column_ray {
 	std::vector<std::vector<std::pair<double, double>>> inside;
 };
 
-void make_column(const scene &s, const view &v, int col, column_ray &r, std::vector<double> &ts)
+double column_azimuth_rad(const optics &o, int col)
 {
-	const optics &o = *v.o;
-	r.az_rad = (127.5 - col) * o.camera_hfov_deg / frame_width_px * deg;
-	r.cos_az = std::cos(r.az_rad);
-	r.sin_az = std::sin(r.az_rad);
+	return (127.5 - col) * o.camera_hfov_deg / frame_width_px * deg;
+}
+
+double code_phase_of(const optics &o, double az_rad)
+{
+	const double az_deg = az_rad / deg;
+	const double u_px = az_deg * frame_width_px / o.camera_hfov_deg; // + to the left
+	const double p = o.code_period_px;
+	// phase grows with the column (to the right); 0 at the frame's left edge
+	return std::fmod(std::fmod(-u_px + 128.0, p) + p, p);
+}
+
+std::uint8_t level_of(const optics &o, const geometric_levels &lv, double phase_px)
+{
+	const double q = phase_px * 16.0 / o.code_period_px; // in a 16 px period
+	const bool bar = (q >= 0.0 && q < 3.0) || (q >= 6.0 && q < 9.0);
+	return bar ? lv.bright : lv.dark;
+}
+
+column_table make_column_table(const optics &o, const geometric_levels &lv)
+{
+	column_table t;
+	for (int c = 0; c < frame_width_px; ++c) {
+		const auto k = static_cast<size_t>(c);
+		t.az_rad[k] = column_azimuth_rad(o, c);
+		t.cos_az[k] = std::cos(t.az_rad[k]);
+		t.sin_az[k] = std::sin(t.az_rad[k]);
+		t.code_level[k] = level_of(o, lv, code_phase_of(o, t.az_rad[k]));
+	}
+	return t;
+}
+
+// Returns whether the column's ray enters any near solid (else every row of it sees the floor
+// or nothing).
+bool make_column(const scene &s, const view &v, const column_table &tab, int col, column_ray &r,
+		 std::vector<double> &ts)
+{
+	const auto k = static_cast<size_t>(col);
+	r.az_rad = tab.az_rad[k];
+	r.cos_az = tab.cos_az[k];
+	r.sin_az = tab.sin_az[k];
 	r.dx = std::cos(v.heading + r.az_rad);
 	r.dy = std::sin(v.heading + r.az_rad);
 	r.inside.resize(v.near.size());
+	bool any = false;
 	for (size_t j = 0; j < v.near.size(); ++j) {
 		const auto &p = s.solids[v.near[j]].footprint_m;
 		auto &in = r.inside[j];
@@ -119,10 +168,13 @@ void make_column(const scene &s, const view &v, int col, column_ray &r, std::vec
 		for (; i + 1 < ts.size(); i += 2) {
 			in.push_back({ts[i], ts[i + 1]});
 		}
+		any |= !in.empty();
 	}
+	return any;
 }
 
-pixel_hit cast_row(const scene &s, const view &v, const column_ray &r, double slope)
+// The first thing the ray of `slope` in column `r` meets: kind, solid and range (h.range_m).
+pixel_hit first_hit(const scene &s, const view &v, const column_ray &r, double slope)
 {
 	const optics &o = *v.o;
 	pixel_hit h;
@@ -156,11 +208,18 @@ pixel_hit cast_row(const scene &s, const view &v, const column_ray &r, double sl
 			}
 		}
 	}
-	if (h.kind == pixel_hit::none) {
-		return h;
+	if (h.kind != pixel_hit::none) {
+		h.range_m = best;
 	}
-	h.range_m = best;
-	h.z_m = z0 + slope * best;
+	return h;
+}
+
+// Whether the point at range `best` along the ray of `slope` in column `r` is inside the
+// projector's field (h.z_m is set here).
+bool lit_at(const view &v, const column_ray &r, double slope, double best, pixel_hit &h)
+{
+	const optics &o = *v.o;
+	h.z_m = o.camera_z_m + slope * best;
 	// lit: the point is inside the projector's frustum (a pinhole above the camera, pitched
 	// down: its field's edges are planes, so the lit band's far edge on the floor is a
 	// straight line across the view)
@@ -169,36 +228,48 @@ pixel_hit cast_row(const scene &s, const view &v, const column_ray &r, double sl
 	const double dz = h.z_m - o.projector_z_m;
 	const double depth = fx * v.cos_pitch + dz * v.sin_pitch;
 	const double vert = -fx * v.sin_pitch + dz * v.cos_pitch;
-	h.lit = depth > 0.0 && std::fabs(vert) <= depth * v.tan_half_v &&
-		std::fabs(fy) <= depth * v.tan_half_h;
-	const double az_deg = r.az_rad / deg;
+	return depth > 0.0 && std::fabs(vert) <= depth * v.tan_half_v &&
+	       std::fabs(fy) <= depth * v.tan_half_h;
+}
+
+pixel_hit cast_row(const scene &s, const view &v, const column_ray &r, double slope)
+{
+	pixel_hit h = first_hit(s, v, r, slope);
+	if (h.kind == pixel_hit::none) {
+		return h;
+	}
+	h.lit = lit_at(v, r, slope, h.range_m, h);
 	if (h.lit) {
-		const double u_px = az_deg * frame_width_px / o.camera_hfov_deg; // + to the left
-		const double p = o.code_period_px;
-		// phase grows with the column (to the right); 0 at the frame's left edge
-		h.code_phase_px = std::fmod(std::fmod(-u_px + 128.0, p) + p, p);
+		h.code_phase_px = code_phase_of(*v.o, r.az_rad);
 	}
 	return h;
 }
 
-bool lit_solid(const pixel_hit &h)
+// Whether cast_row() would meet a lit obstacle face or top, without the work that answer does
+// not need (the floor is never a lit obstacle).
+bool lit_solid_at(const scene &s, const view &v, const column_ray &r, double slope)
 {
-	return h.lit && (h.kind == pixel_hit::face || h.kind == pixel_hit::top);
+	pixel_hit h = first_hit(s, v, r, slope);
+	if (h.kind != pixel_hit::face && h.kind != pixel_hit::top) {
+		return false;
+	}
+	return lit_at(v, r, slope, h.range_m, h);
 }
 
 } // namespace
 
-geometric_camera::geometric_camera(const optics &o, const geometric_levels &lv) : o_(o), lv_(lv)
+geometric_camera::geometric_camera(const optics &o, const geometric_levels &lv)
+    : o_(o), lv_(lv), cols_(std::make_shared<const geometric_columns>(make_column_table(o, lv)))
 {
 }
 
 std::uint8_t geometric_camera::code_level(double phase_px) const
 {
-	const double q = phase_px * 16.0 / o_.code_period_px; // in a 16 px period
-	const bool bar = (q >= 0.0 && q < 3.0) || (q >= 6.0 && q < 9.0);
-	return bar ? lv_.bright : lv_.dark;
+	return level_of(o_, lv_, phase_px);
 }
 
+// Per column: the ray's intervals inside the near solids once, then each row; a column whose
+// ray enters no solid sees the floor (or nothing) in every row, never a lit solid.
 void geometric_camera::render(const scene &s, const pose2d &pose, double /*t_s*/, int rows_from,
 			      int rows_to, frame &out)
 {
@@ -212,26 +283,31 @@ void geometric_camera::render(const scene &s, const pose2d &pose, double /*t_s*/
 	const bool covers_letterbox = rows_from <= lb0 && rows_to >= lb1;
 	last_lit_columns_ = covers_letterbox ? 0 : -1;
 	const view v = make_view(s, pose, o_, rows_from, rows_to);
+	for (int row = rows_from; row <= rows_to; ++row) {
+		std::fill(out.row(row), out.row(row) + frame_width_px, lv_.dark);
+	}
 	if (v.near.empty()) {
-		for (int row = rows_from; row <= rows_to; ++row) {
-			std::fill(out.row(row), out.row(row) + frame_width_px, lv_.dark);
-		}
 		return;
 	}
-	std::vector<double> slope;
+	slope_.clear();
 	for (int row = rows_from; row <= rows_to; ++row) {
-		slope.push_back(row_slope(o_, row));
+		slope_.push_back(row_slope(o_, row));
 	}
 	column_ray r;
 	std::vector<double> ts;
+	const geometric_columns &tab = *cols_;
 	for (int c = 0; c < frame_width_px; ++c) {
-		make_column(s, v, c, r, ts);
+		if (!make_column(s, v, tab, c, r, ts)) {
+			continue;
+		}
+		const std::uint8_t level = tab.code_level[static_cast<size_t>(c)];
 		bool lit_in_letterbox = false;
 		for (int row = rows_from; row <= rows_to; ++row) {
-			const pixel_hit h =
-			    cast_row(s, v, r, slope[static_cast<size_t>(row - rows_from)]);
-			const bool lit = lit_solid(h);
-			out.row(row)[c] = lit ? code_level(h.code_phase_px) : lv_.dark;
+			const bool lit =
+			    lit_solid_at(s, v, r, slope_[static_cast<size_t>(row - rows_from)]);
+			if (lit) {
+				out.row(row)[c] = level;
+			}
 			lit_in_letterbox |= lit && row >= lb0 && row <= lb1;
 		}
 		if (covers_letterbox && lit_in_letterbox) {
@@ -245,7 +321,12 @@ pixel_hit cast_pixel(const scene &s, const pose2d &pose, const optics &o, int ro
 	const view v = make_view(s, pose, o, row, row);
 	column_ray r;
 	std::vector<double> ts;
-	make_column(s, v, col, r, ts);
+	column_table tab;
+	const auto k = static_cast<size_t>(col);
+	tab.az_rad[k] = column_azimuth_rad(o, col);
+	tab.cos_az[k] = std::cos(tab.az_rad[k]);
+	tab.sin_az[k] = std::sin(tab.az_rad[k]);
+	make_column(s, v, tab, col, r, ts);
 	return cast_row(s, v, r, row_slope(o, row));
 }
 
@@ -261,17 +342,19 @@ int lit_letterbox_columns(const scene &s, const pose2d &pose, const optics &o)
 	for (int row = r0; row <= r1; ++row) {
 		slope.push_back(row_slope(o, row));
 	}
+	const column_table tab = make_column_table(o, geometric_levels{});
 	int columns = 0;
 	column_ray r;
 	std::vector<double> ts;
 	for (int c = 0; c < frame_width_px; ++c) {
-		make_column(s, v, c, r, ts);
-		int lit = 0;
-		for (const double sl : slope) {
-			lit += lit_solid(cast_row(s, v, r, sl)) ? 1 : 0;
+		if (!make_column(s, v, tab, c, r, ts)) {
+			continue;
 		}
-		if (lit > 0) {
-			++columns;
+		for (const double sl : slope) {
+			if (lit_solid_at(s, v, r, sl)) {
+				++columns;
+				break;
+			}
 		}
 	}
 	return columns;

@@ -24,6 +24,8 @@
 #include "camera/camera.hpp"
 
 #include <cstdint>
+#include <memory>
+#include <vector>
 
 namespace oa::sil
 {
@@ -34,6 +36,8 @@ struct geometric_levels {
 };
 
 // What one pixel's ray meets.
+struct geometric_columns;
+
 struct pixel_hit {
 	enum kind_t { none, floor, face, top } kind = none;
 	int solid = -1;		    // index into scene::solids for face / top
@@ -68,6 +72,9 @@ class geometric_camera : public camera
 	int last_lit_columns_ = -1;
 	optics o_;
 	geometric_levels lv_;
+	// what depends only on the column (azimuth, its sine and cosine, the code's level)
+	std::shared_ptr<const geometric_columns> cols_;
+	std::vector<double> slope_; // per row rendered, reused from frame to frame
 };
 
 // Casts the ray of pixel (row, col) into the scene.

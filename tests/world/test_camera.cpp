@@ -200,3 +200,60 @@ TEST(GeometricCamera, RenderReportsTheSameLitColumnsAsTheTruthFunction)
 	cam.render(box_ahead(1.0), {}, 0.0, 0, 10, f);
 	EXPECT_EQ(cam.last_lit_columns(), -1);
 }
+
+// The camera's render (per-column tables of the azimuth and the code, columns whose ray enters
+// no solid skipped) against the per-pixel path cast_pixel(), which computes every pixel's ray
+// from scratch: random boxes and cylinders around random poses, every row of the frame.
+TEST(GeometricCamera, RenderEqualsThePerPixelPath)
+{
+	std::uint64_t seed = 12345;
+	auto uniform = [&seed](double lo, double hi) {
+		seed = seed * 6364136223846793005ULL + 1442695040888963407ULL;
+		return lo + (hi - lo) * static_cast<double>(seed >> 11) * 0x1.0p-53;
+	};
+	const optics o;
+	geometric_camera cam(o);
+	int lit_pixels = 0;
+	for (int trial = 0; trial < 12; ++trial) {
+		scene s;
+		const int n = 1 + trial % 4;
+		for (int k = 0; k < n; ++k) {
+			const double x = uniform(0.6, 2.5);
+			const double y = uniform(-0.8, 0.8);
+			const double h = uniform(0.05, 0.8);
+			if (k % 2 == 0) {
+				s.solids.push_back(
+				    box_ahead(x, uniform(0.05, 0.6), h, y).solids[0]);
+			} else {
+				solid c; // a cylinder as a 24-gon
+				const double r = uniform(0.05, 0.3);
+				for (int i = 0; i < 24; ++i) {
+					const double a = 2.0 * oa::sil::units::pi * i / 24;
+					c.footprint_m.push_back(
+					    {x + r * std::cos(a), y + r * std::sin(a)});
+				}
+				c.height_m = h;
+				s.solids.push_back(c);
+			}
+		}
+		pose2d p;
+		p.x_m = uniform(-0.2, 0.4);
+		p.y_m = uniform(-0.3, 0.3);
+		p.heading_rad = uniform(-0.4, 0.4);
+		frame f;
+		cam.render(s, p, 0.0, 0, 255, f);
+		for (int r = 0; r < 256; r += trial % 3 + 1) {
+			for (int c = 0; c < 256; ++c) {
+				const pixel_hit h = cast_pixel(s, p, o, r, c);
+				const bool lit = h.lit && (h.kind == pixel_hit::face ||
+							   h.kind == pixel_hit::top);
+				lit_pixels += lit ? 1 : 0;
+				ASSERT_EQ(f.row(r)[c], lit ? cam.code_level(h.code_phase_px) : 30)
+				    << "trial " << trial << " row " << r << " column " << c;
+			}
+		}
+		cam.render(s, p, 0.0, 246, 253, f);
+		EXPECT_EQ(cam.last_lit_columns(), lit_letterbox_columns(s, p, o)) << trial;
+	}
+	EXPECT_GT(lit_pixels, 1000); // the scenes put lit obstacles in view
+}
