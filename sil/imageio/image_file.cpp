@@ -74,6 +74,11 @@ bool write_png(std::FILE *f, const cv::Mat &img)
 	png_set_IHDR(png, info, static_cast<png_uint_32>(img.cols),
 		     static_cast<png_uint_32>(img.rows), 8, type, PNG_INTERLACE_NONE,
 		     PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+	// One filter (Up) and zlib level 2: libpng's default (an adaptive choice among the five
+	// filters per row, level 6) took 10 % of the CPU of `oa-sil run default.json`, for its
+	// trajectory picture (1588 x 982: 59 ms, 76 KB; now 13 ms, 96 KB).
+	png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_UP);
+	png_set_compression_level(png, 2);
 	png_write_info(png, info);
 	for (int y = 0; y < img.rows; ++y) {
 		file_row(img, y, row);
