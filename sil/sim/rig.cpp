@@ -46,6 +46,13 @@ bool rig::offer_frame(const std::uint8_t *px)
 	return oa_board_sil_capture(board_.get(), px) == 0;
 }
 
+bool rig::offer_frame_rows(const frame &fr, int row0, int rows)
+{
+	return oa_board_sil_capture_rows(board_.get(), fr.px.data(),
+					 static_cast<std::uint16_t>(row0),
+					 static_cast<std::uint16_t>(rows)) == 0;
+}
+
 bool rig::frozen() const
 {
 	return oa_board_sil_is_frozen(board_.get());

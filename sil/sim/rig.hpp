@@ -45,6 +45,9 @@ class rig
 	bool offer_frame(const frame &fr);
 	// The same for 256 x 256 pixels, row-major, row 0 at the top.
 	bool offer_frame(const std::uint8_t *px);
+	// The same when only rows row0 .. row0 + rows - 1 of `fr` can differ from the frame the
+	// store holds (oa_board_sil_capture_rows(): the other rows are not copied).
+	bool offer_frame_rows(const frame &fr, int row0, int rows);
 	// The firmware holds the frame store (a frame offered now would be dropped).
 	bool frozen() const;
 	// One firmware step at now_us: the TICK record on the tap, then oa_app_step().

@@ -32,6 +32,7 @@
 #include "world/noise.hpp"
 #include "world/world.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <functional>
@@ -250,7 +251,7 @@ class lock_step
 		// what the digitiser gets: the camera's frame, or an injected fault's (or none)
 		const frame *fed = frozen ? nullptr : inj_.camera(fr_);
 		if (fed != nullptr) {
-			rig_.offer_frame(*fed);
+			offer(*fed);
 			if (opt_.obs != nullptr) {
 				opt_.obs->on_frame(t_us_, *fed);
 			}
@@ -265,12 +266,29 @@ class lock_step
 				 optic_.letterbox_row0 + optic_.letterbox_rows - 1);
 	}
 
+	// The digitiser takes `f`. The camera writes only the letterbox rows of fr_ (its other
+	// rows stay 0 from the start, as the board's store does): while the store's other rows
+	// are those of fr_, only the letterbox rows are copied; a fault's frame is copied whole.
+	void offer(const frame &f)
+	{
+		const int r0 = std::max(0, optic_.letterbox_row0);
+		const int r1 = std::min(frame_height_px - 1,
+					optic_.letterbox_row0 + optic_.letterbox_rows - 1);
+		if (&f == &fr_ && store_outside_letterbox_is_fr_ && r0 <= r1) {
+			rig_.offer_frame_rows(fr_, r0, r1 - r0 + 1);
+			return;
+		}
+		if (rig_.offer_frame(f)) {
+			store_outside_letterbox_is_fr_ = &f == &fr_;
+		}
+	}
+
 	// 8031 timing: the held frame reaches the frame store when its scan time is up.
 	void release_frame()
 	{
 		if (cpu_.release_due(t_us_)) {
 			cpu_.offered(rig_.fw().status().scans);
-			rig_.offer_frame(fr_);
+			offer(fr_);
 		}
 	}
 
@@ -458,6 +476,8 @@ class lock_step
 	std::vector<std::uint8_t> fault_bytes_;
 	processor_time cpu_;
 	frame fr_;
+	// the frame store's rows outside the letterbox are fr_'s (both all 0 at the start)
+	bool store_outside_letterbox_is_fr_ = true;
 	std::int64_t t_us_ = 0;
 	size_t serial_next_ = 0, serial_pos_ = 0;
 	std::array<std::int32_t, 2> last_motor_pos_{0, 0};

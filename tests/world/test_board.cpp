@@ -83,6 +83,33 @@ TEST_F(fixture, FrozenFrameStaysWhileHeldAndNewFramesAreDropped)
 	EXPECT_EQ(b->frames_dropped, 1u);
 }
 
+TEST_F(fixture, CaptureOfSomeRowsWritesThoseRowsOnly)
+{
+	const oa_framestore fs = oa_board_sil_framestore(b.get());
+	ASSERT_EQ(oa_board_sil_capture(b.get(), img.data()), 0);
+	std::vector<uint8_t> other(256 * 256, 9);
+	// rows 246..253 (the letterbox) of `other`, the rest of the store stays `img`
+	ASSERT_EQ(oa_board_sil_capture_rows(b.get(), other.data(), 246, 8), 0);
+	EXPECT_EQ(b->frames_captured, 2u);
+	ASSERT_EQ(fs.ops->freeze(fs.ctx), 0);
+	uint8_t line[256];
+	for (uint16_t row : {0, 245, 246, 253, 254, 255}) {
+		ASSERT_EQ(fs.ops->read_line(fs.ctx, row, line, 256), 0);
+		const int want = row >= 246 && row <= 253 ? 9 : row;
+		EXPECT_EQ(line[0], want) << row;
+		EXPECT_EQ(line[255], want) << row;
+	}
+	// frozen: dropped like a whole frame
+	EXPECT_EQ(oa_board_sil_capture_rows(b.get(), img.data(), 246, 8), -OA_EBUSY);
+	EXPECT_EQ(b->frames_dropped, 1u);
+	fs.ops->release(fs.ctx);
+	// the rows must lie inside the frame
+	EXPECT_EQ(oa_board_sil_capture_rows(b.get(), img.data(), 250, 7), -OA_EINVAL);
+	EXPECT_EQ(oa_board_sil_capture_rows(b.get(), nullptr, 0, 1), -OA_EINVAL);
+	ASSERT_EQ(oa_board_sil_capture_rows(b.get(), img.data(), 255, 1), 0);
+	EXPECT_EQ(b->frames_captured, 3u);
+}
+
 TEST_F(fixture, PiaCyclesGoToTheBusAndTheTapInOrder)
 {
 	const oa_pia pia = oa_board_sil_pia(b.get());

@@ -255,20 +255,29 @@ struct oa_serial oa_board_sil_serial(struct oa_board_sil *b)
 	return s;
 }
 
-int oa_board_sil_capture(struct oa_board_sil *b, const uint8_t *px)
+int oa_board_sil_capture_rows(struct oa_board_sil *b, const uint8_t *px, uint16_t row0,
+			      uint16_t rows)
 {
-	if (b == NULL || px == NULL) {
+	const uint32_t from = (uint32_t)row0 * OA_BOARD_SIL_FRAME_PX;
+	const uint32_t n = (uint32_t)rows * OA_BOARD_SIL_FRAME_PX;
+
+	if (b == NULL || px == NULL || (uint32_t)row0 + rows > OA_BOARD_SIL_FRAME_PX) {
 		return -OA_EINVAL;
 	}
 	if (b->frozen) {
 		b->frames_dropped++;
 		return -OA_EBUSY;
 	}
-	memcpy(b->store, px, sizeof(b->store));
+	memcpy(&b->store[from], &px[from], n);
 	b->fresh = true;
 	b->has_frame = true;
 	b->frames_captured++;
 	return 0;
+}
+
+int oa_board_sil_capture(struct oa_board_sil *b, const uint8_t *px)
+{
+	return oa_board_sil_capture_rows(b, px, 0u, OA_BOARD_SIL_FRAME_PX);
 }
 
 bool oa_board_sil_is_frozen(const struct oa_board_sil *b)

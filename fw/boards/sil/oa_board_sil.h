@@ -183,6 +183,23 @@ void oa_board_sil_set_guidance(struct oa_board_sil *b, bool detected, int16_t of
 int oa_board_sil_capture(struct oa_board_sil *b, const uint8_t *px);
 
 /**
+ * @brief Offer a new camera frame of which only rows @p row0 .. @p row0 + @p rows - 1 can differ
+ *        from the store: the digitiser writes those rows and leaves the others as they are.
+ *        The store then holds what oa_board_sil_capture() of @p px would have left in it
+ *        provided every other row of @p px equals the store's (the harness's camera renders
+ *        only the letterbox rows: copying them alone saves 64 KB of copying per frame).
+ * @param[in,out] b    the board.
+ * @param[in]     px   256 x 256 pixels, row-major, row 0 at the top.
+ * @param[in]     row0 the first row written.
+ * @param[in]     rows how many rows are written.
+ * @retval 0 captured: the next freeze gets it.
+ * @retval -OA_EBUSY the firmware holds the store frozen; the frame is dropped.
+ * @retval -OA_EINVAL @p b or @p px is NULL, or the rows reach past the frame's last row.
+ */
+int oa_board_sil_capture_rows(struct oa_board_sil *b, const uint8_t *px, uint16_t row0,
+			      uint16_t rows);
+
+/**
  * @brief Tell whether the firmware holds the frame store frozen.
  * @param[in] b the board.
  * @return true while frozen (a capture would be dropped).
