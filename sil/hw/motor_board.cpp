@@ -43,6 +43,16 @@ motor_board::motor_board(const motor_board_params &p)
 	if (params_.chunk_clocks == 0) {
 		params_.chunk_clocks = 1;
 	}
+	const board_wiring &w = params_.wiring;
+	for (unsigned pc = 0; pc < 256; ++pc) {
+		const auto bit = [pc, this](unsigned b, std::uint8_t flag) {
+			return pc_bit(static_cast<std::uint8_t>(pc), b) ? flag : std::uint8_t{0};
+		};
+		pc_decode_[pc] = static_cast<std::uint8_t>(
+		    bit(w.host8031, pc_host) | bit(w.ddrwr, pc_writing) | bit(w.ale, pc_ale) |
+		    bit(w.rw, pc_rw) | bit(w.cs_a, pc_cs_a) | bit(w.oe_a, pc_oe_a) |
+		    bit(w.cs_b, pc_cs_b) | bit(w.oe_b, pc_oe_b));
+	}
 	update_bus();
 }
 
@@ -69,9 +79,8 @@ void motor_board::drive_chip(unsigned i, const hctl1100::bus_pins &pins)
 
 void motor_board::update_bus()
 {
-	const board_wiring &w = params_.wiring;
-	const std::uint8_t pc = pia_.output_pins(pia8255::port_c);
-	if (pc_bit(pc, w.host8031)) {
+	const std::uint8_t pc = pc_decode_[pia_.output_pins(pia8255::port_c)];
+	if (pc & pc_host) {
 		// The host owns the chips: the 8031's lines are cut off; its bus idles.
 		hctl1100::bus_pins idle{};
 		drive_chip(0, idle);
@@ -79,17 +88,17 @@ void motor_board::update_bus()
 		pia_.release_input_pins(pia8255::port_a);
 		return;
 	}
-	const bool writing = pc_bit(pc, w.ddrwr);
+	const bool writing = (pc & pc_writing) != 0;
 	hctl1100::bus_pins pins{};
 	pins.ad = writing ? pia_.output_pins(pia8255::port_b) : 0xFF;
-	pins.ale = pc_bit(pc, w.ale);
-	pins.rw = pc_bit(pc, w.rw);
-	pins.cs_n = pc_bit(pc, w.cs_a);
-	pins.oe_n = pc_bit(pc, w.oe_a);
+	pins.ale = (pc & pc_ale) != 0;
+	pins.rw = (pc & pc_rw) != 0;
+	pins.cs_n = (pc & pc_cs_a) != 0;
+	pins.oe_n = (pc & pc_oe_a) != 0;
 	const hctl1100::bus_pins idle{};
 	drive_chip(0, no_ack_[0] ? idle : pins);
-	pins.cs_n = pc_bit(pc, w.cs_b);
-	pins.oe_n = pc_bit(pc, w.oe_b);
+	pins.cs_n = (pc & pc_cs_b) != 0;
+	pins.oe_n = (pc & pc_oe_b) != 0;
 	drive_chip(1, no_ack_[1] ? idle : pins);
 
 	auto a = chips_[0].ad_out();

@@ -154,11 +154,23 @@ class motor_board
 	{
 		return ((pc >> (bit & 7u)) & 1u) != 0;
 	}
+	// Port C decoded through the wiring, one table entry per port C level (bits below).
+	enum : std::uint8_t {
+		pc_host = 1u << 0,
+		pc_writing = 1u << 1,
+		pc_ale = 1u << 2,
+		pc_rw = 1u << 3,
+		pc_cs_a = 1u << 4,
+		pc_oe_a = 1u << 5,
+		pc_cs_b = 1u << 6,
+		pc_oe_b = 1u << 7,
+	};
 	void update_bus();
 	void drive_chip(unsigned i, const hctl1100::bus_pins &pins);
 	void feed_and_advance(unsigned i, std::uint32_t clocks);
 
 	motor_board_params params_;
+	std::array<std::uint8_t, 256> pc_decode_{};
 	pia8255 pia_;
 	std::array<hctl1100, 2> chips_;
 	std::array<dc_motor, 2> motors_;

@@ -17,6 +17,10 @@ static void tap_simple(const struct oa_board_sil *b, enum oa_board_sil_io_kind k
 {
 	struct oa_board_sil_io io;
 
+	if (b->tap == NULL) {
+		return; /* nothing listens: the record is not built (7 million PIA accesses a run)
+			 */
+	}
 	memset(&io, 0, sizeof(io));
 	io.kind = kind;
 	io.port = port;
