@@ -10,6 +10,8 @@
 #               run's CPU time minus the geometric run's, per frame (40 frames per second).
 #   start-up:   wall and CPU time of `oa-sil run sil/scenarios/no_obstacle.json`, best of --reps.
 #   sweep:      wall time of `oa-sil sweep sil/scenarios --jobs 2`.
+#   campaign:   wall time of `tools/oa-campaign` (this tree's) over a 100-run spec of the eight
+#               generated families, --workers 2, with each tree's oa-sil.
 #   per scan:   x86-64: callgrind inside oa_framestore_scan() of tests/target/scan built with
 #               gcc -O2 (the goal's) and -O3 (as tools/bench/scan_cost.sh); Cortex-M4: that tree's
 #               scan_cost.sh (QEMU count) when its cortex-m4 build exists (--m4 builds both).
@@ -136,11 +138,26 @@ sweep() {
 swc=$(sweep "$cur_sil")
 swb=$(sweep "$base_sil")
 row "sweep sil/scenarios, 2 jobs, wall (s)" "<= 15 s" "$swc" "$(ratio "$swc" "$swb" 1)" "$swb"
-if [ -x "$root/tools/oa-campaign" ]; then
-	row "100-run campaign" "<= 60 s" "(run tools/oa-campaign by hand)" "" ""
-else
-	row "100-run campaign" "<= 60 s" "(no tools/oa-campaign yet)" "" ""
-fi
+# ---- 100-run campaign: tools/oa-campaign (this tree's) with each oa-sil, 2 workers; wall time
+# of the whole command (generation, cluster start, runs and report)
+cat >"$work/campaign.json" <<'EOF'
+{"name": "speed.sh: 100 runs over the eight families", "seed": 1, "camera": "geometric",
+ "noise": "realistic", "timeout_s": 600,
+ "families": {"single_clear": 13, "narrow_gap": 13, "blocked": 12, "moving_into": 12,
+              "moving_away": 12, "staggered": 13, "thin": 13, "wall_one_side": 12}}
+EOF
+campaign() {
+	local t0 t1
+	rm -rf "$work/campaign"
+	t0=$(date +%s.%N)
+	"$py" "$root/tools/oa-campaign" "$work/campaign.json" --out "$work/campaign" --workers 2 \
+		--oa-sil "$1" >/dev/null 2>&1 || { echo "-"; return; }
+	t1=$(date +%s.%N)
+	awk -v a="$t0" -v b="$t1" 'BEGIN{printf "%.1f", b - a}'
+}
+cac=$(campaign "$cur_sil")
+cab=$(campaign "$base_sil")
+row "100-run campaign, 2 workers, wall (s)" "<= 60 s" "$cac" "$(ratio "$cac" "$cab" 1)" "$cab"
 
 # ---- instructions per scan
 x86_cost() { # TREE OPT: callgrind instructions inside oa_framestore_scan(), per scan
