@@ -107,6 +107,8 @@ const char *oa_app_event_text(enum oa_app_event event)
 		return "fault: motor controller read back wrong, stopped, drives kept";
 	case OA_APP_EVENT_FAILED_WIRE:
 		return "FAILED: wire not found by the search, stopped, drives kept";
+	case OA_APP_EVENT_FAULT_SLOW:
+		return "fault: camera frames too slow, stopped, drives kept";
 	default:
 		return "unknown";
 	}
@@ -145,6 +147,8 @@ const char *oa_app_cause_name(enum oa_app_event cause)
 		return "fault: HCTL read-back";
 	case OA_APP_EVENT_FAILED_WIRE:
 		return "FAILED: wire not found";
+	case OA_APP_EVENT_FAULT_SLOW:
+		return "fault: slow frames";
 	default:
 		return "unknown";
 	}
@@ -338,6 +342,14 @@ static void report(struct oa_app *app)
 	oa_term_send_report(&app->term, &r);
 }
 
+/* The drive-power relay: true closes it (the drives powered), false opens it. */
+static void drive_power(struct oa_app *app, bool on)
+{
+	if (app->relay.ops != NULL) {
+		(void)app->relay.ops->write(app->relay.ctx, on);
+	}
+}
+
 static void enter(struct oa_app *app, enum oa_app_state state, uint32_t now_us)
 {
 	app->state = state;
@@ -460,6 +472,7 @@ static void start_running(struct oa_app *app, uint32_t now_us)
 		io_fault(app, rc, now_us);
 		return;
 	}
+	drive_power(app, true);
 	hand_back(app, OA_APP_EVENT_RUNNING, now_us);
 }
 
@@ -720,21 +733,23 @@ static bool command_reads_zero(struct oa_app *app, enum oa_hctl_motor m)
 }
 
 /* Read the stop back: the command velocity written to both chips, then both actual
- * velocities; true when the commands read 0 and both velocities are within the bound. */
-static bool drives_read_stopped(struct oa_app *app)
+ * velocities. 0: the commands read 0 and both velocities are within the bound; 1: the
+ * commands read 0, a wheel still turns (slowing down); -1: a chip did not take the stop (its
+ * command reads otherwise, or a read failed). */
+static int drives_read_stopped(struct oa_app *app)
 {
 	int16_t va = 0, vb = 0;
 	int lim = (int)app->cfg->detect.stop_vel_counts;
 
 	if (!command_reads_zero(app, OA_HCTL_MOTOR_A) ||
 	    !command_reads_zero(app, OA_HCTL_MOTOR_B)) {
-		return false;
+		return -1;
 	}
 	if (oa_hctl_read_actual_velocity(&app->hctl, OA_HCTL_MOTOR_A, &va) != 0 ||
 	    oa_hctl_read_actual_velocity(&app->hctl, OA_HCTL_MOTOR_B, &vb) != 0) {
-		return false;
+		return -1;
 	}
-	return va >= -lim && va <= lim && vb >= -lim && vb <= lim;
+	return va >= -lim && va <= lim && vb >= -lim && vb <= lim ? 0 : 1;
 }
 
 /* A verified stop leaves both chips in Init/Idle with a motor command of 0 (0 V): the closed
@@ -759,15 +774,18 @@ static int idle_both(struct oa_app *app)
 
 /* FAULT / HALTED, every step: keep the drives, read the stop back until both drives are
  * still (a stop not read back within OA_APP_STOP_VERIFY_US is a fault of its own, and the
- * stop is commanded again every step until it reads back), and run the clear sequence's
- * timers. */
+ * stop is commanded again every step until it reads back), open the drive-power relay once
+ * the drives are still, at once when a chip does not take the stop, or at that fault, and
+ * run the clear sequence's timers. */
 static void step_latched(struct oa_app *app, uint32_t now_us)
 {
 	if (!oa_hctl_has_drives(&app->hctl)) {
 		(void)oa_hctl_take_drives(&app->hctl);
 	}
 	if (!app->stop_verified) {
-		if (app->stop_err == 0 && drives_read_stopped(app)) {
+		int st = app->stop_err == 0 ? drives_read_stopped(app) : -1;
+
+		if (st == 0) {
 			app->stop_err = idle_both(app);
 			app->stop_verified = app->stop_err == 0;
 		} else {
@@ -784,6 +802,9 @@ static void step_latched(struct oa_app *app, uint32_t now_us)
 				oa_term_message(&app->term, OA_TERM_MSG_STOP_FAILED);
 				app->state = OA_APP_STATE_FAULT;
 			}
+		}
+		if (st != 1 || app->stop_reported) {
+			drive_power(app, false); /* still, or a wheel only the power can stop */
 		}
 	}
 	switch ((enum clear_stage)app->clear_stage) {
@@ -817,6 +838,7 @@ static void step_latched(struct oa_app *app, uint32_t now_us)
 		if (app->nv_avoiding) {
 			nv_save(app, false); /* the operator has taken charge of the vehicle */
 		}
+		drive_power(app, true);
 		hand_back(app, OA_APP_EVENT_RESUMED, now_us);
 		return;
 	case CLEAR_IDLE:
@@ -890,6 +912,7 @@ static void on_key(struct oa_app *app, uint8_t c, uint32_t now_us)
 static int try_scan(struct oa_app *app, uint32_t now_us)
 {
 	int rc = oa_framestore_scan(&app->vision, &app->board.fs, &app->scan);
+	uint32_t period_us = now_us - app->since_us;
 
 	if (rc == -OA_EAGAIN) {
 		if (elapsed(now_us, app->since_us, app->cfg->frame_timeout_us)) {
@@ -908,6 +931,10 @@ static int try_scan(struct oa_app *app, uint32_t now_us)
 		enum oa_detect_frame v = oa_detect_scan(&app->det, &app->cfg->detect, &app->scan,
 							app->state == OA_APP_STATE_SCAN);
 
+		if (oa_detect_frame_period(&app->det, &app->cfg->detect, period_us)) {
+			fault(app, OA_APP_EVENT_FAULT_SLOW, -OA_ETIMEDOUT, now_us);
+			return -1;
+		}
 		if (v != OA_DETECT_FRAME_OK) {
 			fault(app,
 			      v == OA_DETECT_FRAME_FROZEN ? OA_APP_EVENT_FAULT_FROZEN
@@ -1100,6 +1127,15 @@ int oa_app_use_guidance(struct oa_app *app, const struct oa_guidance *guidance)
 		return -OA_EINVAL;
 	}
 	app->guidance = *guidance;
+	return 0;
+}
+
+int oa_app_use_drive_relay(struct oa_app *app, const struct oa_output *relay)
+{
+	if (app == NULL || relay == NULL) {
+		return -OA_EINVAL;
+	}
+	app->relay = *relay;
 	return 0;
 }
 

@@ -24,6 +24,9 @@ void oa_detect_cfg_default(struct oa_detect_cfg *cfg)
 	cfg->stop_vel_counts = 0u;
 	cfg->stop_verify_us = 1000000u;
 	cfg->step_watchdog_us = 200000u;
+	cfg->slow_frame_us = 40000u;
+	cfg->slow_frames = 2u;
+	cfg->identical_frames = 0u;
 }
 
 int oa_detect_cfg_check(const struct oa_detect_cfg *cfg)
@@ -31,6 +34,8 @@ int oa_detect_cfg_check(const struct oa_detect_cfg *cfg)
 	if (cfg == NULL || cfg->frozen_frames > OA_DETECT_FRAMES_MAX ||
 	    cfg->frozen_moves > OA_DETECT_FRAMES_MAX ||
 	    cfg->implausible_frames > OA_DETECT_FRAMES_MAX ||
+	    cfg->identical_frames > OA_DETECT_FRAMES_MAX || cfg->slow_frames < 1u ||
+	    cfg->slow_frames > OA_DETECT_FRAMES_MAX || cfg->slow_frame_us > OA_DETECT_TIME_US_MAX ||
 	    cfg->noise_turning > OA_DETECT_NOISE_TURNING_MAX ||
 	    cfg->stall_us > OA_DETECT_STALL_US_MAX ||
 	    cfg->jump_counts_per_ms > OA_DETECT_JUMP_COUNTS_MAX || cfg->stop_verify_us < 1u ||
@@ -103,6 +108,10 @@ enum oa_detect_frame oa_detect_scan(struct oa_detect *d, const struct oa_detect_
 			   : OA_DETECT_FRAME_OK;
 	}
 	d->bad_frames = 0u;
+	d->same_any = had && d->digest == prev ? bump(d->same_any) : 0u;
+	if (cfg->identical_frames > 0u && d->same_any >= cfg->identical_frames) {
+		return OA_DETECT_FRAME_FROZEN; /* a noisy camera never repeats a frame */
+	}
 	if (d->moved) {
 		d->moved = false;
 		if (!structure) {
@@ -129,6 +138,14 @@ enum oa_detect_frame oa_detect_scan(struct oa_detect *d, const struct oa_detect_
 	return cfg->frozen_frames > 0u && d->same_frames >= cfg->frozen_frames
 		   ? OA_DETECT_FRAME_FROZEN
 		   : OA_DETECT_FRAME_OK;
+}
+
+bool oa_detect_frame_period(struct oa_detect *d, const struct oa_detect_cfg *cfg,
+			    uint32_t period_us)
+{
+	d->slow_count =
+	    cfg->slow_frame_us > 0u && period_us > cfg->slow_frame_us ? bump(d->slow_count) : 0u;
+	return d->slow_count >= cfg->slow_frames;
 }
 
 void oa_detect_move_begin(struct oa_detect *d, uint32_t now_us, bool turn)

@@ -215,7 +215,7 @@ void motor_board::advance_clock(std::uint64_t clocks)
 			feed_and_advance(i, n);
 			const double duty =
 			    static_cast<double>(chips_[i].take_signed_pulse_clocks()) / n;
-			motors_[i].set_duty(duty);
+			motors_[i].set_duty(drive_power_ ? duty : 0.0);
 			motors_[i].step(n / clk_hz, load_nm_[i]);
 		}
 		clocks -= n;

@@ -132,6 +132,17 @@ class motor_board
 	{
 		return enc_offset_[i & 1u];
 	}
+	// The drives' supply through the unit's drive-power relay (fw oa_app_use_drive_relay()):
+	// off, neither H-bridge passes current whatever PULSE says (as with PULSE low: no
+	// current, the motors coast against their friction). On by default.
+	void set_drive_power(bool on)
+	{
+		drive_power_ = on;
+	}
+	bool drive_power() const
+	{
+		return drive_power_;
+	}
 	// Load torque the world applies at wheel i (N m, opposing positive rotation).
 	void set_wheel_load_torque(unsigned i, double nm)
 	{
@@ -169,6 +180,7 @@ class motor_board
 	std::array<bool, 2> enc_frozen_{false, false};
 	std::array<std::int64_t, 2> enc_offset_{0, 0};
 	std::array<std::int64_t, 2> enc_frozen_at_{0, 0}; // motor counts when frozen
+	bool drive_power_ = true;
 	unsigned contentions_ = 0;
 	std::uint64_t overruns_ = 0;
 };

@@ -4,6 +4,8 @@
 
 #include "oa/app.h"
 #include "oa/err.h"
+#include "render/render.hpp"
+#include "world/noise.hpp"
 #include "world/vehicle.hpp"
 
 #include <algorithm>
@@ -143,7 +145,7 @@ class app_firmware : public firmware
 
       private:
 	// oa_app_init() on the board, then its flash page (erased at the start of a run: a
-	// first start; kept over a restart) and its bumper.
+	// first start; kept over a restart), its drive-power relay and its bumper.
 	bool start()
 	{
 		const oa_app_board hw = {oa_board_sil_pia(board_), oa_board_sil_framestore(board_),
@@ -156,6 +158,8 @@ class app_firmware : public firmware
 		(void)oa_app_use_guidance(&app_, &g);
 		const oa_nvpage nv = oa_board_sil_nvpage(board_);
 		(void)oa_app_use_nvpage(&app_, &nv);
+		const oa_output relay = oa_board_sil_drive_relay(board_);
+		(void)oa_app_use_drive_relay(&app_, &relay);
 		const oa_input bumper = oa_board_sil_bumper(board_);
 		return oa_app_use_bumper(&app_, &bumper) == 0;
 	}
@@ -218,8 +222,32 @@ std::vector<std::pair<std::string, double>> firmware_overrides(const scenario &s
 	if (std::fabs(track_um / 367000.0 - 1.0) > 1e-4) {
 		out.emplace_back("odo_track_um", static_cast<double>(std::lround(track_um)));
 	}
+	// A camera with temporal sensor noise never delivers one frame twice, so two repeats of
+	// a frame are a frozen camera whatever the scene shows (identical_frames; off in the
+	// firmware's defaults, which cannot know the camera). The geometric camera without the
+	// noise model is noiseless (a still scene or a bare floor gives one frame again and
+	// again): the rule stays off there, and the recorded vectors keep their configuration.
+	if (camera_sensor_noise_grey(sc) >= min_sensor_noise_grey) {
+		out.emplace_back("identical_frames", 2.0);
+	}
 	out.insert(out.end(), sc.overrides_fw.begin(), sc.overrides_fw.end());
 	return out;
+}
+
+double camera_sensor_noise_grey(const scenario &sc)
+{
+	double world = make_noise_params(sc.world_noise, sc.world_noise_overrides, sc.source)
+			   .camera_noise_grey;
+	double own = 0.0;
+	if (sc.camera == "rendered") {
+		own = render_params{}.noise_grey;
+		for (const auto &[name, v] : sc.overrides_render) {
+			if (name == "noise_grey") {
+				own = v;
+			}
+		}
+	}
+	return std::sqrt(world * world + own * own);
 }
 
 firmware_config firmware_config_of(const scenario &sc)

@@ -69,10 +69,19 @@ struct firmware_config {
 
 // The harness's firmware configuration for a scenario as oa_app_cfg_set() names and values,
 // to apply in order to oa_app_cfg_default(): boot_dialogue 0, turn_right_extra_counts 0 (the
-// simulated vehicle is symmetric), aisle_limit_u from "aisle", then overrides.fw in file
-// order. make_firmware() configures exactly this; a replay of a run's inputs (the target's
-// golden vectors) must configure the same.
+// simulated vehicle is symmetric), aisle_limit_u from "aisle", identical_frames 2 for a
+// camera with sensor noise (camera_sensor_noise_grey() >= min_sensor_noise_grey), then
+// overrides.fw in file order. make_firmware() configures exactly this; a replay of a run's inputs
+// (the target's golden vectors) must configure the same.
 std::vector<std::pair<std::string, double>> firmware_overrides(const scenario &sc);
+// The temporal sensor noise of the scenario's camera, grey levels rms per pixel: the rendered
+// camera's own (overrides.render.noise_grey, default 1.5) and the noise model's
+// camera_noise_grey, in quadrature; 0 for the geometric camera without the noise model.
+double camera_sensor_noise_grey(const scenario &sc);
+// At least this much sensor noise (grey levels rms) and no two frames of the camera are alike
+// in the firmware's letterbox means (8 rows: 0.18 grey rms at the least, on 256 columns):
+// firmware_overrides() then turns on the firmware's identical-frame rule.
+constexpr double min_sensor_noise_grey = 0.5;
 // firmware_overrides(sc), named after sc.source.
 firmware_config firmware_config_of(const scenario &sc);
 

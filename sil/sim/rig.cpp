@@ -34,6 +34,8 @@ rig::rig(const hw::motor_board_params &mbp, const firmware_config &cfg, oa_board
 		throw std::logic_error("rig: the sil board did not initialise");
 	}
 	fw_ = make_firmware(board_.get(), cfg);
+	// the drive-power relay is open until the firmware closes it (its first step)
+	mb_->set_drive_power(board_->drive_power);
 }
 
 bool rig::offer_frame(const frame &fr)
@@ -60,6 +62,9 @@ void rig::power_off()
 {
 	powered_ = false;
 	mb_->reset_pia();
+	// the relay's coil loses the unit's power: the drives' supply opens (fail safe)
+	board_->drive_power = false;
+	mb_->set_drive_power(false);
 }
 
 void rig::power_on(bool clobber_ram, std::uint64_t seed)
@@ -91,6 +96,7 @@ void rig::step_firmware(std::uint32_t now_us)
 	}
 	oa_board_sil_tick(board_.get(), now_us);
 	fw_->step(now_us);
+	mb_->set_drive_power(board_->drive_power);
 }
 
 void rig::set_guidance(bool detected, int offset_mm)

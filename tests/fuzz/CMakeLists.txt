@@ -52,7 +52,7 @@ add_custom_command(OUTPUT ${lcm_hpp}
 add_custom_target(fuzz_lcm_gen DEPENDS ${lcm_hpp})
 add_library(fuzz_sil_replay STATIC ${sil}/telemetry/telemetry.cpp ${sil}/telemetry/observer.cpp
 	    ${sil}/telemetry/replay.cpp ${sil}/sim/firmware.cpp ${sil}/sim/fw_config.cpp
-	    ${sil}/world/vehicle.cpp)
+	    ${sil}/world/vehicle.cpp ${sil}/world/noise.cpp)
 add_dependencies(fuzz_sil_replay fuzz_lcm_gen)
 target_include_directories(fuzz_sil_replay SYSTEM PUBLIC ${lcm_gen_dir})
 target_link_libraries(fuzz_sil_replay PUBLIC fuzz_sil_scenario oa_board_sil oa_fw PkgConfig::LCM)

@@ -50,6 +50,7 @@ static void app_soak_keeps_the_safety_rules(void)
 	cfg.detect.frozen_moves = 0u; /* the fake camera's picture ignores the moves */
 	cfg.move_timeout_us = 3000000u;
 	cfg.frame_timeout_us = 1000000u; /* frames come at random, not every 25 ms */
+	cfg.detect.slow_frame_us = 0u;	 /* and so their rate is no fault */
 	cfg.avoid.enough_advances = 6;
 	b = fake_board_reset(&pia, &ser, &fs);
 	OA_CHECK_EQ(oa_app_init(&app, &cfg, &b), 0);

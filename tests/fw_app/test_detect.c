@@ -331,6 +331,118 @@ static void detect_real_pictures_are_plausible(void)
 	OA_CHECK_EQ(oa_app_get_counts(&app)->faults, 0);
 }
 
+/* --- the frame rate ----------------------------------------------------------------------- */
+
+/* The firmware stepped every 1 ms; a new frame ready @p period_us after the last one. */
+static void frame_after(uint32_t period_us)
+{
+	uint32_t t;
+
+	for (t = 1000u; t < period_us; t += 1000u) {
+		step_us(1000u);
+	}
+	pic.ready = true;
+	step_us(1000u);
+}
+
+/* The camera's 25 ms frames and one lost frame (50 ms) are no fault; frames 100 ms apart
+ * (camera_slow x4: inside the 100 ms frame timeout) are FAULT_SLOW at the second slow one,
+ * 200 ms after the last good frame; 50 ms apart (x2) too; slow_frame_us 0 turns it off. */
+static void detect_slow_frames(void)
+{
+	unsigned k;
+	uint32_t t_last_good;
+
+	boot_running();
+	for (k = 0; k < 40u; k++) {
+		paint_texture(k, 40u, 160u);
+		frame_after(25000u);
+	}
+	paint_texture(50u, 40u, 160u);
+	frame_after(50000u); /* one frame lost */
+	for (k = 0; k < 10u; k++) {
+		paint_texture(60u + k, 40u, 160u);
+		frame_after(25000u);
+	}
+	OA_CHECK_EQ(oa_app_get_counts(&app)->faults, 0);
+	t_last_good = now;
+	paint_texture(80u, 40u, 160u);
+	frame_after(100000u);
+	OA_CHECK_EQ(oa_app_get_state(&app), OA_APP_STATE_SCAN); /* one is not enough */
+	paint_texture(81u, 40u, 160u);
+	frame_after(100000u);
+	OA_CHECK_EQ((uint32_t)(now - t_last_good), 200000u);
+	check_safe_stop(OA_APP_EVENT_FAULT_SLOW, "fault: slow frames");
+	OA_CHECK_EQ(oa_app_last_fault(&app), -OA_ETIMEDOUT);
+
+	boot_running();
+	for (k = 0; k < 3u; k++) {
+		paint_texture(k * 3u, 40u, 160u);
+		frame_after(50000u);
+	}
+	OA_CHECK_EQ(oa_app_get_state(&app), OA_APP_STATE_FAULT);
+	OA_CHECK_EQ(oa_app_latch_cause(&app), OA_APP_EVENT_FAULT_SLOW);
+
+	boot_running();
+	cfg.detect.slow_frame_us = 0u;
+	for (k = 0; k < 20u; k++) {
+		paint_texture(k * 3u, 40u, 160u);
+		frame_after(90000u);
+	}
+	OA_CHECK_EQ(oa_app_get_state(&app), OA_APP_STATE_SCAN);
+	OA_CHECK_EQ(oa_app_get_counts(&app)->faults, 0);
+}
+
+/* --- identical frames (a camera with sensor noise) ----------------------------------------- */
+
+/* A flat floor as a camera with sensor noise shows it: a fresh 0 or 1 grey on each column
+ * every frame (too little contrast for a code). */
+static void paint_noisy_floor(uint32_t *rng)
+{
+	unsigned c;
+
+	pic.noise = false;
+	for (c = 0; c < 256u; c++) {
+		*rng = *rng * 1103515245u + 12345u;
+		pic.line[c] = (uint8_t)(100u + ((*rng >> 16) & 1u));
+	}
+}
+
+/* With identical_frames 2: a noisy floor, moving or not, is never frozen; the same frame
+ * three times in a row (two repeats) is, whatever it shows, within 50 ms of the first
+ * repeat: the bare floor ahead of a following host (issue 14's camera_stuck while
+ * following). Off (the default), the repeated bare floor is no fault. */
+static void detect_identical_frames_of_a_noisy_camera(void)
+{
+	unsigned k;
+	uint32_t rng = 11u, t_first_repeat;
+
+	boot_running();
+	OA_CHECK_EQ(cfg.detect.identical_frames, 0u); /* off by default */
+	paint_flat(90u);
+	for (k = 0; k < 20u; k++) {
+		frame(); /* the same flat frame: no structure, so no fault */
+	}
+	OA_CHECK_EQ(oa_app_get_counts(&app)->faults, 0);
+
+	boot_running();
+	cfg.detect.identical_frames = 2u;
+	for (k = 0; k < 400u; k++) {
+		paint_noisy_floor(&rng);
+		frame();
+	}
+	OA_CHECK_EQ(oa_app_get_state(&app), OA_APP_STATE_SCAN);
+	OA_CHECK_EQ(oa_app_get_counts(&app)->faults, 0);
+	frame(); /* the camera stuck on its last frame */
+	t_first_repeat = now;
+	OA_CHECK_EQ(oa_app_get_state(&app), OA_APP_STATE_SCAN);
+	frame();
+	OA_CHECK_EQ(oa_app_get_state(&app), OA_APP_STATE_FAULT);
+	OA_CHECK((uint32_t)(now - t_first_repeat) <= 50000u);
+	check_safe_stop(OA_APP_EVENT_FAULT_FROZEN, "fault: frozen frame");
+	cfg.detect.identical_frames = 0u;
+}
+
 /* --- encoders --------------------------------------------------------------------------- */
 
 /* From the scan loop into the first move: a code from the left, the poll, a TURN. */
@@ -514,7 +626,7 @@ static void detect_settings_by_name(void)
 	    "frozen_frames",	  "frozen_moves",  "implausible_frames", "dark_grey",
 	    "saturated_grey",	  "noise_turning", "noise_swing_grey",	 "stall_us",
 	    "jump_counts_per_ms", "hctl_verify",   "stop_vel_counts",	 "stop_verify_us",
-	    "step_watchdog_us",
+	    "step_watchdog_us",	  "slow_frame_us", "slow_frames",	 "identical_frames",
 	};
 	struct oa_app_cfg c;
 	size_t i;
@@ -534,6 +646,10 @@ static void detect_settings_by_name(void)
 	OA_CHECK_EQ(c.detect.stop_verify_us, OA_APP_STOP_VERIFY_US);
 	OA_CHECK_EQ(c.detect.step_watchdog_us, OA_APP_STEP_WATCHDOG_US);
 	OA_CHECK_EQ(oa_app_cfg_set(&c, "step_watchdog_us", 0), -OA_ERANGE);
+	OA_CHECK_EQ(oa_app_cfg_set(&c, "slow_frames", 0), -OA_ERANGE);
+	OA_CHECK_EQ(oa_app_cfg_set(&c, "identical_frames", OA_DETECT_FRAMES_MAX + 1), -OA_ERANGE);
+	OA_CHECK_EQ(c.detect.slow_frame_us, 40000u);
+	OA_CHECK_EQ(c.detect.slow_frames, 2u);
 }
 
 #define CASE(fn)                                                                                   \
@@ -552,6 +668,8 @@ int main(void)
 	    CASE(detect_saturated_frames),
 	    CASE(detect_noise_frames),
 	    CASE(detect_real_pictures_are_plausible),
+	    CASE(detect_slow_frames),
+	    CASE(detect_identical_frames_of_a_noisy_camera),
 	    CASE(detect_healthy_move_is_no_fault),
 	    CASE(detect_stalled_wheel),
 	    CASE(detect_encoder_jump),

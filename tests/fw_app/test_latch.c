@@ -21,6 +21,21 @@
 
 static struct fake_unit u;
 
+/* The drive-power relay (oa_app_use_drive_relay()), attached at boot when use_relay. */
+static bool use_relay;
+static bool relay_on;
+static int relay_writes;
+
+static int relay_write(void *ctx, bool active)
+{
+	(void)ctx;
+	relay_on = active;
+	relay_writes++;
+	return 0;
+}
+
+static const struct oa_output_ops relay_ops = {relay_write};
+
 static bool latched(void)
 {
 	enum oa_app_state st = oa_app_get_state(&u.app);
@@ -44,7 +59,15 @@ static void boot_running(void)
 	b = fake_board_reset(&u.pia, &u.ser, &u.fs);
 	u.now = 1000u;
 	OA_CHECK_EQ(oa_app_init(&u.app, &u.cfg, &b), 0);
+	relay_on = false; /* a fail-safe relay at reset: open */
+	relay_writes = 0;
+	if (use_relay) {
+		struct oa_output out = {&relay_ops, NULL};
+
+		OA_CHECK_EQ(oa_app_use_drive_relay(&u.app, &out), 0);
+	}
 	fake_unit_key_after(&u, 'Q', 1000u);
+	OA_CHECK(!relay_on); /* not before the unit runs */
 	fake_unit_key_after(&u, 'C', 1000u);
 	OA_CHECK_EQ(oa_app_get_state(&u.app), OA_APP_STATE_SCAN);
 }
@@ -441,6 +464,75 @@ static void latch_step_watchdog_trips_on_a_stalled_loop(void)
 	OA_CHECK_EQ(oa_app_get_counts(&u.app)->faults, 1);
 }
 
+/* --- the drive-power relay ------------------------------------------------------------- */
+
+/* Closed when the unit starts running; opened once a latched stop reads back (FAULT and
+ * HALTED); no byte, no time, only the operator's clear sequence closes it again. */
+static void latch_relay_opens_when_stopped_and_only_the_clear_closes_it(void)
+{
+	use_relay = true;
+	boot_running();
+	OA_CHECK(relay_on);
+	fault_by_move_timeout(); /* stopped and read back */
+	OA_CHECK(oa_app_stop_verified(&u.app));
+	OA_CHECK(!relay_on);
+	four_bytes();
+	fake_unit_step_us(&u, 2000000u);
+	OA_CHECK(!relay_on);
+	lone_key('R');
+	OA_CHECK(!relay_on);
+	lone_key('Y');
+	OA_CHECK(fake_unit_host_has_drives(&u));
+	OA_CHECK(relay_on);
+	halt_by_failed_turn();
+	OA_CHECK(!relay_on);
+	lone_key('R');
+	lone_key('Y');
+	OA_CHECK(relay_on);
+	use_relay = false;
+}
+
+/* A chip that does not take the stop (its command velocity reads back otherwise, as from a
+ * chip that no longer acknowledges): the relay opens in the first latched step, not after
+ * the stop's verification time. A wheel still slowing down (commands read 0) keeps the power
+ * until its stop is verified or FAULT_STOP. */
+static void latch_relay_opens_at_once_on_a_chip_that_ignores_the_stop(void)
+{
+	uint32_t t0;
+
+	use_relay = true;
+	boot_running();
+	fake_unit_frame(&u, VIEW_LEFT);
+	fake_unit_frame(&u, VIEW_LEFT);
+	fake_unit_frame(&u, VIEW_LEFT);
+	fake_unit_step_us(&u, 60000u); /* move timeout: FAULT, stop written */
+	OA_CHECK_EQ(oa_app_get_state(&u.app), OA_APP_STATE_FAULT);
+	OA_CHECK(relay_on);
+	u.pia.regs[1][R_VEL_LSB] = 0xFFu; /* chip B reads FFh: the stop did not reach it */
+	fake_unit_step_us(&u, 1000u);
+	OA_CHECK(!oa_app_stop_verified(&u.app));
+	OA_CHECK(!relay_on);
+	OA_CHECK_EQ(oa_app_latch_cause(&u.app), OA_APP_EVENT_FAULT_MOVE);
+
+	boot_running();
+	fake_unit_frame(&u, VIEW_LEFT);
+	fake_unit_frame(&u, VIEW_LEFT);
+	fake_unit_frame(&u, VIEW_LEFT);
+	u.pia.regs[1][R_ACT_VEL_LSB] = 0xFBu; /* drive B still turning at -5 counts per sample */
+	u.pia.regs[1][R_ACT_VEL_MSB] = 0xFFu;
+	fake_unit_step_us(&u, 60000u);
+	OA_CHECK_EQ(oa_app_get_state(&u.app), OA_APP_STATE_FAULT);
+	t0 = u.now;
+	while ((uint32_t)(u.now - t0) < OA_APP_STOP_VERIFY_US - 1000u) {
+		fake_unit_step_us(&u, 1000u);
+	}
+	OA_CHECK(relay_on); /* slowing down under control */
+	fake_unit_step_us(&u, 1000u);
+	OA_CHECK_EQ(oa_app_latch_cause(&u.app), OA_APP_EVENT_FAULT_STOP);
+	OA_CHECK(!relay_on);
+	use_relay = false;
+}
+
 #define CASE(fn)                                                                                   \
 	{                                                                                          \
 #fn, fn                                                                            \
@@ -461,6 +553,8 @@ int main(void)
 	    CASE(latch_stop_write_is_read_back),
 	    CASE(latch_bumper_stops_within_one_step),
 	    CASE(latch_step_watchdog_trips_on_a_stalled_loop),
+	    CASE(latch_relay_opens_when_stopped_and_only_the_clear_closes_it),
+	    CASE(latch_relay_opens_at_once_on_a_chip_that_ignores_the_stop),
 	};
 	return oa_test_run("latch", cases, OA_TEST_COUNT(cases));
 }

@@ -156,6 +156,7 @@ void oa_board_init(struct oa_board *b, struct oa_app_board *board)
 	b->now_us = 0u;
 	b->nv = (volatile uint8_t *)OA_BOARD_NV_BASE;
 	b->button = (volatile uint32_t *)OA_BOARD_FPGAIO_BUTTON;
+	b->led = (volatile uint32_t *)OA_BOARD_FPGAIO_LED;
 
 	board->pia.ops = &board_pia_ops;
 	board->pia.ctx = b;
@@ -233,6 +234,29 @@ struct oa_input oa_board_bumper(struct oa_board *b)
 	in.ops = &board_bumper_ops;
 	in.ctx = b;
 	return in;
+}
+
+/* --- drive-power relay ------------------------------------------------------------------- */
+
+static int board_relay_write(void *ctx, bool active)
+{
+	struct oa_board *b = ctx;
+
+	*b->led = active ? (*b->led | 1u) : (*b->led & ~1u);
+	return 0;
+}
+
+static const struct oa_output_ops board_relay_ops = {
+    board_relay_write,
+};
+
+struct oa_output oa_board_drive_relay(struct oa_board *b)
+{
+	struct oa_output out;
+
+	out.ops = &board_relay_ops;
+	out.ctx = b;
+	return out;
 }
 
 /* --- guidance sensor (stub) ----------------------------------------------------------- */

@@ -42,6 +42,11 @@
  *        board; QEMU models the register (reads 0: no contact).
  */
 #define OA_BOARD_FPGAIO_BUTTON 0x40028008u
+/**
+ * @brief FPGA IO LED register (read/write): bit 0 drives the drive-power relay's coil on this
+ *        board (1: energised, the drives powered; 0 at reset: open). QEMU models the register.
+ */
+#define OA_BOARD_FPGAIO_LED 0x40028000u
 /** @brief Size of the emulated flash page, bytes. */
 #define OA_BOARD_NV_SIZE 1024u
 /** @brief CMSDK APB watchdog (QEMU 7.2 emulates it on mps2-an386; its interrupt is the NMI). */
@@ -75,6 +80,7 @@ struct oa_board {
 	uint32_t now_us;	    /**< the free-running microsecond clock */
 	volatile uint8_t *nv;	    /**< the emulated flash page, bytes inverted */
 	volatile uint32_t *button;  /**< FPGA IO BUTTON register: the bumper */
+	volatile uint32_t *led;	    /**< FPGA IO LED register: the drive-power relay */
 	volatile uint32_t *wdog;    /**< watchdog registers */
 };
 
@@ -99,6 +105,13 @@ struct oa_nvpage oa_board_nvpage(struct oa_board *b);
  * @return an input on bit 0 of OA_BOARD_FPGAIO_BUTTON; ctx is @p b.
  */
 struct oa_input oa_board_bumper(struct oa_board *b);
+
+/**
+ * @brief The drive-power relay output, for oa_app_use_drive_relay().
+ * @param[in] b board state (after oa_board_init()).
+ * @return an output on bit 0 of OA_BOARD_FPGAIO_LED; ctx is @p b.
+ */
+struct oa_output oa_board_drive_relay(struct oa_board *b);
 
 /**
  * @brief Start the hardware watchdog: unlock, load, interrupt and reset enabled, lock.

@@ -13,10 +13,12 @@ int main(void)
 	struct oa_app_board board;
 	struct oa_nvpage nv;
 	struct oa_input bumper;
+	struct oa_output relay;
 	struct oa_guidance guidance;
 
 	oa_board_init(&b, &board);
 	oa_app_cfg_default(&cfg);
+	cfg.detect.identical_frames = 2u; /* a CCD's sensor noise: no frame comes twice */
 	if (oa_app_init(&app, &cfg, &board) != 0) {
 		return 1;
 	}
@@ -24,6 +26,8 @@ int main(void)
 	(void)oa_app_use_nvpage(&app, &nv);
 	bumper = oa_board_bumper(&b);
 	(void)oa_app_use_bumper(&app, &bumper);
+	relay = oa_board_drive_relay(&b);
+	(void)oa_app_use_drive_relay(&app, &relay);
 	/* the hardware watchdog: a step loop that hangs (no kick for OA_BOARD_WDOG_TIMEOUT_US)
 	 * traps in the NMI */
 	oa_board_watchdog_start(&b, OA_BOARD_WDOG_TIMEOUT_US);

@@ -209,6 +209,24 @@ void oa_board_sil_set_bumper(struct oa_board_sil *b, bool active)
 	b->bumper = active;
 }
 
+static int sil_relay_write(void *ctx, bool active)
+{
+	struct oa_board_sil *b = ctx;
+
+	b->drive_power = active;
+	b->relay_writes++;
+	return 0;
+}
+
+static const struct oa_output_ops sil_relay_ops = {sil_relay_write};
+
+struct oa_output oa_board_sil_drive_relay(struct oa_board_sil *b)
+{
+	struct oa_output out = {&sil_relay_ops, b};
+
+	return out;
+}
+
 static int sil_guidance_read(void *ctx, bool *detected, int16_t *offset_mm)
 {
 	const struct oa_board_sil *b = ctx;

@@ -92,6 +92,10 @@ struct oa_board_sil {
 	bool wire_detected;		  /**< guidance: the wire is within the pick-up's range */
 	int16_t wire_offset_mm;		  /**< guidance: the pick-up's offset from the wire, mm,
 					       + when left of it */
+	bool drive_power;		  /**< the drive-power relay is closed (energised; false
+					       at init: the drives unpowered until the firmware
+					       closes it) */
+	uint32_t relay_writes;		  /**< writes to the relay so far */
 };
 
 /**
@@ -153,6 +157,14 @@ struct oa_input oa_board_sil_bumper(struct oa_board_sil *b);
  * @param[in] active true: contact.
  */
 void oa_board_sil_set_bumper(struct oa_board_sil *b, bool active);
+
+/**
+ * @brief The board's drive-power relay output, for oa_app_use_drive_relay(). Not on the I/O
+ *        tap (like the bumper): recorded replay vectors keep their records.
+ * @param[in] b the board.
+ * @return an output that sets oa_board_sil::drive_power; ctx is @p b.
+ */
+struct oa_output oa_board_sil_drive_relay(struct oa_board_sil *b);
 
 /**
  * @brief The board's guidance-sensor input (the host's wire pick-up), for

@@ -168,6 +168,8 @@ enum oa_app_event {
 	OA_APP_EVENT_FAULT_READBACK,	/**< an HCTL-1100 register read back other than written */
 	OA_APP_EVENT_FAILED_WIRE,	/**< SAFE: the wire search ended without the wire: stopped,
 					   drives kept (HALTED) */
+	OA_APP_EVENT_FAULT_SLOW,	/**< the camera's frames come too slowly
+					   (oa_detect_cfg::slow_frame_us, slow_frames) */
 	OA_APP_EVENT_COUNT,		/**< number of events (not an event) */
 };
 
@@ -230,6 +232,7 @@ struct oa_app {
 	bool approach_moving;		 /**< APPROACH: a move of the approach is running */
 	bool approach_settling;		 /**< APPROACH: the move finished, the wheels settle
 					      before their positions are read back */
+	struct oa_output relay;		 /**< the drive-power relay (ops NULL: none) */
 };
 
 /** @brief Type of a settable configuration field. */
@@ -452,6 +455,25 @@ enum oa_nv_status oa_app_use_nvpage(struct oa_app *app, const struct oa_nvpage *
  * @retval -OA_EINVAL a NULL argument.
  */
 int oa_app_use_bumper(struct oa_app *app, const struct oa_input *bumper);
+
+/**
+ * @brief Use the board's drive-power relay (the motors' supply, energised to run).
+ *
+ * Call after oa_app_init(). The supervisor closes it (powers the drives) when it starts
+ * running (after 'C', or at the first step without the boot dialogue) and when the operator's
+ * clear sequence hands the drives back, and opens it in a latch (FAULT or HALTED): as soon as
+ * the stop is read back (both drives still, both chips then idle at 0 V), at once when a chip
+ * does not take the stop (its command velocity reads back otherwise, or the read fails: only
+ * the power can stop that wheel), and when the stop is not verified within
+ * oa_detect_cfg::stop_verify_us. Nothing else closes it; its state at reset is the board's
+ * (open on a fail-safe board: the drives unpowered until the unit starts). A write error is
+ * ignored (the other barriers, the stopped and idled chips, stay).
+ * @param[in,out] app the state.
+ * @param[in] relay the output (copied); ops NULL: no relay.
+ * @retval 0 in use.
+ * @retval -OA_EINVAL a NULL argument.
+ */
+int oa_app_use_drive_relay(struct oa_app *app, const struct oa_output *relay);
 
 /**
  * @brief Use the host's guidance sensor (the wire pick-up) for SAFE's final approach.

@@ -59,6 +59,16 @@ struct oa_detect_cfg {
 	uint32_t stop_verify_us;     /**< ... within this time of the stop, else FAULT_STOP */
 	uint32_t step_watchdog_us;   /**< a gap this long between two steps while scanning or
 					manoeuvring is FAULT_WATCHDOG */
+	/** a scan more than this after the one before (or after the supervisor began to wait
+	    for a frame) is a slow frame; 0 off */
+	uint32_t slow_frame_us;
+	/** this many slow frames in a row are FAULT_SLOW (1..OA_DETECT_FRAMES_MAX) */
+	uint8_t slow_frames;
+	/** this many scans in a row whose letterbox digest equals the scan's before, whatever
+	    they show and whether anything moves, are a frozen camera (FAULT_FROZEN): a camera
+	    with temporal sensor noise never gives one frame twice; 0 off (the default: a
+	    noiseless or unknown camera, where only the rules with structure apply) */
+	uint8_t identical_frames;
 };
 
 /** @brief What a frame check found. */
@@ -97,13 +107,19 @@ struct oa_detect {
 	uint8_t swing_grey;			 /**< its mean |filtered[c] - filtered[c-2]| */
 	uint8_t wheel; /**< the wheel of the last encoder verdict: 0 right (A),
 			  1 left (B) */
+	/** scans in a row equal to the one before (oa_detect_cfg::identical_frames) */
+	uint8_t same_any;
+	/** slow frames in a row (oa_detect_cfg::slow_frames) */
+	uint8_t slow_count;
 };
 
 /**
  * @brief Fill the detection bounds with their defaults.
  * @param[out] cfg frozen 4 frames / 1 move, implausible 2 frames (dark 8, saturated 248,
  *             noise 100 turning points below a swing of 16), stall 100 ms, jump 64 counts per * ms,
- * HCTL read-back on, a stop verified at velocity 0 within 1 s, a step watchdog of 200 ms.
+ * HCTL read-back on, a stop verified at velocity 0 within 1 s, a step watchdog of 200 ms,
+ *             slow frames more than 40 ms apart, 2 in a row (the camera's 25 ms, one frame
+ *             lost is no fault), identical frames off.
  */
 void oa_detect_cfg_default(struct oa_detect_cfg *cfg);
 
@@ -118,10 +134,11 @@ int oa_detect_cfg_check(const struct oa_detect_cfg *cfg);
 /**
  * @brief Check a new scan.
  *
- * Implausible: every scan. Frozen: in the scan loop (@p host_moving), once the picture has
- * changed since the loop (re)started (the host is driving, not standing), a run of
- * oa_detect_cfg::frozen_frames scans with one digest of the letterbox means, each with at
- * least two turning points (a flat picture cannot show motion); after a turn
+ * Implausible: every scan. Frozen: with oa_detect_cfg::identical_frames, that many scans
+ * in a row each equal to the scan before (any picture, any state); in the scan loop (@p
+ * host_moving), once the picture has changed since the loop (re)started (the host is driving, not
+ * standing), a run of oa_detect_cfg::frozen_frames scans with one digest of the letterbox means,
+ * each with at least two turning points (a flat picture cannot show motion); after a turn
  * (oa_detect_move_end()) the first scan compared with the last before it
  * (oa_detect_move_begin()), when it has structure.
  * @param[in,out] d state.
@@ -132,6 +149,18 @@ int oa_detect_cfg_check(const struct oa_detect_cfg *cfg);
  */
 enum oa_detect_frame oa_detect_scan(struct oa_detect *d, const struct oa_detect_cfg *cfg,
 				    const struct oa_vision_result *r, bool host_moving);
+
+/**
+ * @brief Check the time a scan's frame took: more than oa_detect_cfg::slow_frame_us since the
+ *        scan before (or since the wait for a frame began) is slow; oa_detect_cfg::slow_frames
+ *        slow ones in a row are a camera delivering too slowly.
+ * @param[in,out] d state.
+ * @param[in] cfg bounds.
+ * @param[in] period_us time since the scan before, or since the wait began.
+ * @return true: too slow (FAULT_SLOW).
+ */
+bool oa_detect_frame_period(struct oa_detect *d, const struct oa_detect_cfg *cfg,
+			    uint32_t period_us);
 
 /**
  * @brief A move starts: positions reset to 0 by the driver, the picture before it kept.
