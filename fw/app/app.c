@@ -452,6 +452,9 @@ static void hand_back(struct oa_app *app, enum oa_app_event ev, uint32_t now_us)
 		io_fault(app, rc, now_us);
 		return;
 	}
+	/* the drives' power with the drives: the relay is open only in a latch, whose one way
+	 * out is the clear sequence's hand-back; the first hand-back (RUNNING) closes it */
+	drive_power(app, true);
 	emit(app, ev);
 	enter(app, OA_APP_STATE_SCAN, now_us);
 }
@@ -472,7 +475,6 @@ static void start_running(struct oa_app *app, uint32_t now_us)
 		io_fault(app, rc, now_us);
 		return;
 	}
-	drive_power(app, true);
 	hand_back(app, OA_APP_EVENT_RUNNING, now_us);
 }
 
@@ -838,7 +840,6 @@ static void step_latched(struct oa_app *app, uint32_t now_us)
 		if (app->nv_avoiding) {
 			nv_save(app, false); /* the operator has taken charge of the vehicle */
 		}
-		drive_power(app, true);
 		hand_back(app, OA_APP_EVENT_RESUMED, now_us);
 		return;
 	case CLEAR_IDLE:
@@ -931,15 +932,15 @@ static int try_scan(struct oa_app *app, uint32_t now_us)
 		enum oa_detect_frame v = oa_detect_scan(&app->det, &app->cfg->detect, &app->scan,
 							app->state == OA_APP_STATE_SCAN);
 
-		if (oa_detect_frame_period(&app->det, &app->cfg->detect, period_us)) {
-			fault(app, OA_APP_EVENT_FAULT_SLOW, -OA_ETIMEDOUT, now_us);
-			return -1;
-		}
-		if (v != OA_DETECT_FRAME_OK) {
+		bool slow = oa_detect_frame_period(&app->det, &app->cfg->detect, period_us);
+
+		if (slow || v != OA_DETECT_FRAME_OK) {
+			/* one call: fault() is inlined at each of its call sites */
 			fault(app,
-			      v == OA_DETECT_FRAME_FROZEN ? OA_APP_EVENT_FAULT_FROZEN
-							  : OA_APP_EVENT_FAULT_IMPLAUSIBLE,
-			      -OA_EBADMSG, now_us);
+			      slow			    ? OA_APP_EVENT_FAULT_SLOW
+			      : v == OA_DETECT_FRAME_FROZEN ? OA_APP_EVENT_FAULT_FROZEN
+							    : OA_APP_EVENT_FAULT_IMPLAUSIBLE,
+			      slow ? -OA_ETIMEDOUT : -OA_EBADMSG, now_us);
 			return -1;
 		}
 	}

@@ -69,6 +69,8 @@ static enum oa_detect_frame look(struct oa_detect *d, const struct oa_detect_cfg
 			swing += (uint32_t)(dv < 0 ? -dv : dv);
 		}
 	}
+	/* wraps only past 255: a rule that is on trips at 100 at the latest */
+	d->same_any = d->have_digest && dig == d->digest ? (uint8_t)(d->same_any + 1u) : 0u;
 	d->digest = dig;
 	d->turning_count = (uint8_t)(turns > 255u ? 255u : turns);
 	d->swing_grey = (uint8_t)(swing / (OA_VISION_WIDTH - 2u));
@@ -108,7 +110,6 @@ enum oa_detect_frame oa_detect_scan(struct oa_detect *d, const struct oa_detect_
 			   : OA_DETECT_FRAME_OK;
 	}
 	d->bad_frames = 0u;
-	d->same_any = had && d->digest == prev ? bump(d->same_any) : 0u;
 	if (cfg->identical_frames > 0u && d->same_any >= cfg->identical_frames) {
 		return OA_DETECT_FRAME_FROZEN; /* a noisy camera never repeats a frame */
 	}

@@ -156,7 +156,6 @@ void oa_board_init(struct oa_board *b, struct oa_app_board *board)
 	b->now_us = 0u;
 	b->nv = (volatile uint8_t *)OA_BOARD_NV_BASE;
 	b->button = (volatile uint32_t *)OA_BOARD_FPGAIO_BUTTON;
-	b->led = (volatile uint32_t *)OA_BOARD_FPGAIO_LED;
 
 	board->pia.ops = &board_pia_ops;
 	board->pia.ctx = b;
@@ -240,9 +239,9 @@ struct oa_input oa_board_bumper(struct oa_board *b)
 
 static int board_relay_write(void *ctx, bool active)
 {
-	struct oa_board *b = ctx;
-
-	*b->led = active ? (*b->led | 1u) : (*b->led & ~1u);
+	(void)ctx;
+	/* bit 0 alone: the other LEDs are not used by this board */
+	*(volatile uint32_t *)OA_BOARD_FPGAIO_LED = active ? 1u : 0u;
 	return 0;
 }
 

@@ -80,7 +80,6 @@ struct oa_board {
 	uint32_t now_us;	    /**< the free-running microsecond clock */
 	volatile uint8_t *nv;	    /**< the emulated flash page, bytes inverted */
 	volatile uint32_t *button;  /**< FPGA IO BUTTON register: the bumper */
-	volatile uint32_t *led;	    /**< FPGA IO LED register: the drive-power relay */
 	volatile uint32_t *wdog;    /**< watchdog registers */
 };
 
