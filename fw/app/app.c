@@ -913,7 +913,7 @@ static void on_key(struct oa_app *app, uint8_t c, uint32_t now_us)
 static int try_scan(struct oa_app *app, uint32_t now_us)
 {
 	int rc = oa_framestore_scan(&app->vision, &app->board.fs, &app->scan);
-	uint32_t period_us = now_us - app->since_us;
+	bool watch = app->state != OA_APP_STATE_LEARN;
 
 	if (rc == -OA_EAGAIN) {
 		if (elapsed(now_us, app->since_us, app->cfg->frame_timeout_us)) {
@@ -927,20 +927,21 @@ static int try_scan(struct oa_app *app, uint32_t now_us)
 		return -1;
 	}
 	app->counts.scans++;
+	/* the frame's period: since the scan before, or since the wait for it began */
+	if (watch && oa_detect_frame_period(&app->det, &app->cfg->detect, now_us - app->since_us)) {
+		fault(app, OA_APP_EVENT_FAULT_SLOW, -OA_ETIMEDOUT, now_us);
+		return -1;
+	}
 	app->since_us = now_us; /* the frame watchdog restarts with every frame */
-	if (app->state != OA_APP_STATE_LEARN) {
+	if (watch) {
 		enum oa_detect_frame v = oa_detect_scan(&app->det, &app->cfg->detect, &app->scan,
 							app->state == OA_APP_STATE_SCAN);
 
-		bool slow = oa_detect_frame_period(&app->det, &app->cfg->detect, period_us);
-
-		if (slow || v != OA_DETECT_FRAME_OK) {
-			/* one call: fault() is inlined at each of its call sites */
+		if (v != OA_DETECT_FRAME_OK) {
 			fault(app,
-			      slow			    ? OA_APP_EVENT_FAULT_SLOW
-			      : v == OA_DETECT_FRAME_FROZEN ? OA_APP_EVENT_FAULT_FROZEN
-							    : OA_APP_EVENT_FAULT_IMPLAUSIBLE,
-			      slow ? -OA_ETIMEDOUT : -OA_EBADMSG, now_us);
+			      v == OA_DETECT_FRAME_FROZEN ? OA_APP_EVENT_FAULT_FROZEN
+							  : OA_APP_EVENT_FAULT_IMPLAUSIBLE,
+			      -OA_EBADMSG, now_us);
 			return -1;
 		}
 	}
