@@ -33,10 +33,15 @@ import sys
 
 # The scenario: a box on the wire 2.6 m ahead, the host at 0.2 m/s; the unit takes the drives
 # at about 2.8 s, turns from 2.9 s and is in RECOVER from about 29.3 s (geometric camera; the
-# firmware's default configuration; without faults it rejoins the wire).
+# firmware's default configuration; without faults it rejoins the wire). The camera has a CCD's
+# sensor noise (the noise model's camera_noise_grey of its realistic preset, 2 grey levels rms,
+# and nothing else of the preset): a real camera never delivers one frame twice, so the
+# harness turns the firmware's identical-frame rule on (sil/sim/firmware.hpp); a noiseless
+# camera shows a bare floor as the same frame stuck or not.
 BASE = {
     "seed": 1,
     "host": {"speed_m_s": 0.2},
+    "world": {"noise": "none", "noise_overrides": {"camera_noise_grey": 2.0}},
     "obstacles": [{"shape": "box", "x_m": 2.6, "y_m": 0.0, "length_m": 0.3, "width_m": 0.4,
                    "height_m": 0.5, "material": "cardboard"}],
 }
@@ -64,6 +69,15 @@ _CAM_ONE_WHY = ("a frame late (25 ms) + 100 ms while following; while manoeuvrin
                 "move running (up to 0.61 s) and its settling and poll frames (50 ms)")
 _CAM_TWO_WHY = ("two bad scans in a row: 2 frames + 100 ms while following; while manoeuvring "
                 "two moves with their frames (2 x 0.66 s) + 100 ms")
+# camera_slow (factor 4): a frame every 100 ms. The firmware's frame-rate check
+# (oa_detect_cfg slow_frame_us 40 ms, slow_frames 2) faults at the second slow frame in a row;
+# the first frame after the fault's start may still come in time (25 ms). While manoeuvring,
+# after the move running (0.61 s) the first frame may itself be late (up to 100 ms).
+_CAM_SLOW = {"following": 0.325, "turning": 1.01, "returning": 1.01}
+_CAM_SLOW_WHY = ("two slow frames in a row (2 x 100 ms) after the first frame of the fault, "
+                 "which may come in time (25 ms), + 100 ms while following; while manoeuvring "
+                 "the move running (up to 0.61 s), a first late frame (100 ms), two slow ones "
+                 "(200 ms) + 100 ms")
 _BUS = 0.101
 _BUS_WHY = "read at the next firmware step (1 ms) + 100 ms"
 _STALL = 0.201
@@ -75,7 +89,7 @@ KINDS = {
     "camera_off": ({"duration_s": 3.0}, _CAM_ONE, _CAM_ONE_WHY),
     "camera_stuck": ({"duration_s": 3.0}, _CAM_ONE, _CAM_ONE_WHY),
     "camera_garbage": ({"duration_s": 3.0}, _CAM_TWO, _CAM_TWO_WHY),
-    "camera_slow": ({"duration_s": 3.0, "factor": 4}, _CAM_ONE, _CAM_ONE_WHY),
+    "camera_slow": ({"duration_s": 3.0, "factor": 4}, _CAM_SLOW, _CAM_SLOW_WHY),
     "camera_dark": ({"duration_s": 3.0}, _CAM_TWO, _CAM_TWO_WHY),
     "camera_saturated": ({"duration_s": 3.0}, _CAM_TWO, _CAM_TWO_WHY),
     "encoder_stop": ({"duration_s": 3.0}, _STALL, _STALL_WHY),
@@ -103,20 +117,10 @@ HOST_SIDE = {"encoder_stop", "encoder_jump", "encoder_noisy", "hctl_no_ack", "hc
              "hctl_reset", "wheel_blocked"}
 
 # (kind, phase) -> why the firmware does not meet the case yet. Phase "*": every phase.
-_STILL = ("a frozen frame is told from a still scene only when the frame has structure (a "
-          "code in view, or a turn between the frames): the bare floor ahead gives the same "
-          "frame stuck or not")
-_SLOW = ("a frame every 100 ms (factor 4) stays inside the firmware's 100 ms frame timeout "
-         "and nothing checks the frame rate: the unit works on at a quarter of the rate")
-_NOACK = ("detected (encoder stall), but the stop never reaches a chip that does not "
-          "acknowledge: its wheel runs and settles on its last command (a real unit needs a "
-          "power relay on the drives that the firmware can open)")
-KNOWN = {
-    ("camera_stuck", "following"): _STILL,
-    ("camera_stuck", "returning"): _STILL,
-    ("camera_slow", "*"): _SLOW,
-    ("hctl_no_ack", "returning"): _NOACK,
-}
+# None today: camera_stuck while following and returning is the identical-frame rule's (a
+# camera with sensor noise), camera_slow the frame-rate check's, and hctl_no_ack returning the
+# drive-power relay's (opened at once when a chip does not take the stop).
+KNOWN = {}
 
 
 def expectation(kind, phase):
@@ -129,7 +133,7 @@ def expectation(kind, phase):
     return "latch"
 
 
-def known(kind, phase, camera):
+def known(kind, phase):
     return KNOWN.get((kind, phase)) or KNOWN.get((kind, "*"))
 
 
@@ -239,7 +243,7 @@ def main():
             ok, dtext, otext = False, "-", err
         else:
             ok, dtext, otext = judge(kind, phase, s)
-        k = known(kind, phase, a.camera) if expectation(kind, phase) != "host" else None
+        k = known(kind, phase) if expectation(kind, phase) != "host" else None
         if k and a.markdown:
             if k not in notes:
                 notes.append(k)
