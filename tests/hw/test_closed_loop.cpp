@@ -186,6 +186,29 @@ TEST(ClosedLoop, StopBringsBothMotorsToRest)
 	EXPECT_EQ(r.board.chip(0).current_mode(), hw::hctl1100::mode::prop_velocity);
 }
 
+// The drive-power relay open (motor_board::set_drive_power(false)): a chip still commanding
+// its motor (as one that no longer takes the stop) drives nothing; the wheel comes to rest on
+// its friction alone and stays there; closed again, the chip drives it once more.
+TEST(ClosedLoop, DrivePowerOffLeavesAChipsCommandWithoutEffect)
+{
+	rig r;
+	ASSERT_TRUE(r.board.drive_power()); // on by default: every other test is unchanged
+	ASSERT_EQ(oa_hctl_start_prop_velocity(&r.drv, OA_HCTL_MOTOR_A, 3 * 16), 0);
+	r.board.advance_clock(500 * clocks_per_ms);
+	ASSERT_GT(std::abs(r.board.motor(0).shaft_speed_rad_s()), 1.0);
+	r.board.set_drive_power(false);
+	r.board.advance_clock(1000 * clocks_per_ms);
+	EXPECT_EQ(r.board.motor(0).shaft_speed_rad_s(), 0.0);
+	EXPECT_EQ(r.board.motor(0).duty(), 0.0);
+	const std::int32_t p = r.board.chip(0).actual_position();
+	r.board.advance_clock(1000 * clocks_per_ms);
+	EXPECT_EQ(r.board.chip(0).actual_position(), p); // still, whatever the chip commands
+	EXPECT_EQ(r.board.chip(0).current_mode(), hw::hctl1100::mode::prop_velocity);
+	r.board.set_drive_power(true);
+	r.board.advance_clock(500 * clocks_per_ms);
+	EXPECT_GT(std::abs(r.board.motor(0).shaft_speed_rad_s()), 1.0);
+}
+
 TEST(ClosedLoop, EnteringInitIdleThroughTheDriverClearsTheFilterHistory)
 {
 	rig r;
