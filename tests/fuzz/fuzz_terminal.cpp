@@ -3,7 +3,8 @@
 // emulator behind the PIA, as the harness's rig (sil/sim/rig.hpp) wires it. Each input byte arrives
 // on the serial line and the firmware steps 1 ms (a frame every 25 ms: bare floor, or with
 // the obstacle code in mid view when the byte's top bit is set). Nothing may crash or trip
-// the sanitizers.
+// the sanitizers, and the drive-power relay must follow the latch: open in FAULT / HALTED once
+// the stop reads back, closed while the host drives (SCAN).
 extern "C" {
 #include "oa/app.h"
 #include "oa_board_sil.h"
@@ -62,6 +63,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
 	if (oa_app_init(&app, &cfg, &board) != 0) {
 		__builtin_trap();
 	}
+	const oa_output relay = oa_board_sil_drive_relay(&sb);
+	(void)oa_app_use_drive_relay(&app, &relay);
 	uint32_t now = 0;
 	for (std::size_t i = 0; i < size; ++i) {
 		if (now % 25000u == 0) {
@@ -74,7 +77,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
 		}
 		mb.advance_clock(2000); /* 1 ms at 2 MHz */
 		now += 1000u;
-		(void)oa_app_get_state(&app);
+		const oa_app_state st = oa_app_get_state(&app);
+		if ((st == OA_APP_STATE_FAULT || st == OA_APP_STATE_HALTED) &&
+		    oa_app_stop_verified(&app) && sb.drive_power) {
+			__builtin_trap(); /* latched and still: the drives must have no power */
+		}
+		if (st == OA_APP_STATE_SCAN && !sb.drive_power) {
+			__builtin_trap(); /* the host drives: with power */
+		}
 	}
 	return 0;
 }
