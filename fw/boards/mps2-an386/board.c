@@ -233,6 +233,29 @@ struct oa_input oa_board_bumper(struct oa_board *b)
 	return in;
 }
 
+/* --- drive-power relay ------------------------------------------------------------------- */
+
+static int board_relay_write(void *ctx, bool active)
+{
+	(void)ctx;
+	/* bit 0 alone: the other LEDs are not used by this board */
+	*(volatile uint32_t *)OA_BOARD_FPGAIO_LED = active ? 1u : 0u;
+	return 0;
+}
+
+static const struct oa_output_ops board_relay_ops = {
+    board_relay_write,
+};
+
+struct oa_output oa_board_drive_relay(struct oa_board *b)
+{
+	struct oa_output out;
+
+	out.ops = &board_relay_ops;
+	out.ctx = b;
+	return out;
+}
+
 /* --- guidance sensor (stub) ----------------------------------------------------------- */
 
 static int board_guidance_read(void *ctx, bool *detected, int16_t *offset_mm)
