@@ -64,6 +64,18 @@ int oa_approach_cfg_check(const struct oa_approach_cfg *cfg)
 	return 0;
 }
 
+int32_t oa_approach_search_margin_um(const struct oa_approach_cfg *cfg, uint32_t length_mm,
+				     uint32_t width_mm, uint32_t clearance_mm)
+{
+	int32_t a = deg_to_bam(cfg->search_angle_deg);
+	int32_t hw = (int32_t)width_mm * 500;
+	int32_t reach = (int32_t)(((int64_t)length_mm * 1000 * oa_odom_sin_q15(a) +
+				   (int64_t)hw * oa_odom_cos_q15(a)) /
+				  OA_ODOM_Q15_ONE);
+
+	return (reach > hw ? reach - hw : 0) + (int32_t)clearance_mm * 1000;
+}
+
 void oa_approach_start(struct oa_approach *ap, const struct oa_approach_cfg *cfg,
 		       const struct oa_odom_cfg *odom, int32_t left_limit_um,
 		       int32_t right_limit_um, uint32_t now_us)

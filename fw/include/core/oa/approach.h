@@ -189,6 +189,25 @@ void oa_approach_cfg_default(struct oa_approach_cfg *cfg);
 int oa_approach_cfg_check(const struct oa_approach_cfg *cfg);
 
 /**
+ * @brief How far inside the aisle limits the search keeps its targets: the body's lateral
+ *        reach at the search angle beyond its half width, plus a clearance.
+ *
+ * The aisle limits are the pivot's (edge - half width); a body with @p length_mm from the
+ * pivot to its farther end, turned to the search angle a, reaches length sin a + width / 2
+ * cos a to the side, and a turn on the spot at a leg's start swings the other end as far.
+ * So a search whose targets stay this much inside both limits keeps @p clearance_mm from
+ * both aisle edges (1.0 x 0.5 m body pivoting at its centre, 45 degrees, 100 mm: 381 mm).
+ *
+ * @param[in] cfg configuration (oa_approach_cfg::search_angle_deg).
+ * @param[in] length_mm pivot to the farther end of the body, mm, 0..4000.
+ * @param[in] width_mm the body's width, mm, 0..4000.
+ * @param[in] clearance_mm the clearance, mm, 0..4000.
+ * @return the margin, um (>= clearance_mm * 1000).
+ */
+int32_t oa_approach_search_margin_um(const struct oa_approach_cfg *cfg, uint32_t length_mm,
+				     uint32_t width_mm, uint32_t clearance_mm);
+
+/**
  * @brief Start the approach (the avoidance machine has just returned DONE).
  * @param[out] ap the state.
  * @param[in] cfg configuration (checked), outlives @p ap.
