@@ -522,7 +522,7 @@ static void start_approach(struct oa_app *app, uint32_t now_us)
 	int32_t m = oa_approach_search_margin_um(
 	    &app->cfg->approach,
 	    av->body.front_mm > av->body.rear_mm ? av->body.front_mm : av->body.rear_mm,
-	    av->body.width_mm, av->body.clearance_mm);
+	    av->body.width_mm);
 
 	oa_approach_start(&app->approach, &app->cfg->approach, &app->cfg->odom,
 			  u_to_um(oa_avoid_side_limit_u(av, OA_SIDE_LEFT)) - m,

@@ -119,7 +119,7 @@ void oa_avoid_cfg_default(struct oa_avoid_cfg *cfg)
 	cfg->body.front_mm = 500u;
 	cfg->body.rear_mm = 500u;
 	cfg->body.width_mm = 500u;
-	cfg->body.clearance_mm = 100u;
+	cfg->body.clearance_mm = 0u;
 	cfg->body.depth_mm = 300u;
 }
 

@@ -94,6 +94,9 @@ struct oa_approach_cfg {
 	uint16_t search_step_mm;  /**< lateral step of the search, mm, 10..2000 */
 	uint8_t search_legs;	  /**< search legs before FAILED, 0..20 */
 	uint8_t search_angle_deg; /**< heading of a search leg's advance, degrees, 1..60 */
+	/** the search's clearance from the aisle edges, mm, 0..2000 (50; see
+	 * oa_approach_search_margin_um()) */
+	uint16_t search_clearance_mm;
 	uint16_t heading_tol_bam; /**< finished within this |heading|, 1/65536 turn, 0..910 */
 	uint32_t settle_us;	  /**< wait after a move before sampling, us, 0..2000000 */
 	uint32_t sample_us;	  /**< least interval between two samples, us, 0..1000000
@@ -190,22 +193,22 @@ int oa_approach_cfg_check(const struct oa_approach_cfg *cfg);
 
 /**
  * @brief How far inside the aisle limits the search keeps its targets: the body's lateral
- *        reach at the search angle beyond its half width, plus a clearance.
+ *        reach at the search angle beyond its half width, plus
+ *        oa_approach_cfg::search_clearance_mm.
  *
  * The aisle limits are the pivot's (edge - half width); a body with @p length_mm from the
  * pivot to its farther end, turned to the search angle a, reaches length sin a + width / 2
  * cos a to the side, and a turn on the spot at a leg's start swings the other end as far.
- * So a search whose targets stay this much inside both limits keeps @p clearance_mm from
- * both aisle edges (1.0 x 0.5 m body pivoting at its centre, 45 degrees, 100 mm: 381 mm).
+ * So a search whose targets stay this much inside both limits keeps the clearance from both
+ * aisle edges (1.0 x 0.5 m body pivoting at its centre, 45 degrees, 50 mm: 330 mm).
  *
- * @param[in] cfg configuration (oa_approach_cfg::search_angle_deg).
+ * @param[in] cfg configuration (search angle and clearance).
  * @param[in] length_mm pivot to the farther end of the body, mm, 0..4000.
  * @param[in] width_mm the body's width, mm, 0..4000.
- * @param[in] clearance_mm the clearance, mm, 0..4000.
- * @return the margin, um (>= clearance_mm * 1000).
+ * @return the margin, um (>= the clearance).
  */
 int32_t oa_approach_search_margin_um(const struct oa_approach_cfg *cfg, uint32_t length_mm,
-				     uint32_t width_mm, uint32_t clearance_mm);
+				     uint32_t width_mm);
 
 /**
  * @brief Start the approach (the avoidance machine has just returned DONE).

@@ -29,7 +29,7 @@
  * grown by it). The caller checks the pose after a 5 degree turn and after the advance that
  * follows (the pose before the turn was checked before it): a corner of the 1.0 x 0.5 m body
  * moves 49 mm in a 5 degree turn, so every point of the swept outline is within 36 + 25 mm of
- * a checked sample and the default clearance of 100 mm keeps at least 39 mm from every box.
+ * a checked sample, and a clearance of 100 mm keeps at least 39 mm from every box.
  */
 #ifndef OA_FOOTPRINT_H
 #define OA_FOOTPRINT_H
@@ -68,7 +68,7 @@ struct oa_fp_body {
 	uint16_t front_mm;     /**< pivot to the front edge (the camera), 0..4000 (500) */
 	uint16_t rear_mm;      /**< pivot to the rear edge, 0..4000 (500) */
 	uint16_t width_mm;     /**< body width, 0..4000 (500) */
-	uint16_t clearance_mm; /**< kept from every footprint, 0..4000 (100; 0 = no memory) */
+	uint16_t clearance_mm; /**< kept from every footprint, 0..4000 (0: the gate is off) */
 	uint16_t depth_mm;     /**< assumed depth behind a seen face, 0..4000 (300) */
 };
 
