@@ -519,10 +519,7 @@ static void start_approach(struct oa_app *app, uint32_t now_us)
 	const struct oa_avoid_cfg *av = &app->cfg->avoid;
 
 	/* the search keeps the body's clearance from both aisle edges (oa/approach.h) */
-	int32_t m = oa_approach_search_margin_um(
-	    &app->cfg->approach,
-	    av->body.front_mm > av->body.rear_mm ? av->body.front_mm : av->body.rear_mm,
-	    av->body.width_mm);
+	int32_t m = oa_approach_search_margin_um(&app->cfg->approach);
 
 	oa_approach_start(&app->approach, &app->cfg->approach, &app->cfg->odom,
 			  u_to_um(oa_avoid_side_limit_u(av, OA_SIDE_LEFT)) - m,
@@ -632,8 +629,6 @@ static void decide(struct oa_app *app, const struct oa_avoid_scan *scan, uint32_
 	if (app->cfg->avoid.mode == OA_AVOID_MODE_SAFE && app->cfg->odometry) {
 		oa_avoid_set_pose(&app->avoid, &app->pose);
 	}
-	/* the obstacle memory's pose (SAFE; THESIS never reads it) */
-	app->avoid.pose = app->pose;
 	if (oa_avoid_step(&app->avoid, &in, &out) != 0) {
 		fault(app, OA_APP_EVENT_FAULT_IO, -OA_EINVAL, now_us);
 		return;

@@ -236,6 +236,37 @@ static void approach_cfg_ranges(void)
 	OA_CHECK_EQ(oa_approach_step(NULL, NULL, NULL), -OA_EINVAL);
 }
 
+/* The search's margin inside the aisle limits, by hand: L sin a + W / 2 cos a - W / 2 + c. */
+static void search_margin_is_the_body_reach_plus_clearance(void)
+{
+	struct oa_approach_cfg c;
+	int32_t m;
+
+	oa_approach_cfg_default(&c);
+	OA_CHECK_EQ(c.search_clearance_mm, 50);
+	OA_CHECK_EQ(c.body_pivot_end_mm, 500);
+	OA_CHECK_EQ(c.body_width_mm, 500);
+	/* 500 sin 45 + 250 cos 45 - 250 + 50 = 330.33 mm */
+	m = oa_approach_search_margin_um(&c);
+	OA_CHECK(m >= 330230 && m <= 330430);
+	/* 60 degrees: 433.01 + 125.00 - 250 + 50 = 358.01 mm */
+	c.search_angle_deg = 60u;
+	m = oa_approach_search_margin_um(&c);
+	OA_CHECK(m >= 357910 && m <= 358110);
+	/* a point body: the clearance alone */
+	c.body_pivot_end_mm = 0u;
+	c.body_width_mm = 0u;
+	OA_CHECK_EQ(oa_approach_search_margin_um(&c), 50000);
+	c.search_clearance_mm = 2001u;
+	OA_CHECK_EQ(oa_approach_cfg_check(&c), -OA_EINVAL);
+	oa_approach_cfg_default(&c);
+	c.body_width_mm = 2001u;
+	OA_CHECK_EQ(oa_approach_cfg_check(&c), -OA_EINVAL);
+	oa_approach_cfg_default(&c);
+	c.body_pivot_end_mm = 2000u;
+	OA_CHECK_EQ(oa_approach_cfg_check(&c), 0);
+}
+
 int main(void)
 {
 	static const struct oa_test_case cases[] = {
@@ -249,6 +280,8 @@ int main(void)
 	    {"approach_search_finds_a_wire_200_mm_off", approach_search_finds_a_wire_200_mm_off},
 	    {"approach_needs_every_sample_detected", approach_needs_every_sample_detected},
 	    {"approach_cfg_ranges", approach_cfg_ranges},
+	    {"search_margin_is_the_body_reach_plus_clearance",
+	     search_margin_is_the_body_reach_plus_clearance},
 	};
 	return oa_test_run("approach", cases, OA_TEST_COUNT(cases));
 }

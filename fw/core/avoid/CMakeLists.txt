@@ -1,2 +1,1 @@
-target_sources(oa_fw_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/avoid.c ${CMAKE_CURRENT_SOURCE_DIR}/approach.c
-	${CMAKE_CURRENT_SOURCE_DIR}/footprint.c)
+target_sources(oa_fw_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/avoid.c ${CMAKE_CURRENT_SOURCE_DIR}/approach.c)

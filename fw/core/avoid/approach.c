@@ -40,6 +40,8 @@ void oa_approach_cfg_default(struct oa_approach_cfg *cfg)
 	cfg->search_legs = 6u;
 	cfg->search_angle_deg = 45u;
 	cfg->search_clearance_mm = 50u;
+	cfg->body_pivot_end_mm = 500u;
+	cfg->body_width_mm = 500u;
 	cfg->heading_tol_bam = 18u;
 	cfg->settle_us = 100000u;
 	cfg->sample_us = 20000u;
@@ -56,7 +58,9 @@ int oa_approach_cfg_check(const struct oa_approach_cfg *cfg)
 	    cfg->search_step_mm > OA_APPROACH_SEARCH_STEP_MM_MAX ||
 	    cfg->search_legs > OA_APPROACH_SEARCH_LEGS_MAX || cfg->search_angle_deg < 1u ||
 	    cfg->search_angle_deg > OA_APPROACH_ANGLE_DEG_MAX ||
-	    cfg->search_clearance_mm > OA_APPROACH_CALIB_MM_MAX ||
+	    cfg->search_clearance_mm > OA_APPROACH_BODY_MM_MAX ||
+	    cfg->body_pivot_end_mm > OA_APPROACH_BODY_MM_MAX ||
+	    cfg->body_width_mm > OA_APPROACH_BODY_MM_MAX ||
 	    cfg->heading_tol_bam > OA_APPROACH_HEADING_TOL_MAX ||
 	    cfg->settle_us > OA_APPROACH_SETTLE_US_MAX ||
 	    cfg->sample_us > OA_APPROACH_SAMPLE_US_MAX ||
@@ -66,12 +70,11 @@ int oa_approach_cfg_check(const struct oa_approach_cfg *cfg)
 	return 0;
 }
 
-int32_t oa_approach_search_margin_um(const struct oa_approach_cfg *cfg, uint32_t length_mm,
-				     uint32_t width_mm)
+int32_t oa_approach_search_margin_um(const struct oa_approach_cfg *cfg)
 {
 	int32_t a = deg_to_bam(cfg->search_angle_deg);
-	int32_t hw = (int32_t)width_mm * 500;
-	int32_t reach = (int32_t)(((int64_t)length_mm * 1000 * oa_odom_sin_q15(a) +
+	int32_t hw = (int32_t)cfg->body_width_mm * 500;
+	int32_t reach = (int32_t)(((int64_t)cfg->body_pivot_end_mm * 1000 * oa_odom_sin_q15(a) +
 				   (int64_t)hw * oa_odom_cos_q15(a)) /
 				  OA_ODOM_Q15_ONE);
 

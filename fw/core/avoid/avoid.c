@@ -116,11 +116,6 @@ void oa_avoid_cfg_default(struct oa_avoid_cfg *cfg)
 	cfg->aisle_right_u = 0u;
 	cfg->side_room_margin_u = 256u;
 	cfg->side_extent_margin_col = 16u;
-	cfg->body.front_mm = 500u;
-	cfg->body.rear_mm = 500u;
-	cfg->body.width_mm = 500u;
-	cfg->body.clearance_mm = 0u;
-	cfg->body.depth_mm = 300u;
 }
 
 int oa_avoid_cfg_check(const struct oa_avoid_cfg *cfg)
@@ -157,11 +152,6 @@ int oa_avoid_cfg_check(const struct oa_avoid_cfg *cfg)
 	}
 	if (cfg->aisle_left_u > OA_AVOID_LIMIT_U_MAX || cfg->aisle_right_u > OA_AVOID_LIMIT_U_MAX ||
 	    cfg->side_room_margin_u > OA_AVOID_SIDE_MARGIN_U_MAX) {
-		return -OA_EINVAL;
-	}
-	if (cfg->body.front_mm > OA_FP_MM_MAX || cfg->body.rear_mm > OA_FP_MM_MAX ||
-	    cfg->body.width_mm > OA_FP_MM_MAX || cfg->body.clearance_mm > OA_FP_MM_MAX ||
-	    cfg->body.depth_mm > OA_FP_MM_MAX) {
 		return -OA_EINVAL;
 	}
 	return 0;
@@ -257,8 +247,6 @@ const char *oa_avoid_fail_name(enum oa_avoid_fail fail)
 		return "range";
 	case OA_AVOID_FAIL_INTERNAL:
 		return "internal";
-	case OA_AVOID_FAIL_CLEARANCE:
-		return "clearance";
 	default:
 		return "unknown";
 	}
@@ -322,8 +310,6 @@ void oa_avoid_start(struct oa_avoid *sm)
 	sm->crossing = false;
 	oa_odom_reset(&sm->pose);
 	sm->pose_valid = false;
-	oa_fp_reset(&sm->fp);
-	sm->clearance_holds = 0u;
 }
 
 void oa_avoid_set_pose(struct oa_avoid *sm, const struct oa_pose *pose)
@@ -391,91 +377,6 @@ static enum oa_avoid_fail complete_move(struct oa_avoid *sm)
 	return rc == 0 ? OA_AVOID_FAIL_NONE : OA_AVOID_FAIL_RANGE;
 }
 
-/* --- SAFE: obstacle memory and swept-path clearance (oa/footprint.h) ------------------------ */
-
-/* 5 degrees in 1/65536 turn */
-#define TURN_STEP_BAM 910
-#define ADVANCE_UM    50000
-
-static bool safe(const struct oa_avoid *sm)
-{
-	return sm->cfg->mode == OA_AVOID_MODE_SAFE;
-}
-
-/* The deviation (u, + left) beyond its side's aisle limit. */
-static bool dev_outside(const struct oa_avoid *sm, int32_t dev)
-{
-	if (dev >= 0) {
-		return dev > (int32_t)oa_avoid_side_limit_u(sm->cfg, OA_SIDE_LEFT);
-	}
-	return -dev > (int32_t)oa_avoid_side_limit_u(sm->cfg, OA_SIDE_RIGHT);
-}
-
-/* SAFE: whether the body clears every footprint after turning by dh steps (+ anticlockwise)
- * and after the advance that follows; *after is the pose after both. */
-static bool move_clear(const struct oa_avoid *sm, int32_t dh, struct oa_pose *after)
-{
-	*after = sm->pose;
-	after->heading_bam += dh * TURN_STEP_BAM;
-	if (!oa_fp_clear(&sm->fp, &sm->cfg->body, after)) {
-		return false;
-	}
-	after->x_um += (ADVANCE_UM * oa_odom_cos_q15(after->heading_bam)) / OA_ODOM_Q15_ONE;
-	after->y_um += (ADVANCE_UM * oa_odom_sin_q15(after->heading_bam)) / OA_ODOM_Q15_ONE;
-	return oa_fp_clear(&sm->fp, &sm->cfg->body, after);
-}
-
-/* RECOVER's turn; SAFE: only when its outline and the advance's are clear, otherwise an
- * advance on the heading, or a halt at the aisle limit or with no clear advance. */
-static void recover_turn(struct oa_avoid *sm, struct oa_avoid_out *out, bool toward)
-{
-	struct oa_pose after;
-
-	if (!safe(sm) || move_clear(sm, (sm->side == OA_SIDE_RIGHT) == toward ? -1 : 1, &after)) {
-		turn(sm, out, toward);
-		return;
-	}
-	sm->clearance_holds++;
-	sm->recover_turned = false;
-	if (!move_clear(sm, 0, &after)) {
-		fail(sm, out, OA_AVOID_FAIL_CLEARANCE);
-	} else if (dev_outside(sm, oa_odom_y_u(&after))) {
-		fail(sm, out, OA_AVOID_FAIL_AISLE_LIMIT);
-	} else {
-		set_cmd(sm, out, OA_AVOID_CMD_ADVANCE);
-	}
-}
-
-/* SAFE: remember the scan just taken; last is the move that preceded it. */
-static void remember(struct oa_avoid *sm, const struct oa_avoid_scan *scan, enum oa_avoid_cmd last)
-{
-	int32_t lo = sm->band_near_mm;
-	int32_t hi = sm->band_far_mm;
-
-	if (!safe(sm) || !scan->detected || scan->leftmost_col > scan->rightmost_col) {
-		return;
-	}
-	if (!sm->scan.detected) {
-		/* a face new to the view: through the far edge while advancing, anywhere after a
-		 * turn */
-		hi = OA_FP_FAR_MM;
-		lo = last == OA_AVOID_CMD_ADVANCE || last == OA_AVOID_CMD_STOP
-			 ? OA_FP_FAR_MM - OA_FP_ENTER_MM
-			 : OA_FP_NEAR_MM;
-	} else if (last == OA_AVOID_CMD_ADVANCE) {
-		lo -= 60;
-	} else {
-		lo -= 25;
-		hi += 25;
-	}
-	lo = lo < OA_FP_NEAR_MM ? OA_FP_NEAR_MM : lo;
-	hi = hi > OA_FP_FAR_MM ? OA_FP_FAR_MM : hi;
-	sm->band_near_mm = (int16_t)lo;
-	sm->band_far_mm = (int16_t)hi;
-	oa_fp_observe(&sm->fp, &sm->cfg->body, &sm->pose, scan->leftmost_col, scan->rightmost_col,
-		      lo, hi);
-}
-
 /* RECOVER, one pass of its WHILE loop: the desired heading and the turn (or, HOLD, none). */
 static void recover_step(struct oa_avoid *sm, struct oa_avoid_out *out)
 {
@@ -494,12 +395,12 @@ static void recover_step(struct oa_avoid *sm, struct oa_avoid_out *out)
 	sm->errtheta_deg = (int16_t)((int16_t)sm->side * (des - heading_deg));
 	sm->recover_turned = true;
 	if (sm->errtheta_deg >= TURN_STEP_DEG) {
-		recover_turn(sm, out, false);
+		turn(sm, out, false);
 	} else if (sm->errtheta_deg == 0 && sm->cfg->policy == OA_AVOID_POLICY_HOLD) {
 		sm->recover_turned = false;
 		set_cmd(sm, out, OA_AVOID_CMD_ADVANCE);
 	} else {
-		recover_turn(sm, out, true);
+		turn(sm, out, true);
 	}
 }
 
@@ -683,18 +584,6 @@ static bool advanceagv(struct oa_avoid *sm, struct oa_avoid_out *out)
 	}
 	go(sm, ENTRY_ADVANCE_LOOP);
 	if (!obstacle_in_view(sm) && !sm->passedyet) {
-		struct oa_pose after;
-
-		if (safe(sm) && !move_clear(sm, 0, &after)) {
-			/* SAFE: the advance would come within the clearance of a footprint: turn
-			 * further away first (the loop decides again after the turn) */
-			if (at_turn_limit(sm)) {
-				fail(sm, out, OA_AVOID_FAIL_CLEARANCE);
-			} else {
-				turn(sm, out, true);
-			}
-			return true;
-		}
 		go(sm, ENTRY_ADVANCE_DONE);
 		set_cmd(sm, out, OA_AVOID_CMD_ADVANCE);
 		return true;
@@ -778,8 +667,6 @@ static int decide(struct oa_avoid *sm, struct oa_avoid_out *out)
 
 int oa_avoid_step(struct oa_avoid *sm, const struct oa_avoid_in *in, struct oa_avoid_out *out)
 {
-	enum oa_avoid_cmd last;
-
 	if (sm == NULL || in == NULL || out == NULL) {
 		return -OA_EINVAL;
 	}
@@ -803,7 +690,6 @@ int oa_avoid_step(struct oa_avoid *sm, const struct oa_avoid_in *in, struct oa_a
 	default:
 		break;
 	}
-	last = sm->pending;
 	if (sm->pending != OA_AVOID_CMD_STOP) {
 		enum oa_avoid_fail why;
 
@@ -817,7 +703,6 @@ int oa_avoid_step(struct oa_avoid *sm, const struct oa_avoid_in *in, struct oa_a
 			return 0;
 		}
 	}
-	remember(sm, &in->scan, last);
 	sm->scan = in->scan;
 	return decide(sm, out);
 }

@@ -73,6 +73,8 @@ extern "C" {
 #define OA_APPROACH_SETTLE_US_MAX 2000000u
 /** @brief Largest oa_approach_cfg::sample_us. */
 #define OA_APPROACH_SAMPLE_US_MAX 1000000u
+/** @brief Largest oa_approach_cfg::search_clearance_mm, body_pivot_end_mm, body_width_mm. */
+#define OA_APPROACH_BODY_MM_MAX 2000u
 /** @brief Largest oa_approach_cfg::calib_mm. */
 #define OA_APPROACH_CALIB_MM_MAX 2000u
 /** @brief The heading calibration is made only with |mean offset| within this, mm (so that
@@ -97,6 +99,10 @@ struct oa_approach_cfg {
 	/** the search's clearance from the aisle edges, mm, 0..2000 (50; see
 	 * oa_approach_search_margin_um()) */
 	uint16_t search_clearance_mm;
+	/** the pivot (the wheels' axle) to the farther end of the body, mm, 0..2000 (500) */
+	uint16_t body_pivot_end_mm;
+	/** the body's width, mm, 0..2000 (500) */
+	uint16_t body_width_mm;
 	uint16_t heading_tol_bam; /**< finished within this |heading|, 1/65536 turn, 0..910 */
 	uint32_t settle_us;	  /**< wait after a move before sampling, us, 0..2000000 */
 	uint32_t sample_us;	  /**< least interval between two samples, us, 0..1000000
@@ -196,19 +202,17 @@ int oa_approach_cfg_check(const struct oa_approach_cfg *cfg);
  *        reach at the search angle beyond its half width, plus
  *        oa_approach_cfg::search_clearance_mm.
  *
- * The aisle limits are the pivot's (edge - half width); a body with @p length_mm from the
- * pivot to its farther end, turned to the search angle a, reaches length sin a + width / 2
- * cos a to the side, and a turn on the spot at a leg's start swings the other end as far.
+ * The aisle limits are the pivot's (edge - half width); a body with oa_approach_cfg::
+ * body_pivot_end_mm (L) from the pivot to its farther end and oa_approach_cfg::body_width_mm
+ * (W), turned to the search angle a, reaches L sin a + W / 2 cos a to the side, and the turn on
+ * the spot at a leg's start swings the other end as far to the other side.
  * So a search whose targets stay this much inside both limits keeps the clearance from both
  * aisle edges (1.0 x 0.5 m body pivoting at its centre, 45 degrees, 50 mm: 330 mm).
  *
- * @param[in] cfg configuration (search angle and clearance).
- * @param[in] length_mm pivot to the farther end of the body, mm, 0..4000.
- * @param[in] width_mm the body's width, mm, 0..4000.
+ * @param[in] cfg configuration (search angle, clearance, body).
  * @return the margin, um (>= the clearance).
  */
-int32_t oa_approach_search_margin_um(const struct oa_approach_cfg *cfg, uint32_t length_mm,
-				     uint32_t width_mm);
+int32_t oa_approach_search_margin_um(const struct oa_approach_cfg *cfg);
 
 /**
  * @brief Start the approach (the avoidance machine has just returned DONE).

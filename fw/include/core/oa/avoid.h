@@ -32,7 +32,6 @@
 #include <stdbool.h>
 #include <stdint.h>
 
-#include "oa/footprint.h"
 #include "oa/nav.h"
 #include "oa/odom.h"
 
@@ -69,20 +68,7 @@ enum oa_avoid_policy {
  *   (oa_avoid_choose_side());
  * - the other side: when TURNAGV fails (turn blocked, turn limit) before the first advance,
  *   the machine turns back through the path and tries the other side once before halting
- *   (a failure there is reported with its own reason; oa_avoid::other_side tells);
- * - obstacle memory (oa/footprint.h): every scan with a code is remembered as a footprint in
- *   the odometry frame (oa_avoid::fp; oa_avoid::pose must be the pose after each move). The
- *   face's distance band of a scan: the far edge (::OA_FP_ENTER_MM deep) when the view was
- *   clear before and the vehicle advanced (or the poll's scan: the host drove it ahead); the
- *   whole band after a turn into a clear view; with the obstacle already in view, the last
- *   band, its near end 60 mm nearer after an advance and both ends 25 mm wider after a turn;
- * - swept-path clearance: a RECOVER turn is made only when the body after it and after the
- *   advance that follows keeps oa_fp_body::clearance_mm from every footprint (oa_fp_clear());
- *   otherwise the vehicle advances on its heading (oa_avoid::clearance_holds counts these),
- *   and halts with ::OA_AVOID_FAIL_AISLE_LIMIT when that advance would leave the aisle or
- *   ::OA_AVOID_FAIL_CLEARANCE when it is not clear either. An ADVANCEAGV advance that is not
- *   clear is replaced by a further turn away (TURNAGV again; ::OA_AVOID_FAIL_CLEARANCE at the
- *   turn limit). The thesis' `enough` stays the least advance.
+ *   (a failure there is reported with its own reason; oa_avoid::other_side tells).
  */
 enum oa_avoid_mode {
 	OA_AVOID_MODE_THESIS = 0, /**< the thesis' rules only, bit-exact with the listing port */
@@ -126,8 +112,6 @@ enum oa_avoid_fail {
 	OA_AVOID_FAIL_AISLE_LIMIT = 4,	   /**< ADVANCEAGV: |deviation| beyond the aisle limit */
 	OA_AVOID_FAIL_RANGE = 5,	   /**< dead reckoning left its representable range */
 	OA_AVOID_FAIL_INTERNAL = 6,	   /**< corrupt state (a loud default, never expected) */
-	/** SAFE: no move left keeps the body's clearance from a remembered footprint */
-	OA_AVOID_FAIL_CLEARANCE = 7,
 };
 
 /** @brief Largest oa_avoid_cfg::enough_advances (least: 1). */
@@ -167,8 +151,6 @@ struct oa_avoid_cfg {
 	uint8_t side_extent_margin_col; /**< SAFE side choice: the code columns decide when
 					     the obstacle reaches further to one side of the view
 					     centre by more than this, columns, 0..255 (16) */
-	/** SAFE: the body and clearance of the obstacle memory (oa/footprint.h) */
-	struct oa_fp_body body;
 };
 
 /** @brief A scan result as the machine needs it (the vision unit's region flags). */
@@ -220,18 +202,8 @@ struct oa_avoid {
 	bool crossing;			/**< SAFE: turning back through the path to the other
 					     side; TESTTURN waits until the heading is on it */
 	struct oa_pose pose;		/**< SAFE: the odometry pose last given with
-					     oa_avoid_set_pose() (zero until then); for the
-					     obstacle memory alone the caller may write it here
-					     before each oa_avoid_step() */
+					     oa_avoid_set_pose() (zero until then) */
 	bool pose_valid;		/**< SAFE: oa_avoid_set_pose() was called since start */
-	/** SAFE: the footprints seen since the start */
-	struct oa_fp fp;
-	/** SAFE: the last scan's distance band of the face ahead of the camera, mm */
-	int16_t band_near_mm;
-	/** SAFE: its far end, mm */
-	int16_t band_far_mm;
-	/** SAFE: RECOVER turns replaced by an advance (their outline was not clear) */
-	uint16_t clearance_holds;
 };
 
 /**
