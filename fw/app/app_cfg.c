@@ -83,7 +83,6 @@ static const struct oa_app_cfg_field fields[] = {
     FIELD("side_extent_margin_col", avoid.side_extent_margin_col, U, 0,
 	  OA_AVOID_SIDE_MARGIN_COL_MAX,
 	  "SAFE: code reach chooses the side beyond this, columns (16)"),
-	  "SAFE: pivot to front, mm (500)"),
     FIELD("turn_counts", motion.turn_counts, I, 1, OA_MOTION_TURN_COUNTS_MAX,
 	  "TURN per wheel, counts (656)"),
     FIELD("turn_right_extra_counts", motion.turn_right_extra_counts, I, -OA_MOTION_EXTRA_COUNTS_MAX,
