@@ -518,12 +518,9 @@ static void start_approach(struct oa_app *app, uint32_t now_us)
 {
 	const struct oa_avoid_cfg *av = &app->cfg->avoid;
 
-	/* the search keeps the body's clearance from both aisle edges (oa/approach.h) */
-	int32_t m = oa_approach_search_margin_um(&app->cfg->approach);
-
 	oa_approach_start(&app->approach, &app->cfg->approach, &app->cfg->odom,
-			  u_to_um(oa_avoid_side_limit_u(av, OA_SIDE_LEFT)) - m,
-			  m - u_to_um(oa_avoid_side_limit_u(av, OA_SIDE_RIGHT)), now_us);
+			  u_to_um(oa_avoid_side_limit_u(av, OA_SIDE_LEFT)),
+			  -u_to_um(oa_avoid_side_limit_u(av, OA_SIDE_RIGHT)), now_us);
 	app->approach_moving = false;
 	app->approach_settling = false;
 	enter(app, OA_APP_STATE_APPROACH, now_us);

@@ -201,12 +201,6 @@ static void app_safe_without_the_wire_searches_and_halts_with_the_drives(void)
 	wire.detected = false;
 	avoid_to_done(true);
 	OA_CHECK_EQ(oa_app_get_state(&app), OA_APP_STATE_APPROACH);
-	/* the search stays the body's reach at 45 degrees plus 50 mm (330.3 mm) inside the
-	 * aisle limits (4095 u = 799.8 mm): 469.5 mm */
-	OA_CHECK(oa_app_approach(&app)->left_limit_um >= 469375);
-	OA_CHECK(oa_app_approach(&app)->left_limit_um <= 469575);
-	OA_CHECK(oa_app_approach(&app)->right_limit_um <= -469375);
-	OA_CHECK(oa_app_approach(&app)->right_limit_um >= -469575);
 	moves = run_approach(60000);
 	/* six legs of at most three moves each, then the halt */
 	OA_CHECK(moves >= 6);

@@ -20,6 +20,9 @@ struct world {
 	bool wire_missing;	 /* the pick-up never sees the wire */
 	int moves;
 	int32_t min_y_um, max_y_um; /* extremes of the true y */
+	/* extremes of the true lateral reach of the 1.0 x 0.5 m body pivoting at its centre
+	 * (500 |sin h| + 250 cos h either side of the pivot), after each move */
+	int32_t min_reach_um, max_reach_um;
 };
 
 static void world_init(struct world *w, int32_t y_um, int32_t heading_bam)
@@ -35,6 +38,8 @@ static void world_init(struct world *w, int32_t y_um, int32_t heading_bam)
 	w->wire_missing = false;
 	w->moves = 0;
 	w->min_y_um = y_um;
+	w->min_reach_um = y_um;
+	w->max_reach_um = y_um;
 	w->max_y_um = y_um;
 }
 
@@ -74,6 +79,20 @@ static enum oa_approach_cmd run(struct world *w, struct oa_approach *ap, int max
 			}
 			if (w->truth.y_um > w->max_y_um) {
 				w->max_y_um = w->truth.y_um;
+			}
+			{
+				int32_t sn = oa_odom_sin_q15(w->truth.heading_bam);
+				int32_t r = (int32_t)((500000 * (int64_t)(sn < 0 ? -sn : sn) +
+						       250000 * (int64_t)oa_odom_cos_q15(
+								    w->truth.heading_bam)) /
+						      OA_ODOM_Q15_ONE);
+
+				if (w->truth.y_um + r > w->max_reach_um) {
+					w->max_reach_um = w->truth.y_um + r;
+				}
+				if (w->truth.y_um - r < w->min_reach_um) {
+					w->min_reach_um = w->truth.y_um - r;
+				}
 			}
 			w->moves++;
 			moved = true;
@@ -152,20 +171,37 @@ static void approach_without_the_wire_searches_within_the_aisle_and_fails(void)
 	oa_approach_cfg_default(&cfg);
 	world_init(&w, 0, 0);
 	w.wire_missing = true;
-	/* aisle: 400 mm left, 200 mm right: legs +150, -150, +300, -200 (clipped), +400
-	 * (clipped), -200 (clipped) */
-	oa_approach_start(&ap, &cfg, &w.fw, 400000, -200000, 0u);
+	/* aisle limits (the pivot's) 900 mm left, 600 mm right, so edges at 1150 and -850: at
+	 * 45 degrees a leg must start and end 430.3 mm inside them: legs +150, -150, +300,
+	 * -169.7 (clipped), +450, -169.7 */
+	oa_approach_start(&ap, &cfg, &w.fw, 900000, -600000, 0u);
 	OA_CHECK_EQ(run(&w, &ap, 600000), OA_APPROACH_CMD_FAILED);
 	OA_CHECK_EQ(ap.fail, OA_APPROACH_FAIL_WIRE_NOT_FOUND);
 	OA_CHECK_EQ(ap.legs, cfg.search_legs);
-	/* a turn, an advance (over 400 mm in pieces) and a turn back a leg; the true y within
-	 * the aisle (4 % for the world's geometry) */
+	/* a turn, an advance (over 400 mm in pieces) and a turn back a leg; the true y (4 % for
+	 * the world's geometry) and the body's reach keep the clearance from both edges */
 	OA_CHECK(w.moves <= 5 * (int)cfg.search_legs);
 	OA_CHECK(w.moves >= 6);
-	OA_CHECK(w.max_y_um <= 400000 + 16000);
-	OA_CHECK(w.max_y_um >= 400000 - 16000);
-	OA_CHECK(w.min_y_um >= -200000 - 8000);
+	OA_CHECK(w.max_y_um <= 450000 + 18000);
+	OA_CHECK(w.max_y_um >= 450000 - 18000);
+	OA_CHECK(w.min_y_um >= -169700 - 8000);
 	OA_CHECK(w.min_y_um <= -150000);
+	OA_CHECK(w.max_reach_um <= 1150000 - 150000 + 18000);
+	OA_CHECK(w.min_reach_um >= -850000 + 150000 - 8000);
+	/* a wall 0.4 m beside the body on the right (limit -400 mm): 45 degrees does not fit
+	 * (430.3 > 400), 30 does (366.0); its legs end 366 mm inside the limits */
+	world_init(&w, 0, 0);
+	w.wire_missing = true;
+	oa_approach_start(&ap, &cfg, &w.fw, 1500000, -400000, 0u);
+	OA_CHECK_EQ(run(&w, &ap, 600000), OA_APPROACH_CMD_FAILED);
+	OA_CHECK(w.min_reach_um >= -650000 + 150000 - 8000);
+	/* no leg fits at all (200 mm either side, 5 degrees needs 192.6 + the start): the
+	 * search ends without a move */
+	world_init(&w, 0, 0);
+	w.wire_missing = true;
+	oa_approach_start(&ap, &cfg, &w.fw, 150000, -150000, 0u);
+	OA_CHECK_EQ(run(&w, &ap, 600000), OA_APPROACH_CMD_FAILED);
+	OA_CHECK_EQ(w.moves, 0);
 	/* once failed it stays failed */
 	{
 		struct oa_approach_in in = {0u, false, {0, 0, 0}, {true, 0}};
@@ -243,20 +279,22 @@ static void search_margin_is_the_body_reach_plus_clearance(void)
 	int32_t m;
 
 	oa_approach_cfg_default(&c);
-	OA_CHECK_EQ(c.search_clearance_mm, 50);
+	OA_CHECK_EQ(c.search_clearance_mm, 150);
 	OA_CHECK_EQ(c.body_pivot_end_mm, 500);
 	OA_CHECK_EQ(c.body_width_mm, 500);
-	/* 500 sin 45 + 250 cos 45 - 250 + 50 = 330.33 mm */
-	m = oa_approach_search_margin_um(&c);
-	OA_CHECK(m >= 330230 && m <= 330430);
-	/* 60 degrees: 433.01 + 125.00 - 250 + 50 = 358.01 mm */
-	c.search_angle_deg = 60u;
-	m = oa_approach_search_margin_um(&c);
-	OA_CHECK(m >= 357910 && m <= 358110);
+	/* 500 sin 45 + 250 cos 45 - 250 + 150 = 430.33 mm */
+	m = oa_approach_search_margin_um(&c, 45u);
+	OA_CHECK(m >= 430230 && m <= 430430);
+	/* 60 degrees: 433.01 + 125.00 - 250 + 150 = 458.01 mm; 5 degrees: 43.58 + 249.05 - 250
+	 * + 150 = 192.63 mm */
+	m = oa_approach_search_margin_um(&c, 60u);
+	OA_CHECK(m >= 457910 && m <= 458110);
+	m = oa_approach_search_margin_um(&c, 5u);
+	OA_CHECK(m >= 192530 && m <= 192730);
 	/* a point body: the clearance alone */
 	c.body_pivot_end_mm = 0u;
 	c.body_width_mm = 0u;
-	OA_CHECK_EQ(oa_approach_search_margin_um(&c), 50000);
+	OA_CHECK_EQ(oa_approach_search_margin_um(&c, 45u), 150000);
 	c.search_clearance_mm = 2001u;
 	OA_CHECK_EQ(oa_approach_cfg_check(&c), -OA_EINVAL);
 	oa_approach_cfg_default(&c);

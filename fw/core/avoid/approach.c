@@ -39,7 +39,7 @@ void oa_approach_cfg_default(struct oa_approach_cfg *cfg)
 	cfg->search_step_mm = 150u;
 	cfg->search_legs = 6u;
 	cfg->search_angle_deg = 45u;
-	cfg->search_clearance_mm = 50u;
+	cfg->search_clearance_mm = 150u;
 	cfg->body_pivot_end_mm = 500u;
 	cfg->body_width_mm = 500u;
 	cfg->heading_tol_bam = 18u;
@@ -70,9 +70,9 @@ int oa_approach_cfg_check(const struct oa_approach_cfg *cfg)
 	return 0;
 }
 
-int32_t oa_approach_search_margin_um(const struct oa_approach_cfg *cfg)
+int32_t oa_approach_search_margin_um(const struct oa_approach_cfg *cfg, uint32_t angle_deg)
 {
-	int32_t a = deg_to_bam(cfg->search_angle_deg);
+	int32_t a = deg_to_bam(angle_deg);
 	int32_t hw = (int32_t)cfg->body_width_mm * 500;
 	int32_t reach = (int32_t)(((int64_t)cfg->body_pivot_end_mm * 1000 * oa_odom_sin_q15(a) +
 				   (int64_t)hw * oa_odom_cos_q15(a)) /
@@ -252,7 +252,25 @@ static void decide(struct oa_approach *ap, const struct oa_approach_in *in,
 	} else {
 		int32_t k;
 		int32_t target;
+		int32_t m;
+		uint32_t angle;
 
+		/* the steepest leg (search_angle_deg, then 5 degrees less each time) at which the
+		 * body, turned on the spot where it is, keeps the clearance inside both limits;
+		 * none: the search ends */
+		angle = cfg->search_angle_deg;
+		for (;;) {
+			m = oa_approach_search_margin_um(cfg, angle);
+			if (in->pose.y_um + m <= ap->left_limit_um &&
+			    in->pose.y_um - m >= ap->right_limit_um) {
+				break;
+			}
+			if (angle <= 5u) {
+				ap->legs = cfg->search_legs;
+				break;
+			}
+			angle -= 5u;
+		}
 		if (ap->legs >= cfg->search_legs) {
 			ap->state = (uint8_t)ST_FAILED;
 			ap->fail = OA_APPROACH_FAIL_WIRE_NOT_FOUND;
@@ -261,19 +279,20 @@ static void decide(struct oa_approach *ap, const struct oa_approach_in *in,
 			return;
 		}
 		ap->legs++;
-		/* +s, -s, +2s, -2s, ... about where dead reckoning puts the wire (y = 0) */
+		/* +s, -s, +2s, -2s, ... about where dead reckoning puts the wire (y = 0), the
+		 * leg's end as far inside the limits as its start */
 		k = (int32_t)ap->legs;
 		target = ((k + 1) / 2) * (int32_t)cfg->search_step_mm * 1000;
 		if ((k & 1) == 0) {
 			target = -target;
 		}
-		if (target > ap->left_limit_um) {
-			target = ap->left_limit_um;
+		if (target > ap->left_limit_um - m) {
+			target = ap->left_limit_um - m;
 		}
-		if (target < ap->right_limit_um) {
-			target = ap->right_limit_um;
+		if (target < ap->right_limit_um + m) {
+			target = ap->right_limit_um + m;
 		}
-		plan_shift(ap, target - in->pose.y_um, cfg->search_angle_deg);
+		plan_shift(ap, target - in->pose.y_um, angle);
 	}
 	issue_next(ap, in, out);
 }

@@ -96,8 +96,8 @@ struct oa_approach_cfg {
 	uint16_t search_step_mm;  /**< lateral step of the search, mm, 10..2000 */
 	uint8_t search_legs;	  /**< search legs before FAILED, 0..20 */
 	uint8_t search_angle_deg; /**< heading of a search leg's advance, degrees, 1..60 */
-	/** the search's clearance from the aisle edges, mm, 0..2000 (50; see
-	 * oa_approach_search_margin_um()) */
+	/** the search's clearance from the aisle edges, mm, 0..2000 (150: the search runs
+	 * only when dead reckoning is over 100 mm off; see oa_approach_search_margin_um()) */
 	uint16_t search_clearance_mm;
 	/** the pivot (the wheels' axle) to the farther end of the body, mm, 0..2000 (500) */
 	uint16_t body_pivot_end_mm;
@@ -198,21 +198,27 @@ void oa_approach_cfg_default(struct oa_approach_cfg *cfg);
 int oa_approach_cfg_check(const struct oa_approach_cfg *cfg);
 
 /**
- * @brief How far inside the aisle limits the search keeps its targets: the body's lateral
- *        reach at the search angle beyond its half width, plus
+ * @brief How far inside the aisle limits a search leg at @p angle_deg must start and end:
+ *        the body's lateral reach at that angle beyond its half width, plus
  *        oa_approach_cfg::search_clearance_mm.
  *
  * The aisle limits are the pivot's (edge - half width); a body with oa_approach_cfg::
  * body_pivot_end_mm (L) from the pivot to its farther end and oa_approach_cfg::body_width_mm
  * (W), turned to the search angle a, reaches L sin a + W / 2 cos a to the side, and the turn on
  * the spot at a leg's start swings the other end as far to the other side.
- * So a search whose targets stay this much inside both limits keeps the clearance from both
- * aisle edges (1.0 x 0.5 m body pivoting at its centre, 45 degrees, 50 mm: 330 mm).
+ * A leg that starts and ends this much inside both limits keeps the clearance from both
+ * aisle edges (1.0 x 0.5 m body pivoting at its centre, 45 degrees, 150 mm: 430 mm). Each
+ * leg takes the steepest of search_angle_deg, 5 degrees less, ... that fits where the
+ * vehicle is, and its end is clipped by that angle's margin; when not even 5 degrees fits, the
+ * search ends (::OA_APPROACH_FAIL_WIRE_NOT_FOUND) rather than swing the body into an edge.
+ * The clearance is against dead reckoning's error: the search runs only when the wire is out
+ * of the pick-up's range, i.e. when dead reckoning is more than that range (100 mm) off.
  *
- * @param[in] cfg configuration (search angle, clearance, body).
+ * @param[in] cfg configuration (clearance, body).
+ * @param[in] angle_deg the leg's angle, degrees, 0..90.
  * @return the margin, um (>= the clearance).
  */
-int32_t oa_approach_search_margin_um(const struct oa_approach_cfg *cfg);
+int32_t oa_approach_search_margin_um(const struct oa_approach_cfg *cfg, uint32_t angle_deg);
 
 /**
  * @brief Start the approach (the avoidance machine has just returned DONE).
