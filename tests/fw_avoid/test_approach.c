@@ -171,32 +171,35 @@ static void approach_without_the_wire_searches_within_the_aisle_and_fails(void)
 	oa_approach_cfg_default(&cfg);
 	world_init(&w, 0, 0);
 	w.wire_missing = true;
-	/* aisle limits (the pivot's) 900 mm left, 600 mm right, so edges at 1150 and -850: at
-	 * 45 degrees a leg must start and end 430.3 mm inside them: legs +150, -150, +300,
-	 * -169.7 (clipped), +450, -169.7 */
+	/* aisle limits (the pivot's) 900 mm left, 600 mm right, so edges at 1150 and -850: a
+	 * leg must start and end m(a) inside them (45 degrees 430.3 mm, 15 degrees 270.9, the
+	 * least): legs +150, -150, +300 at 45 degrees, -300 and +450 at 15, -329.1 (the target
+	 * clipped) at 15 */
 	oa_approach_start(&ap, &cfg, &w.fw, 900000, -600000, 0u);
 	OA_CHECK_EQ(run(&w, &ap, 600000), OA_APPROACH_CMD_FAILED);
 	OA_CHECK_EQ(ap.fail, OA_APPROACH_FAIL_WIRE_NOT_FOUND);
 	OA_CHECK_EQ(ap.legs, cfg.search_legs);
-	/* a turn, an advance (over 400 mm in pieces) and a turn back a leg; the true y (4 % for
+	/* a turn, an advance (over 400 mm in pieces: up to 8 at 15 degrees) and a turn back a
+	 * leg; the true y (4 % for
 	 * the world's geometry) and the body's reach keep the clearance from both edges */
-	OA_CHECK(w.moves <= 5 * (int)cfg.search_legs);
+	OA_CHECK(w.moves <= 10 * (int)cfg.search_legs);
 	OA_CHECK(w.moves >= 6);
 	OA_CHECK(w.max_y_um <= 450000 + 18000);
 	OA_CHECK(w.max_y_um >= 450000 - 18000);
-	OA_CHECK(w.min_y_um >= -169700 - 8000);
-	OA_CHECK(w.min_y_um <= -150000);
-	OA_CHECK(w.max_reach_um <= 1150000 - 150000 + 18000);
-	OA_CHECK(w.min_reach_um >= -850000 + 150000 - 8000);
-	/* a wall 0.4 m beside the body on the right (limit -400 mm): 45 degrees does not fit
-	 * (430.3 > 400), 30 does (366.0); its legs end 366 mm inside the limits */
+	OA_CHECK(w.min_y_um >= -329100 - 20000);
+	OA_CHECK(w.min_y_um <= -300000);
+	OA_CHECK(w.max_reach_um <= 1150000 - 150000 + 20000);
+	OA_CHECK(w.min_reach_um >= -850000 + 150000 - 20000);
+	/* a wall 0.4 m beside the body on the right (limit -400 mm): the first leg at 30
+	 * degrees (45 needs 430.3 > 400), the next from +150 to -129.1 (clipped) at 15 */
 	world_init(&w, 0, 0);
 	w.wire_missing = true;
 	oa_approach_start(&ap, &cfg, &w.fw, 1500000, -400000, 0u);
 	OA_CHECK_EQ(run(&w, &ap, 600000), OA_APPROACH_CMD_FAILED);
-	OA_CHECK(w.min_reach_um >= -650000 + 150000 - 8000);
-	/* no leg fits at all (200 mm either side, 5 degrees needs 192.6 + the start): the
-	 * search ends without a move */
+	OA_CHECK(w.min_reach_um >= -650000 + 150000 - 20000);
+	OA_CHECK(w.min_y_um <= -100000);
+	/* no leg fits at all (150 mm either side, 15 degrees needs 270.9): the search ends
+	 * without a move */
 	world_init(&w, 0, 0);
 	w.wire_missing = true;
 	oa_approach_start(&ap, &cfg, &w.fw, 150000, -150000, 0u);

@@ -199,6 +199,12 @@ static void issue_next(struct oa_approach *ap, const struct oa_approach_in *in,
 	settle(ap, in->now_us);
 }
 
+/* Whether y keeps the margin m inside both limits. */
+static bool inside(const struct oa_approach *ap, int32_t y_um, int32_t m_um)
+{
+	return y_um + m_um <= ap->left_limit_um && y_um - m_um >= ap->right_limit_um;
+}
+
 /* The round's samples are in: finish, correct, search or fail. */
 static void decide(struct oa_approach *ap, const struct oa_approach_in *in,
 		   struct oa_approach_out *out)
@@ -250,28 +256,28 @@ static void decide(struct oa_approach *ap, const struct oa_approach_in *in,
 			plan_shift(ap, -y, cfg->angle_deg);
 		}
 	} else {
-		int32_t k;
-		int32_t target;
+		/* the next of +s, -s, +2s, -2s, ... about where dead reckoning puts the wire */
+		int32_t k = (int32_t)ap->legs + 1;
+		int32_t target = ((k + 1) / 2) * (int32_t)cfg->search_step_mm * 1000;
 		int32_t m;
-		uint32_t angle;
+		uint32_t angle = cfg->search_angle_deg;
 
-		/* the steepest leg (search_angle_deg, then 5 degrees less each time) at which the
-		 * body, turned on the spot where it is, keeps the clearance inside both limits;
-		 * none: the search ends */
-		angle = cfg->search_angle_deg;
+		if ((k & 1) == 0) {
+			target = -target;
+		}
+		/* the steepest leg (search_angle_deg, 5 degrees less each time) at which the body
+		 * keeps the clearance inside both edges where it turns now and at the target;
+		 * at the least angle the target is clipped to fit */
 		for (;;) {
 			m = oa_approach_search_margin_um(cfg, angle);
-			if (in->pose.y_um + m <= ap->left_limit_um &&
-			    in->pose.y_um - m >= ap->right_limit_um) {
-				break;
-			}
-			if (angle <= 5u) {
-				ap->legs = cfg->search_legs;
+			if ((inside(ap, in->pose.y_um, m) && inside(ap, target, m)) ||
+			    angle <= OA_APPROACH_SEARCH_MIN_DEG) {
 				break;
 			}
 			angle -= 5u;
 		}
-		if (ap->legs >= cfg->search_legs) {
+		if (ap->legs >= cfg->search_legs || !inside(ap, in->pose.y_um, m)) {
+			/* the legs are used up, or no leg fits where the vehicle is */
 			ap->state = (uint8_t)ST_FAILED;
 			ap->fail = OA_APPROACH_FAIL_WIRE_NOT_FOUND;
 			out->cmd = OA_APPROACH_CMD_FAILED;
@@ -279,13 +285,6 @@ static void decide(struct oa_approach *ap, const struct oa_approach_in *in,
 			return;
 		}
 		ap->legs++;
-		/* +s, -s, +2s, -2s, ... about where dead reckoning puts the wire (y = 0), the
-		 * leg's end as far inside the limits as its start */
-		k = (int32_t)ap->legs;
-		target = ((k + 1) / 2) * (int32_t)cfg->search_step_mm * 1000;
-		if ((k & 1) == 0) {
-			target = -target;
-		}
 		if (target > ap->left_limit_um - m) {
 			target = ap->left_limit_um - m;
 		}

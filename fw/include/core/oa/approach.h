@@ -73,6 +73,9 @@ extern "C" {
 #define OA_APPROACH_SETTLE_US_MAX 2000000u
 /** @brief Largest oa_approach_cfg::sample_us. */
 #define OA_APPROACH_SAMPLE_US_MAX 1000000u
+/** @brief The least angle of a search leg, degrees (a leg of 300 mm across is 1.16 m long;
+ *         the approach does not scan, so a leg stays short). */
+#define OA_APPROACH_SEARCH_MIN_DEG 15u
 /** @brief Largest oa_approach_cfg::search_clearance_mm, body_pivot_end_mm, body_width_mm. */
 #define OA_APPROACH_BODY_MM_MAX 2000u
 /** @brief Largest oa_approach_cfg::calib_mm. */
@@ -208,9 +211,11 @@ int oa_approach_cfg_check(const struct oa_approach_cfg *cfg);
  * the spot at a leg's start swings the other end as far to the other side.
  * A leg that starts and ends this much inside both limits keeps the clearance from both
  * aisle edges (1.0 x 0.5 m body pivoting at its centre, 45 degrees, 150 mm: 430 mm). Each
- * leg takes the steepest of search_angle_deg, 5 degrees less, ... that fits where the
- * vehicle is, and its end is clipped by that angle's margin; when not even 5 degrees fits, the
- * search ends (::OA_APPROACH_FAIL_WIRE_NOT_FOUND) rather than swing the body into an edge.
+ * leg takes the steepest of search_angle_deg, 5 degrees less, ... down to
+ * ::OA_APPROACH_SEARCH_MIN_DEG at which both where the vehicle is and the leg's target fit;
+ * at that least angle (15 degrees: 270.9 mm) the target is clipped to fit;
+ * when not even the start fits, the search ends (::OA_APPROACH_FAIL_WIRE_NOT_FOUND) rather
+ * than swing the body into an edge.
  * The clearance is against dead reckoning's error: the search runs only when the wire is out
  * of the pick-up's range, i.e. when dead reckoning is more than that range (100 mm) off.
  *
