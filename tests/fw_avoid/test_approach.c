@@ -180,8 +180,8 @@ static void approach_without_the_wire_searches_within_the_aisle_and_fails(void)
 	OA_CHECK_EQ(ap.fail, OA_APPROACH_FAIL_WIRE_NOT_FOUND);
 	OA_CHECK_EQ(ap.legs, cfg.search_legs);
 	/* a turn, an advance (over 400 mm in pieces: up to 8 at 15 degrees) and a turn back a
-	 * leg; the true y (4 % for
-	 * the world's geometry) and the body's reach keep the clearance from both edges */
+	 * leg; the true y (4 % for the world's geometry) and the body's reach keep the
+	 * clearance from both edges */
 	OA_CHECK(w.moves <= 10 * (int)cfg.search_legs);
 	OA_CHECK(w.moves >= 6);
 	OA_CHECK(w.max_y_um <= 450000 + 18000);
