@@ -155,7 +155,7 @@ static const struct oa_app_cfg_field fields[] = {
     FIELD("search_angle_deg", approach.search_angle_deg, U, 1, OA_APPROACH_ANGLE_DEG_MAX,
 	  "search leg heading, degrees (45)"),
     FIELD("search_clearance_mm", approach.search_clearance_mm, U, 0, OA_APPROACH_BODY_MM_MAX,
-	  "search keeps this from aisle edges, mm (50)"),
+	  "search keeps this from aisle edges, mm (150)"),
     FIELD("body_pivot_end_mm", approach.body_pivot_end_mm, U, 0, OA_APPROACH_BODY_MM_MAX,
 	  "pivot to the farther body end, mm (500)"),
     FIELD("body_width_mm", approach.body_width_mm, U, 0, OA_APPROACH_BODY_MM_MAX,
