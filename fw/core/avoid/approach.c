@@ -39,6 +39,9 @@ void oa_approach_cfg_default(struct oa_approach_cfg *cfg)
 	cfg->search_step_mm = 150u;
 	cfg->search_legs = 6u;
 	cfg->search_angle_deg = 45u;
+	cfg->search_clearance_mm = 150u;
+	cfg->body_pivot_end_mm = 500u;
+	cfg->body_width_mm = 500u;
 	cfg->heading_tol_bam = 18u;
 	cfg->settle_us = 100000u;
 	cfg->sample_us = 20000u;
@@ -55,6 +58,9 @@ int oa_approach_cfg_check(const struct oa_approach_cfg *cfg)
 	    cfg->search_step_mm > OA_APPROACH_SEARCH_STEP_MM_MAX ||
 	    cfg->search_legs > OA_APPROACH_SEARCH_LEGS_MAX || cfg->search_angle_deg < 1u ||
 	    cfg->search_angle_deg > OA_APPROACH_ANGLE_DEG_MAX ||
+	    cfg->search_clearance_mm > OA_APPROACH_BODY_MM_MAX ||
+	    cfg->body_pivot_end_mm > OA_APPROACH_BODY_MM_MAX ||
+	    cfg->body_width_mm > OA_APPROACH_BODY_MM_MAX ||
 	    cfg->heading_tol_bam > OA_APPROACH_HEADING_TOL_MAX ||
 	    cfg->settle_us > OA_APPROACH_SETTLE_US_MAX ||
 	    cfg->sample_us > OA_APPROACH_SAMPLE_US_MAX ||
@@ -62,6 +68,17 @@ int oa_approach_cfg_check(const struct oa_approach_cfg *cfg)
 		return -OA_EINVAL;
 	}
 	return 0;
+}
+
+int32_t oa_approach_search_margin_um(const struct oa_approach_cfg *cfg, uint32_t angle_deg)
+{
+	int32_t a = deg_to_bam(angle_deg);
+	int32_t hw = (int32_t)cfg->body_width_mm * 500;
+	int32_t reach = (int32_t)(((int64_t)cfg->body_pivot_end_mm * 1000 * oa_odom_sin_q15(a) +
+				   (int64_t)hw * oa_odom_cos_q15(a)) /
+				  OA_ODOM_Q15_ONE);
+
+	return (reach > hw ? reach - hw : 0) + (int32_t)cfg->search_clearance_mm * 1000;
 }
 
 void oa_approach_start(struct oa_approach *ap, const struct oa_approach_cfg *cfg,
@@ -182,6 +199,12 @@ static void issue_next(struct oa_approach *ap, const struct oa_approach_in *in,
 	settle(ap, in->now_us);
 }
 
+/* Whether y keeps the margin m inside both limits. */
+static bool inside(const struct oa_approach *ap, int32_t y_um, int32_t m_um)
+{
+	return y_um + m_um <= ap->left_limit_um && y_um - m_um >= ap->right_limit_um;
+}
+
 /* The round's samples are in: finish, correct, search or fail. */
 static void decide(struct oa_approach *ap, const struct oa_approach_in *in,
 		   struct oa_approach_out *out)
@@ -233,10 +256,28 @@ static void decide(struct oa_approach *ap, const struct oa_approach_in *in,
 			plan_shift(ap, -y, cfg->angle_deg);
 		}
 	} else {
-		int32_t k;
-		int32_t target;
+		/* the next of +s, -s, +2s, -2s, ... about where dead reckoning puts the wire */
+		int32_t k = (int32_t)ap->legs + 1;
+		int32_t target = ((k + 1) / 2) * (int32_t)cfg->search_step_mm * 1000;
+		int32_t m;
+		uint32_t angle = cfg->search_angle_deg;
 
-		if (ap->legs >= cfg->search_legs) {
+		if ((k & 1) == 0) {
+			target = -target;
+		}
+		/* the steepest leg (search_angle_deg, 5 degrees less each time) at which the body
+		 * keeps the clearance inside both edges where it turns now and at the target;
+		 * at the least angle the target is clipped to fit */
+		for (;;) {
+			m = oa_approach_search_margin_um(cfg, angle);
+			if ((inside(ap, in->pose.y_um, m) && inside(ap, target, m)) ||
+			    angle <= OA_APPROACH_SEARCH_MIN_DEG) {
+				break;
+			}
+			angle -= 5u;
+		}
+		if (ap->legs >= cfg->search_legs || !inside(ap, in->pose.y_um, m)) {
+			/* the legs are used up, or no leg fits where the vehicle is */
 			ap->state = (uint8_t)ST_FAILED;
 			ap->fail = OA_APPROACH_FAIL_WIRE_NOT_FOUND;
 			out->cmd = OA_APPROACH_CMD_FAILED;
@@ -244,19 +285,13 @@ static void decide(struct oa_approach *ap, const struct oa_approach_in *in,
 			return;
 		}
 		ap->legs++;
-		/* +s, -s, +2s, -2s, ... about where dead reckoning puts the wire (y = 0) */
-		k = (int32_t)ap->legs;
-		target = ((k + 1) / 2) * (int32_t)cfg->search_step_mm * 1000;
-		if ((k & 1) == 0) {
-			target = -target;
+		if (target > ap->left_limit_um - m) {
+			target = ap->left_limit_um - m;
 		}
-		if (target > ap->left_limit_um) {
-			target = ap->left_limit_um;
+		if (target < ap->right_limit_um + m) {
+			target = ap->right_limit_um + m;
 		}
-		if (target < ap->right_limit_um) {
-			target = ap->right_limit_um;
-		}
-		plan_shift(ap, target - in->pose.y_um, cfg->search_angle_deg);
+		plan_shift(ap, target - in->pose.y_um, angle);
 	}
 	issue_next(ap, in, out);
 }

@@ -73,6 +73,11 @@ extern "C" {
 #define OA_APPROACH_SETTLE_US_MAX 2000000u
 /** @brief Largest oa_approach_cfg::sample_us. */
 #define OA_APPROACH_SAMPLE_US_MAX 1000000u
+/** @brief The least angle of a search leg, degrees (a leg of 300 mm across is 1.16 m long;
+ *         the approach does not scan, so a leg stays short). */
+#define OA_APPROACH_SEARCH_MIN_DEG 15u
+/** @brief Largest oa_approach_cfg::search_clearance_mm, body_pivot_end_mm, body_width_mm. */
+#define OA_APPROACH_BODY_MM_MAX 2000u
 /** @brief Largest oa_approach_cfg::calib_mm. */
 #define OA_APPROACH_CALIB_MM_MAX 2000u
 /** @brief The heading calibration is made only with |mean offset| within this, mm (so that
@@ -94,6 +99,13 @@ struct oa_approach_cfg {
 	uint16_t search_step_mm;  /**< lateral step of the search, mm, 10..2000 */
 	uint8_t search_legs;	  /**< search legs before FAILED, 0..20 */
 	uint8_t search_angle_deg; /**< heading of a search leg's advance, degrees, 1..60 */
+	/** the search's clearance from the aisle edges, mm, 0..2000 (150: the search runs
+	 * only when dead reckoning is over 100 mm off; see oa_approach_search_margin_um()) */
+	uint16_t search_clearance_mm;
+	/** the pivot (the wheels' axle) to the farther end of the body, mm, 0..2000 (500) */
+	uint16_t body_pivot_end_mm;
+	/** the body's width, mm, 0..2000 (500) */
+	uint16_t body_width_mm;
 	uint16_t heading_tol_bam; /**< finished within this |heading|, 1/65536 turn, 0..910 */
 	uint32_t settle_us;	  /**< wait after a move before sampling, us, 0..2000000 */
 	uint32_t sample_us;	  /**< least interval between two samples, us, 0..1000000
@@ -187,6 +199,31 @@ void oa_approach_cfg_default(struct oa_approach_cfg *cfg);
  * @retval -OA_EINVAL NULL or a field out of range.
  */
 int oa_approach_cfg_check(const struct oa_approach_cfg *cfg);
+
+/**
+ * @brief How far inside the aisle limits a search leg at @p angle_deg must start and end:
+ *        the body's lateral reach at that angle beyond its half width, plus
+ *        oa_approach_cfg::search_clearance_mm.
+ *
+ * The aisle limits are the pivot's (edge - half width); a body with oa_approach_cfg::
+ * body_pivot_end_mm (L) from the pivot to its farther end and oa_approach_cfg::body_width_mm
+ * (W), turned to the search angle a, reaches L sin a + W / 2 cos a to the side, and the turn on
+ * the spot at a leg's start swings the other end as far to the other side.
+ * A leg that starts and ends this much inside both limits keeps the clearance from both
+ * aisle edges (1.0 x 0.5 m body pivoting at its centre, 45 degrees, 150 mm: 430 mm). Each
+ * leg takes the steepest of search_angle_deg, 5 degrees less, ... down to
+ * ::OA_APPROACH_SEARCH_MIN_DEG at which both where the vehicle is and the leg's target fit;
+ * at that least angle (15 degrees: 270.9 mm) the target is clipped to fit;
+ * when not even the start fits, the search ends (::OA_APPROACH_FAIL_WIRE_NOT_FOUND) rather
+ * than swing the body into an edge.
+ * The clearance is against dead reckoning's error: the search runs only when the wire is out
+ * of the pick-up's range, i.e. when dead reckoning is more than that range (100 mm) off.
+ *
+ * @param[in] cfg configuration (clearance, body).
+ * @param[in] angle_deg the leg's angle, degrees, 0..90.
+ * @return the margin, um (>= the clearance).
+ */
+int32_t oa_approach_search_margin_um(const struct oa_approach_cfg *cfg, uint32_t angle_deg);
 
 /**
  * @brief Start the approach (the avoidance machine has just returned DONE).
