@@ -18,14 +18,13 @@ import argparse
 import json
 import os
 import re
-import subprocess
 import sys
+
+import harness_util
 
 
 def run(*args):
-    p = subprocess.run(list(args), capture_output=True, text=True, timeout=300)
-    print(f"$ {' '.join(args)}\n{p.stdout[-700:]}{p.stderr[-700:]}exit {p.returncode}")
-    return p
+    return harness_util.run(*args, timeout=300, tail=700)
 
 
 def main():

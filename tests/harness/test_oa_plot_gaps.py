@@ -21,16 +21,15 @@ import importlib.util
 import os
 import re
 import struct
-import subprocess
 import sys
+
+import harness_util
 
 HEAD = struct.Struct(">IqqII")
 
 
 def run(*args):
-    p = subprocess.run(list(args), capture_output=True, text=True, timeout=600)
-    print(f"$ {' '.join(args)}\n{p.stdout[-600:]}{p.stderr[-1500:]}exit {p.returncode}")
-    return p
+    return harness_util.run(*args, timeout=600, tail=1500)
 
 
 def records(path):

@@ -21,16 +21,15 @@ import json
 import math
 import os
 import struct
-import subprocess
 import sys
+
+import harness_util
 
 W, H = 1162, 952
 
 
 def run(args):
-    p = subprocess.run(args, capture_output=True, text=True, timeout=600)
-    print(f"$ {' '.join(args)}\n{p.stdout[-800:]}{p.stderr[-1500:]}exit {p.returncode}")
-    return p
+    return harness_util.run(*args, timeout=600, tail=1500)
 
 
 def summary(path):

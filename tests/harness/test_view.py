@@ -26,13 +26,13 @@ import subprocess
 import sys
 import time
 
+import harness_util
+
 W, H = 1162, 952
 
 
 def run(args, **kw):
-    p = subprocess.run(args, capture_output=True, text=True, timeout=300, **kw)
-    print(f"$ {' '.join(args)}\n{p.stdout[-800:]}{p.stderr[-1500:]}exit {p.returncode}")
-    return p
+    return harness_util.run(*args, timeout=300, tail=1500, **kw)
 
 
 def summary(path):
