@@ -18,6 +18,7 @@ void oa_detect_cfg_default(struct oa_detect_cfg *cfg)
 	cfg->saturated_grey = 248u;
 	cfg->noise_turning = 100u;
 	cfg->noise_swing_grey = 16u;
+	cfg->noise_swing_min_grey = 4u;
 	cfg->stall_us = 100000u;
 	cfg->jump_counts_per_ms = 64u;
 	cfg->hctl_verify = true;
@@ -74,7 +75,7 @@ static enum oa_detect_frame look(struct oa_detect *d, const struct oa_detect_cfg
 		return OA_DETECT_FRAME_SATURATED;
 	}
 	if (cfg->noise_turning > 0u && d->turning_count >= cfg->noise_turning &&
-	    d->swing_grey < cfg->noise_swing_grey) {
+	    d->swing_grey < cfg->noise_swing_grey && d->swing_grey >= cfg->noise_swing_min_grey) {
 		return OA_DETECT_FRAME_NOISE;
 	}
 	return OA_DETECT_FRAME_OK;

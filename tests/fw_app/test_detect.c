@@ -331,6 +331,35 @@ static void detect_real_pictures_are_plausible(void)
 	OA_CHECK_EQ(oa_app_get_counts(&app)->faults, 0);
 }
 
+/* A faint code at the far edge of the band under sensor noise (generated run blocked_0003: a
+ * wall across the aisle as it enters the light, 80 .. 86 grey): the filtered line wiggles by
+ * a grey level or two, so most columns are turning points, but its mean swing is about 1
+ * grey, not the 7 of a noise frame. It latched FAULT_IMPLAUSIBLE (noise) before
+ * noise_swing_min_grey. */
+static void detect_faint_code_is_plausible(void)
+{
+	unsigned k, c;
+	uint32_t rng = 11u;
+
+	boot();
+	/* the codes take the drives and the poll turns; the fake chips stand still during a move
+	 * (the stall detector has its own tests) */
+	cfg.detect.stall_us = 0u;
+	step_us(1000u);
+	for (k = 0; k < 8u; k++) {
+		for (c = 0; c < 256u; c++) {
+			rng = rng * 1103515245u + 12345u;
+			pic.line[c] =
+			    (uint8_t)(80u + ((c / 2u) % 2u != 0u ? 4u : 0u) + ((rng >> 16) & 1u));
+		}
+		frame();
+		OA_CHECK(oa_app_detect(&app)->turning_count >= cfg.detect.noise_turning);
+		OA_CHECK(oa_app_detect(&app)->swing_grey < cfg.detect.noise_swing_min_grey);
+	}
+	OA_CHECK(oa_app_last_event(&app, NULL) != OA_APP_EVENT_FAULT_IMPLAUSIBLE);
+	OA_CHECK_EQ(oa_app_get_counts(&app)->faults, 0);
+}
+
 /* --- encoders --------------------------------------------------------------------------- */
 
 /* From the scan loop into the first move: a code from the left, the poll, a TURN. */
@@ -511,10 +540,10 @@ static void detect_stop_read_back(void)
 static void detect_settings_by_name(void)
 {
 	static const char *const names[] = {
-	    "frozen_frames",	  "frozen_moves",  "implausible_frames", "dark_grey",
-	    "saturated_grey",	  "noise_turning", "noise_swing_grey",	 "stall_us",
-	    "jump_counts_per_ms", "hctl_verify",   "stop_vel_counts",	 "stop_verify_us",
-	    "step_watchdog_us",
+	    "frozen_frames",  "frozen_moves",	    "implausible_frames", "dark_grey",
+	    "saturated_grey", "noise_turning",	    "noise_swing_grey",	  "noise_swing_min_grey",
+	    "stall_us",	      "jump_counts_per_ms", "hctl_verify",	  "stop_vel_counts",
+	    "stop_verify_us", "step_watchdog_us",
 	};
 	struct oa_app_cfg c;
 	size_t i;
@@ -552,6 +581,7 @@ int main(void)
 	    CASE(detect_saturated_frames),
 	    CASE(detect_noise_frames),
 	    CASE(detect_real_pictures_are_plausible),
+	    CASE(detect_faint_code_is_plausible),
 	    CASE(detect_healthy_move_is_no_fault),
 	    CASE(detect_stalled_wheel),
 	    CASE(detect_encoder_jump),

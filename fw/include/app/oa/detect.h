@@ -48,8 +48,11 @@ struct oa_detect_cfg {
 	uint8_t saturated_grey;	    /**< saturated: the darkest letterbox column is at least this */
 	uint8_t noise_turning;	    /**< noise: at least this many turning points ... */
 	uint8_t noise_swing_grey;   /**< ... with a mean |filtered[c] - filtered[c-2]| below this */
-	uint32_t stall_us;	    /**< a wheel's actual position unchanged this long while its
-				       move runs is a stall; 0 off */
+	/** ... and at least this: a real scene's many small turning points (sensor noise on a
+	 *  faint code, swing about 1 grey) are not noise; uniform noise frames swing about 7 */
+	uint8_t noise_swing_min_grey;
+	uint32_t stall_us;	     /**< a wheel's actual position unchanged this long while its
+					move runs is a stall; 0 off */
 	uint16_t jump_counts_per_ms; /**< a wheel's position changing by more than this per
 					elapsed ms (at least one ms) between two reads is a jump;
 					0 off */
