@@ -207,7 +207,7 @@ ojson draw_family(const std::string &family, drawer &d, const vehicle_params &vp
 		// down to the thesis minimum of 50 x 20 mm (across x along the path)
 		const double x = d.u(2.0, 3.5), y = d.u(-0.2, 0.2), h = d.u(0.3, 1.2);
 		if (d.u(0.0, 1.0) < 0.3) {
-			obstacles.push_back(cylinder(x, y, d.u(0.01, 0.025), h, d.material()));
+			obstacles.push_back(cylinder(x, y, d.u(0.025, 0.04), h, d.material()));
 		} else {
 			obstacles.push_back(box(x, y, d.u(0.02, 0.04), d.u(0.05, 0.1), h,
 						d.u(-10.0, 10.0), d.material()));

@@ -46,6 +46,15 @@ def near(img, rgb, tol=12):
     return (np.abs(img.astype(int) - np.array(rgb)).max(axis=2) <= tol)
 
 
+def painted(path, geom):
+    """Whether the window region shows the view's near-white aisle (not yet painted: black)."""
+    import numpy as np
+    from PIL import Image
+    x, y, w, h = geom
+    img = np.asarray(Image.open(path).convert("RGB"))[y:y + h, x:x + w]
+    return near(img[:440], (252, 252, 252), 2).mean() >= 0.25
+
+
 def check_shot(path, geom, live, bad):
     import numpy as np
     from PIL import Image
@@ -105,7 +114,16 @@ def inner(a):
     geo = dict(line.split("=", 1) for line in g.split())
     geom = (int(geo["X"]), int(geo["Y"]), int(geo["WIDTH"]), int(geo["HEIGHT"]))
     print("window", wid, geom)
-    subprocess.run(["import", "-window", "root", o("view_live.png")], check=True)
+    # the live screenshot once the window has painted its first picture (on a loaded
+    # machine the first paint can come seconds after the window is mapped: a shot taken at a
+    # fixed time was all black), while the run is still going
+    t1 = time.time()
+    while True:
+        subprocess.run(["import", "-window", "root", o("view_live.png")], check=True)
+        if painted(o("view_live.png"), geom) or time.time() - t1 > 30 or p.poll() is not None:
+            break
+        time.sleep(0.3)
+    print(f"live screenshot {time.time() - t1:.1f} s after the first try")
     # the run is 3 s of simulated time at real time; then the window holds for 6 s
     time.sleep(4.0)
     subprocess.run(["import", "-window", "root", o("view_final.png")], check=True)

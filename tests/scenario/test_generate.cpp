@@ -131,6 +131,28 @@ TEST(Generate, DeterministicValidAndFollowingTheRule)
 	EXPECT_EQ(generate_family(few)[1].second.dump(), generate_family(many)[1].second.dump());
 }
 
+// The thesis' thinnest detectable object is about 50 mm across (5.2): `thin` draws down to it,
+// not below (before, poles of 20 .. 50 mm were drawn, and 7 of the 9 under 45 mm in a 30-run
+// campaign were never seen and hit).
+TEST(Generate, ThinObjectsAreAtLeastTheDesignMinimumAcross)
+{
+	generate_options o;
+	o.family = "thin";
+	o.n = 300;
+	int poles = 0;
+	for (const auto &f : generate_family(o)) {
+		for (const auto &ob : f.second["obstacles"]) {
+			if (ob["shape"] == "cylinder") {
+				++poles;
+				EXPECT_GE(2.0 * ob["radius_m"].get<double>(), 0.05) << f.first;
+			} else {
+				EXPECT_GE(ob["width_m"].get<double>(), 0.05) << f.first;
+			}
+		}
+	}
+	EXPECT_GT(poles, 50);
+}
+
 TEST(Generate, BadInputNamesIt)
 {
 	generate_options o;
