@@ -26,13 +26,13 @@ import subprocess
 import sys
 import time
 
+import harness_util
+
 W, H = 1162, 952
 
 
 def run(args, **kw):
-    p = subprocess.run(args, capture_output=True, text=True, timeout=300, **kw)
-    print(f"$ {' '.join(args)}\n{p.stdout[-800:]}{p.stderr[-1500:]}exit {p.returncode}")
-    return p
+    return harness_util.run(*args, timeout=300, tail=1500, **kw)
 
 
 def summary(path):
@@ -44,6 +44,15 @@ def summary(path):
 def near(img, rgb, tol=12):
     import numpy as np
     return (np.abs(img.astype(int) - np.array(rgb)).max(axis=2) <= tol)
+
+
+def painted(path, geom):
+    """Whether the window region shows the view's near-white aisle (not yet painted: black)."""
+    import numpy as np
+    from PIL import Image
+    x, y, w, h = geom
+    img = np.asarray(Image.open(path).convert("RGB"))[y:y + h, x:x + w]
+    return near(img[:440], (252, 252, 252), 2).mean() >= 0.25
 
 
 def check_shot(path, geom, live, bad):
@@ -105,7 +114,16 @@ def inner(a):
     geo = dict(line.split("=", 1) for line in g.split())
     geom = (int(geo["X"]), int(geo["Y"]), int(geo["WIDTH"]), int(geo["HEIGHT"]))
     print("window", wid, geom)
-    subprocess.run(["import", "-window", "root", o("view_live.png")], check=True)
+    # the live screenshot once the window has painted its first picture (on a loaded
+    # machine the first paint can come seconds after the window is mapped: a shot taken at a
+    # fixed time was all black), while the run is still going
+    t1 = time.time()
+    while True:
+        subprocess.run(["import", "-window", "root", o("view_live.png")], check=True)
+        if painted(o("view_live.png"), geom) or time.time() - t1 > 30 or p.poll() is not None:
+            break
+        time.sleep(0.3)
+    print(f"live screenshot {time.time() - t1:.1f} s after the first try")
     # the run is 3 s of simulated time at real time; then the window holds for 6 s
     time.sleep(4.0)
     subprocess.run(["import", "-window", "root", o("view_final.png")], check=True)
