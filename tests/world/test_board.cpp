@@ -94,7 +94,7 @@ TEST_F(fixture, CaptureOfSomeRowsWritesThoseRowsOnly)
 	ASSERT_EQ(fs.ops->freeze(fs.ctx), 0);
 	uint8_t line[256];
 	for (uint16_t row : {0, 245, 246, 253, 254, 255}) {
-		ASSERT_EQ(fs.ops->read_line(fs.ctx, row, line, 256), 0);
+		ASSERT_EQ(oa_board_sil_read_line(b.get(), row, line, 256), 0);
 		const int want = row >= 246 && row <= 253 ? 9 : row;
 		EXPECT_EQ(line[0], want) << row;
 		EXPECT_EQ(line[255], want) << row;
