@@ -18,7 +18,7 @@ void oa_detect_cfg_default(struct oa_detect_cfg *cfg)
 	cfg->saturated_grey = 248u;
 	cfg->noise_turning = 100u;
 	cfg->noise_swing_grey = 16u;
-	cfg->noise_swing_min_grey = 4u;
+	cfg->noise_swing_min_grey = 6u;
 	cfg->stall_us = 100000u;
 	cfg->jump_counts_per_ms = 64u;
 	cfg->hctl_verify = true;

@@ -49,7 +49,7 @@ struct oa_detect_cfg {
 	uint8_t noise_turning;	    /**< noise: at least this many turning points ... */
 	uint8_t noise_swing_grey;   /**< ... with a mean |filtered[c] - filtered[c-2]| below this */
 	/** ... and at least this: a real scene's many small turning points (sensor noise on a
-	 *  faint code, swing about 1 grey) are not noise; uniform noise frames swing about 7 */
+	 *  faint code, swing 1 .. 5 grey) are not noise; uniform noise frames swing about 7.5 */
 	uint8_t noise_swing_min_grey;
 	uint32_t stall_us;	     /**< a wheel's actual position unchanged this long while its
 					move runs is a stall; 0 off */
