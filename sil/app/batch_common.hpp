@@ -12,10 +12,12 @@
 #include <algorithm>
 #include <atomic>
 #include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <mutex>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -165,6 +167,21 @@ class progress
 	std::size_t done_ = 0;
 	bool tty_;
 };
+
+// One scenario of a batch: its output folder `dir` made, the run with `seed` (stopped by
+// `stop`; no seed: the scenario's), its summary.json and trajectory.png written there; returns the
+// result.
+inline run_result run_into(const scenario &sc, std::optional<std::uint64_t> seed,
+			   const std::string &dir, const std::atomic<bool> &stop)
+{
+	make_output_dir(dir, "--out");
+	run_options opt;
+	opt.seed = seed;
+	opt.stop = &stop;
+	run_result r = run_checked(sc, opt);
+	write_outputs(sc, r, dir);
+	return r;
+}
 
 // Calls work(i) for i in 0..n-1 on `jobs` threads (0: one per CPU core), taking the next index
 // as each finishes, until all are done or `stop` is set (the rest are not started).

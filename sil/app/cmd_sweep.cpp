@@ -426,13 +426,8 @@ int sweep_command(const sweep_args &a)
 	run_parallel(items.size(), a.jobs, stop_requested, [&](std::size_t i) {
 		auto &it = items[i];
 		try {
-			const std::string dir = (out / it.name).string();
-			make_output_dir(dir, "--out");
-			run_options opt;
-			opt.seed = it.seed;
-			opt.stop = &stop_requested;
-			it.result = run_checked(it.sc, opt);
-			write_outputs(it.sc, *it.result, dir);
+			it.result =
+			    run_into(it.sc, it.seed, (out / it.name).string(), stop_requested);
 			if (it.result->outcome == run_outcome::interrupted) {
 				it.st = status::interrupted;
 			} else {

@@ -845,13 +845,8 @@ int thesis_command(const thesis_args &a)
 	run_parallel(items.size(), a.jobs, stop_requested, [&](std::size_t i) {
 		auto &it = items[i];
 		try {
-			const std::string dir = (out / run_dir(it)).string();
-			make_output_dir(dir, "--out");
-			run_options opt;
-			opt.seed = it.seed;
-			opt.stop = &stop_requested;
-			it.result = run_checked(it.sc, opt);
-			write_outputs(it.sc, *it.result, dir);
+			it.result =
+			    run_into(it.sc, it.seed, (out / run_dir(it)).string(), stop_requested);
 		} catch (const std::exception &e) {
 			it.result.reset();
 			it.error = e.what();
