@@ -72,6 +72,18 @@ static void boot_running(void)
 	OA_CHECK_EQ(oa_app_get_state(&u.app), OA_APP_STATE_SCAN);
 }
 
+/* Running, a code from the left takes the drives and the first move never ends: FAULT by the
+ * move timeout, the stop written. */
+static void running_into_move_timeout(void)
+{
+	boot_running();
+	fake_unit_frame(&u, VIEW_LEFT);
+	fake_unit_frame(&u, VIEW_LEFT);
+	fake_unit_frame(&u, VIEW_LEFT);
+	fake_unit_step_us(&u, 60000u);
+	OA_CHECK_EQ(oa_app_get_state(&u.app), OA_APP_STATE_FAULT);
+}
+
 /* Into FAULT by a move that never finishes (the fake chips never reach the final position). */
 static void fault_by_move_timeout(void)
 {
@@ -350,12 +362,7 @@ static void latch_stop_write_is_read_back(void)
 {
 	uint32_t t0;
 
-	boot_running();
-	fake_unit_frame(&u, VIEW_LEFT);
-	fake_unit_frame(&u, VIEW_LEFT);
-	fake_unit_frame(&u, VIEW_LEFT);
-	fake_unit_step_us(&u, 60000u); /* move timeout: FAULT, stop written */
-	OA_CHECK_EQ(oa_app_get_state(&u.app), OA_APP_STATE_FAULT);
+	running_into_move_timeout();
 	u.pia.regs[0][R_VEL_MSB] = 0x10u; /* chip A's command velocity read back wrong */
 	fake_unit_step_us(&u, 1000u);
 	OA_CHECK(!oa_app_stop_verified(&u.app));
@@ -501,12 +508,7 @@ static void latch_relay_opens_at_once_on_a_chip_that_ignores_the_stop(void)
 	uint32_t t0;
 
 	use_relay = true;
-	boot_running();
-	fake_unit_frame(&u, VIEW_LEFT);
-	fake_unit_frame(&u, VIEW_LEFT);
-	fake_unit_frame(&u, VIEW_LEFT);
-	fake_unit_step_us(&u, 60000u); /* move timeout: FAULT, stop written */
-	OA_CHECK_EQ(oa_app_get_state(&u.app), OA_APP_STATE_FAULT);
+	running_into_move_timeout();
 	OA_CHECK(relay_on);
 	u.pia.regs[1][R_VEL_LSB] = 0xFFu; /* chip B reads FFh: the stop did not reach it */
 	fake_unit_step_us(&u, 1000u);
