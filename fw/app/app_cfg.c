@@ -115,6 +115,8 @@ static const struct oa_app_cfg_field fields[] = {
     FIELD("noise_swing_grey", detect.noise_swing_grey, U, 0, 255, "noise: and mean swing < (16)"),
     FIELD("noise_swing_min_grey", detect.noise_swing_min_grey, U, 0, 255,
 	  "noise: and mean swing >= (6)"),
+    FIELD("noise_raw_ratio_q2", detect.noise_raw_ratio_q2, U, 0, 255,
+	  "noise: and raw swing >= this / 4 x swing (10)"),
     FIELD("stall_us", detect.stall_us, U, 0, OA_DETECT_STALL_US_MAX,
 	  "encoder still in a move: stall, us (100000)"),
     FIELD("jump_counts_per_ms", detect.jump_counts_per_ms, U, 0, OA_DETECT_JUMP_COUNTS_MAX,

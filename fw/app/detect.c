@@ -19,6 +19,7 @@ void oa_detect_cfg_default(struct oa_detect_cfg *cfg)
 	cfg->noise_turning = 100u;
 	cfg->noise_swing_grey = 16u;
 	cfg->noise_swing_min_grey = 6u;
+	cfg->noise_raw_ratio_q2 = 10u;
 	cfg->stall_us = 100000u;
 	cfg->jump_counts_per_ms = 64u;
 	cfg->hctl_verify = true;
@@ -48,12 +49,14 @@ int oa_detect_cfg_check(const struct oa_detect_cfg *cfg)
 }
 
 /* One pass over the letterbox: digest of the means, their least and greatest value, the
- * turning points and the filtered line's mean swing over two columns. */
+ * turning points, the filtered line's mean swing over two columns and the raw line's between
+ * neighbouring columns. */
 static enum oa_detect_frame look(struct oa_detect *d, const struct oa_detect_cfg *cfg,
 				 const struct oa_vision_result *r)
 {
 	uint32_t dig = 2166136261u; /* FNV-1a, 32 bits */
 	uint32_t swing = 0u;
+	uint32_t raw = 0u;
 	uint_fast16_t turns = 0u;
 	uint8_t lo = 255u, hi = 0u;
 	unsigned c;
@@ -68,6 +71,8 @@ static enum oa_detect_frame look(struct oa_detect *d, const struct oa_detect_cfg
 		if (c >= 2u) {
 			int dv = (int)r->filtered[c] - (int)r->filtered[c - 2u];
 			swing += (uint32_t)(dv < 0 ? -dv : dv);
+			dv = (int)x - (int)r->average[c - 1u];
+			raw += (uint32_t)(dv < 0 ? -dv : dv);
 		}
 	}
 	/* wraps only past 255: a rule that is on trips at 100 at the latest */
@@ -75,6 +80,7 @@ static enum oa_detect_frame look(struct oa_detect *d, const struct oa_detect_cfg
 	d->digest = dig;
 	d->turning_count = (uint8_t)(turns > 255u ? 255u : turns);
 	d->swing_grey = (uint8_t)(swing / (OA_VISION_WIDTH - 2u));
+	d->raw_swing_grey = (uint8_t)(raw / (OA_VISION_WIDTH - 2u));
 	if (hi <= cfg->dark_grey) {
 		return OA_DETECT_FRAME_DARK;
 	}
@@ -82,7 +88,8 @@ static enum oa_detect_frame look(struct oa_detect *d, const struct oa_detect_cfg
 		return OA_DETECT_FRAME_SATURATED;
 	}
 	if (cfg->noise_turning > 0u && d->turning_count >= cfg->noise_turning &&
-	    d->swing_grey < cfg->noise_swing_grey && d->swing_grey >= cfg->noise_swing_min_grey) {
+	    d->swing_grey < cfg->noise_swing_grey && d->swing_grey >= cfg->noise_swing_min_grey &&
+	    raw * 4u >= swing * cfg->noise_raw_ratio_q2) {
 		return OA_DETECT_FRAME_NOISE;
 	}
 	return OA_DETECT_FRAME_OK;

@@ -479,6 +479,79 @@ static void detect_faint_code_is_plausible(void)
 	OA_CHECK_EQ(oa_app_get_counts(&app)->faults, 0);
 }
 
+/* A code under sensor noise the filtered-swing rule alone calls noise: the projector's code
+ * (two bars of 3 columns in a period of 16, as the geometric camera shows it) at 40 grey of
+ * contrast on an 80 grey face, with 0 .. 3 grey of noise on each column. Its filtered line
+ * turns at about 120 of the 252 columns and swings 7 grey, inside the noise band 6 .. 15,
+ * but its raw line swings only about 10 grey between neighbouring columns (1.4 times the
+ * filtered swing; a noise frame's 29 grey is 4 times its 7). The pty_board test met the same
+ * code, at 85 grey of contrast (filtered swing 15, raw 19), and latched FAULT_IMPLAUSIBLE
+ * before noise_raw_ratio_q2. Noise frames right after it are still caught at the second. */
+static void detect_code_under_noise_is_plausible(void)
+{
+	static const uint8_t bars[16] = {1, 1, 1, 0, 0, 0, 1, 1, 1, 0, 0, 0, 0, 0, 0, 0};
+	unsigned k, c, scans;
+	uint32_t rng = 11u;
+
+	boot_running();
+	cfg.detect.stall_us = 0u; /* the code takes the drives; the fake chips stand still */
+	for (k = 0; k < 2u; k++) {
+		scans = (unsigned)oa_app_get_counts(&app)->scans;
+		for (c = 0; c < 256u; c++) {
+			rng = rng * 1103515245u + 12345u;
+			pic.line[c] = (uint8_t)(80u + (bars[(c + k) % 16u] != 0u ? 40u : 0u) +
+						((rng >> 16) & 3u));
+		}
+		frame();
+		OA_CHECK_EQ(oa_app_get_counts(&app)->scans, scans + 1u);
+		/* what the noise band alone says: noise */
+		OA_CHECK(oa_app_detect(&app)->turning_count >= cfg.detect.noise_turning);
+		OA_CHECK(oa_app_detect(&app)->swing_grey >= cfg.detect.noise_swing_min_grey);
+		OA_CHECK(oa_app_detect(&app)->swing_grey < cfg.detect.noise_swing_grey);
+		OA_CHECK(oa_app_detect(&app)->raw_swing_grey <= 12u);
+	}
+	OA_CHECK(oa_app_last_event(&app, NULL) != OA_APP_EVENT_FAULT_IMPLAUSIBLE);
+	OA_CHECK_EQ(oa_app_get_counts(&app)->faults, 0);
+	OA_CHECK(oa_app_get_state(&app) != OA_APP_STATE_FAULT);
+	/* the pty_board test's frame: 85 grey of contrast, no noise */
+	for (c = 0; c < 256u; c++) {
+		pic.line[c] = (uint8_t)(bars[c % 16u] != 0u ? 115u : 30u);
+	}
+	scans = (unsigned)oa_app_get_counts(&app)->scans;
+	frame();
+	frame();
+	if (oa_app_get_counts(&app)->scans == scans + 2u) {
+		OA_CHECK(oa_app_detect(&app)->turning_count >= cfg.detect.noise_turning);
+		OA_CHECK(oa_app_detect(&app)->swing_grey < cfg.detect.noise_swing_grey);
+	}
+	OA_CHECK_EQ(oa_app_get_counts(&app)->faults, 0);
+	cfg.detect.stall_us = 100000u;
+}
+
+/* Noise frames after a code under sensor noise (bars of 3 columns, 40 grey of contrast, the
+ * noise band's filtered swing 8: the rule of the filtered swing alone took the code for the
+ * first noise frame and latched at the first noise frame): implausible at the second. */
+static void detect_noise_after_a_code_under_noise(void)
+{
+	uint32_t t_first_bad;
+	unsigned c;
+
+	boot_running();
+	for (c = 0; c < 256u; c++) {
+		pic.line[c] = (uint8_t)(80u + ((c / 3u) % 2u != 0u ? 40u : 0u));
+	}
+	frame();
+	paint_noise();
+	frame();
+	t_first_bad = now;
+	OA_CHECK(oa_app_get_state(&app) != OA_APP_STATE_FAULT);
+	OA_CHECK(oa_app_detect(&app)->raw_swing_grey >= 22u); /* uniform noise: about 29 */
+	frame();
+	OA_CHECK((uint32_t)(now - t_first_bad) <= 100000u);
+	check_safe_stop(OA_APP_EVENT_FAULT_IMPLAUSIBLE, "fault: implausible frame");
+	OA_CHECK_EQ(oa_app_detect(&app)->bad_kind, OA_DETECT_FRAME_NOISE);
+}
+
 /* --- encoders --------------------------------------------------------------------------- */
 
 /* From the scan loop into the first move: a code from the left, the poll, a TURN. */
@@ -659,11 +732,11 @@ static void detect_stop_read_back(void)
 static void detect_settings_by_name(void)
 {
 	static const char *const names[] = {
-	    "frozen_frames",	"frozen_moves",	      "implausible_frames", "dark_grey",
-	    "saturated_grey",	"noise_turning",      "noise_swing_grey",   "noise_swing_min_grey",
-	    "stall_us",		"jump_counts_per_ms", "hctl_verify",	    "stop_vel_counts",
-	    "stop_verify_us",	"step_watchdog_us",   "slow_frame_us",	    "slow_frames",
-	    "identical_frames",
+	    "frozen_frames",	  "frozen_moves",     "implausible_frames", "dark_grey",
+	    "saturated_grey",	  "noise_turning",    "noise_swing_grey",   "noise_swing_min_grey",
+	    "noise_raw_ratio_q2", "stall_us",	      "jump_counts_per_ms", "hctl_verify",
+	    "stop_vel_counts",	  "stop_verify_us",   "step_watchdog_us",   "slow_frame_us",
+	    "slow_frames",	  "identical_frames",
 	};
 	struct oa_app_cfg c;
 	size_t i;
@@ -708,6 +781,8 @@ int main(void)
 	    CASE(detect_slow_frames),
 	    CASE(detect_identical_frames_of_a_noisy_camera),
 	    CASE(detect_faint_code_is_plausible),
+	    CASE(detect_code_under_noise_is_plausible),
+	    CASE(detect_noise_after_a_code_under_noise),
 	    CASE(detect_healthy_move_is_no_fault),
 	    CASE(detect_stalled_wheel),
 	    CASE(detect_encoder_jump),

@@ -72,6 +72,13 @@ struct oa_detect_cfg {
 	    with temporal sensor noise never gives one frame twice; 0 off (the default: a
 	    noiseless or unknown camera, where only the rules with structure apply) */
 	uint8_t identical_frames;
+	/** noise (with noise_turning .. noise_swing_min_grey; last here, where it needs no
+	 *  padding): and the raw letterbox's mean |average[c] - average[c-1]| is at least this / 4
+	 *  times that filtered swing (both over columns 2..255): the low-pass takes most of a
+	 *  noise frame's column-to-column swing (raw / filtered 3.0 .. 5, about 29 / 7 grey) but
+	 *  little of a code's, whose bars are several columns wide (1.2 .. 1.7 at any contrast,
+	 *  with sensor noise); 0 leaves this condition out */
+	uint8_t noise_raw_ratio_q2;
 };
 
 /** @brief What a frame check found. */
@@ -108,6 +115,8 @@ struct oa_detect {
 	uint32_t read_us;			 /**< when they were read */
 	uint8_t turning_count;			 /**< turning points of the last scan */
 	uint8_t swing_grey;			 /**< its mean |filtered[c] - filtered[c-2]| */
+	/** its mean |average[c] - average[c-1]| (columns 2..255) */
+	uint8_t raw_swing_grey;
 	uint8_t wheel; /**< the wheel of the last encoder verdict: 0 right (A),
 			  1 left (B) */
 	/** scans in a row equal to the one before (oa_detect_cfg::identical_frames) */
@@ -119,7 +128,8 @@ struct oa_detect {
 /**
  * @brief Fill the detection bounds with their defaults.
  * @param[out] cfg frozen 4 frames / 1 move, implausible 2 frames (dark 8, saturated 248,
- *             noise 100 turning points below a swing of 16), stall 100 ms, jump 64 counts per * ms,
+ *             noise 100 turning points, a filtered swing of 6 .. 15, a raw one at least 2.5
+ *             times it), stall 100 ms, jump 64 counts per * ms,
  * HCTL read-back on, a stop verified at velocity 0 within 1 s, a step watchdog of 200 ms,
  *             slow frames more than 40 ms apart, 2 in a row (the camera's 25 ms, one frame
  *             lost is no fault), identical frames off.
