@@ -21,6 +21,10 @@
 // or impose the wheel speed (impose_wheel_speed) and read the torque the motor produces.
 #pragma once
 
+#include "common/units.hpp"
+
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <optional>
 
@@ -51,7 +55,12 @@ class dc_motor
 	explicit dc_motor(const dc_motor_params &p = {});
 
 	// Average signed duty of the H-bridge, -1..1 (clamped); + drives positive rotation.
-	void set_duty(double duty);
+	// Inline (with step() and encoder_counts()): the motor board calls them for each motor
+	// every 32 clocks, 250 000 times per simulated second.
+	void set_duty(double duty)
+	{
+		duty_ = std::isfinite(duty) ? std::clamp(duty, -1.0, 1.0) : 0.0;
+	}
 	double duty() const
 	{
 		return duty_;
@@ -59,7 +68,46 @@ class dc_motor
 
 	// Advances the motor by dt_s seconds with @p wheel_load_torque_nm opposing positive wheel
 	// rotation (a torque the world applies at the wheel; 0 when the world simulates nothing).
-	void step(double dt_s, double wheel_load_torque_nm = 0.0);
+	void step(double dt_s, double wheel_load_torque_nm = 0.0)
+	{
+		if (!(dt_s > 0.0)) {
+			return;
+		}
+		if (!std::isfinite(wheel_load_torque_nm)) {
+			wheel_load_torque_nm = 0.0;
+		}
+		const dc_motor_params &p = params_;
+		const double ke = p.torque_constant_nm_per_a;
+		const double mag = std::fabs(duty_);
+		const double v = duty_ >= 0.0 ? p.supply_v : -p.supply_v;
+		current_ = mag * (v - ke * speed_) / p.resistance_ohm;
+
+		if (imposed_wheel_speed_) {
+			speed_ = std::isfinite(*imposed_wheel_speed_)
+				     ? *imposed_wheel_speed_ * p.gear_ratio
+				     : 0.0;
+			angle_ += speed_ * dt_s;
+			return;
+		}
+
+		const double drive = current_ * ke - p.viscous_friction_nm_s_per_rad * speed_ -
+				     wheel_load_torque_nm / p.gear_ratio;
+		if (speed_ == 0.0) {
+			if (std::fabs(drive) <= p.coulomb_friction_nm) {
+				return; // stiction holds the shaft
+			}
+			const double net = drive - std::copysign(p.coulomb_friction_nm, drive);
+			speed_ = net / p.inertia_kg_m2 * dt_s;
+		} else {
+			const double net = drive - std::copysign(p.coulomb_friction_nm, speed_);
+			const double next = speed_ + net / p.inertia_kg_m2 * dt_s;
+			speed_ = (next > 0.0) != (speed_ > 0.0) ? 0.0 : next;
+		}
+		angle_ += speed_ * dt_s;
+		if (!std::isfinite(angle_)) {
+			angle_ = 0.0;
+		}
+	}
 
 	// Makes the wheel turn at @p rad_s whatever the torque (the world owns the motion);
 	// release_wheel_speed() hands the motion back to the motor's own dynamics.
@@ -111,8 +159,18 @@ class dc_motor
 	{
 		return static_cast<int>(4 * params_.encoder_lines * params_.gear_ratio + 0.5);
 	}
-	// Encoder position: floor(shaft angle / 2 pi * counts per revolution).
-	std::int64_t encoder_counts() const;
+	// Encoder position: floor(shaft angle / 2 pi * counts per revolution). The last angle
+	// and its count are kept: a shaft at rest (most chunks of a stop-and-go run) costs no
+	// division.
+	std::int64_t encoder_counts() const
+	{
+		if (angle_ == counted_angle_) {
+			return counted_;
+		}
+		counted_angle_ = angle_;
+		counted_ = counts_of(angle_);
+		return counted_;
+	}
 
 	void set_shaft_angle(double rad)
 	{
@@ -130,6 +188,18 @@ class dc_motor
 	double speed_ = 0.0;
 	double current_ = 0.0;
 	std::optional<double> imposed_wheel_speed_;
+	mutable double counted_angle_ = 0.0; // the angle encoder_counts() last converted
+	mutable std::int64_t counted_ = 0;   // ... and its count (floor(0) = 0)
+
+	std::int64_t counts_of(double angle_rad) const
+	{
+		const double c = std::floor(angle_rad / units::two_pi * counts_per_motor_rev());
+		if (!std::isfinite(c)) {
+			return 0;
+		}
+		// far beyond any run; keeps the conversion defined
+		return static_cast<std::int64_t>(std::clamp(c, -4.0e18, 4.0e18));
+	}
 };
 
 } // namespace oa::sil::hw

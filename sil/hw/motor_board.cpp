@@ -213,19 +213,33 @@ void motor_board::feed_and_advance(unsigned i, std::uint32_t clocks)
 void motor_board::advance_clock(std::uint64_t clocks)
 {
 	const double clk_hz = static_cast<double>(params_.chip.clock_hz);
+	// The step's length and the divisor of its duty, computed once for every chunk of the
+	// same length (the same operations as per chunk, so the same values). A duty over a
+	// power-of-two chunk (the default 32) is a product with its exact reciprocal.
+	std::uint32_t n_was = 0;
+	double dt_s = 0.0;
+	double inv_n = 0.0;
+	bool pow2 = false;
 	while (clocks > 0) {
 		const std::uint32_t n = static_cast<std::uint32_t>(
 		    std::min<std::uint64_t>(clocks, params_.chunk_clocks));
+		if (n != n_was) {
+			n_was = n;
+			dt_s = n / clk_hz;
+			pow2 = (n & (n - 1u)) == 0u;
+			inv_n = 1.0 / n;
+		}
 		for (unsigned i = 0; i < 2; ++i) {
 			if (!params_.simulate_motors) {
 				chips_[i].advance_clock(n);
 				continue;
 			}
 			feed_and_advance(i, n);
-			const double duty =
-			    static_cast<double>(chips_[i].take_signed_pulse_clocks()) / n;
+			const double pulse =
+			    static_cast<double>(chips_[i].take_signed_pulse_clocks());
+			const double duty = pow2 ? pulse * inv_n : pulse / n;
 			motors_[i].set_duty(drive_power_ ? duty : 0.0);
-			motors_[i].step(n / clk_hz, load_nm_[i]);
+			motors_[i].step(dt_s, load_nm_[i]);
 		}
 		clocks -= n;
 	}
