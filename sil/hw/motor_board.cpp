@@ -79,7 +79,17 @@ void motor_board::drive_chip(unsigned i, const hctl1100::bus_pins &pins)
 
 void motor_board::update_bus()
 {
-	const std::uint8_t pc = pc_decode_[pia_.output_pins(pia8255::port_c)];
+	const std::uint8_t pc_pins = pia_.output_pins(pia8255::port_c);
+	if (params_.bus_fast_path && bus_valid_ && pc_pins == bus_pc_) {
+		if (bus_contended_) {
+			++contentions_;
+		}
+		return;
+	}
+	bus_valid_ = true;
+	bus_pc_ = pc_pins;
+	bus_contended_ = false;
+	const std::uint8_t pc = pc_decode_[pc_pins];
 	if (pc & pc_host) {
 		// The host owns the chips: the 8031's lines are cut off; its bus idles.
 		hctl1100::bus_pins idle{};
@@ -111,6 +121,7 @@ void motor_board::update_bus()
 	}
 	if ((a && b) || (writing && (a || b))) {
 		++contentions_;
+		bus_contended_ = true;
 	}
 	if (!writing && (a || b)) {
 		const std::uint8_t v = static_cast<std::uint8_t>((a ? *a : 0xFF) & (b ? *b : 0xFF));
@@ -134,6 +145,7 @@ std::uint8_t motor_board::cpu_read(unsigned addr)
 
 bool motor_board::host_write(unsigned chip, std::uint8_t reg, std::uint8_t value)
 {
+	bus_valid_ = false;
 	if (!host_owns_bus()) {
 		return false;
 	}
@@ -145,6 +157,7 @@ bool motor_board::host_write(unsigned chip, std::uint8_t reg, std::uint8_t value
 
 std::optional<std::uint8_t> motor_board::host_read(unsigned chip, std::uint8_t reg)
 {
+	bus_valid_ = false;
 	if (!host_owns_bus()) {
 		return std::nullopt;
 	}
@@ -212,6 +225,7 @@ void motor_board::feed_and_advance(unsigned i, std::uint32_t clocks)
 
 void motor_board::advance_clock(std::uint64_t clocks)
 {
+	bus_valid_ = false;
 	const double clk_hz = static_cast<double>(params_.chip.clock_hz);
 	// The step's length and the divisor of its duty, computed once for every chunk of the
 	// same length (the same operations as per chunk, so the same values). A duty over a

@@ -57,7 +57,12 @@ struct motor_board_params {
 	// true: a PIA access that leaves a chip's ALE, CS, OE and R/W as they were skips that
 	// chip's pin update (the chip acts only on edges of these, so the result is the same; the
 	// differential test tests/hw/test_bus_fast_path.cpp runs random bus sequences with it on
-	// and off). false: every access goes to both chips' pins.
+	// and off); and a PIA access that leaves port C's pins as they were (a data byte on port
+	// B, a read) re-uses the last evaluation of the bus, which is then the same (the chips see
+	// no edge: their pins, AD0-7 driven and the contention are as they were; anything else
+	// that can change a chip or the PIA, a clock advance, a host access, a fault, the
+	// non-const chip() and pia(), makes the next access evaluate it again). false: every
+	// access goes to both chips' pins.
 	bool bus_fast_path = true;
 };
 
@@ -85,8 +90,10 @@ class motor_board
 		return chips_[0].clock();
 	}
 
+	// (A chip or the PIA handed out for change: the next access re-evaluates the bus.)
 	hctl1100 &chip(unsigned i)
 	{
+		bus_valid_ = false;
 		return chips_[i & 1u];
 	}
 	const hctl1100 &chip(unsigned i) const
@@ -103,6 +110,7 @@ class motor_board
 	}
 	pia8255 &pia()
 	{
+		bus_valid_ = false;
 		return pia_;
 	}
 	// --- injected faults (sil/sim/faults.hpp; none by default) ---------------------------
@@ -111,6 +119,7 @@ class motor_board
 	void reset_pia()
 	{
 		pia_.reset();
+		bus_valid_ = false;
 		update_bus();
 	}
 	// Chip i's bus interface: no_ack: it sees none of the 8031's cycles (writes lost, reads
@@ -119,6 +128,7 @@ class motor_board
 	{
 		no_ack_[i & 1u] = no_ack;
 		read_xor_[i & 1u] = read_xor;
+		bus_valid_ = false;
 		update_bus();
 	}
 	// Chip i's encoder: frozen: the chip sees no edges (the counts it missed stay missed when
@@ -193,6 +203,11 @@ class motor_board
 	std::array<std::int64_t, 2> enc_offset_{0, 0};
 	std::array<std::int64_t, 2> enc_frozen_at_{0, 0}; // motor counts when frozen
 	bool drive_power_ = true;
+	// the last evaluation of the bus (bus_fast_path): valid, for port C's pins bus_pc_, and
+	// whether it found a contention (counted again at each access it stands for)
+	bool bus_valid_ = false;
+	std::uint8_t bus_pc_ = 0;
+	bool bus_contended_ = false;
 	unsigned contentions_ = 0;
 	std::uint64_t overruns_ = 0;
 };

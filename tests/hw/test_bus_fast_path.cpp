@@ -1,5 +1,7 @@
-// Differential test of the motor board's bus fast path (motor_board_params::bus_fast_path):
-// random 8031 bus sequences go through a board with the fast path and through one without it,
+// Differential test of the motor board's bus fast path (motor_board_params::bus_fast_path:
+// chips whose control pins do not change are not driven, and an access that leaves port C as
+// it was re-uses the last evaluation of the bus): random 8031 bus sequences, with the faults'
+// hooks now and then, go through a board with the fast path and through one without it,
 // and everything the firmware or the harness can observe must agree after every step: each
 // PIA read, each chip's registers as the inspection accessors show them, its outputs, its
 // event log and counters, the board's contention count and the motors.
@@ -108,8 +110,30 @@ void run_sequence(std::uint32_t seed, int steps, bool motors)
 				ASSERT_EQ(f.host_read(chip, reg), p.host_read(chip, reg));
 			}
 		}
-		expect_same_chip(f.chip(0), p.chip(0), s);
-		expect_same_chip(f.chip(1), p.chip(1), s);
+		if (g() % 64 == 0) {
+			// the faults' hooks: a chip's bus fault, the PIA's RESET, a chip resetting
+			// itself (through the non-const accessor)
+			const unsigned chip = g() % 2;
+			const unsigned kind = g() % 3;
+			if (kind == 0) {
+				const bool no_ack = g() % 2 == 0;
+				const std::uint8_t x = g() % 2 ? static_cast<std::uint8_t>(g()) : 0;
+				f.set_chip_bus_fault(chip, no_ack, x);
+				p.set_chip_bus_fault(chip, no_ack, x);
+			} else if (kind == 1) {
+				f.reset_pia();
+				p.reset_pia();
+				f.cpu_write(3, 0x90);
+				p.cpu_write(3, 0x90);
+			} else {
+				f.chip(chip).hard_reset();
+				p.chip(chip).hard_reset();
+			}
+		}
+		const motor_board &fc = f;
+		const motor_board &pc = p;
+		expect_same_chip(fc.chip(0), pc.chip(0), s);
+		expect_same_chip(fc.chip(1), pc.chip(1), s);
 		ASSERT_EQ(f.bus_contentions(), p.bus_contentions()) << "step " << s;
 		ASSERT_EQ(f.host_owns_bus(), p.host_owns_bus()) << "step " << s;
 		if (motors) {
