@@ -30,6 +30,9 @@ import sys
 import tempfile
 import time
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "harness"))
+import chromium_page  # noqa: E402
+
 WALL = ("wall_time_s",)
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
@@ -272,27 +275,10 @@ def mode_report(a):
     index = os.path.join(out, "index.html")
     if not os.path.isfile(index):
         fail(f"{index} missing (the repeat test makes it)")
-    chromium = shutil.which("chromium") or shutil.which("chromium-browser")
-    if not chromium:
+    exe = chromium_page.executable()
+    if not exe:
         fail("chromium not found (tools/setup.sh installs it)")
-    shot = os.path.join(a.out, "index_screenshot.png")
-    if os.path.exists(shot):
-        os.remove(shot)
-    prof = tempfile.mkdtemp(prefix="oa-chromium-")
-    base = [chromium, "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic",
-            "--no-first-run", "--disable-background-networking", "--disable-component-update",
-            "--disable-sync", "--allow-file-access-from-files", f"--user-data-dir={prof}",
-            "--virtual-time-budget=10000"]
-    url = "file://" + os.path.abspath(index)
-    try:
-        dom = subprocess.run(base + ["--dump-dom", url], capture_output=True, text=True,
-                             timeout=120)
-        sh = subprocess.run(base + [f"--screenshot={shot}", "--window-size=1280,2000",
-                                    "--hide-scrollbars", url],
-                            capture_output=True, text=True, timeout=120)
-    finally:
-        shutil.rmtree(prof, ignore_errors=True)
-    html = dom.stdout
+    html, dom = chromium_page.dump_dom(exe, index)
     if dom.returncode != 0 or "</html>" not in html:
         fail(f"chromium --dump-dom exited {dom.returncode}: {dom.stderr[-1000:]}")
     rows = html.count("<tr class=\"family\">")
@@ -308,14 +294,12 @@ def mode_report(a):
     n, total = int(m.group(1)), int(m.group(2))
     if total < 2 or n != total:
         fail(f"images rendered: {n} of {total}")
-    if sh.returncode != 0 or not os.path.isfile(shot):
-        fail(f"chromium --screenshot exited {sh.returncode}: {sh.stderr[-1000:]}")
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.image as mpimg
-    img = mpimg.imread(shot)
-    if img.shape[0] < 1000 or float(img[..., :3].std()) < 0.02:
-        fail(f"screenshot {shot} looks blank ({img.shape}, std {img[..., :3].std():.3f})")
+    shot = os.path.join(a.out, "index_screenshot.png")
+    img = chromium_page.screenshot(exe, index, shot, 1280, 2000)
+    if img is None:
+        fail(f"chromium wrote no screenshot {shot}")
+    if img.shape[0] < 1000 or float(img.std()) < 0.02:
+        fail(f"screenshot {shot} looks blank ({img.shape}, std {img.std():.3f})")
     print(f"PASS: table of {rows} rows and {n} of {total} images rendered; screenshot {shot}")
 
 

@@ -12,13 +12,9 @@ colours are present. Exit 77 (skipped) when there is no chromium.
 import argparse
 import html.parser
 import os
-import shutil
-import subprocess
 import sys
-import tempfile
 
-FLAGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
-         "--disable-background-networking", "--disable-component-update", "--disable-sync"]
+import chromium_page
 
 
 class Dom(html.parser.HTMLParser):
@@ -52,28 +48,18 @@ class Dom(html.parser.HTMLParser):
             self.cell += data
 
 
-def chromium(args, timeout=120):
-    with tempfile.TemporaryDirectory() as profile:
-        cmd = [CHROMIUM, *FLAGS, f"--user-data-dir={profile}", *args]
-        print("$", " ".join(cmd))
-        return subprocess.run(cmd, capture_output=True, text=True, timeout=timeout)
-
-
 def main():
-    global CHROMIUM
     ap = argparse.ArgumentParser()
     ap.add_argument("--index", required=True)
     ap.add_argument("--out", required=True)
     a = ap.parse_args()
-    CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
-    if not CHROMIUM:
+    exe = chromium_page.executable()
+    if not exe:
         print("SKIP: no chromium (tools/setup.sh installs it)")
         return 77
-    url = "file://" + os.path.abspath(a.index)
     bad = []
-    p = chromium(["--dump-dom", url])
     dom = Dom()
-    dom.feed(p.stdout)
+    dom.feed(chromium_page.dump_dom(exe, a.index)[0])
     names = [r["cells"][0] if r["cells"] else None for r in dom.rows]
     print("rows:", [(r["class"], r["cells"][:2]) for r in dom.rows])
     if names != ["quick_not_met", "quick_known", "quick_met"]:
@@ -91,20 +77,14 @@ def main():
             bad.append(f"picture {src} does not exist beside index.html")
 
     os.makedirs(a.out, exist_ok=True)
-    shot = os.path.join(a.out, "index.png")
-    if os.path.exists(shot):
-        os.remove(shot)
-    chromium([f"--screenshot={shot}", "--window-size=1200,900", url])
-    if not os.path.isfile(shot):
+    img = chromium_page.screenshot(exe, a.index, os.path.join(a.out, "index.png"), 1200, 900)
+    if img is None:
         bad.append("no screenshot")
     else:
-        import matplotlib.image
-        img = matplotlib.image.imread(shot)
-        print("screenshot", shot, img.shape)
         if img.shape[0] != 900 or img.shape[1] != 1200:
             bad.append(f"screenshot size {img.shape}")
-        px = (img[:, :, :3] * 255).round().astype(int).reshape(-1, 3)
-        red_row = ((px[:, 0] == 0xff) & (px[:, 1] == 0xdd) & (px[:, 2] == 0xdd)).sum()
+        red_row = chromium_page.count_rgb(img, (0xff, 0xdd, 0xdd))
+        px = (img * 255).round().astype(int).reshape(-1, 3)
         colours = len({tuple(c) for c in px[::7]})
         print(f"failed-row pixels {red_row}, distinct colours {colours}")
         if red_row < 500:

@@ -14,13 +14,10 @@ import argparse
 import html.parser
 import json
 import os
-import shutil
-import subprocess
 import sys
-import tempfile
 
-FLAGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
-         "--disable-background-networking", "--disable-component-update", "--disable-sync"]
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "harness"))
+import chromium_page  # noqa: E402
 
 
 class Dom(html.parser.HTMLParser):
@@ -59,28 +56,20 @@ class Dom(html.parser.HTMLParser):
             self.cell += data
 
 
-def chromium(exe, args, timeout=120):
-    with tempfile.TemporaryDirectory() as profile:
-        cmd = [exe, *FLAGS, f"--user-data-dir={profile}", *args]
-        print("$", " ".join(cmd))
-        return subprocess.run(cmd, capture_output=True, text=True, timeout=timeout)
-
-
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--index", required=True)
     ap.add_argument("--out", required=True)
     a = ap.parse_args()
-    exe = shutil.which("chromium") or shutil.which("chromium-browser")
+    exe = chromium_page.executable()
     if not exe:
         print("SKIP: no chromium (tools/setup.sh installs it)")
         return 77
     here = os.path.dirname(os.path.abspath(a.index))
     doc = json.load(open(os.path.join(here, "thesis.json")))
-    url = "file://" + os.path.abspath(a.index)
     bad = []
     dom = Dom()
-    dom.feed(chromium(exe, ["--dump-dom", url]).stdout)
+    dom.feed(chromium_page.dump_dom(exe, a.index)[0])
     want = [e["id"] for e in doc["experiments"]]
     got = [(r["id"] or "")[len("row-"):] for r in dom.rows]
     print("rows:", [(r["id"], r["cells"][-1:] if r["cells"] else None) for r in dom.rows])
@@ -114,19 +103,12 @@ def main():
             bad.append(f"picture {src} does not exist beside index.html")
 
     os.makedirs(a.out, exist_ok=True)
-    shot = os.path.join(a.out, "index.png")
-    if os.path.exists(shot):
-        os.remove(shot)
-    chromium(exe, [f"--screenshot={shot}", "--window-size=1400,4000", url])
-    if not os.path.isfile(shot):
+    img = chromium_page.screenshot(exe, a.index, os.path.join(a.out, "index.png"), 1400, 4000)
+    if img is None:
         bad.append("no screenshot")
     else:
-        import matplotlib.image
-        img = matplotlib.image.imread(shot)
-        print("screenshot", shot, img.shape)
-        px = (img[:, :, :3] * 255).round().astype(int).reshape(-1, 3)
-        green = ((px[:, 0] == 0xdd) & (px[:, 1] == 0xff) & (px[:, 2] == 0xdd)).sum()
-        red = ((px[:, 0] == 0xff) & (px[:, 1] == 0xdd) & (px[:, 2] == 0xdd)).sum()
+        green = chromium_page.count_rgb(img, (0xdd, 0xff, 0xdd))
+        red = chromium_page.count_rgb(img, (0xff, 0xdd, 0xdd))
         print(f"reproduced-row pixels {green}, differs-row pixels {red}")
         if "reproduced" in [e["verdict"] for e in doc["experiments"]] and green < 500:
             bad.append("no reproduced (green) row on the screenshot")
