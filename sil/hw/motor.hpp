@@ -70,17 +70,30 @@ class dc_motor
 	// rotation (a torque the world applies at the wheel; 0 when the world simulates nothing).
 	void step(double dt_s, double wheel_load_torque_nm = 0.0)
 	{
-		if (!(dt_s > 0.0)) {
-			return;
-		}
+		step_with_shaft_load(dt_s, shaft_load_nm(wheel_load_torque_nm));
+	}
+	// The load step() takes at the shaft: wheel_load_torque_nm / gear ratio (0 for a
+	// non-finite load). A caller stepping many times under one load computes it once.
+	double shaft_load_nm(double wheel_load_torque_nm) const
+	{
 		if (!std::isfinite(wheel_load_torque_nm)) {
 			wheel_load_torque_nm = 0.0;
+		}
+		return wheel_load_torque_nm / params_.gear_ratio;
+	}
+	// step() with the load already at the shaft (shaft_load_nm()). With no duty the armature
+	// current is mag * (...) = +/-0 (or NaN) as the quotient by R would be: no division.
+	void step_with_shaft_load(double dt_s, double shaft_load_nm)
+	{
+		if (!(dt_s > 0.0)) {
+			return;
 		}
 		const dc_motor_params &p = params_;
 		const double ke = p.torque_constant_nm_per_a;
 		const double mag = std::fabs(duty_);
 		const double v = duty_ >= 0.0 ? p.supply_v : -p.supply_v;
-		current_ = mag * (v - ke * speed_) / p.resistance_ohm;
+		const double emf = mag * (v - ke * speed_);
+		current_ = mag == 0.0 ? emf : emf / p.resistance_ohm;
 
 		if (imposed_wheel_speed_) {
 			speed_ = std::isfinite(*imposed_wheel_speed_)
@@ -90,8 +103,8 @@ class dc_motor
 			return;
 		}
 
-		const double drive = current_ * ke - p.viscous_friction_nm_s_per_rad * speed_ -
-				     wheel_load_torque_nm / p.gear_ratio;
+		const double drive =
+		    current_ * ke - p.viscous_friction_nm_s_per_rad * speed_ - shaft_load_nm;
 		if (speed_ == 0.0) {
 			if (std::fabs(drive) <= p.coulomb_friction_nm) {
 				return; // stiction holds the shaft

@@ -234,6 +234,8 @@ void motor_board::advance_clock(std::uint64_t clocks)
 	double dt_s = 0.0;
 	double inv_n = 0.0;
 	bool pow2 = false;
+	const std::array<double, 2> shaft_load_nm = {motors_[0].shaft_load_nm(load_nm_[0]),
+						     motors_[1].shaft_load_nm(load_nm_[1])};
 	while (clocks > 0) {
 		const std::uint32_t n = static_cast<std::uint32_t>(
 		    std::min<std::uint64_t>(clocks, params_.chunk_clocks));
@@ -253,7 +255,7 @@ void motor_board::advance_clock(std::uint64_t clocks)
 			    static_cast<double>(chips_[i].take_signed_pulse_clocks());
 			const double duty = pow2 ? pulse * inv_n : pulse / n;
 			motors_[i].set_duty(drive_power_ ? duty : 0.0);
-			motors_[i].step(dt_s, load_nm_[i]);
+			motors_[i].step_with_shaft_load(dt_s, shaft_load_nm[i]);
 		}
 		clocks -= n;
 	}
