@@ -169,6 +169,8 @@ static void approach_without_the_wire_searches_within_the_aisle_and_fails(void)
 	struct world w;
 
 	oa_approach_cfg_default(&cfg);
+	/* the hand values below are worked for a clearance of 150 mm (the default is 100) */
+	cfg.search_clearance_mm = 150u;
 	world_init(&w, 0, 0);
 	w.wire_missing = true;
 	/* aisle limits (the pivot's) 900 mm left, 600 mm right, so edges at 1150 and -850: a
@@ -282,7 +284,9 @@ static void search_margin_is_the_body_reach_plus_clearance(void)
 	int32_t m;
 
 	oa_approach_cfg_default(&c);
-	OA_CHECK_EQ(c.search_clearance_mm, 150);
+	OA_CHECK_EQ(c.search_clearance_mm, 100);
+	/* the hand values below are worked for 150 mm */
+	c.search_clearance_mm = 150u;
 	OA_CHECK_EQ(c.body_pivot_end_mm, 500);
 	OA_CHECK_EQ(c.body_width_mm, 500);
 	/* 500 sin 45 + 250 cos 45 - 250 + 150 = 430.33 mm */

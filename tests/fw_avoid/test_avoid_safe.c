@@ -279,6 +279,75 @@ static void safe_side_without_room_is_not_entered(void)
 	OA_CHECK_EQ(cmd(CLEAR), OA_AVOID_CMD_ADVANCE);
 }
 
+/* Pass right (three turns to -15 degrees, 10 advances: -660 u), then RECOVER's turns and
+ * advances by hand from the listing's table (20 degrees beyond 255 u): turn to -10, advance
+ * (-44: -704), turn to -5, advance (-22: -726), turn to 0, advance, turn to +5: the heading
+ * points back across the path with the vehicle 726 u right of it. The scan after that turn
+ * shows an obstacle from the right; the command that answers it is returned. */
+static enum oa_avoid_cmd recover_meets_an_obstacle_from_the_right(void)
+{
+	int i;
+
+	cfg.margin_turns = 0;
+	cfg.enough_advances = 10u;
+	begin();
+	OA_CHECK_EQ(step(LEFT, false).cmd, OA_AVOID_CMD_TURN_RIGHT);
+	OA_CHECK_EQ(cmd(LEFT), OA_AVOID_CMD_TURN_RIGHT);
+	OA_CHECK_EQ(cmd(LEFT), OA_AVOID_CMD_TURN_RIGHT);
+	for (i = 0; i < 10; i++) {
+		OA_CHECK_EQ(cmd(CLEAR), OA_AVOID_CMD_ADVANCE);
+	}
+	OA_CHECK_EQ(cmd(CLEAR), OA_AVOID_CMD_TURN_LEFT); /* RECOVER: -660 u, -15 -> -10 */
+	OA_CHECK_EQ(sm.nav.deviation_u, -660);
+	for (i = 0; i < 3; i++) {
+		OA_CHECK_EQ(cmd(CLEAR), OA_AVOID_CMD_ADVANCE);
+		OA_CHECK_EQ(cmd(CLEAR), OA_AVOID_CMD_TURN_LEFT);
+	}
+	OA_CHECK_EQ(sm.phase, OA_AVOID_PHASE_RECOVER);
+	OA_CHECK_EQ(sm.nav.deviation_u, -726);
+	return cmd(RIGHT); /* heading +5 */
+}
+
+static void safe_recover_keeps_its_side_for_a_new_obstacle(void)
+{
+	/* THESIS: from the right -> pass left, across the path in front of it */
+	setup_mode(OA_AVOID_MODE_THESIS);
+	OA_CHECK_EQ(recover_meets_an_obstacle_from_the_right(), OA_AVOID_CMD_TURN_LEFT);
+	OA_CHECK_EQ(sm.side, OA_SIDE_LEFT);
+	/* SAFE: room 4095 - 726 = 3369 u >= 2560: keep passing right; turn right through the
+	 * path without TESTTURN (the obstacle still from the right at heading 0), then on the
+	 * side TESTTURN as usual: a clear view, no margin turns, ADVANCEAGV */
+	setup_mode(OA_AVOID_MODE_SAFE);
+	OA_CHECK_EQ(cfg.recover_keep_side_u, 2560);
+	OA_CHECK_EQ(recover_meets_an_obstacle_from_the_right(), OA_AVOID_CMD_TURN_RIGHT);
+	OA_CHECK_EQ(sm.side, OA_SIDE_RIGHT);
+	OA_CHECK_EQ(cmd(RIGHT), OA_AVOID_CMD_TURN_RIGHT); /* heading 0: still crossing */
+	OA_CHECK_EQ(cmd(CLEAR), OA_AVOID_CMD_ADVANCE);	  /* heading -5, on the side */
+	OA_CHECK_EQ(sm.nav.heading_steps, -1);
+	OA_CHECK_EQ(sm.phase, OA_AVOID_PHASE_ADVANCE);
+	/* on the side, an obstacle still from the right is TESTTURN's block (after advances:
+	 * no other side) */
+	setup_mode(OA_AVOID_MODE_SAFE);
+	(void)recover_meets_an_obstacle_from_the_right();
+	OA_CHECK_EQ(cmd(RIGHT), OA_AVOID_CMD_TURN_RIGHT);
+	OA_CHECK_EQ(step(RIGHT, true).fail, OA_AVOID_FAIL_TURN_BLOCKED);
+	/* too little room left (right limit 3000: 2274 u < 2560), or the rule off: the thesis'
+	 * side */
+	setup_mode(OA_AVOID_MODE_SAFE);
+	cfg.aisle_right_u = 3000u;
+	OA_CHECK_EQ(recover_meets_an_obstacle_from_the_right(), OA_AVOID_CMD_TURN_LEFT);
+	setup_mode(OA_AVOID_MODE_SAFE);
+	cfg.aisle_right_u = 3286u; /* 3286 - 726 = 2560: just enough */
+	OA_CHECK_EQ(recover_meets_an_obstacle_from_the_right(), OA_AVOID_CMD_TURN_RIGHT);
+	setup_mode(OA_AVOID_MODE_SAFE);
+	cfg.recover_keep_side_u = 0u;
+	OA_CHECK_EQ(recover_meets_an_obstacle_from_the_right(), OA_AVOID_CMD_TURN_LEFT);
+	/* its range */
+	setup_mode(OA_AVOID_MODE_SAFE);
+	cfg.recover_keep_side_u = 32001u;
+	OA_CHECK_EQ(oa_avoid_cfg_check(&cfg), -OA_EINVAL);
+}
+
 #define CASE(fn)                                                                                   \
 	{                                                                                          \
 #fn, fn                                                                            \
@@ -297,6 +366,7 @@ int main(void)
 	    CASE(safe_no_other_side_after_an_advance),
 	    CASE(safe_turn_limit_tries_the_other_side),
 	    CASE(safe_side_without_room_is_not_entered),
+	    CASE(safe_recover_keeps_its_side_for_a_new_obstacle),
 	};
 	return oa_test_run("avoid_safe", cases, OA_TEST_COUNT(cases));
 }

@@ -39,7 +39,7 @@ void oa_approach_cfg_default(struct oa_approach_cfg *cfg)
 	cfg->search_step_mm = 150u;
 	cfg->search_legs = 6u;
 	cfg->search_angle_deg = 45u;
-	cfg->search_clearance_mm = 150u;
+	cfg->search_clearance_mm = 100u;
 	cfg->body_pivot_end_mm = 500u;
 	cfg->body_width_mm = 500u;
 	cfg->heading_tol_bam = 18u;

@@ -117,6 +117,7 @@ void oa_avoid_cfg_default(struct oa_avoid_cfg *cfg)
 	cfg->side_room_margin_u = 256u;
 	cfg->side_extent_margin_col = 16u;
 	cfg->listing_order = false;
+	cfg->recover_keep_side_u = OA_AVOID_KEEP_SIDE_U_DEFAULT;
 }
 
 int oa_avoid_cfg_check(const struct oa_avoid_cfg *cfg)
@@ -152,7 +153,8 @@ int oa_avoid_cfg_check(const struct oa_avoid_cfg *cfg)
 		return -OA_EINVAL;
 	}
 	if (cfg->aisle_left_u > OA_AVOID_LIMIT_U_MAX || cfg->aisle_right_u > OA_AVOID_LIMIT_U_MAX ||
-	    cfg->side_room_margin_u > OA_AVOID_SIDE_MARGIN_U_MAX) {
+	    cfg->side_room_margin_u > OA_AVOID_SIDE_MARGIN_U_MAX ||
+	    cfg->recover_keep_side_u > OA_AVOID_LIMIT_U_MAX) {
 		return -OA_EINVAL;
 	}
 	return 0;
@@ -455,6 +457,21 @@ static bool heading_on_side(const struct oa_avoid *sm)
 	return (sm->side == OA_SIDE_LEFT) ? sm->nav.heading_steps > 0 : sm->nav.heading_steps < 0;
 }
 
+/* SAFE, an obstacle seen in RECOVER: the heading points back towards the path (not on the
+ * avoidance side) and the deviation is still on that side (+ deviation is left). */
+static bool keep_side_on_repeat(const struct oa_avoid *sm)
+{
+	int32_t dev = sm->nav.deviation_u;
+	int32_t room;
+
+	if (sm->side == OA_SIDE_RIGHT) {
+		dev = -dev;
+	}
+	room = (int32_t)oa_avoid_side_limit_u(sm->cfg, sm->side) - dev;
+	return sm->cfg->mode == OA_AVOID_MODE_SAFE && sm->cfg->recover_keep_side_u != 0u &&
+	       !heading_on_side(sm) && dev > 0 && room >= (int32_t)sm->cfg->recover_keep_side_u;
+}
+
 /* SAFE, TURNAGV failed: whether the other side may still be tried (before any advance, once). */
 static bool may_try_other_side(const struct oa_avoid *sm)
 {
@@ -613,6 +630,14 @@ static bool recover(struct oa_avoid *sm, struct oa_avoid_out *out)
 		/* a new obstacle abandons RECOVER (also right after its turn, before advancing
 		 * into what the turn revealed) */
 		sm->restarts++;
+		if (keep_side_on_repeat(sm)) {
+			/* SAFE: pass it on the side the vehicle is on; turn away from the path
+			 * without TESTTURN until the heading is on that side */
+			sm->crossing = true;
+			go(sm, ENTRY_TURN_DONE);
+			turn(sm, out, true);
+			return true;
+		}
 		go(sm, ENTRY_REPEAT);
 		return false;
 	}

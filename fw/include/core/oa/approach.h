@@ -99,7 +99,7 @@ struct oa_approach_cfg {
 	uint16_t search_step_mm;  /**< lateral step of the search, mm, 10..2000 */
 	uint8_t search_legs;	  /**< search legs before FAILED, 0..20 */
 	uint8_t search_angle_deg; /**< heading of a search leg's advance, degrees, 1..60 */
-	/** the search's clearance from the aisle edges, mm, 0..2000 (150: the search runs
+	/** the search's clearance from the aisle edges, mm, 0..2000 (100: the search runs
 	 * only when dead reckoning is over 100 mm off; see oa_approach_search_margin_um()) */
 	uint16_t search_clearance_mm;
 	/** the pivot (the wheels' axle) to the farther end of the body, mm, 0..2000 (500) */
@@ -187,7 +187,7 @@ struct oa_approach {
  * @brief Fill a configuration: pick-up 300 mm ahead, 16 samples, 2 mm, 15 degrees, 6
  *        corrections, search steps of 150 mm at 45 degrees, 6 legs, heading within
  *        0.1 degree (18), settle 100 ms, a sample every 20 ms, calibration
- *        advance 300 mm.
+ *        advance 300 mm, search clearance 100 mm.
  * @param[out] cfg the configuration.
  */
 void oa_approach_cfg_default(struct oa_approach_cfg *cfg);

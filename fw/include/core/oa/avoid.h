@@ -125,6 +125,8 @@ enum oa_avoid_fail {
 #define OA_AVOID_LIMIT_U_MAX 32000u
 /** @brief Largest oa_avoid_cfg::side_room_margin_u, u (least: 0). */
 #define OA_AVOID_SIDE_MARGIN_U_MAX 32000u
+/** @brief Default oa_avoid_cfg::recover_keep_side_u, u. */
+#define OA_AVOID_KEEP_SIDE_U_DEFAULT 2560u
 /** @brief Largest oa_avoid_cfg::side_extent_margin_col, columns (least: 0). */
 #define OA_AVOID_SIDE_MARGIN_COL_MAX 255u
 
@@ -160,6 +162,14 @@ struct oa_avoid_cfg {
 	 * taken after it (the Pascal model); true on the scan taken before it (the 8031
 	 * listing's order, meant for policy THESIS). */
 	bool listing_order;
+	/** Setting `recover_keep_side_u`, u, 0..32000 (default below), SAFE only; 0 = off. An
+	 * obstacle seen in RECOVER while the heading points back towards the path, with the
+	 * vehicle still on the avoidance side and at least this much room left between its
+	 * deviation and that side's aisle limit, is passed on that side too: the machine turns
+	 * away from the path (without TESTTURN until the heading is on that side, as when it
+	 * crosses to the other side) instead of the thesis' LeftOrRight, which takes it across
+	 * the path in front of the obstacle. */
+	uint16_t recover_keep_side_u;
 };
 
 /** @brief A scan result as the machine needs it (the vision unit's region flags). */
