@@ -87,6 +87,8 @@ static const struct oa_app_cfg_field fields[] = {
 	  "1: decide on the scan before each move (listing) (0)"),
     FIELD("recover_keep_side_u", avoid.recover_keep_side_u, U, 0, OA_AVOID_LIMIT_U_MAX,
 	  "SAFE: RECOVER keeps its side for a new obstacle with this room left, u (2560)"),
+    FIELD("recover_keep_back_u", avoid.recover_keep_back_u, U, 0, OA_AVOID_LIMIT_U_MAX,
+	  "SAFE: ... and until it has come back this far in RECOVER, u (1792)"),
     FIELD("turn_counts", motion.turn_counts, I, 1, OA_MOTION_TURN_COUNTS_MAX,
 	  "TURN per wheel, counts (656)"),
     FIELD("turn_right_extra_counts", motion.turn_right_extra_counts, I, -OA_MOTION_EXTRA_COUNTS_MAX,

@@ -284,7 +284,7 @@ static void safe_side_without_room_is_not_entered(void)
  * (-44: -704), turn to -5, advance (-22: -726), turn to 0, advance, turn to +5: the heading
  * points back across the path with the vehicle 726 u right of it. The scan after that turn
  * shows an obstacle from the right; the command that answers it is returned. */
-static enum oa_avoid_cmd recover_meets_an_obstacle_from_the_right(void)
+static enum oa_avoid_cmd recover_meets_an_obstacle_from_the_right_after(struct oa_avoid_scan last)
 {
 	int i;
 
@@ -305,7 +305,30 @@ static enum oa_avoid_cmd recover_meets_an_obstacle_from_the_right(void)
 	}
 	OA_CHECK_EQ(sm.phase, OA_AVOID_PHASE_RECOVER);
 	OA_CHECK_EQ(sm.nav.deviation_u, -726);
-	return cmd(RIGHT); /* heading +5 */
+	return cmd(last); /* heading +5 */
+}
+
+static enum oa_avoid_cmd recover_meets_an_obstacle_from_the_right(void)
+{
+	return recover_meets_an_obstacle_from_the_right_after(RIGHT);
+}
+
+/* As above, but RECOVER goes on with a clear view: advance at +5 (+22: -704), turn to +10,
+ * advance (+44: -660), turn to +15, advance (+66: -594), turn to +20: the vehicle has come
+ * back 660 - 594 = 66 u since RECOVER began when the obstacle from the right appears. */
+static enum oa_avoid_cmd recover_comes_back_66_u_and_meets_an_obstacle(void)
+{
+	int i;
+
+	OA_CHECK_EQ(recover_meets_an_obstacle_from_the_right_after(CLEAR), OA_AVOID_CMD_ADVANCE);
+	for (i = 0; i < 2; i++) {
+		OA_CHECK_EQ(cmd(CLEAR), OA_AVOID_CMD_TURN_LEFT);
+		OA_CHECK_EQ(cmd(CLEAR), OA_AVOID_CMD_ADVANCE);
+	}
+	OA_CHECK_EQ(cmd(CLEAR), OA_AVOID_CMD_TURN_LEFT);
+	OA_CHECK_EQ(sm.nav.deviation_u, -594);
+	OA_CHECK_EQ(sm.nav.heading_steps, 3);
+	return cmd(RIGHT); /* heading +20 */
 }
 
 static void safe_recover_keeps_its_side_for_a_new_obstacle(void)
@@ -342,7 +365,23 @@ static void safe_recover_keeps_its_side_for_a_new_obstacle(void)
 	setup_mode(OA_AVOID_MODE_SAFE);
 	cfg.recover_keep_side_u = 0u;
 	OA_CHECK_EQ(recover_meets_an_obstacle_from_the_right(), OA_AVOID_CMD_TURN_LEFT);
+	/* come back 66 u since RECOVER began: kept below a bound of 67, not at 66; 0 = none */
+	setup_mode(OA_AVOID_MODE_SAFE);
+	OA_CHECK_EQ(cfg.recover_keep_back_u, 1792);
+	OA_CHECK_EQ(recover_comes_back_66_u_and_meets_an_obstacle(), OA_AVOID_CMD_TURN_RIGHT);
+	setup_mode(OA_AVOID_MODE_SAFE);
+	cfg.recover_keep_back_u = 67u;
+	OA_CHECK_EQ(recover_comes_back_66_u_and_meets_an_obstacle(), OA_AVOID_CMD_TURN_RIGHT);
+	setup_mode(OA_AVOID_MODE_SAFE);
+	cfg.recover_keep_back_u = 66u;
+	OA_CHECK_EQ(recover_comes_back_66_u_and_meets_an_obstacle(), OA_AVOID_CMD_TURN_LEFT);
+	setup_mode(OA_AVOID_MODE_SAFE);
+	cfg.recover_keep_back_u = 0u;
+	OA_CHECK_EQ(recover_comes_back_66_u_and_meets_an_obstacle(), OA_AVOID_CMD_TURN_RIGHT);
 	/* its range */
+	setup_mode(OA_AVOID_MODE_SAFE);
+	cfg.recover_keep_back_u = 32001u;
+	OA_CHECK_EQ(oa_avoid_cfg_check(&cfg), -OA_EINVAL);
 	setup_mode(OA_AVOID_MODE_SAFE);
 	cfg.recover_keep_side_u = 32001u;
 	OA_CHECK_EQ(oa_avoid_cfg_check(&cfg), -OA_EINVAL);

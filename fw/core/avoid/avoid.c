@@ -118,6 +118,7 @@ void oa_avoid_cfg_default(struct oa_avoid_cfg *cfg)
 	cfg->side_extent_margin_col = 16u;
 	cfg->listing_order = false;
 	cfg->recover_keep_side_u = OA_AVOID_KEEP_SIDE_U_DEFAULT;
+	cfg->recover_keep_back_u = OA_AVOID_KEEP_BACK_U_DEFAULT;
 }
 
 int oa_avoid_cfg_check(const struct oa_avoid_cfg *cfg)
@@ -154,7 +155,8 @@ int oa_avoid_cfg_check(const struct oa_avoid_cfg *cfg)
 	}
 	if (cfg->aisle_left_u > OA_AVOID_LIMIT_U_MAX || cfg->aisle_right_u > OA_AVOID_LIMIT_U_MAX ||
 	    cfg->side_room_margin_u > OA_AVOID_SIDE_MARGIN_U_MAX ||
-	    cfg->recover_keep_side_u > OA_AVOID_LIMIT_U_MAX) {
+	    cfg->recover_keep_side_u > OA_AVOID_LIMIT_U_MAX ||
+	    cfg->recover_keep_back_u > OA_AVOID_LIMIT_U_MAX) {
 		return -OA_EINVAL;
 	}
 	return 0;
@@ -313,6 +315,7 @@ void oa_avoid_start(struct oa_avoid *sm)
 	sm->crossing = false;
 	oa_odom_reset(&sm->pose);
 	sm->pose_valid = false;
+	sm->recover_dev_u = 0;
 }
 
 void oa_avoid_set_pose(struct oa_avoid *sm, const struct oa_pose *pose)
@@ -462,14 +465,18 @@ static bool heading_on_side(const struct oa_avoid *sm)
 static bool keep_side_on_repeat(const struct oa_avoid *sm)
 {
 	int32_t dev = sm->nav.deviation_u;
+	int32_t start = sm->recover_dev_u;
 	int32_t room;
 
 	if (sm->side == OA_SIDE_RIGHT) {
 		dev = -dev;
+		start = -start;
 	}
 	room = (int32_t)oa_avoid_side_limit_u(sm->cfg, sm->side) - dev;
 	return sm->cfg->mode == OA_AVOID_MODE_SAFE && sm->cfg->recover_keep_side_u != 0u &&
-	       !heading_on_side(sm) && dev > 0 && room >= (int32_t)sm->cfg->recover_keep_side_u;
+	       !heading_on_side(sm) && dev > 0 && room >= (int32_t)sm->cfg->recover_keep_side_u &&
+	       (sm->cfg->recover_keep_back_u == 0u ||
+		start - dev < (int32_t)sm->cfg->recover_keep_back_u);
 }
 
 /* SAFE, TURNAGV failed: whether the other side may still be tried (before any advance, once). */
@@ -613,6 +620,7 @@ static bool advanceagv(struct oa_avoid *sm, struct oa_avoid_out *out)
 	if (!obstacle_in_view(sm)) {
 		/* passed: RECOVER */
 		sm->recover_turned = false;
+		sm->recover_dev_u = sm->nav.deviation_u;
 		go(sm, ENTRY_RECOVER);
 		return false;
 	}

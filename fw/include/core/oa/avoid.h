@@ -127,6 +127,8 @@ enum oa_avoid_fail {
 #define OA_AVOID_SIDE_MARGIN_U_MAX 32000u
 /** @brief Default oa_avoid_cfg::recover_keep_side_u, u. */
 #define OA_AVOID_KEEP_SIDE_U_DEFAULT 2560u
+/** @brief Default oa_avoid_cfg::recover_keep_back_u, u (0.35 m). */
+#define OA_AVOID_KEEP_BACK_U_DEFAULT 1792u
 /** @brief Largest oa_avoid_cfg::side_extent_margin_col, columns (least: 0). */
 #define OA_AVOID_SIDE_MARGIN_COL_MAX 255u
 
@@ -170,6 +172,11 @@ struct oa_avoid_cfg {
 	 * crosses to the other side) instead of the thesis' LeftOrRight, which takes it across
 	 * the path in front of the obstacle. */
 	uint16_t recover_keep_side_u;
+	/** Setting `recover_keep_back_u`, u, 0..32000 (default below), SAFE: RECOVER keeps its
+	 * side (recover_keep_side_u) only while the vehicle has come back towards the path by
+	 * less than this since RECOVER began (further back, turning away from the path swings
+	 * the rear corner on the path's side into the obstacle just passed); 0 = no bound. */
+	uint16_t recover_keep_back_u;
 };
 
 /** @brief A scan result as the machine needs it (the vision unit's region flags). */
@@ -225,6 +232,7 @@ struct oa_avoid {
 	bool pose_valid;		/**< SAFE: oa_avoid_set_pose() was called since start */
 	struct oa_avoid_scan before;	/**< listing order: the scan of the last decision, the view
 					     before the move under way */
+	int16_t recover_dev_u;		/**< SAFE: the deviation when RECOVER last began, u */
 };
 
 /**
