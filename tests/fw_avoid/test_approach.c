@@ -18,6 +18,9 @@ struct world {
 	struct oa_odom_cfg geo;	 /* the world's geometry */
 	struct oa_odom_cfg fw;	 /* the firmware's geometry */
 	bool wire_missing;	 /* the pick-up never sees the wire */
+	/* counts each wheel turns beyond every command (the HCTL-1100s settle within their
+	 * tolerance of the target, either side): read back, so in the odometry too */
+	int32_t overshoot_counts;
 	int moves;
 	int32_t min_y_um, max_y_um; /* extremes of the true y */
 	/* extremes of the true lateral reach of the 1.0 x 0.5 m body pivoting at its centre
@@ -36,6 +39,7 @@ static void world_init(struct world *w, int32_t y_um, int32_t heading_bam)
 	oa_odom_reset(&w->believed);
 	w->believed.heading_bam = heading_bam;
 	w->wire_missing = false;
+	w->overshoot_counts = 0;
 	w->moves = 0;
 	w->min_y_um = y_um;
 	w->min_reach_um = y_um;
@@ -71,9 +75,13 @@ static enum oa_approach_cmd run(struct world *w, struct oa_approach *ap, int max
 		moved = false;
 		OA_CHECK_EQ(oa_approach_step(ap, &in, &out), 0);
 		if (out.cmd == OA_APPROACH_CMD_MOVE) {
-			(void)oa_odom_update(&w->truth, &w->geo, out.right_counts, out.left_counts);
-			(void)oa_odom_update(&w->believed, &w->fw, out.right_counts,
-					     out.left_counts);
+			int32_t rc = out.right_counts;
+			int32_t lc = out.left_counts;
+
+			rc += rc > 0 ? w->overshoot_counts : rc < 0 ? -w->overshoot_counts : 0;
+			lc += lc > 0 ? w->overshoot_counts : lc < 0 ? -w->overshoot_counts : 0;
+			(void)oa_odom_update(&w->truth, &w->geo, rc, lc);
+			(void)oa_odom_update(&w->believed, &w->fw, rc, lc);
 			if (w->truth.y_um < w->min_y_um) {
 				w->min_y_um = w->truth.y_um;
 			}
@@ -217,6 +225,31 @@ static void approach_without_the_wire_searches_within_the_aisle_and_fails(void)
 	}
 }
 
+static void approach_search_goes_on_after_a_clipped_leg(void)
+{
+	struct oa_approach_cfg cfg;
+	struct oa_approach ap;
+	struct world w;
+
+	/* the wall case above (right limit -400 mm, clearance 150 mm: legs +150 at 30 degrees,
+	 * then -129.1 clipped at 15), the wheels turning 48 counts (1.2 mm) past every command:
+	 * the clipped leg ends a little further right than planned. Its target is clipped
+	 * OA_APPROACH_CLIP_SLACK_UM (20 mm) inside the margin, so the next legs still start
+	 * there and all six are run; clipped exactly to the margin, the search stopped after
+	 * the second leg ("no leg fits where the vehicle is") */
+	oa_approach_cfg_default(&cfg);
+	cfg.search_clearance_mm = 150u;
+	world_init(&w, 0, 0);
+	w.wire_missing = true;
+	w.overshoot_counts = 48;
+	oa_approach_start(&ap, &cfg, &w.fw, 1500000, -400000, 0u);
+	OA_CHECK_EQ(run(&w, &ap, 900000), OA_APPROACH_CMD_FAILED);
+	OA_CHECK_EQ(ap.fail, OA_APPROACH_FAIL_WIRE_NOT_FOUND);
+	OA_CHECK_EQ(ap.legs, cfg.search_legs);
+	/* the body still keeps the clearance from the right edge (-650 mm) */
+	OA_CHECK(w.min_reach_um >= -650000 + 150000 - 20000);
+}
+
 static void approach_search_finds_a_wire_200_mm_off(void)
 {
 	struct oa_approach_cfg cfg;
@@ -322,6 +355,8 @@ int main(void)
 	     approach_measures_a_heading_the_odometry_cannot_see},
 	    {"approach_without_the_wire_searches_within_the_aisle_and_fails",
 	     approach_without_the_wire_searches_within_the_aisle_and_fails},
+	    {"approach_search_goes_on_after_a_clipped_leg",
+	     approach_search_goes_on_after_a_clipped_leg},
 	    {"approach_search_finds_a_wire_200_mm_off", approach_search_finds_a_wire_200_mm_off},
 	    {"approach_needs_every_sample_detected", approach_needs_every_sample_detected},
 	    {"approach_cfg_ranges", approach_cfg_ranges},

@@ -286,10 +286,10 @@ static void decide(struct oa_approach *ap, const struct oa_approach_in *in,
 		}
 		ap->legs++;
 		if (target > ap->left_limit_um - m) {
-			target = ap->left_limit_um - m;
+			target = ap->left_limit_um - m - OA_APPROACH_CLIP_SLACK_UM;
 		}
 		if (target < ap->right_limit_um + m) {
-			target = ap->right_limit_um + m;
+			target = ap->right_limit_um + m + OA_APPROACH_CLIP_SLACK_UM;
 		}
 		plan_shift(ap, target - in->pose.y_um, angle);
 	}

@@ -76,6 +76,13 @@ extern "C" {
 /** @brief The least angle of a search leg, degrees (a leg of 300 mm across is 1.16 m long;
  *         the approach does not scan, so a leg stays short). */
 #define OA_APPROACH_SEARCH_MIN_DEG 15u
+/**
+ * @brief A search target clipped to the aisle is clipped this much further inside, um: where
+ *        a leg ends (the odometry's pose after it, a few mm from the plan: the turns' and
+ *        advances' count tolerance) must still let the next leg start; clipped exactly to the
+ *        margin, half of the ends lay just outside it and the search stopped there.
+ */
+#define OA_APPROACH_CLIP_SLACK_UM 20000
 /** @brief Largest oa_approach_cfg::search_clearance_mm, body_pivot_end_mm, body_width_mm. */
 #define OA_APPROACH_BODY_MM_MAX 2000u
 /** @brief Largest oa_approach_cfg::calib_mm. */
