@@ -41,6 +41,8 @@ struct render_options {
 	std::string mask;
 	std::vector<double> pose;
 	bool report = false;
+	std::string optics = "harness"; // --optics, with --report alone
+	bool optics_given = false;
 	bool host_drive = false;
 	std::int64_t seed = -1;
 };
@@ -93,9 +95,22 @@ int run_render(const render_options &ro)
 {
 	using oa::sil::usage_error;
 	if (ro.report && ro.scenario_path.empty()) {
+		const auto o = oa::sil::optics_profile(ro.optics);
+		if (!o) {
+			std::string known;
+			for (const auto &n : oa::sil::optics_profile_names()) {
+				known += (known.empty() ? "" : " ") + n;
+			}
+			throw usage_error("render: --optics " + ro.optics +
+					  ": unknown optics set (one of " + known + ")");
+		}
 		std::cout << oa::sil::format_geometry_report(
-		    oa::sil::compute_geometry_report(oa::sil::optics{}, oa::sil::render_params{}));
+		    oa::sil::compute_geometry_report(*o, oa::sil::render_params{}));
 		return 0;
+	}
+	if (ro.optics_given) {
+		throw usage_error("render: --optics goes with --report alone (a scenario names its "
+				  "optics set in \"optics\")");
 	}
 	if (ro.scenario_path.empty()) {
 		throw usage_error("render: a SCENARIO.json is needed (or --report alone)");
@@ -230,6 +245,11 @@ OA_SIL_COMMAND([](CLI::App &app) {
 	    ->type_name("UINT")
 	    ->check(CLI::Range(std::int64_t{0}, std::int64_t{4294967295}));
 	sub->add_flag("--report", ro->report, "Print the geometry report of the optics");
+	sub->add_option("--optics", ro->optics,
+			"With --report alone: the optics set to report (harness, thesis; default "
+			"harness)")
+	    ->type_name("NAME")
+	    ->each([ro](const std::string &) { ro->optics_given = true; });
 	sub->add_flag(
 	    "--host-drive", ro->host_drive,
 	    "Place the vehicle where the host alone would have driven it by --t, instead "

@@ -160,8 +160,8 @@ ray unit_geometry::camera_ray(double u, double v) const
 	return {cam_, unit(to_world(d))};
 }
 
-std::optional<std::array<double, 2>> unit_geometry::projector_pixel(vec3 p, int width,
-								    int height) const
+std::optional<std::array<double, 2>> unit_geometry::projector_pixel(vec3 p, int width, int height,
+								    bool clip) const
 {
 	const vec3 d = to_vehicle(p - proj_);
 	const double a = dot(d, p_fwd_);
@@ -170,7 +170,7 @@ std::optional<std::array<double, 2>> unit_geometry::projector_pixel(vec3 p, int 
 	}
 	const double u = (dot(d, p_right_) / a * fxp_ + 0.5) * width;
 	const double v = (dot(d, p_down_) / a * fyp_ + 0.5) * height;
-	if (u < 0.0 || u >= width || v < 0.0 || v >= height) {
+	if (clip && (u < 0.0 || u >= width || v < 0.0 || v >= height)) {
 		return std::nullopt;
 	}
 	return std::array<double, 2>{u, v};

@@ -95,7 +95,10 @@ class unit_geometry
 
 	// Where the projector throws world point p: mask pixel coordinates (continuous, the
 	// same convention) if p is inside its frustum, otherwise nothing. width/height: the mask.
-	std::optional<std::array<double, 2>> projector_pixel(vec3 p, int width, int height) const;
+	// clip false: the same mapping for any point in front of the projector, inside its
+	// frustum or not (the mask's period is a property of the projection, lit or not).
+	std::optional<std::array<double, 2>> projector_pixel(vec3 p, int width, int height,
+							     bool clip = true) const;
 
 	const optics &cfg() const
 	{

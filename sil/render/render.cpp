@@ -88,7 +88,9 @@ bool is_material(const std::string &name)
 double code_mask_period_px(const optics &o, const render_params &p)
 {
 	// Mask pixels per camera pixel at the centre column, on a face square to the view at
-	// period_reference_m, at the letterbox's centre row; times the wanted period.
+	// period_reference_m, at the letterbox's centre row; times the wanted period. The point
+	// need not be lit (the thesis optics light the letterbox only nearer than 0.90 m): the
+	// projection is the same inside and outside the frustum.
 	unit_geometry g(o);
 	const double face_x = o.mount_x_m + p.period_reference_m;
 	const double v = o.letterbox_row0 + 0.5 * o.letterbox_rows;
@@ -99,7 +101,8 @@ double code_mask_period_px(const optics &o, const render_params &p)
 		}
 		const double t = (face_x - r.origin.x) / r.dir.x;
 		const vec3 pt = r.origin + t * r.dir;
-		const auto pp = g.projector_pixel(pt, p.projector_width_px, p.projector_height_px);
+		const auto pp =
+		    g.projector_pixel(pt, p.projector_width_px, p.projector_height_px, false);
 		if (!pp) {
 			return std::nullopt;
 		}
@@ -111,7 +114,7 @@ double code_mask_period_px(const optics &o, const render_params &p)
 	if (a && b) {
 		per_cam_px = std::fabs(*b - *a) / 8.0;
 	} else {
-		// The reference face is not lit at the letterbox: fall back to the ratio of the
+		// The reference face is behind the projector: fall back to the ratio of the
 		// focal lengths, still a well-defined mask.
 		per_cam_px = (0.5 * p.projector_width_px /
 			      std::tan(0.5 * o.projector_hfov_deg * units::pi / 180.0)) /

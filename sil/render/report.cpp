@@ -60,6 +60,43 @@ double period_at(const unit_geometry &g, const render_params &p, double mask_per
 	return mask_period / (std::fabs(*b.mask_u - *a.mask_u) / 8.0);
 }
 
+// The same for a face at d whether the projector lights it or not (its projection).
+double period_unclipped(const unit_geometry &g, const render_params &p, double mask_period,
+			double v, double d)
+{
+	const double c = 0.5 * frame_width_px;
+	auto mask_u = [&](double u) -> std::optional<double> {
+		const ray r = g.camera_ray(u, v);
+		if (r.dir.x <= 1e-9) {
+			return std::nullopt;
+		}
+		const vec3 pt = r.origin + (d / r.dir.x) * r.dir;
+		const auto pp =
+		    g.projector_pixel(pt, p.projector_width_px, p.projector_height_px, false);
+		if (!pp) {
+			return std::nullopt;
+		}
+		return (*pp)[0];
+	};
+	const auto a = mask_u(c - 4.0);
+	const auto b = mask_u(c + 4.0);
+	if (!a || !b || *a == *b) {
+		return 0.0;
+	}
+	return mask_period / (std::fabs(*b - *a) / 8.0);
+}
+
+// Height at which the centre column's ray through row coordinate v meets a face d ahead
+// (negative: below the floor, i.e. the ray meets the floor first).
+double face_height_m(const unit_geometry &g, double v, double d)
+{
+	const ray r = g.camera_ray(0.5 * frame_width_px, v);
+	if (r.dir.x <= 1e-9) {
+		return 0.0;
+	}
+	return r.origin.z + (d / r.dir.x) * r.dir.z;
+}
+
 } // namespace
 
 geometry_report compute_geometry_report(const optics &o, const render_params &p)
@@ -160,6 +197,11 @@ geometry_report compute_geometry_report(const optics &o, const render_params &p)
 	// Metres per image pixel at the centre column on a face at distance d: d / fx.
 	rep.min_width_mid_m = rep.period_mid_px * mid / g.fx();
 	rep.min_width_far_m = rep.period_far_px * band.to_m / g.fx();
+	const double dd = rep.design_distance_m;
+	rep.design_period_px = period_unclipped(g, p, rep.mask_period_px, vmid, dd);
+	rep.design_period_m = rep.design_period_px * dd / g.fx();
+	rep.design_letterbox_top_m = face_height_m(g, r0, dd);
+	rep.design_letterbox_bottom_m = face_height_m(g, r1 + 1.0, dd);
 	return rep;
 }
 
@@ -235,6 +277,13 @@ std::string format_geometry_report(const geometry_report &r)
 	std::snprintf(b, sizeof b,
 		      "width      one code period is %.3f m mid band, %.3f m at its far end\n",
 		      r.min_width_mid_m, r.min_width_far_m);
+	line(b);
+	std::snprintf(b, sizeof b,
+		      "design     on a face %.2f m ahead: code period %.1f px = %.1f mm, the %d "
+		      "letterbox rows span %.1f mm (%.1f .. %.1f mm above the floor)\n",
+		      r.design_distance_m, r.design_period_px, 1000.0 * r.design_period_m,
+		      o.letterbox_rows, 1000.0 * r.design_letterbox_span_m(),
+		      1000.0 * r.design_letterbox_bottom_m, 1000.0 * r.design_letterbox_top_m);
 	line(b);
 	return s;
 }

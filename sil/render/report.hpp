@@ -55,6 +55,19 @@ struct geometry_report {
 	// Width of one code period on the face, metres: at the band's middle and far end.
 	double min_width_mid_m = 0.0;
 	double min_width_far_m = 0.0;
+	// The thesis' design point, on a face square to the view `design_distance_m` (1 m) ahead,
+	// lit or not (5.2: a 16 px code period, about 50 mm; 5.1: 8 video lines, about 20 mm):
+	// the code period there in image pixels and on the face, and the height on the face of
+	// the letterbox's top edge and bottom edge (below 0: that edge meets the floor first).
+	double design_distance_m = 1.0;
+	double design_period_px = 0.0;
+	double design_period_m = 0.0;
+	double design_letterbox_top_m = 0.0;
+	double design_letterbox_bottom_m = 0.0;
+	double design_letterbox_span_m() const
+	{
+		return design_letterbox_top_m - design_letterbox_bottom_m;
+	}
 };
 
 // Computes the report for the optics and render settings (pure geometry: no noise, no light).

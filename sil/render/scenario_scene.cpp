@@ -42,9 +42,50 @@ const field_table<optics> &optics_fields()
 	return table;
 }
 
-optics scenario_optics(const scenario &sc)
+std::optional<optics> optics_profile(const std::string &name)
 {
 	optics o;
+	if (name == "harness") {
+		return o;
+	}
+	if (name == "thesis") {
+		// 5.1: 8 video lines about 20 mm on an object 1 m ahead. The letterbox rows
+		// 246..253 lie at the frame's bottom edge, where the pinhole's rows are narrowest:
+		// 40 deg gives 20.4 mm there (35: 18.1 mm), 2.8 mm per row at the centre (3.4.7:
+		// about 3 x 3 mm per pixel at 1 m).
+		o.camera_vfov_deg = 40.0;
+		// The letterbox's bottom row meets the floor at 0.99 m: on a face 1 m ahead the 8
+		// rows span the floor to 18.5 mm, where a 20 mm card stands.
+		o.camera_pitch_deg = 15.6;
+		// Rays 48..55 deg below horizontal from 1.0 m (7.3): the floor lit from 0.70 to
+		// 0.90 m, ending 0.09 m (0.4 deg of camera pitch) before the letterbox's floor.
+		o.projector_pitch_deg = -51.5;
+		o.projector_vfov_deg = 7.0;
+		// 5.2: 16 px at 1 m (51.8 mm); 17.2 px = 49 mm at the band's far end (0.88 m).
+		o.code_period_px = 16.0;
+		return o;
+	}
+	return std::nullopt;
+}
+
+const std::vector<std::string> &optics_profile_names()
+{
+	static const std::vector<std::string> names{"harness", "thesis"};
+	return names;
+}
+
+optics scenario_optics(const scenario &sc)
+{
+	const auto base = optics_profile(sc.optics);
+	if (!base) {
+		std::string known;
+		for (const auto &n : optics_profile_names()) {
+			known += (known.empty() ? "" : " ") + n;
+		}
+		throw scenario_error(sc.source + ": optics: unknown optics set \"" + sc.optics +
+				     "\" (one of " + known + ")");
+	}
+	optics o = *base;
 	apply_fields(o, sc.overrides_optics, optics_fields(), sc.source + ": overrides.optics");
 	if (o.letterbox_row0 + o.letterbox_rows > frame_height_px) {
 		throw scenario_error(sc.source + ": overrides.optics.letterbox_rows: rows " +

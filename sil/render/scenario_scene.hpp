@@ -9,6 +9,7 @@
 #include "scenario/scenario.hpp"
 #include "scenario/scene.hpp"
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,9 +18,20 @@ namespace oa::sil
 
 // scenario_scene(sc, t_s): scenario/scene.hpp.
 
-// The scenario's optics: the defaults of sil/camera/camera.hpp with overrides.optics applied
-// by field name. Throws scenario_error naming "overrides.optics.<name>" for an unknown name, a
-// value out of its range or a non-integer where an integer is needed.
+// The named optics sets a scenario's "optics" selects (sil/README.md, Optics sets):
+// "harness", struct optics' defaults (every scenario and campaign family), and "thesis", the
+// mounting re-derived from the thesis' design point (5.1: 8 video lines about 20 mm on an
+// object 1 m ahead; 5.2: a 16 px code period, a thinnest object of about 50 mm; 3.4.7: about
+// 3 x 3 mm per pixel at 1 m; 7.3: projector about 1 m up, camera 70 mm). Nothing for an
+// unknown name.
+std::optional<optics> optics_profile(const std::string &name);
+// The names optics_profile() knows, in the schema's order.
+const std::vector<std::string> &optics_profile_names();
+
+// The scenario's optics: its optics set (optics_profile(sc.optics)) with overrides.optics
+// applied by field name. Throws scenario_error naming "optics" for an unknown set and
+// "overrides.optics.<name>" for an unknown name, a value out of its range or a non-integer
+// where an integer is needed.
 optics scenario_optics(const scenario &sc);
 
 // The scenario's renderer settings: render_params defaults with overrides.render applied by

@@ -367,6 +367,7 @@ scenario parse_scenario(const nlohmann::ordered_json &doc, const std::string &so
 		sc.host_speed_m_s = value_or(*it, "speed_m_s", sc.host_speed_m_s);
 	}
 	sc.camera = value_or<std::string>(doc, "camera", sc.camera);
+	sc.optics = value_or<std::string>(doc, "optics", sc.optics);
 	sc.timing = value_or<std::string>(doc, "timing", sc.timing);
 	sc.timing_explicit = doc.contains("timing");
 	sc.timing_scan_cycles = value_or(doc, "timing_scan_cycles", sc.timing_scan_cycles);

@@ -148,6 +148,9 @@ struct scenario {
 	double vehicle_heading_deg = 0.0;
 	double host_speed_m_s = 0.1;	 // [0, 2]
 	std::string camera = "rendered"; // "rendered" or "geometric"
+	// The named optics set overrides.optics starts from (sil/render/scenario_scene.hpp
+	// optics_profile): "harness" (struct optics' defaults) or "thesis" (thesis 5.1-5.2).
+	std::string optics = "harness";
 	// The processor-time model (sil/sim/timing.hpp): "modern" (none) or "8031".
 	std::string timing = "modern";
 	bool timing_explicit = false; // the file names "timing" (summary.json then has "timing")

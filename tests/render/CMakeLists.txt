@@ -1,8 +1,8 @@
 # The structured-light renderer: geometry, radiometry, auto-iris, determinism, and the
 # firmware's vision pipeline on rendered frames (test_render); the thesis 9.2 objects met on
 # an approach at the renderer level (test_thesis92).
-oa_add_gtest(test_render SOURCES test_render.cpp LIBS sil_render oa_fw LABELS render)
-oa_add_gtest(test_thesis92 SOURCES test_thesis92.cpp LIBS sil_render oa_fw LABELS render)
+oa_add_gtest(test_render SOURCES test_render.cpp LIBS sil_render sil_render_scenario oa_fw LABELS render)
+oa_add_gtest(test_thesis92 SOURCES test_thesis92.cpp LIBS sil_render sil_render_scenario oa_fw LABELS render)
 
 # The commands, end to end (the oa-sil target is built by sil/app).
 set(thesis92 ${PROJECT_SOURCE_DIR}/sil/scenarios/thesis92_card.json)
@@ -19,8 +19,10 @@ add_test(NAME render_rejects_negative_time
 	 COMMAND oa-sil render ${thesis92} --t -1 --out x.png)
 set_tests_properties(render_rejects_negative_time PROPERTIES LABELS render
 	PASS_REGULAR_EXPRESSION "oa-sil: --t -1: must be >= 0 seconds")
+# The card's scenario is in the thesis optics set: the board stands inside its band (0.68 ..
+# 0.89 m; the default 1.0 m is too far there).
 add_test(NAME calibrate_learns_template_through_the_terminal
-	 COMMAND oa-sil calibrate ${thesis92})
+	 COMMAND oa-sil calibrate ${thesis92} --distance 0.8)
 set_tests_properties(calibrate_learns_template_through_the_terminal PROPERTIES LABELS render
 	PASS_REGULAR_EXPRESSION "Learned Feature Parameters Are:.*learned template [0-9]+,[0-9]+,[0-9]+,[0-9]+,[0-9]+,[0-9]+")
 add_test(NAME calibrate_rejects_unknown_material
@@ -71,17 +73,25 @@ if(EXISTS ${check_run})
 	# With the learned template the bars wall leaves the vehicle on its wire (a rare single
 	# positive scan, 0-1.3 % of frames depending on the heading, is rejected by the poll).
 	oa_render_thesis_test(thesis92_bars_wall --collision false --max-abs-dev 0.02)
-	# Expected failures, recorded (sil/README.md, "Structured-light renderer"): the 50 x 20 mm
-	# card is narrower than one code period where it reaches the letterbox; uniform bars pass
-	# the default template in about 35 % of frames and the vehicle avoids a wall.
-	oa_render_thesis_test(thesis92_card --detected true)
+	# The 50 x 20 mm card, in the thesis optics set (sil/README.md, "Optics sets"): detected
+	# (never under the harness optics, where one code period is 62-68 mm on it).
+	oa_render_thesis_test(thesis92_card --detected true --collision false)
+	# Expected failure, recorded (sil/README.md, "Structured-light renderer"): uniform bars
+	# pass the default template in about 35 % of frames and the vehicle avoids a wall.
 	oa_render_thesis_test(thesis92_bars_wall_defaults --collision false --max-abs-dev 0.02)
-	set_tests_properties(sil_thesis92_card sil_thesis92_bars_wall_defaults
-			     PROPERTIES WILL_FAIL TRUE)
+	set_tests_properties(sil_thesis92_bars_wall_defaults PROPERTIES WILL_FAIL TRUE)
 endif()
 
 # overrides.optics / overrides.render: applied by name, checked with the key's path.
 set(rs ${CMAKE_CURRENT_SOURCE_DIR}/scenarios)
+add_test(NAME render_report_thesis_optics_set
+	 COMMAND oa-sil render --report --optics thesis)
+set_tests_properties(render_report_thesis_optics_set PROPERTIES LABELS render
+	PASS_REGULAR_EXPRESSION "floor lit  from 0.70 to 0.90 m.*bare floor shows the code in the letterbox: no.*code period 16.0 px = 51.8 mm, the 8 letterbox rows span 20.4 mm")
+add_test(NAME render_rejects_unknown_optics_set
+	 COMMAND oa-sil render --report --optics pinhole)
+set_tests_properties(render_rejects_unknown_optics_set PROPERTIES LABELS render
+	PASS_REGULAR_EXPRESSION "--optics pinhole: unknown optics set \\(one of harness thesis\\)")
 add_test(NAME render_report_uses_scenario_optics
 	 COMMAND oa-sil render ${rs}/pitch14.json --report)
 set_tests_properties(render_report_uses_scenario_optics PROPERTIES LABELS render

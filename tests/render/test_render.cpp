@@ -8,6 +8,7 @@
 #include "render/geometry.hpp"
 #include "render/render.hpp"
 #include "render/report.hpp"
+#include "render/scenario_scene.hpp"
 
 extern "C" {
 #include "oa/vision.h"
@@ -18,6 +19,7 @@ extern "C" {
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string>
 #include <vector>
 
 using namespace oa::sil;
@@ -122,6 +124,70 @@ TEST(RenderGeometry, ThesisPitchWouldLightTheFloorInTheLetterbox)
 	const auto rep = compute_geometry_report(o, render_params{});
 	EXPECT_TRUE(rep.bare_floor_shows_code());
 	EXPECT_NEAR(rep.floor_seen.from_m, 1.26, 0.01);
+}
+
+// The thesis' design point, from the geometry report (golden values from the thesis'
+// sentences and a hand computation, not from the code): 5.2 "a code period of 16 'horizontal
+// pixels', resulting in a thinnest detectable object of approximately 50mm": 16 px at 1 m is
+// 16 x 2 tan(22.5 deg) / 256 m = 51.8 mm, and where the light meets the letterbox one period
+// must be no wider than the 50 mm card; 5.1 "eight horizontal lines ... a physical
+// horizontal strip approximately 20mm when projected onto an object one metre in front of
+// the camera", and 9.2: the 20 mm card "tall enough to reflect at least 8 video lines", so
+// on a face 1 m ahead the 8 rows span about 20 mm from the floor up. And flat things must
+// never show the code (3.4). Returns what is violated, empty if nothing.
+static std::vector<std::string> design_point_violations(const geometry_report &r)
+{
+	std::vector<std::string> v;
+	if (std::fabs(r.design_period_px - 16.0) > 0.5) {
+		v.push_back("period at 1 m not 16 px");
+	}
+	if (std::fabs(r.design_period_m - 0.0518) > 0.002) {
+		v.push_back("period at 1 m not 51.8 mm");
+	}
+	if (std::fabs(r.design_letterbox_span_m() - 0.020) > 0.002) {
+		v.push_back("8 rows at 1 m not 20 +/- 2 mm");
+	}
+	if (r.design_letterbox_bottom_m > 0.002 || r.design_letterbox_top_m > 0.022) {
+		v.push_back("8 rows at 1 m not from the floor to about 20 mm");
+	}
+	if (r.bare_floor_shows_code()) {
+		v.push_back("the bare floor shows the code");
+	}
+	if (!r.band_all_rows || r.min_width_far_m > 0.050) {
+		v.push_back("one period wider than 50 mm where the light meets the letterbox");
+	}
+	if (!r.min_height_half_m || *r.min_height_half_m > 0.020) {
+		v.push_back("a 20 mm object lights less than half the rows");
+	}
+	return v;
+}
+
+TEST(RenderGeometry, ThesisOpticsHoldTheThesisDesignPoint)
+{
+	const auto rep = compute_geometry_report(*optics_profile("thesis"), render_params{});
+	std::printf("%s", format_geometry_report(rep).c_str());
+	const auto v = design_point_violations(rep);
+	for (const auto &s : v) {
+		ADD_FAILURE() << s;
+	}
+	// The band the vehicle sees obstacles in: 0.69 .. 0.88 m (all rows; floor lit 0.70 ..
+	// 0.90 m: rays 48 .. 55 deg down from 1.0 m, 1 / tan 48 = 0.900, 1 / tan 55 = 0.700).
+	EXPECT_NEAR(rep.floor_lit.from_m, 0.700, 0.003);
+	EXPECT_NEAR(rep.floor_lit.to_m, 0.900, 0.003);
+	// Bottom row meets the floor beyond the lit patch, 0.07 / tan(4.04 deg) = 0.99 m.
+	EXPECT_NEAR(rep.floor_seen.from_m, 0.99, 0.01);
+}
+
+TEST(RenderGeometry, HarnessOpticsMissTheThesisDesignPoint)
+{
+	// What the check says of the harness optics (the only optics before the thesis set): on
+	// a face 1 m ahead the 8 rows span 18.1 mm but 25.6 .. 43.7 mm up, above a 20 mm card,
+	// and one period is 62 mm at the band's far end. Recorded, so that the check is seen to
+	// fail on them.
+	const auto v = design_point_violations(compute_geometry_report(optics{}, render_params{}));
+	ASSERT_EQ(v.size(), 2u);
+	EXPECT_EQ(v[0], "8 rows at 1 m not from the floor to about 20 mm");
+	EXPECT_EQ(v[1], "one period wider than 50 mm where the light meets the letterbox");
 }
 
 TEST(RenderGeometry, ProjectorShadowBlocksPointBehindBox)

@@ -4,6 +4,7 @@
 // default template scans it. The detection rate over the approach is what is checked; the
 // closed-loop versions of these cases are the sil scenarios sil/scenarios/thesis92_*.json.
 #include "render/render.hpp"
+#include "render/scenario_scene.hpp"
 
 extern "C" {
 #include "oa/vision.h"
@@ -31,15 +32,14 @@ struct approach_result {
 };
 
 // The installer's calibration (thesis 6.2) at the renderer level: a plain painted board
-// filling the view 1.0 m ahead, eight frames through the firmware's learn functions.
-oa_vision_template learned_template()
+// filling the view board_m (1.0) m ahead, eight frames through the firmware's learn functions.
+oa_vision_template learned_template(const optics &o = optics{}, double board_m = 1.0)
 {
-	const optics o;
 	rendered_camera cam(o, render_params{}, 99);
 	oa_vision_cfg cfg{};
 	oa_vision_cfg_default(&cfg);
 	scene board;
-	const double x0 = o.mount_x_m + 1.0;
+	const double x0 = o.mount_x_m + board_m;
 	solid b;
 	b.footprint_m = {{x0, -1.5}, {x0 + 0.02, -1.5}, {x0 + 0.02, 1.5}, {x0, 1.5}};
 	b.height_m = 1.0;
@@ -65,9 +65,8 @@ oa_vision_template learned_template()
 // one frame (25 ms of simulated time) per `step_m`.
 approach_result approach(const scene &s, double object_x, double from_m, double to_m,
 			 const oa_vision_template *tmpl = nullptr, double step_m = 0.005,
-			 std::uint64_t seed = 1)
+			 std::uint64_t seed = 1, const optics &o = optics{}, double y_m = 0.0)
 {
-	const optics o;
 	rendered_camera cam(o, render_params{}, seed);
 	oa_vision_cfg cfg{};
 	oa_vision_cfg_default(&cfg);
@@ -79,7 +78,7 @@ approach_result approach(const scene &s, double object_x, double from_m, double 
 	const double step = step_m;
 	int k = 0;
 	for (double d = from_m; d >= to_m - 1e-9; d -= step, ++k) {
-		const pose2d pose{object_x - d - o.mount_x_m, 0.0, 0.0};
+		const pose2d pose{object_x - d - o.mount_x_m, y_m, 0.0};
 		cam.render(s, pose, k * 0.025, 246, 253, f);
 		oa_vision_result r{};
 		EXPECT_EQ(oa_vision_process_lines(&cfg, &cfg.tmpl, f.row(246), &r), 0);
@@ -208,4 +207,93 @@ TEST(Thesis92, LearnedTemplateStillDetectsAcrossTheBand)
 	s.solids.push_back(box(3.0, 0.0, 0.3, 0.6, 0.5, "cardboard"));
 	const auto r = approach(s, 3.0, 1.6, 0.6, &t);
 	EXPECT_GT(r.rate(), 0.5);
+}
+
+// The thesis optics (sil/render/scenario_scene.hpp optics_profile "thesis", sil/README.md
+// "Optics sets"): the same objects, approached from 1.6 m to 0.6 m.
+optics thesis_optics()
+{
+	return *optics_profile("thesis");
+}
+
+TEST(Thesis92ThesisOptics, TestCard50x20mmIsDetectedOnApproach)
+{
+	// Fig. 9.2.2: "a complete light code is reflected" and the card is detected. Whether a
+	// whole code (bar, gap, bar, wide gap and the rise after it: a little more than one
+	// period) falls on a card one period wide depends on where the code's phase meets it:
+	// the card is stood at 5 mm steps across one period (50 mm) and must be detected at
+	// some of them. Under the harness optics it is detected at none (test above).
+	const optics o = thesis_optics();
+	int positions_detected = 0;
+	int frames_detected = 0;
+	int frames = 0;
+	for (int k = 0; k < 10; ++k) {
+		const double y = 0.005 * k;
+		scene s;
+		s.solids.push_back(box(3.0, y, 0.005, 0.05, 0.02, "cardboard"));
+		const auto r = approach(s, 3.0, 1.6, 0.6, nullptr, 0.005, 1, o);
+		frames += r.frames;
+		frames_detected += r.detected;
+		positions_detected += r.detected > 0;
+		if (r.detected > 0) {
+			// Seen where the light meets the letterbox on a 20 mm card: 0.69-0.90 m.
+			EXPECT_LE(r.first_detect_m, 0.91) << y;
+			EXPECT_GE(r.first_detect_m, 0.65) << y;
+		}
+	}
+	std::printf("    card at 10 lateral positions: detected at %d, %d of %d frames\n",
+		    positions_detected, frames_detected, frames);
+	EXPECT_GE(positions_detected, 3);
+	// And at the scenario's place (y = 0, sil/scenarios/thesis92_card.json).
+	scene s;
+	s.solids.push_back(box(3.0, 0.0, 0.005, 0.05, 0.02, "cardboard"));
+	EXPECT_GT(approach(s, 3.0, 1.6, 0.6, nullptr, 0.005, 1, o).detected, 0);
+}
+
+TEST(Thesis92ThesisOptics, FlatMarkingsAreNeverDetected)
+{
+	const optics o = thesis_optics();
+	scene s;
+	floor_marking m;
+	m.footprint_m = {{3.0, -0.3}, {3.3, -0.3}, {3.3, 0.3}, {3.0, 0.3}};
+	m.albedo = 0.95;
+	s.markings.push_back(m);
+	EXPECT_EQ(approach(s, 3.0, 3.0, 0.0, nullptr, 0.005, 1, o).detected, 0);
+	scene spill;
+	floor_marking w;
+	w.footprint_m = {{3.0, -0.25}, {3.6, -0.3}, {3.7, 0.2}, {3.1, 0.35}};
+	w.albedo = 0.1;
+	w.specular = true;
+	spill.markings.push_back(w);
+	EXPECT_EQ(approach(spill, 3.0, 3.0, 0.0, nullptr, 0.005, 1, o).detected, 0);
+	// The bare floor, every seed of five.
+	for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+		EXPECT_EQ(approach(scene{}, 3.0, 1.6, 0.6, nullptr, 0.005, seed, o).detected, 0);
+	}
+}
+
+TEST(Thesis92ThesisOptics, TallObjectsAreDetectedAndTheLearnedTemplateRejectsBars)
+{
+	const optics o = thesis_optics();
+	scene mb;
+	mb.solids.push_back(box(3.0, 0.05, 0.3, 0.4, 0.25, "matt_black"));
+	EXPECT_GT(approach(mb, 3.0, 1.6, 0.6, nullptr, 0.005, 1, o).detected, 0);
+	scene gw;
+	gw.solids.push_back(box(3.0, 0.0, 0.02, 1.5, 1.0, "gloss_white"));
+	const auto g = approach(gw, 3.0, 1.6, 0.6, nullptr, 0.005, 1, o);
+	EXPECT_GT(g.detected, 0);
+	EXPECT_LT(g.saturated_px, g.frames * 8 * 256 / 100);
+	scene bars;
+	solid w;
+	w.footprint_m = {{0.0, 0.6}, {20.0, 0.6}, {20.0, 0.7}, {0.0, 0.7}};
+	w.height_m = 2.0;
+	w.material = "painted";
+	w.texture = "uniform_bars";
+	bars.solids.push_back(w);
+	const auto with_defaults = approach(bars, 10.0, 4.0, 2.0, nullptr, 0.005, 1, o);
+	std::printf("    bars wall, EPROM defaults: %d of %d frames\n", with_defaults.detected,
+		    with_defaults.frames);
+	// The learned template comes from a board 0.85 m ahead, inside the thesis optics' band.
+	const oa_vision_template t = learned_template(o, 0.85);
+	EXPECT_EQ(approach(bars, 10.0, 4.0, 2.0, &t, 0.005, 1, o).detected, 0);
 }
