@@ -152,10 +152,7 @@ const std::vector<experiment> &experiments()
 	     {},
 	     judge::detected,
 	     0.0,
-	     "in the harness' optics one code period on the object is 62-68 mm where the card "
-	     "reaches the letterbox, wider than the 50 mm card, so no whole code is ever "
-	     "reflected; re-deriving the projector mask and mounting would change every "
-	     "scenario's result and is outside this issue's scope"},
+	     ""},
 	    {"t92_matt_black",
 	     "9.2",
 	     "9.2.3",
@@ -280,10 +277,12 @@ const std::vector<experiment> &experiments()
 	     {1, 2, 3, 4, 5},
 	     judge::accuracy,
 	     0.02,
-	     "in the harness' optics the wall 0.4 m beside the vehicle is itself seen as an "
-	     "obstacle when the vehicle turns back towards the path, so the return does not "
-	     "end; finding a mounting that keeps the wall out of view is outside this issue's "
-	     "scope (the same obstacle without the wall: next row)"},
+	     "the wall is no longer in view (thesis optics: the light ends 0.89 m ahead, so "
+	     "the wall 0.65 m from the path is seen only at a heading of 24 degrees or more "
+	     "towards it; in the harness optics, from 4.9 degrees, and the return never ended) "
+	     "and every run rejoins; but the THESIS policy returns by dead reckoning alone and "
+	     "the realistic noise preset leaves it 41-56 mm off the path, as without the wall "
+	     "(next row)"},
 	    {"t94_nowall",
 	     "9.4",
 	     "9.4.3",
@@ -295,10 +294,10 @@ const std::vector<experiment> &experiments()
 	     judge::accuracy,
 	     0.02,
 	     "the THESIS policy returns by dead reckoning alone, and the realistic noise preset "
-	     "(wheel diameters, slip: sil/README.md, Noise model) leaves it up to 60 mm off the "
+	     "(wheel diameters, slip: sil/README.md, Noise model) leaves it up to 45 mm off the "
 	     "path after the 5 m detour; the thesis' +/-0.02 m needs better matched wheels than "
 	     "the preset draws (the default policy's final approach on the guide wire sensor "
-	     "comes within 3 mm)"},
+	     "comes within 5 mm)"},
 	    {"t944",
 	     "9.4",
 	     "9.4.4",
@@ -764,7 +763,12 @@ std::string index_html(const std::vector<experiment_result> &res, const std::str
 	     "<h1>The thesis' experiments in the SIL</h1>\n"
 	     "<p>Each experiment of chapters 8 and 9 run with the THESIS policy "
 	     "(<code>overrides.fw.policy 0</code>) and the default policy (SAFE); the verdict "
-	     "judges the THESIS policy's runs against what the thesis reports.</p>\n";
+	     "judges the THESIS policy's runs against what the thesis reports. Optics: the "
+	     "thesis set (<code>\"optics\": \"thesis\"</code>: a 16 px code period, 51.8 mm, "
+	     "and 8 letterbox rows, 20.4 mm, on a face 1 m ahead; floor lit 0.70-0.90 m; "
+	     "sil/README.md, Optics sets) in every experiment but the two bars walls, which "
+	     "keep the harness set (in the thesis set the letterbox sees only the floor 0.99-1.33 "
+	     "m ahead and never a wall 0.65 m beside the path).</p>\n";
 	if (interrupted) {
 		h << "<p id=\"interrupted\"><b>Interrupted</b>: experiments not run are "
 		     "marked.</p>\n";

@@ -22,12 +22,13 @@ import subprocess
 import sys
 
 # The experiments and what the thesis reports (chapter 8.3, 9.2-9.4); the ones the harness'
-# optics cannot reproduce are in KNOWN with the difference they must show instead.
+# optics (the thesis set, sil/README.md "Optics sets") cannot reproduce are in KNOWN with the
+# difference they must show instead.
 EXPERIMENTS = ["fig832a", "fig832b", "fig832c", "fig832_listing", "t92_card", "t92_matt_black", "t92_gloss_white",
                "t92_markings", "t92_spill", "t92_bars_default", "t92_bars_learned",
                "t93_timing", "t936", "t938", "t939", "t94_accuracy", "t94_nowall", "t944",
                "t945"]
-KNOWN = {"t92_card", "t92_bars_default", "t94_accuracy", "t94_nowall"}
+KNOWN = {"t92_bars_default", "t94_accuracy", "t94_nowall"}
 POLICIES = ["thesis", "default"]
 
 
