@@ -374,6 +374,7 @@ scenario parse_scenario(const nlohmann::ordered_json &doc, const std::string &so
 	sc.timing_clock_hz = value_or(doc, "timing_clock_hz", sc.timing_clock_hz);
 	sc.timing_baud = value_or(doc, "timing_baud", sc.timing_baud);
 	sc.timing_report_bytes = value_or(doc, "timing_report_bytes", sc.timing_report_bytes);
+	sc.timing_triplescan = value_or(doc, "timing_triplescan", sc.timing_triplescan);
 	if (auto it = doc.find("aisle"); it != doc.end()) {
 		sc.aisle_left_m = value_or(*it, "left_m", sc.aisle_left_m);
 		sc.aisle_right_m = value_or(*it, "right_m", sc.aisle_right_m);

@@ -158,7 +158,10 @@ struct scenario {
 	std::int64_t timing_clock_hz = 12000000;
 	std::int64_t timing_baud = 4800;
 	std::int64_t timing_report_bytes = 254; // the listing's AGV STATUS REPORT
-	double aisle_left_m = 1.5;		// > aisle_right_m
+	// 1: a poll's scans after the first clear one cost no processor time (the listing's
+	// triplescan stops there); 0: every scan costs timing_scan_cycles.
+	std::int64_t timing_triplescan = 0;
+	double aisle_left_m = 1.5; // > aisle_right_m
 	double aisle_right_m = -1.5;
 	std::vector<obstacle> obstacles;
 	std::vector<wall> walls;

@@ -78,6 +78,9 @@ class app_firmware : public firmware
 			     st == OA_APP_STATE_LEARN;
 		s.next_scan_decides = st == OA_APP_STATE_MOVE_POLL && !cfg_.poll.early_exit &&
 				      oa_app_poll(&app_)->scans + 1u >= OA_POLL_SCANS;
+		s.next_scan_past_listing =
+		    st == OA_APP_STATE_MOVE_POLL &&
+		    oa_app_poll(&app_)->positives < oa_app_poll(&app_)->scans;
 		if (s.halted_cannot_pass || s.halted_fault) {
 			s.latch_cause = oa_app_cause_name(oa_app_latch_cause(&app_));
 			s.stop_verified = oa_app_stop_verified(&app_);

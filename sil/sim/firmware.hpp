@@ -39,6 +39,9 @@ struct fw_status {
 	bool scanning = false;	    // waits for a frame (SCAN, POLL, SETTLE, MOVE_POLL, LEARN)
 	bool next_scan_decides = false; // the next scan completes a poll after a move (of
 					// OA_POLL_SCANS, no early exit): the firmware decides on it
+	// The next scan is one of a poll after a move that the listing's triplescan would not
+	// make: an earlier scan of the poll was clear (it stops at the first clear scan).
+	bool next_scan_past_listing = false;
 };
 
 class firmware

@@ -227,7 +227,8 @@ class lock_step
 			const bool capture = cpu_.may_capture(t_us_, st.scanning);
 			if (capture) {
 				render_frame(s, pose);
-				cpu_.captured(t_us_, st.next_scan_decides);
+				cpu_.captured(t_us_, st.next_scan_decides,
+					      st.next_scan_past_listing);
 				if (opt_.obs != nullptr) {
 					opt_.obs->on_frame(t_us_, fr_);
 				}

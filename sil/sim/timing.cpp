@@ -33,6 +33,7 @@ timing_params scenario_timing(const scenario &sc)
 	p.wait_ns = cycles_ns(wait25ms_cycles);
 	p.byte_ns = bits_per_byte * 1000000000 / sc.timing_baud;
 	p.report_bytes = sc.timing_report_bytes;
+	p.triplescan = sc.timing_triplescan != 0;
 	return p;
 }
 
@@ -41,12 +42,13 @@ bool processor_time::may_capture(std::int64_t t_us, bool fw_scanning) const
 	return p_.processor && fw_scanning && !held_ && t_us * 1000 >= busy_until_ns_;
 }
 
-void processor_time::captured(std::int64_t t_us, bool completes_poll)
+void processor_time::captured(std::int64_t t_us, bool completes_poll, bool past_listing)
 {
 	held_ = true;
 	offered_ = false;
-	release_ns_ =
-	    t_us * 1000 + p_.scan_ns + (completes_poll ? p_.report_bytes * p_.byte_ns : 0);
+	free_ = p_.triplescan && past_listing;
+	release_ns_ = t_us * 1000 + (free_ ? 0 : p_.scan_ns) +
+		      (completes_poll ? p_.report_bytes * p_.byte_ns : 0);
 }
 
 bool processor_time::release_due(std::int64_t t_us) const
@@ -70,7 +72,7 @@ void processor_time::after_step(std::int64_t t_us, int scans, int serial_bytes)
 		// the step after the offer scanned it (or left the scanning states: the frame
 		// stays in the store, and the next capture waits for the processor as usual)
 		held_ = false;
-		if (scans != scans_at_offer_) {
+		if (scans != scans_at_offer_ && !free_) {
 			busy_until_ns_ = std::max(busy_until_ns_, now_ns) + p_.wait_ns;
 		}
 	}

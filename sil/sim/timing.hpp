@@ -35,6 +35,7 @@ struct timing_params {
 	std::int64_t wait_ns = 0;      // the listing's frame wait after a scan
 	std::int64_t byte_ns = 0;      // one serial byte, 8N1
 	std::int64_t report_bytes = 0; // the listing's status report
+	bool triplescan = false;       // scans past the listing's triplescan cost nothing
 };
 
 // The scenario's model; scenario_error for an unknown "timing".
@@ -54,8 +55,10 @@ class processor_time
 	}
 	// At a frame instant: whether to capture now (free, no frame held, the firmware scans).
 	bool may_capture(std::int64_t t_us, bool fw_scanning) const;
-	// A frame was captured at t_us; `completes_poll`: its scan completes a poll after a move.
-	void captured(std::int64_t t_us, bool completes_poll);
+	// A frame was captured at t_us; `completes_poll`: its scan completes a poll after a move;
+	// `past_listing`: the listing's triplescan would not make this scan (with triplescan,
+	// it then costs no scan time and no frame wait).
+	void captured(std::int64_t t_us, bool completes_poll, bool past_listing = false);
 	// Whether the held frame's scan time is up (offer it to the firmware now).
 	bool release_due(std::int64_t t_us) const;
 	// The held frame was offered; `scans` the firmware's scan count before its step.
@@ -65,7 +68,7 @@ class processor_time
 
       private:
 	timing_params p_;
-	bool held_ = false, offered_ = false;
+	bool held_ = false, offered_ = false, free_ = false;
 	std::int64_t release_ns_ = 0, busy_until_ns_ = 0;
 	int scans_at_offer_ = 0;
 };
