@@ -122,8 +122,9 @@ TEST(Thesis92, TestCard50x20mmIsDetectedOnApproach)
 	// Fig. 9.2.1: 50 mm wide, 20 mm tall, stood on the floor. Geometry report: a 20 mm object
 	// reaches the letterbox's lower rows only beyond about 1.15 m, and the lit band ends at
 	// 1.41 m, where one code period is 14-16 px = 62-68 mm: the card (50 mm) reflects less
-	// than one complete code. EXPECTED FAILURE, recorded: the measured rate is printed and
-	// checked to stay what it is, so that a change in either direction is seen.
+	// than one complete code. EXPECTED FAILURE in the harness optics, recorded: the measured
+	// rate is printed and checked to stay what it is, so that a change in either direction is
+	// seen (the thesis optics set detects it: Thesis92ThesisOptics below).
 	scene s;
 	s.solids.push_back(box(3.0, 0.0, 0.005, 0.05, 0.02, "cardboard"));
 	const auto r = approach(s, 3.0, 1.6, 0.6);
