@@ -170,17 +170,23 @@ static void approach_measures_a_heading_the_odometry_cannot_see(void)
 	OA_CHECK(abs32(w.truth.y_um) <= 3000);
 }
 
+/* The search cases: the default configuration but a clearance of 150 mm (the hand values
+ * of these cases are worked for it; the default is 100), a world with no wire in range. */
+static void search_without_the_wire(struct oa_approach_cfg *cfg, struct world *w)
+{
+	oa_approach_cfg_default(cfg);
+	cfg->search_clearance_mm = 150u;
+	world_init(w, 0, 0);
+	w->wire_missing = true;
+}
+
 static void approach_without_the_wire_searches_within_the_aisle_and_fails(void)
 {
 	struct oa_approach_cfg cfg;
 	struct oa_approach ap;
 	struct world w;
 
-	oa_approach_cfg_default(&cfg);
-	/* the hand values below are worked for a clearance of 150 mm (the default is 100) */
-	cfg.search_clearance_mm = 150u;
-	world_init(&w, 0, 0);
-	w.wire_missing = true;
+	search_without_the_wire(&cfg, &w);
 	/* aisle limits (the pivot's) 900 mm left, 600 mm right, so edges at 1150 and -850: a
 	 * leg must start and end m(a) inside them (45 degrees 430.3 mm, 15 degrees 270.9, the
 	 * least): legs +150, -150, +300 at 45 degrees, -300 and +450 at 15, -329.1 (the target
@@ -237,10 +243,7 @@ static void approach_search_goes_on_after_a_clipped_leg(void)
 	 * OA_APPROACH_CLIP_SLACK_UM (20 mm) inside the margin, so the next legs still start
 	 * there and all six are run; clipped exactly to the margin, the search stopped after
 	 * the second leg ("no leg fits where the vehicle is") */
-	oa_approach_cfg_default(&cfg);
-	cfg.search_clearance_mm = 150u;
-	world_init(&w, 0, 0);
-	w.wire_missing = true;
+	search_without_the_wire(&cfg, &w);
 	w.overshoot_counts = 48;
 	oa_approach_start(&ap, &cfg, &w.fw, 1500000, -400000, 0u);
 	OA_CHECK_EQ(run(&w, &ap, 900000), OA_APPROACH_CMD_FAILED);
