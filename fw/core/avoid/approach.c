@@ -39,7 +39,7 @@ void oa_approach_cfg_default(struct oa_approach_cfg *cfg)
 	cfg->search_step_mm = 150u;
 	cfg->search_legs = 6u;
 	cfg->search_angle_deg = 45u;
-	cfg->search_clearance_mm = 150u;
+	cfg->search_clearance_mm = 100u;
 	cfg->body_pivot_end_mm = 500u;
 	cfg->body_width_mm = 500u;
 	cfg->heading_tol_bam = 18u;
@@ -286,10 +286,10 @@ static void decide(struct oa_approach *ap, const struct oa_approach_in *in,
 		}
 		ap->legs++;
 		if (target > ap->left_limit_um - m) {
-			target = ap->left_limit_um - m;
+			target = ap->left_limit_um - m - OA_APPROACH_CLIP_SLACK_UM;
 		}
 		if (target < ap->right_limit_um + m) {
-			target = ap->right_limit_um + m;
+			target = ap->right_limit_um + m + OA_APPROACH_CLIP_SLACK_UM;
 		}
 		plan_shift(ap, target - in->pose.y_um, angle);
 	}

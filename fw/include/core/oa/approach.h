@@ -76,6 +76,13 @@ extern "C" {
 /** @brief The least angle of a search leg, degrees (a leg of 300 mm across is 1.16 m long;
  *         the approach does not scan, so a leg stays short). */
 #define OA_APPROACH_SEARCH_MIN_DEG 15u
+/**
+ * @brief A search target clipped to the aisle is clipped this much further inside, um: where
+ *        a leg ends (the odometry's pose after it, a few mm from the plan: the turns' and
+ *        advances' count tolerance) must still let the next leg start; clipped exactly to the
+ *        margin, half of the ends lay just outside it and the search stopped there.
+ */
+#define OA_APPROACH_CLIP_SLACK_UM 20000
 /** @brief Largest oa_approach_cfg::search_clearance_mm, body_pivot_end_mm, body_width_mm. */
 #define OA_APPROACH_BODY_MM_MAX 2000u
 /** @brief Largest oa_approach_cfg::calib_mm. */
@@ -99,7 +106,7 @@ struct oa_approach_cfg {
 	uint16_t search_step_mm;  /**< lateral step of the search, mm, 10..2000 */
 	uint8_t search_legs;	  /**< search legs before FAILED, 0..20 */
 	uint8_t search_angle_deg; /**< heading of a search leg's advance, degrees, 1..60 */
-	/** the search's clearance from the aisle edges, mm, 0..2000 (150: the search runs
+	/** the search's clearance from the aisle edges, mm, 0..2000 (100: the search runs
 	 * only when dead reckoning is over 100 mm off; see oa_approach_search_margin_um()) */
 	uint16_t search_clearance_mm;
 	/** the pivot (the wheels' axle) to the farther end of the body, mm, 0..2000 (500) */
@@ -187,7 +194,7 @@ struct oa_approach {
  * @brief Fill a configuration: pick-up 300 mm ahead, 16 samples, 2 mm, 15 degrees, 6
  *        corrections, search steps of 150 mm at 45 degrees, 6 legs, heading within
  *        0.1 degree (18), settle 100 ms, a sample every 20 ms, calibration
- *        advance 300 mm.
+ *        advance 300 mm, search clearance 100 mm.
  * @param[out] cfg the configuration.
  */
 void oa_approach_cfg_default(struct oa_approach_cfg *cfg);
