@@ -115,6 +115,18 @@ solid box(double x_near, double y, double length, double width, double height,
 	return b;
 }
 
+// Thesis 3.4's wall of 40 mm uniform bars, 2 m high, 0.6 .. 0.7 m left of the guide path
+// over its first 20 m.
+solid bars_wall()
+{
+	solid w;
+	w.footprint_m = {{0.0, 0.6}, {20.0, 0.6}, {20.0, 0.7}, {0.0, 0.7}};
+	w.height_m = 2.0;
+	w.material = "painted";
+	w.texture = "uniform_bars";
+	return w;
+}
+
 } // namespace
 
 TEST(Thesis92, TestCard50x20mmIsDetectedOnApproach)
@@ -185,12 +197,7 @@ TEST(Thesis92, UniformBarsWallBesideTheAisleIsNotDetected)
 	// Thesis 3.4: uniform markings on a wall can look like a code. A wall of 40 mm bars
 	// 0.6 m to the left of the guide path (0.35 m clear of the vehicle's side), driven past.
 	scene s;
-	solid w;
-	w.footprint_m = {{0.0, 0.6}, {20.0, 0.6}, {20.0, 0.7}, {0.0, 0.7}};
-	w.height_m = 2.0;
-	w.material = "painted";
-	w.texture = "uniform_bars";
-	s.solids.push_back(w);
+	s.solids.push_back(bars_wall());
 	// With the EPROM defaults (T1, T2 in [2,6], T3 in [4,24]) uniform bars of 8-12 px do
 	// pass as a code: the thesis' false-alarm case, measured and recorded here.
 	const auto with_defaults = approach(s, 10.0, 4.0, 2.0);
@@ -285,12 +292,7 @@ TEST(Thesis92ThesisOptics, TallObjectsAreDetectedAndTheLearnedTemplateRejectsBar
 	EXPECT_GT(g.detected, 0);
 	EXPECT_LT(g.saturated_px, g.frames * 8 * 256 / 100);
 	scene bars;
-	solid w;
-	w.footprint_m = {{0.0, 0.6}, {20.0, 0.6}, {20.0, 0.7}, {0.0, 0.7}};
-	w.height_m = 2.0;
-	w.material = "painted";
-	w.texture = "uniform_bars";
-	bars.solids.push_back(w);
+	bars.solids.push_back(bars_wall());
 	const auto with_defaults = approach(bars, 10.0, 4.0, 2.0, nullptr, 0.005, 1, o);
 	std::printf("    bars wall, EPROM defaults: %d of %d frames\n", with_defaults.detected,
 		    with_defaults.frames);
