@@ -61,10 +61,17 @@ add_executable(fuzz_scenario fuzz_scenario.cpp)
 target_link_libraries(fuzz_scenario PRIVATE fuzz_sil_scenario)
 add_executable(fuzz_replay fuzz_replay.cpp)
 target_link_libraries(fuzz_replay PRIVATE fuzz_sil_replay)
-add_executable(fuzz_terminal fuzz_terminal.cpp ${sil}/hw/hctl1100.cpp ${sil}/hw/pia8255.cpp
-	       ${sil}/hw/motor.cpp ${sil}/hw/motor_board.cpp)
-target_include_directories(fuzz_terminal PRIVATE ${sil})
-target_link_libraries(fuzz_terminal PRIVATE oa_board_sil oa_fw)
+# The terminal target's rig (the motor-board emulator behind the PIA) is the harness, not the
+# code under test: it keeps ASan + UBSan but no coverage instrumentation, so the fuzzer's
+# feedback is the firmware's and each input runs about twice as fast (the emulators' compare
+# tracing was more than half of each run: tests/README.md "Fuzzing the harness").
+add_library(fuzz_rig_hw STATIC ${sil}/hw/hctl1100.cpp ${sil}/hw/pia8255.cpp ${sil}/hw/motor.cpp
+	    ${sil}/hw/motor_board.cpp)
+target_include_directories(fuzz_rig_hw PUBLIC ${sil})
+target_compile_options(fuzz_rig_hw PRIVATE -fno-sanitize=fuzzer-no-link)
+target_link_libraries(fuzz_rig_hw PUBLIC oa_fw)
+add_executable(fuzz_terminal fuzz_terminal.cpp)
+target_link_libraries(fuzz_terminal PRIVATE fuzz_rig_hw oa_board_sil oa_fw)
 
 # Per target: the longest input (a log needs room for a few hundred records; the terminal runs
 # one 1 ms step a byte), and a dictionary where there is one.
