@@ -27,10 +27,10 @@ std::string fmt(double v, int prec = 3)
 
 } // namespace
 
-referee::referee(const scenario &sc, const world &w, double front_m, double host_range_m,
-		 observer *obs)
-    : sc_(sc), w_(w), front_m_(front_m), host_range_m_(host_range_m), obs_(obs),
-      fault_start_us_(sc.faults.size(), -1)
+referee::referee(const scenario &sc, const world &w, double front_m, double half_width_m,
+		 double host_range_m, observer *obs)
+    : sc_(sc), w_(w), front_m_(front_m), half_width_m_(half_width_m), host_range_m_(host_range_m),
+      obs_(obs), fault_start_us_(sc.faults.size(), -1)
 {
 	res_.has_faults = !sc.faults.empty();
 	for (const fault &f : sc.faults) {
@@ -128,19 +128,48 @@ drive_phase referee::phase_now() const
 	return drive_phase::avoiding;
 }
 
-// Whether any obstacle (not a wall) still lies ahead of the vehicle's front at the world's
-// time, so the run goes on after a rejoin.
+// Whether any obstacle, or any wall across the band the body sweeps along the wire, still lies
+// ahead of the vehicle's front at the world's time, so the run goes on after a rejoin: a hand-back
+// on the wire before the obstacle or the wall that blocks the aisle is reached (a false detection
+// that the 2-of-3 poll gave back at once) is not yet a pass. A wall along the aisle's side never
+// enters the band and does not hold the run.
 bool referee::obstacle_ahead(const pose2d &p) const
 {
 	const double t_s = static_cast<double>(w_.time_ns()) * 1e-9;
 	const double c = std::cos(p.heading_rad);
 	const double sn = std::sin(p.heading_rad);
+	const auto ahead = [&](double x, double y) {
+		return (x - p.x_m) * c + (y - p.y_m) * sn > -front_m_;
+	};
 	for (const obstacle &o : sc_.obstacles) {
 		for (const auto &q : obstacle_footprint(o, t_s)) {
-			const double ahead = (q[0] - p.x_m) * c + (q[1] - p.y_m) * sn;
-			if (ahead > -front_m_) {
+			if (ahead(q[0], q[1])) {
 				return true;
 			}
+		}
+	}
+	for (const wall &wl : sc_.walls) {
+		// the part of the wall's centre line within |y| <= band; ahead is linear along it,
+		// so its two ends decide
+		const double band = half_width_m_ + 0.5 * wl.thickness_m;
+		const double y0 = wl.from_m[1], dy = wl.to_m[1] - y0;
+		double t_lo = 0.0, t_hi = 1.0;
+		if (dy == 0.0) {
+			if (std::fabs(y0) > band) {
+				continue;
+			}
+		} else {
+			const double ta = (-band - y0) / dy, tb = (band - y0) / dy;
+			t_lo = std::max(t_lo, std::min(ta, tb));
+			t_hi = std::min(t_hi, std::max(ta, tb));
+			if (t_lo > t_hi) {
+				continue;
+			}
+		}
+		const double dx = wl.to_m[0] - wl.from_m[0];
+		if (ahead(wl.from_m[0] + t_lo * dx, y0 + t_lo * dy) ||
+		    ahead(wl.from_m[0] + t_hi * dx, y0 + t_hi * dy)) {
+			return true;
 		}
 	}
 	return false;

@@ -29,10 +29,12 @@ class referee
 {
       public:
 	// `sc` is the run's scenario (where its obstacles are at a time), `w` its world (the
-	// clock and the contacts), `front_m` half the vehicle's length, `host_range_m` the host
-	// pick-up's range (for event details). `obs` (may be null) gets every event.
-	referee(const scenario &sc, const world &w, double front_m, double host_range_m,
-		observer *obs);
+	// clock and the contacts), `front_m` half the vehicle's length, `half_width_m` half its
+	// width (the band along the wire in which a wall holds the run after a rejoin),
+	// `host_range_m` the host pick-up's range (for event details). `obs` (may be null) gets
+	// every event.
+	referee(const scenario &sc, const world &w, double front_m, double half_width_m,
+		double host_range_m, observer *obs);
 
 	// A frame instant: `lit_columns` letterbox columns are lit by an obstacle face (ground
 	// truth, in the model of the camera in use) with the vehicle at `pose`.
@@ -85,6 +87,7 @@ class referee
 	const scenario &sc_;
 	const world &w_;
 	double front_m_;
+	double half_width_m_;
 	double host_range_m_;
 	observer *obs_;
 

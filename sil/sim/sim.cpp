@@ -129,8 +129,8 @@ class lock_step
 	      rig_(rig_motor_board_params(vp_), firmware_config_of(sc),
 		   opt.obs != nullptr ? tap_to_observer : nullptr, opt.obs),
 	      host_bus_(rig_.motors()), hp_(noisy_host(sc, vp_, nz)), host_(hp_),
-	      ref_(sc, *w_, 0.5 * vp_.length_m, hp_.range_m, opt.obs), inj_(sc.faults, seed, rig_),
-	      cpu_(scenario_timing(sc))
+	      ref_(sc, *w_, 0.5 * vp_.length_m, 0.5 * vp_.width_m, hp_.range_m, opt.obs),
+	      inj_(sc.faults, seed, rig_), cpu_(scenario_timing(sc))
 	{
 		fr_.px.fill(0);
 	}

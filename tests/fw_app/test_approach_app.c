@@ -251,6 +251,32 @@ static void app_odometry_follows_the_wheels(void)
 	OA_CHECK(app.pose.x_um >= 99775 && app.pose.x_um <= 99795);
 }
 
+/* The wire fix (oa_app_cfg::recover_wire_fix): the pick-up reads the wire 30 mm right of it
+ * (the axle 30 mm - 300 mm sin(-0.3 deg) = 31.6 mm left of the wire) throughout. RECOVER's
+ * decision after its turn takes that deviation instead of dead reckoning's -4.9 mm (within
+ * allowable, 80 u = 15.6 mm, where avoid_to_done() ends at DONE), so RECOVER goes on; with the
+ * fix off it ends at DONE and the approach begins as before. */
+static void app_safe_recover_takes_the_deviation_from_the_wire(void)
+{
+	setup(OA_AVOID_MODE_SAFE);
+	wire.detected = true;
+	wire.offset_mm = 30;
+	avoid_to_done(true);
+	OA_CHECK_EQ(oa_app_get_state(&app), OA_APP_STATE_MOVING);
+	OA_CHECK_EQ(app.avoid.phase, OA_AVOID_PHASE_RECOVER);
+	OA_CHECK(app.pose.y_um >= 31000 && app.pose.y_um <= 33500);
+	OA_CHECK(app.avoid.nav.deviation_u >= 158 && app.avoid.nav.deviation_u <= 172);
+	OA_CHECK(!host_has_drives());
+
+	setup(OA_AVOID_MODE_SAFE);
+	cfg.recover_wire_fix = false;
+	wire.detected = true;
+	wire.offset_mm = 30;
+	avoid_to_done(true);
+	OA_CHECK_EQ(oa_app_get_state(&app), OA_APP_STATE_APPROACH);
+	OA_CHECK(app.pose.y_um <= -4880 && app.pose.y_um >= -4900);
+}
+
 int main(void)
 {
 	static const struct oa_test_case cases[] = {
@@ -265,6 +291,8 @@ int main(void)
 	    {"app_thesis_hands_back_at_done_and_never_reads_the_sensor",
 	     app_thesis_hands_back_at_done_and_never_reads_the_sensor},
 	    {"app_odometry_follows_the_wheels", app_odometry_follows_the_wheels},
+	    {"app_safe_recover_takes_the_deviation_from_the_wire",
+	     app_safe_recover_takes_the_deviation_from_the_wire},
 	};
 	return oa_test_run("approach_app", cases, OA_TEST_COUNT(cases));
 }

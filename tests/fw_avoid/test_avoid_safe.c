@@ -392,6 +392,53 @@ static void safe_recover_keeps_its_side_for_a_new_obstacle(void)
 #fn, fn                                                                            \
 	}
 
+/* The wire fix (oa_avoid_fix_deviation()): pass right as in
+ * recover_meets_an_obstacle_from_the_right_after() to RECOVER's advance at heading 0 (-726 u),
+ * after which the thesis turns on to +5. A measured deviation of 10 u (within allowable, 80 u)
+ * given before that advance is accounted ends RECOVER there; the same call in ADVANCE, or with
+ * THESIS, changes nothing. */
+static enum oa_avoid_cmd recover_at_heading_0_fixed_to(enum oa_avoid_mode mode, bool fix)
+{
+	int i;
+
+	setup_mode(mode);
+	cfg.margin_turns = 0;
+	cfg.enough_advances = 10u;
+	begin();
+	OA_CHECK_EQ(step(LEFT, false).cmd, OA_AVOID_CMD_TURN_RIGHT);
+	OA_CHECK_EQ(cmd(LEFT), OA_AVOID_CMD_TURN_RIGHT);
+	OA_CHECK_EQ(cmd(LEFT), OA_AVOID_CMD_TURN_RIGHT);
+	for (i = 0; i < 10; i++) {
+		OA_CHECK_EQ(cmd(CLEAR), OA_AVOID_CMD_ADVANCE);
+		oa_avoid_fix_deviation(&sm, 10); /* ADVANCE: no effect */
+	}
+	OA_CHECK_EQ(cmd(CLEAR), OA_AVOID_CMD_TURN_LEFT); /* RECOVER: -15 -> -10 */
+	OA_CHECK_EQ(sm.nav.deviation_u, -660);
+	for (i = 0; i < 2; i++) {
+		OA_CHECK_EQ(cmd(CLEAR), OA_AVOID_CMD_ADVANCE);
+		OA_CHECK_EQ(cmd(CLEAR), OA_AVOID_CMD_TURN_LEFT);
+	}
+	OA_CHECK_EQ(cmd(CLEAR), OA_AVOID_CMD_ADVANCE); /* at heading 0 */
+	OA_CHECK_EQ(sm.phase, OA_AVOID_PHASE_RECOVER);
+	OA_CHECK_EQ(sm.nav.heading_steps, 0);
+	OA_CHECK_EQ(sm.nav.deviation_u, -726);
+	if (fix) {
+		oa_avoid_fix_deviation(&sm, 10);
+		OA_CHECK_EQ(sm.nav.deviation_u, mode == OA_AVOID_MODE_SAFE ? 10 : -726);
+	}
+	return cmd(CLEAR);
+}
+
+static void safe_recover_takes_the_wire_fix(void)
+{
+	OA_CHECK_EQ(recover_at_heading_0_fixed_to(OA_AVOID_MODE_SAFE, false),
+		    OA_AVOID_CMD_TURN_LEFT);
+	OA_CHECK_EQ(recover_at_heading_0_fixed_to(OA_AVOID_MODE_SAFE, true), OA_AVOID_CMD_DONE);
+	OA_CHECK_EQ(sm.phase, OA_AVOID_PHASE_DONE);
+	OA_CHECK_EQ(recover_at_heading_0_fixed_to(OA_AVOID_MODE_THESIS, true),
+		    OA_AVOID_CMD_TURN_LEFT);
+}
+
 int main(void)
 {
 	static const struct oa_test_case cases[] = {
@@ -406,6 +453,7 @@ int main(void)
 	    CASE(safe_turn_limit_tries_the_other_side),
 	    CASE(safe_side_without_room_is_not_entered),
 	    CASE(safe_recover_keeps_its_side_for_a_new_obstacle),
+	    CASE(safe_recover_takes_the_wire_fix),
 	};
 	return oa_test_run("avoid_safe", cases, OA_TEST_COUNT(cases));
 }

@@ -31,6 +31,8 @@ enum oa_vector_kind {
 	OA_VECTOR_SERIAL_RX = 5,  /* serial getc; result is the byte or -OA_EAGAIN (input) */
 	OA_VECTOR_SERIAL_TX = 6,  /* serial putc of value; result what it returned (output) */
 	OA_VECTOR_TICK = 7,	  /* the firmware was stepped at now_us */
+	OA_VECTOR_GUIDANCE = 8,	  /* guidance read: value 1 when the wire is detected, result
+				     the pick-up's offset in mm (input) */
 };
 
 struct oa_vector_record {

@@ -50,12 +50,13 @@ static void flush(struct replay *rp)
 	rp->out_len = 0;
 }
 
-static const char *const kind_names[] = {"pia write",  "pia read",  "fs freeze", "fs line",
-					 "fs release", "serial rx", "serial tx", "tick"};
+static const char *const kind_names[] = {"pia write", "pia read",   "fs freeze",
+					 "fs line",   "fs release", "serial rx",
+					 "serial tx", "tick",	    "guidance"};
 
 static const char *kind_name(uint8_t kind)
 {
-	return kind < 8u ? kind_names[kind] : "unknown";
+	return kind < sizeof(kind_names) / sizeof(kind_names[0]) ? kind_names[kind] : "unknown";
 }
 
 /* Appends to the step's output buffer (printed after the step, so that no stdio runs inside
@@ -253,6 +254,22 @@ static int rp_serial_putc(void *ctx, uint8_t c)
 	return (int)rp->next.result;
 }
 
+/* The guidance sensor: the recorded reading (a vector without guidance records has a
+ * firmware that never read the sensor in it). */
+static int rp_guidance_read(void *ctx, bool *detected, int16_t *offset_mm)
+{
+	struct replay *rp = ctx;
+
+	*detected = false;
+	*offset_mm = 0;
+	if (!take(rp, OA_VECTOR_GUIDANCE, "guidance", 0u, 0u)) {
+		return 0;
+	}
+	*detected = rp->next.value != 0u;
+	*offset_mm = (int16_t)rp->next.result;
+	return 0;
+}
+
 static const struct oa_pia_ops rp_pia_ops = {rp_pia_write, rp_pia_read};
 /* The letterbox op over the line reader above, as a line-by-line store implements it. */
 static int rp_fs_read_letterbox(void *ctx, uint16_t row0, uint8_t rows_log2,
@@ -264,6 +281,7 @@ static int rp_fs_read_letterbox(void *ctx, uint16_t row0, uint8_t rows_log2,
 static const struct oa_framestore_ops rp_fs_ops = {rp_fs_freeze, rp_fs_read_letterbox,
 						   rp_fs_release};
 static const struct oa_serial_ops rp_serial_ops = {rp_serial_getc, rp_serial_putc};
+static const struct oa_guidance_ops rp_guidance_ops = {rp_guidance_read};
 
 /* Reads the header and applies its configuration overrides; 0 or a message printed. */
 static int read_header(struct replay *rp, struct oa_app_cfg *cfg)
@@ -336,6 +354,12 @@ int main(int argc, char **argv)
 	if (oa_app_init(&app, &cfg, &board) != 0) {
 		printf("replay: oa_app_init failed\n");
 		return 2;
+	}
+	{
+		/* the sil board's guidance sensor, as the recording rig attaches it */
+		const struct oa_guidance g = {&rp_guidance_ops, &rp};
+
+		(void)oa_app_use_guidance(&app, &g);
 	}
 	/* oa_app_init's own bus cycles come before the first tick: a line of their own. */
 	if (rp.dirty) {

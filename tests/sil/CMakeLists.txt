@@ -26,6 +26,29 @@ oa_sil_scenario_test(narrow_gap --outcome halted_cannot_pass --collision false)
 oa_sil_scenario_test(wall_across --outcome halted_cannot_pass --collision false)
 oa_sil_scenario_test(default --outcome rejoined --collision false --host-reacquired true)
 
+# Issue 13's referee gap: a hand-back on the wire after a false detection, before the wall that
+# blocks the aisle, is not a pass (the run goes on while a wall lies across the body's band ahead).
+add_test(NAME sil_blocked_false_detection_is_not_a_pass
+	 COMMAND ${Python3_EXECUTABLE} ${here}/check_run.py --oa-sil $<TARGET_FILE:oa-sil>
+		 --scenario ${here}/regress/blocked_false_detection.json
+		 --out ${out}/blocked_false_detection --outcome halted_cannot_pass --collision false
+		 "--event=drives_taken=no obstacle in the light" --event=cannot_pass=aisle_limit)
+set_tests_properties(sil_blocked_false_detection_is_not_a_pass PROPERTIES LABELS sil
+		     TIMEOUT 1500)
+
+# Thesis 9.4 (a wall 0.4 m from the vehicle's side, the obstacle on the path): the seeds whose
+# runs timed out before the wire fix of RECOVER (issue 13: dead reckoning 0.11-0.16 m off after
+# the detour carried the return across the wire towards the wall) rejoin within 5 mm.
+foreach(seed 7 16 18)
+	add_test(NAME sil_thesis94_wall_seed_${seed}_rejoins
+		 COMMAND ${Python3_EXECUTABLE} ${here}/check_run.py --oa-sil $<TARGET_FILE:oa-sil>
+			 --scenario ${sil_dir}/thesis/thesis94_accuracy.json --seed ${seed}
+			 --out ${out}/thesis94_seed_${seed} --outcome rejoined --collision false
+			 --host-reacquired true --max-final-dev 0.005)
+	set_tests_properties(sil_thesis94_wall_seed_${seed}_rejoins PROPERTIES LABELS sil
+			     TIMEOUT 1500)
+endforeach()
+
 add_test(NAME sil_determinism_any_pacing
 	 COMMAND ${Python3_EXECUTABLE} ${here}/check_determinism.py --oa-sil $<TARGET_FILE:oa-sil>
 		 --scenario ${sil_dir}/default.json --out ${out}/determinism)

@@ -2,7 +2,8 @@
 """Runs `oa-sil run` on one scenario and checks its outputs against expectations given here on
 the command line (independent of the scenario's own expect block):
 
-  check_run.py --oa-sil EXE --scenario FILE --out DIR [--outcome O] [--collision true|false]
+  check_run.py --oa-sil EXE --scenario FILE --out DIR [--seed N] [--outcome O]
+               [--collision true|false]
                [--host-reacquired true|false] [--detected true|false]
                [--max-final-dev M] [--max-abs-dev M] [--side left|right] [--max-false N]
                [--event KIND=DETAIL]... [--no-event KIND]...
@@ -53,6 +54,7 @@ def main():
     ap.add_argument("--collision", type=boolean)
     ap.add_argument("--host-reacquired", type=boolean)
     ap.add_argument("--detected", type=boolean)
+    ap.add_argument("--seed", type=int, help="passed to oa-sil run --seed")
     ap.add_argument("--max-final-dev", type=float)
     ap.add_argument("--max-abs-dev", type=float)
     ap.add_argument("--side", choices=["left", "right"])
@@ -63,8 +65,10 @@ def main():
                     help="KIND: no event of that kind may be in summary.json")
     a = ap.parse_args()
 
-    proc = subprocess.run([a.oa_sil, "run", a.scenario, "--out", a.out],
-                          capture_output=True, text=True)
+    cmd = [a.oa_sil, "run", a.scenario, "--out", a.out]
+    if a.seed is not None:
+        cmd += ["--seed", str(a.seed)]
+    proc = subprocess.run(cmd, capture_output=True, text=True)
     sys.stderr.write(proc.stderr)
     print(proc.stdout, end="")
     bad = []

@@ -70,6 +70,14 @@ int oa_approach_cfg_check(const struct oa_approach_cfg *cfg)
 	return 0;
 }
 
+int32_t oa_approach_axle_offset_um(const struct oa_approach_cfg *cfg, int32_t pickup_um,
+				   int32_t heading_bam)
+{
+	return pickup_um - (int32_t)oa_odom_div_round((int64_t)cfg->pickup_ahead_mm * 1000 *
+							  oa_odom_sin_q15(heading_bam),
+						      (uint32_t)OA_ODOM_Q15_ONE);
+}
+
 int32_t oa_approach_search_margin_um(const struct oa_approach_cfg *cfg, uint32_t angle_deg)
 {
 	int32_t a = deg_to_bam(angle_deg);
@@ -215,7 +223,6 @@ static void decide(struct oa_approach *ap, const struct oa_approach_in *in,
 		int32_t n = (int32_t)ap->nsamples;
 		int32_t mean_um = (ap->sum_mm * 1000 + (ap->sum_mm >= 0 ? n / 2 : -n / 2)) / n;
 		int32_t heading;
-		int32_t lead_um;
 		int32_t y;
 		bool lateral_ok;
 		bool heading_ok;
@@ -233,10 +240,7 @@ static void decide(struct oa_approach *ap, const struct oa_approach_in *in,
 			ap->bias_valid = true;
 		}
 		heading = in->pose.heading_bam + ap->heading_bias_bam;
-		lead_um = (int32_t)oa_odom_div_round((int64_t)cfg->pickup_ahead_mm * 1000 *
-							 oa_odom_sin_q15(heading),
-						     (uint32_t)OA_ODOM_Q15_ONE);
-		y = mean_um - lead_um;
+		y = oa_approach_axle_offset_um(cfg, mean_um, heading);
 		lateral_ok = abs32(y) <= (int32_t)cfg->tolerance_mm * 1000;
 		heading_ok = abs32(heading) <= (int32_t)cfg->heading_tol_bam;
 		ap->last_y_um = y;

@@ -318,6 +318,13 @@ void oa_avoid_start(struct oa_avoid *sm)
 	sm->recover_dev_u = 0;
 }
 
+void oa_avoid_fix_deviation(struct oa_avoid *sm, int16_t deviation_u)
+{
+	if (sm->cfg->mode == OA_AVOID_MODE_SAFE && sm->phase == OA_AVOID_PHASE_RECOVER) {
+		sm->nav.deviation_u = deviation_u;
+	}
+}
+
 void oa_avoid_set_pose(struct oa_avoid *sm, const struct oa_pose *pose)
 {
 	sm->pose = *pose;

@@ -107,6 +107,12 @@ struct oa_app_cfg {
 	bool final_approach;		 /**< SAFE: run the approach before every hand-back after
 					      an avoidance (default; needs the guidance sensor,
 					      oa_app_use_guidance()); false: hand back at DONE */
+	bool recover_wire_fix;		 /**< SAFE with the final approach: in RECOVER, each
+					      decision with the wire detected by the guidance
+					      sensor takes the axle's offset from it
+					      (oa_approach_axle_offset_um()) as the deviation and
+					      the pose's y (default; oa_avoid_fix_deviation());
+					      false: dead reckoning alone until DONE */
 	bool odometry;			 /**< SAFE: the avoidance decides on the deviation
 					      dead-reckoned from the wheels' actual counts
 					      (oa_avoid_set_pose()); false (default): on the thesis'

@@ -208,6 +208,17 @@ void oa_approach_cfg_default(struct oa_approach_cfg *cfg);
 int oa_approach_cfg_check(const struct oa_approach_cfg *cfg);
 
 /**
+ * @brief The axle's lateral offset from the wire, from the pick-up's: y = pickup -
+ *        oa_approach_cfg::pickup_ahead_mm * sin(heading) (the pick-up sits ahead of the axle).
+ * @param[in] cfg configuration (the pick-up's distance ahead).
+ * @param[in] pickup_um the pick-up's offset from the wire, um, + left; |value| <= 2^21.
+ * @param[in] heading_bam the heading, 1/65536 turn, + anticlockwise.
+ * @return the axle's offset, um, + left (within 2^21 + 2 * 10^6).
+ */
+int32_t oa_approach_axle_offset_um(const struct oa_approach_cfg *cfg, int32_t pickup_um,
+				   int32_t heading_bam);
+
+/**
  * @brief How far inside the aisle limits a search leg at @p angle_deg must start and end:
  *        the body's lateral reach at that angle beyond its half width, plus
  *        oa_approach_cfg::search_clearance_mm.

@@ -236,6 +236,17 @@ struct oa_avoid {
 };
 
 /**
+ * @brief SAFE, in RECOVER only: put the deviation where a measurement says it is (the wire
+ *        fix: the guidance sensor sees the wire while the vehicle comes back, and the
+ *        supervisor replaces dead reckoning's deviation with the pick-up's, oa/app.h
+ *        oa_app_cfg::recover_wire_fix). In any other phase or with ::OA_AVOID_MODE_THESIS
+ *        nothing changes.
+ * @param[in,out] sm the state.
+ * @param[in] deviation_u the measured deviation of the axle, u, + left.
+ */
+void oa_avoid_fix_deviation(struct oa_avoid *sm, int16_t deviation_u);
+
+/**
  * @brief Fill a configuration with the listing's defaults.
  * @param[out] cfg enough 36, aisle limit 4095 u, allowable 80 u, 90 degree limit, 2 margin
  *             turns, opposite-side check after 4 advances, a-priori side right, THESIS
