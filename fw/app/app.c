@@ -629,22 +629,34 @@ static void step_approach(struct oa_app *app, uint32_t now_us)
 	}
 }
 
-/* RECOVER, before a decision: the wire in the pick-up's range puts the dead-reckoned deviation
- * (and the pose's y) where the pick-up says the axle is. Dead reckoning is 0.1 m or more off
- * after a long detour (a wheel-diameter mismatch, slip); trusting it, RECOVER carries the
- * vehicle across the wire towards what lies on the far side. */
+/* RECOVER, before a decision: the wire in the pick-up's range, where the pick-up puts the axle
+ * recover_wire_fix_mm or more from dead reckoning's deviation, puts that deviation (and the
+ * pose's y) there. Dead reckoning is 0.1 m or more off after a long detour (a wheel-diameter
+ * mismatch, slip); trusting it, RECOVER carries the vehicle across the wire towards what lies
+ * on the far side. */
 static void wire_fix(struct oa_app *app)
 {
 	bool detected = false;
 	int16_t offset_mm = 0;
+	int32_t y_um;
+	int32_t diff_um;
 
 	if (app->avoid.phase != OA_AVOID_PHASE_RECOVER ||
 	    app->guidance.ops->read(app->guidance.ctx, &detected, &offset_mm) != 0 || !detected ||
 	    offset_mm > OA_APPROACH_OFFSET_MM_MAX || offset_mm < -OA_APPROACH_OFFSET_MM_MAX) {
 		return;
 	}
-	app->pose.y_um = oa_approach_axle_offset_um(&app->cfg->approach, (int32_t)offset_mm * 1000,
-						    app->pose.heading_bam);
+	y_um = oa_approach_axle_offset_um(&app->cfg->approach, (int32_t)offset_mm * 1000,
+					  app->pose.heading_bam);
+	/* u to um: 50 mm / 256 = 195.3125 um */
+	diff_um = y_um - (int32_t)app->avoid.nav.deviation_u * 50000 / 256;
+	if (diff_um < 0) {
+		diff_um = -diff_um;
+	}
+	if (diff_um < (int32_t)app->cfg->recover_wire_fix_mm * 1000) {
+		return;
+	}
+	app->pose.y_um = y_um;
 	oa_avoid_fix_deviation(&app->avoid, oa_odom_y_u(&app->pose));
 }
 
@@ -657,7 +669,7 @@ static void decide(struct oa_app *app, const struct oa_avoid_scan *scan, uint32_
 
 	in.scan = *scan;
 	in.move_done = true;
-	if (app->cfg->recover_wire_fix && use_approach(app)) {
+	if (app->cfg->recover_wire_fix_mm != 0u && use_approach(app)) {
 		wire_fix(app);
 	}
 	if (app->cfg->avoid.mode == OA_AVOID_MODE_SAFE && app->cfg->odometry) {

@@ -28,7 +28,7 @@ void oa_app_cfg_default(struct oa_app_cfg *cfg)
 	cfg->odometry = false;
 	oa_approach_cfg_default(&cfg->approach);
 	cfg->final_approach = true;
-	cfg->recover_wire_fix = true;
+	cfg->recover_wire_fix_mm = OA_APP_WIRE_FIX_MM_DEFAULT;
 }
 
 int oa_app_cfg_check(const struct oa_app_cfg *cfg)
@@ -145,8 +145,8 @@ static const struct oa_app_cfg_field fields[] = {
     FIELD("odo_track_um", odom.track_um, I, OA_ODOM_TRACK_UM_MIN, OA_ODOM_TRACK_UM_MAX,
 	  "wheel track, um (367000)"),
     FIELD("final_approach", final_approach, B, 0, 1, "SAFE: find the wire before hand-back (1)"),
-    FIELD("recover_wire_fix", recover_wire_fix, B, 0, 1,
-	  "SAFE: RECOVER takes the deviation from the wire when seen (1)"),
+    FIELD("recover_wire_fix_mm", recover_wire_fix_mm, U, 0, OA_APPROACH_OFFSET_MM_MAX,
+	  "SAFE: RECOVER takes the wire's offset when this far from its own, 0 off, mm (40)"),
     FIELD("approach_pickup_ahead_mm", approach.pickup_ahead_mm, U, 0, OA_APPROACH_PICKUP_MM_MAX,
 	  "pick-up ahead of the axle, mm (300)"),
     FIELD("approach_samples", approach.samples, U, 1, OA_APPROACH_SAMPLES_MAX,

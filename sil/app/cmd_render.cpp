@@ -97,12 +97,9 @@ int run_render(const render_options &ro)
 	if (ro.report && ro.scenario_path.empty()) {
 		const auto o = oa::sil::optics_profile(ro.optics);
 		if (!o) {
-			std::string known;
-			for (const auto &n : oa::sil::optics_profile_names()) {
-				known += (known.empty() ? "" : " ") + n;
-			}
 			throw usage_error("render: --optics " + ro.optics +
-					  ": unknown optics set (one of " + known + ")");
+					  ": unknown optics set (one of " +
+					  oa::sil::optics_profile_list() + ")");
 		}
 		std::cout << oa::sil::format_geometry_report(
 		    oa::sil::compute_geometry_report(*o, oa::sil::render_params{}));

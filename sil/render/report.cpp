@@ -26,8 +26,10 @@ struct face_probe {
 };
 
 // Centre-ish column ray of image point (u, v) against the plane x = cam.x + d (vehicle at the
-// origin heading along +x), ignoring the floor beyond it.
-face_probe probe(const unit_geometry &g, const render_params &p, double u, double v, double d)
+// origin heading along +x), ignoring the floor beyond it. `clip` false: the face's projection
+// whether the projector lights it or not, and below the floor too.
+face_probe probe(const unit_geometry &g, const render_params &p, double u, double v, double d,
+		 bool clip = true)
 {
 	face_probe f;
 	const ray r = g.camera_ray(u, v);
@@ -37,10 +39,10 @@ face_probe probe(const unit_geometry &g, const render_params &p, double u, doubl
 	const double t = d / r.dir.x;
 	const vec3 pt = r.origin + t * r.dir;
 	f.z_m = pt.z;
-	if (pt.z < 0.0) {
+	if (clip && pt.z < 0.0) {
 		return f; // the ray meets the floor before the face
 	}
-	const auto pp = g.projector_pixel(pt, p.projector_width_px, p.projector_height_px);
+	const auto pp = g.projector_pixel(pt, p.projector_width_px, p.projector_height_px, clip);
 	if (pp) {
 		f.lit = true;
 		f.mask_u = (*pp)[0];
@@ -48,53 +50,18 @@ face_probe probe(const unit_geometry &g, const render_params &p, double u, doubl
 	return f;
 }
 
+// The code period in camera pixels of a face d ahead at row coordinate v, from the mask columns
+// 8 pixels apart about the centre; 0 where it is not lit (`clip` false: its projection).
 double period_at(const unit_geometry &g, const render_params &p, double mask_period, double v,
-		 double d)
+		 double d, bool clip = true)
 {
 	const double c = 0.5 * frame_width_px;
-	const auto a = probe(g, p, c - 4.0, v, d);
-	const auto b = probe(g, p, c + 4.0, v, d);
+	const auto a = probe(g, p, c - 4.0, v, d, clip);
+	const auto b = probe(g, p, c + 4.0, v, d, clip);
 	if (!a.mask_u || !b.mask_u || *a.mask_u == *b.mask_u) {
 		return 0.0;
 	}
 	return mask_period / (std::fabs(*b.mask_u - *a.mask_u) / 8.0);
-}
-
-// The same for a face at d whether the projector lights it or not (its projection).
-double period_unclipped(const unit_geometry &g, const render_params &p, double mask_period,
-			double v, double d)
-{
-	const double c = 0.5 * frame_width_px;
-	auto mask_u = [&](double u) -> std::optional<double> {
-		const ray r = g.camera_ray(u, v);
-		if (r.dir.x <= 1e-9) {
-			return std::nullopt;
-		}
-		const vec3 pt = r.origin + (d / r.dir.x) * r.dir;
-		const auto pp =
-		    g.projector_pixel(pt, p.projector_width_px, p.projector_height_px, false);
-		if (!pp) {
-			return std::nullopt;
-		}
-		return (*pp)[0];
-	};
-	const auto a = mask_u(c - 4.0);
-	const auto b = mask_u(c + 4.0);
-	if (!a || !b || *a == *b) {
-		return 0.0;
-	}
-	return mask_period / (std::fabs(*b - *a) / 8.0);
-}
-
-// Height at which the centre column's ray through row coordinate v meets a face d ahead
-// (negative: below the floor, i.e. the ray meets the floor first).
-double face_height_m(const unit_geometry &g, double v, double d)
-{
-	const ray r = g.camera_ray(0.5 * frame_width_px, v);
-	if (r.dir.x <= 1e-9) {
-		return 0.0;
-	}
-	return r.origin.z + (d / r.dir.x) * r.dir.z;
 }
 
 } // namespace
@@ -198,10 +165,10 @@ geometry_report compute_geometry_report(const optics &o, const render_params &p)
 	rep.min_width_mid_m = rep.period_mid_px * mid / g.fx();
 	rep.min_width_far_m = rep.period_far_px * band.to_m / g.fx();
 	const double dd = rep.design_distance_m;
-	rep.design_period_px = period_unclipped(g, p, rep.mask_period_px, vmid, dd);
+	rep.design_period_px = period_at(g, p, rep.mask_period_px, vmid, dd, false);
 	rep.design_period_m = rep.design_period_px * dd / g.fx();
-	rep.design_letterbox_top_m = face_height_m(g, r0, dd);
-	rep.design_letterbox_bottom_m = face_height_m(g, r1 + 1.0, dd);
+	rep.design_letterbox_top_m = probe(g, p, 0.5 * frame_width_px, r0, dd).z_m;
+	rep.design_letterbox_bottom_m = probe(g, p, 0.5 * frame_width_px, r1 + 1.0, dd).z_m;
 	return rep;
 }
 

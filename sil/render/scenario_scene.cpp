@@ -74,16 +74,21 @@ const std::vector<std::string> &optics_profile_names()
 	return names;
 }
 
+std::string optics_profile_list()
+{
+	std::string known;
+	for (const auto &n : optics_profile_names()) {
+		known += (known.empty() ? "" : " ") + n;
+	}
+	return known;
+}
+
 optics scenario_optics(const scenario &sc)
 {
 	const auto base = optics_profile(sc.optics);
 	if (!base) {
-		std::string known;
-		for (const auto &n : optics_profile_names()) {
-			known += (known.empty() ? "" : " ") + n;
-		}
 		throw scenario_error(sc.source + ": optics: unknown optics set \"" + sc.optics +
-				     "\" (one of " + known + ")");
+				     "\" (one of " + optics_profile_list() + ")");
 	}
 	optics o = *base;
 	apply_fields(o, sc.overrides_optics, optics_fields(), sc.source + ": overrides.optics");

@@ -27,6 +27,8 @@ namespace oa::sil
 std::optional<optics> optics_profile(const std::string &name);
 // The names optics_profile() knows, in the schema's order.
 const std::vector<std::string> &optics_profile_names();
+// Those names, one space between two, for an error message ("harness thesis").
+std::string optics_profile_list();
 
 // The scenario's optics: its optics set (optics_profile(sc.optics)) with overrides.optics
 // applied by field name. Throws scenario_error naming "optics" for an unknown set and

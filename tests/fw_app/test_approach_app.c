@@ -251,28 +251,38 @@ static void app_odometry_follows_the_wheels(void)
 	OA_CHECK(app.pose.x_um >= 99775 && app.pose.x_um <= 99795);
 }
 
-/* The wire fix (oa_app_cfg::recover_wire_fix): the pick-up reads the wire 30 mm right of it
- * (the axle 30 mm - 300 mm sin(-0.3 deg) = 31.6 mm left of the wire) throughout. RECOVER's
- * decision after its turn takes that deviation instead of dead reckoning's -4.9 mm (within
- * allowable, 80 u = 15.6 mm, where avoid_to_done() ends at DONE), so RECOVER goes on; with the
- * fix off it ends at DONE and the approach begins as before. */
-static void app_safe_recover_takes_the_deviation_from_the_wire(void)
+/* The wire fix (oa_app_cfg::recover_wire_fix_mm, 40 mm): avoid_to_done() with the pick-up
+ * reading the wire at `offset_mm` throughout; dead reckoning's deviation there is -4.9 mm
+ * (within allowable, 80 u = 15.6 mm: DONE, then the approach). */
+static void recover_with_the_wire_at(int16_t offset_mm, uint16_t fix_mm)
 {
 	setup(OA_AVOID_MODE_SAFE);
+	cfg.recover_wire_fix_mm = fix_mm;
 	wire.detected = true;
-	wire.offset_mm = 30;
+	wire.offset_mm = offset_mm;
 	avoid_to_done(true);
+}
+
+static void app_safe_recover_takes_the_deviation_from_the_wire(void)
+{
+	/* 60 mm: the axle 60 mm - 300 mm sin(-0.3 deg) = 61.6 mm left, 66.5 mm from dead
+	 * reckoning: RECOVER's decision after its turn takes it (315 u) and goes on */
+	recover_with_the_wire_at(60, 40u);
 	OA_CHECK_EQ(oa_app_get_state(&app), OA_APP_STATE_MOVING);
 	OA_CHECK_EQ(app.avoid.phase, OA_AVOID_PHASE_RECOVER);
-	OA_CHECK(app.pose.y_um >= 31000 && app.pose.y_um <= 33500);
-	OA_CHECK(app.avoid.nav.deviation_u >= 158 && app.avoid.nav.deviation_u <= 172);
+	OA_CHECK(app.pose.y_um >= 61000 && app.pose.y_um <= 63500);
+	OA_CHECK(app.avoid.nav.deviation_u >= 312 && app.avoid.nav.deviation_u <= 326);
 	OA_CHECK(!host_has_drives());
-
-	setup(OA_AVOID_MODE_SAFE);
-	cfg.recover_wire_fix = false;
-	wire.detected = true;
-	wire.offset_mm = 30;
-	avoid_to_done(true);
+	/* 20 mm: 26.5 mm from dead reckoning, under the 40: left to the approach */
+	recover_with_the_wire_at(20, 40u);
+	OA_CHECK_EQ(oa_app_get_state(&app), OA_APP_STATE_APPROACH);
+	OA_CHECK(app.pose.y_um <= -4880 && app.pose.y_um >= -4900);
+	/* the same 20 mm with a 25 mm threshold is taken */
+	recover_with_the_wire_at(20, 25u);
+	OA_CHECK_EQ(app.avoid.phase, OA_AVOID_PHASE_RECOVER);
+	OA_CHECK(app.pose.y_um >= 21000 && app.pose.y_um <= 23000);
+	/* 0 = off: 60 mm is not taken either */
+	recover_with_the_wire_at(60, 0u);
 	OA_CHECK_EQ(oa_app_get_state(&app), OA_APP_STATE_APPROACH);
 	OA_CHECK(app.pose.y_um <= -4880 && app.pose.y_um >= -4900);
 }

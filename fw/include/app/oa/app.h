@@ -66,6 +66,8 @@ extern "C" {
 #define OA_APP_TIMEOUT_US_MAX 0x7FFFFFFFu
 /** @brief Largest oa_app_cfg::settle_frames. */
 #define OA_APP_SETTLE_FRAMES_MAX 10u
+/** @brief Default oa_app_cfg::recover_wire_fix_mm, mm. */
+#define OA_APP_WIRE_FIX_MM_DEFAULT 40u
 
 /**
  * @brief Quiet time on the terminal line before and after each key of the clear sequence.
@@ -107,17 +109,21 @@ struct oa_app_cfg {
 	bool final_approach;		 /**< SAFE: run the approach before every hand-back after
 					      an avoidance (default; needs the guidance sensor,
 					      oa_app_use_guidance()); false: hand back at DONE */
-	bool recover_wire_fix;		 /**< SAFE with the final approach: in RECOVER, each
-					      decision with the wire detected by the guidance
-					      sensor takes the axle's offset from it
-					      (oa_approach_axle_offset_um()) as the deviation and
-					      the pose's y (default; oa_avoid_fix_deviation());
-					      false: dead reckoning alone until DONE */
-	bool odometry;			 /**< SAFE: the avoidance decides on the deviation
-					      dead-reckoned from the wheels' actual counts
-					      (oa_avoid_set_pose()); false (default): on the thesis'
-					      nominal 5 degree / 50 mm sum. The pose itself is
-					      always kept with SAFE (oa_app::pose) */
+	/** SAFE with the final approach (setting `recover_wire_fix_mm`, 0..
+	 * #OA_APPROACH_OFFSET_MM_MAX, default #OA_APP_WIRE_FIX_MM_DEFAULT; 0 = off): in RECOVER,
+	 * a decision with the wire detected by the guidance sensor, where the axle's offset from
+	 * it (oa_approach_axle_offset_um()) differs from dead reckoning's deviation by this much
+	 * or more, takes that offset as the deviation and the pose's y
+	 * (oa_avoid_fix_deviation()). Smaller differences are left to RECOVER and the final
+	 * approach: the offset is only as good as the odometry's heading (300 mm * sin(2.5
+	 * degrees) = 13 mm), and taken at every decision it held RECOVER in a limit cycle
+	 * 20-25 mm off the wire. */
+	uint16_t recover_wire_fix_mm;
+	bool odometry; /**< SAFE: the avoidance decides on the deviation
+			    dead-reckoned from the wheels' actual counts
+			    (oa_avoid_set_pose()); false (default): on the thesis'
+			    nominal 5 degree / 50 mm sum. The pose itself is
+			    always kept with SAFE (oa_app::pose) */
 };
 
 /** @brief The board's hardware, as ops structs (see oa/hal.h and oa/pia.h). */

@@ -239,7 +239,7 @@ struct oa_avoid {
  * @brief SAFE, in RECOVER only: put the deviation where a measurement says it is (the wire
  *        fix: the guidance sensor sees the wire while the vehicle comes back, and the
  *        supervisor replaces dead reckoning's deviation with the pick-up's, oa/app.h
- *        oa_app_cfg::recover_wire_fix). In any other phase or with ::OA_AVOID_MODE_THESIS
+ *        oa_app_cfg::recover_wire_fix_mm). In any other phase or with ::OA_AVOID_MODE_THESIS
  *        nothing changes.
  * @param[in,out] sm the state.
  * @param[in] deviation_u the measured deviation of the axle, u, + left.
