@@ -279,12 +279,10 @@ static void safe_side_without_room_is_not_entered(void)
 	OA_CHECK_EQ(cmd(CLEAR), OA_AVOID_CMD_ADVANCE);
 }
 
-/* Pass right (three turns to -15 degrees, 10 advances: -660 u), then RECOVER's turns and
- * advances by hand from the listing's table (20 degrees beyond 255 u): turn to -10, advance
- * (-44: -704), turn to -5, advance (-22: -726), turn to 0, advance, turn to +5: the heading
- * points back across the path with the vehicle 726 u right of it. The scan after that turn
- * shows an obstacle from the right; the command that answers it is returned. */
-static enum oa_avoid_cmd recover_meets_an_obstacle_from_the_right_after(struct oa_avoid_scan last)
+/* The start of recover_meets_an_obstacle_from_the_right_after() below: pass right to RECOVER's
+ * first turn (-660 u, -15 -> -10); with `fix_in_advance`, oa_avoid_fix_deviation() is called after
+ * every advance (no effect). */
+static void pass_right_to_recover(bool fix_in_advance)
 {
 	int i;
 
@@ -296,9 +294,24 @@ static enum oa_avoid_cmd recover_meets_an_obstacle_from_the_right_after(struct o
 	OA_CHECK_EQ(cmd(LEFT), OA_AVOID_CMD_TURN_RIGHT);
 	for (i = 0; i < 10; i++) {
 		OA_CHECK_EQ(cmd(CLEAR), OA_AVOID_CMD_ADVANCE);
+		if (fix_in_advance) {
+			oa_avoid_fix_deviation(&sm, 10);
+		}
 	}
-	OA_CHECK_EQ(cmd(CLEAR), OA_AVOID_CMD_TURN_LEFT); /* RECOVER: -660 u, -15 -> -10 */
+	OA_CHECK_EQ(cmd(CLEAR), OA_AVOID_CMD_TURN_LEFT);
 	OA_CHECK_EQ(sm.nav.deviation_u, -660);
+}
+
+/* Pass right (three turns to -15 degrees, 10 advances: -660 u), then RECOVER's turns and
+ * advances by hand from the listing's table (20 degrees beyond 255 u): turn to -10, advance
+ * (-44: -704), turn to -5, advance (-22: -726), turn to 0, advance, turn to +5: the heading
+ * points back across the path with the vehicle 726 u right of it. The scan after that turn
+ * shows an obstacle from the right; the command that answers it is returned. */
+static enum oa_avoid_cmd recover_meets_an_obstacle_from_the_right_after(struct oa_avoid_scan last)
+{
+	int i;
+
+	pass_right_to_recover(false);
 	for (i = 0; i < 3; i++) {
 		OA_CHECK_EQ(cmd(CLEAR), OA_AVOID_CMD_ADVANCE);
 		OA_CHECK_EQ(cmd(CLEAR), OA_AVOID_CMD_TURN_LEFT);
@@ -402,18 +415,7 @@ static enum oa_avoid_cmd recover_at_heading_0_fixed_to(enum oa_avoid_mode mode, 
 	int i;
 
 	setup_mode(mode);
-	cfg.margin_turns = 0;
-	cfg.enough_advances = 10u;
-	begin();
-	OA_CHECK_EQ(step(LEFT, false).cmd, OA_AVOID_CMD_TURN_RIGHT);
-	OA_CHECK_EQ(cmd(LEFT), OA_AVOID_CMD_TURN_RIGHT);
-	OA_CHECK_EQ(cmd(LEFT), OA_AVOID_CMD_TURN_RIGHT);
-	for (i = 0; i < 10; i++) {
-		OA_CHECK_EQ(cmd(CLEAR), OA_AVOID_CMD_ADVANCE);
-		oa_avoid_fix_deviation(&sm, 10); /* ADVANCE: no effect */
-	}
-	OA_CHECK_EQ(cmd(CLEAR), OA_AVOID_CMD_TURN_LEFT); /* RECOVER: -15 -> -10 */
-	OA_CHECK_EQ(sm.nav.deviation_u, -660);
+	pass_right_to_recover(true); /* the fix in ADVANCE: no effect */
 	for (i = 0; i < 2; i++) {
 		OA_CHECK_EQ(cmd(CLEAR), OA_AVOID_CMD_ADVANCE);
 		OA_CHECK_EQ(cmd(CLEAR), OA_AVOID_CMD_TURN_LEFT);
